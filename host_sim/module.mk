@@ -1,6 +1,8 @@
 # host_sim: the host simulator coneatt-sim (truth motion, gyro model, scenario presets, run loop),
 # its unit tests and the paper reproduction (`make paper`).
-SIM_LIB_SRCS  := host_sim/rng.c host_sim/truth.c host_sim/gyro_model.c host_sim/scenario.c
+SIM_LIB_SRCS  := host_sim/rng.c host_sim/truth.c host_sim/gyro_model.c \
+                 host_sim/presets.c host_sim/sim_config.c host_sim/flags.c host_sim/stream.c \
+                 host_sim/run.c
 SIM_LIB_OBJS  := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(SIM_LIB_SRCS))
 SIM_MAIN_OBJ  := $(HOSTDIR)/obj/host_sim/sim_main.o
 CONEATT_SIM   := $(HOSTDIR)/coneatt-sim

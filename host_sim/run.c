@@ -1,0 +1,269 @@
+/*
+ * run.c — the run loop: stream -> library (f32 or f64) -> scored against the truth
+ * (see scenario.h). Reentrant: every state lives in the caller's frame.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "sim_internal.h"
+
+/* ---------------------------------------------------------------------------------------------
+ * run
+ * ------------------------------------------------------------------------------------------- */
+/* The library, either twin, behind one face. */
+typedef struct {
+    SimPrecision precision;
+    ConeattState_f32 s32;
+    ConeattState_f64 s64;
+} LibBox;
+
+typedef struct {
+    uint32_t sampleIndex;
+    int32_t rev[2];     /* precession, spin: whole revolutions */
+    double rad[2];      /* wrapped part (angle + angleLow) */
+    double nutationRad;
+} LibAttitude;
+
+static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState *t0)
+{
+    const double p0 = SimTurnsToRad(&t0->precession);
+    const double s0 = SimTurnsToRad(&t0->spin);
+    const double refNut = t0->nutationRad;
+    box->precision = cfg->precision;
+    if (cfg->precision == SIM_PRECISION_F64) {
+        ConeattSettings_f64 s = coneattSettingsDefault_f64;
+        s.sampleRateHz = cfg->rateHz;
+        s.initial.precession = p0;
+        s.initial.nutation = t0->nutationRad;
+        s.initial.spin = s0;
+        s.correction = cfg->correction;
+        s.referenceNutationRad = refNut;
+        return ConeattInitialise_f64(&box->s64, &s);
+    } else {
+        ConeattSettings_f32 s = coneattSettingsDefault_f32;
+        s.sampleRateHz = (float)cfg->rateHz;
+        s.initial.precession = (float)p0;
+        s.initial.nutation = (float)t0->nutationRad;
+        s.initial.spin = (float)s0;
+        s.correction = cfg->correction;
+        s.referenceNutationRad = (float)refNut;
+        return ConeattInitialise_f32(&box->s32, &s);
+    }
+}
+
+static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
+{
+    if (box->precision == SIM_PRECISION_F64) {
+        return ConeattUpdate_f64(&box->s64, &g->rates64);
+    }
+    return ConeattUpdate_f32(&box->s32, &g->rates32);
+}
+
+static ConeattStatus libAttitude(const LibBox *box, LibAttitude *out)
+{
+    ConeattStatus st;
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattAttitude_f64 a;
+        st = ConeattGetAttitude_f64(&box->s64, &a);
+        if (st == CONEATT_OK) {
+            out->sampleIndex = a.sampleIndex;
+            out->rev[0] = a.precession.revolutions;
+            out->rad[0] = a.precession.angle + a.precession.angleLow;
+            out->rev[1] = a.spin.revolutions;
+            out->rad[1] = a.spin.angle + a.spin.angleLow;
+            out->nutationRad = a.nutation;
+        }
+    } else {
+        ConeattAttitude_f32 a;
+        st = ConeattGetAttitude_f32(&box->s32, &a);
+        if (st == CONEATT_OK) {
+            out->sampleIndex = a.sampleIndex;
+            out->rev[0] = a.precession.revolutions;
+            out->rad[0] = (double)a.precession.angle + (double)a.precession.angleLow;
+            out->rev[1] = a.spin.revolutions;
+            out->rad[1] = (double)a.spin.angle + (double)a.spin.angleLow;
+            out->nutationRad = (double)a.nutation;
+        }
+    }
+    return st;
+}
+
+static ConeattStatus libRollCorrection(const LibBox *box, double *totalRad, uint32_t *skips)
+{
+    ConeattStatus st;
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattAngle_f64 c;
+        st = ConeattGetRollCorrection_f64(&box->s64, &c, skips);
+        if (st == CONEATT_OK) {
+            *totalRad = ConeattAngleToDouble_f64(&c);
+        }
+    } else {
+        ConeattAngle_f32 c;
+        st = ConeattGetRollCorrection_f32(&box->s32, &c, skips);
+        if (st == CONEATT_OK) {
+            *totalRad = ConeattAngleToDouble_f32(&c);
+        }
+    }
+    return st;
+}
+
+/* estimate − truth of a total angle (rad): whole turns subtracted apart, no cancellation */
+static double totalDiffRad(int32_t rev, double wrapped, const SimTurns *truth)
+{
+    return SIM_TWO_PI * ((double)rev - (double)truth->turns) + (wrapped - SIM_TWO_PI * truth->frac);
+}
+
+static double wrapDeg180(double d)
+{
+    return d - 360.0 * ceil((d - 180.0) / 360.0);
+}
+
+static void scoreRecord(const LibAttitude *att, const TruthState *truth, SimUpdateRecord *rec)
+{
+    rec->sampleIndex = att->sampleIndex;
+    rec->tS = truth->tS;
+    rec->truthDeg[0] = 360.0 * ((double)truth->precession.turns + truth->precession.frac);
+    rec->truthDeg[1] = truth->nutationRad * SIM_RAD_TO_DEG;
+    rec->truthDeg[2] = 360.0 * ((double)truth->spin.turns + truth->spin.frac);
+    rec->estDeg[0] = (SIM_TWO_PI * (double)att->rev[0] + att->rad[0]) * SIM_RAD_TO_DEG;
+    rec->estDeg[1] = att->nutationRad * SIM_RAD_TO_DEG;
+    rec->estDeg[2] = (SIM_TWO_PI * (double)att->rev[1] + att->rad[1]) * SIM_RAD_TO_DEG;
+    rec->errDeg[0] = totalDiffRad(att->rev[0], att->rad[0], &truth->precession) * SIM_RAD_TO_DEG;
+    rec->errDeg[1] = (att->nutationRad - truth->nutationRad) * SIM_RAD_TO_DEG;
+    rec->errDeg[2] = totalDiffRad(att->rev[1], att->rad[1], &truth->spin) * SIM_RAD_TO_DEG;
+}
+
+static void countStatus(SimResult *r, ConeattStatus st, uint64_t sampleIndex)
+{
+    const uint32_t slot = ((uint32_t)st < (SIM_STATUS_SLOTS - 1u)) ? (uint32_t)st
+                                                                    : (SIM_STATUS_SLOTS - 1u);
+    r->statusCounts[slot] += 1u;
+    if ((st != CONEATT_OK) && (r->firstErrorStatus == 0)) {
+        r->firstErrorStatus = (int32_t)st;
+        r->firstErrorSample = sampleIndex;
+    }
+}
+
+SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResult *result)
+{
+    SimStream stream;
+    LibBox box;
+    SimResult r;
+    TruthState truth;
+    TruthState truthAt;
+    GyroSample sample;
+    GyroSample held;
+    uint32_t haveHeld = 0u;
+    uint64_t index = 0u;
+    uint32_t lastScored;
+    LibAttitude att;
+    SimUpdateRecord rec;
+    SimStatus sst;
+    uint64_t guard;
+    uint32_t i;
+    char err[160];
+
+    if ((cfg == NULL) || (result == NULL)) {
+        return SIM_ERR_NULL;
+    }
+    memset(&r, 0, sizeof r);
+    memset(&rec, 0, sizeof rec);
+    *result = r;
+    if (SimConfigCheck(cfg, err, sizeof err) != 0) {
+        return SIM_ERR_SETUP;
+    }
+    sst = SimStreamInit(&stream, cfg);
+    if (sst != SIM_OK) {
+        return sst;
+    }
+    if (TruthAtSample(&stream.truth, 0u, cfg->rateHz, &truth) != TRUTH_OK) {
+        return SIM_ERR_TRUTH;
+    }
+    if (libInit(&box, cfg, &truth) != CONEATT_OK) {
+        return SIM_ERR_LIBRARY;
+    }
+    if (libAttitude(&box, &att) != CONEATT_OK) {
+        return SIM_ERR_LIBRARY;
+    }
+    lastScored = att.sampleIndex;
+    scoreRecord(&att, &truth, &rec);
+    if ((onUpdate != NULL) && (onUpdate(ctx, &rec) != 0)) {
+        return SIM_ERR_CALLBACK;
+    }
+
+    for (guard = 0u; guard <= stream.count; ++guard) {
+        ConeattStatus st;
+        sst = SimStreamNext(&stream, &index, &truth, &sample);
+        if (sst == SIM_END) {
+            break;
+        }
+        if (sst != SIM_OK) {
+            *result = r;
+            return sst;
+        }
+        st = libUpdate(&box, &sample);
+        countStatus(&r, st, index);
+        if (st == CONEATT_OK) {
+            held = sample;
+            haveHeld = 1u;
+        } else {
+            /* fill the gap with the last accepted sample so the library's count stays aligned */
+            ConeattStatus st2 = CONEATT_ERR_INPUT_RANGE;
+            if (haveHeld != 0u) {
+                st2 = libUpdate(&box, &held);
+            }
+            if (st2 != CONEATT_OK) {
+                r.aborted = 1u;
+                break;
+            }
+            r.filledSamples += 1u;
+        }
+        r.samples += 1u;
+        if (libAttitude(&box, &att) != CONEATT_OK) {
+            r.aborted = 1u;
+            break;
+        }
+        if (att.sampleIndex != lastScored) {
+            const TruthState *tp = &truth;
+            if ((uint64_t)att.sampleIndex != index) {
+                if (TruthAtSample(&stream.truth, att.sampleIndex, cfg->rateHz, &truthAt) !=
+                    TRUTH_OK) {
+                    *result = r;
+                    return SIM_ERR_TRUTH;
+                }
+                tp = &truthAt;
+            }
+            lastScored = att.sampleIndex;
+            scoreRecord(&att, tp, &rec);
+            r.updates += 1u;
+            for (i = 0u; i < 3u; ++i) {
+                const double e = rec.errDeg[i];
+                if (fabs(e) > r.maxAbsErrDeg[i]) {
+                    r.maxAbsErrDeg[i] = fabs(e);
+                    r.maxSignedErrDeg[i] = e;
+                    r.maxAbsErrTimeS[i] = rec.tS;
+                }
+                r.finalErrDeg[i] = e;
+            }
+            r.finalTimeS = rec.tS;
+            if ((onUpdate != NULL) && (onUpdate(ctx, &rec) != 0)) {
+                *result = r;
+                return SIM_ERR_CALLBACK;
+            }
+        }
+    }
+    r.finalWrappedErrDeg[0] = wrapDeg180(r.finalErrDeg[0]);
+    r.finalWrappedErrDeg[1] = r.finalErrDeg[1];
+    r.finalWrappedErrDeg[2] = wrapDeg180(r.finalErrDeg[2]);
+    r.saturatedSamples = stream.gyro.saturatedSamples;
+    {
+        double corr = 0.0;
+        uint32_t skips = 0u;
+        if (libRollCorrection(&box, &corr, &skips) == CONEATT_OK) {
+            r.rollCorrectionDeg = corr * SIM_RAD_TO_DEG;
+            r.correctionSkips = skips;
+        }
+    }
+    *result = r;
+    return (r.aborted != 0u) ? SIM_ERR_LIBRARY : SIM_OK;
+}

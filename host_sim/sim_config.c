@@ -1,0 +1,136 @@
+/*
+ * sim_config.c — default settings, names, sample count and the cross-field check of a SimConfig
+ * (see scenario.h).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "sim_internal.h"
+
+void SimConfigDefault(SimConfig *cfg)
+{
+    if (cfg == NULL) {
+        return;
+    }
+    memset(cfg, 0, sizeof *cfg);
+    SimCopyName(cfg->scenario, "custom");
+    SimCopyName(cfg->paperTable, "");
+    cfg->motion.precession0Deg = 0.0;
+    cfg->motion.spin0Deg = 0.0;
+    cfg->motion.alpha0Deg = 5.0;
+    cfg->motion.alphaRateDps = 0.0;
+    cfg->motion.coningDps = 180.0;
+    cfg->motion.coningAccelDps2 = 0.0;
+    cfg->motion.spinDps = 1440.0;
+    cfg->motion.spinAccelDps2 = 0.0;
+    cfg->motion.rippleDeg = 0.0;
+    cfg->motion.rippleHz = 0.0;
+    cfg->motion.ripplePhaseDeg = 0.0;
+    cfg->rateHz = SIM_DEFAULT_RATE_HZ;
+    cfg->durationS = 60.0;
+    cfg->scale[0] = 0.0;
+    cfg->scale[1] = 0.0;
+    cfg->scale[2] = 0.0;
+    cfg->paperStatedError = (double)NAN;
+    cfg->scaleFromPaper = 0u;
+    cfg->arwDpsRtHz = SIM_DEFAULT_ARW_DPS_RTHZ;
+    cfg->biasDps[0] = 0.0;
+    cfg->biasDps[1] = 0.0;
+    cfg->biasDps[2] = 0.0;
+    cfg->saturationDps = 0.0;
+    cfg->quantDps = 0.0;
+    cfg->seed = SIM_DEFAULT_SEED;
+    cfg->correction = CONEATT_CORRECTION_NONE;
+    cfg->precision = SIM_PRECISION_F32;
+    cfg->reading = SIM_READING_FRACTION;
+}
+
+const char *SimPrecisionName(SimPrecision p)
+{
+    return (p == SIM_PRECISION_F64) ? "f64" : "f32";
+}
+
+const char *SimReadingName(SimPaperReading r)
+{
+    return (r == SIM_READING_PERCENT) ? "percent" : "fraction";
+}
+
+const char *SimCorrectionName(ConeattCorrection c)
+{
+    return (c == CONEATT_CORRECTION_PAPER) ? "paper" : "none";
+}
+
+uint64_t SimSampleCount(const SimConfig *cfg)
+{
+    double n;
+    if (cfg == NULL) {
+        return 0u;
+    }
+    n = floor(cfg->durationS * cfg->rateHz + 0.5);
+    if (!(n >= 0.0) || (n > (double)SIM_MAX_SAMPLES)) {
+        return 0u;
+    }
+    return (uint64_t)n + 1u;
+}
+
+int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
+{
+    TruthModel tm;
+    double nMin = 0.0;
+    double nMax = 0.0;
+    double rates[4];
+    uint32_t i;
+    if ((cfg == NULL) || (err == NULL) || (errLen == 0u)) {
+        return -1;
+    }
+    if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
+        (void)snprintf(err, errLen, "motion parameters are not finite");
+        return -1;
+    }
+    if (!(cfg->rateHz >= 10.0) || !(cfg->rateHz <= 1.0e6) || !(cfg->durationS > 0.0) ||
+        !(cfg->durationS <= 3600.0)) {
+        (void)snprintf(err, errLen, "sample rate or duration out of range");
+        return -1;
+    }
+    if (SimSampleCount(cfg) < 3u) {
+        (void)snprintf(err, errLen, "duration x rate gives %llu samples: need 3 to %u",
+                       (unsigned long long)SimSampleCount(cfg), (unsigned)SIM_MAX_SAMPLES);
+        return -1;
+    }
+    if (TruthNutationBounds(&tm, cfg->durationS, &nMin, &nMax) != TRUTH_OK) {
+        (void)snprintf(err, errLen, "cannot bound the nutation");
+        return -1;
+    }
+    if ((nMin * SIM_RAD_TO_DEG < SIM_MIN_NUTATION_DEG) || (nMax * SIM_RAD_TO_DEG > SIM_MAX_NUTATION_DEG)) {
+        (void)snprintf(err, errLen,
+                       "nutation ranges over [%g, %g] deg during the run: must stay within "
+                       "[%g, %g] deg (alpha, alpha ramp, ripple)",
+                       nMin * SIM_RAD_TO_DEG, nMax * SIM_RAD_TO_DEG, SIM_MIN_NUTATION_DEG,
+                       SIM_MAX_NUTATION_DEG);
+        return -1;
+    }
+    if (cfg->motion.rippleHz > cfg->rateHz / 4.0) {
+        (void)snprintf(err, errLen, "--ripple-hz %g is above fs/4 = %g Hz (one RK4 step is 2/fs)",
+                       cfg->motion.rippleHz, cfg->rateHz / 4.0);
+        return -1;
+    }
+    rates[0] = cfg->motion.spinDps;
+    rates[1] = cfg->motion.spinDps + cfg->motion.spinAccelDps2 * cfg->durationS;
+    rates[2] = cfg->motion.coningDps;
+    rates[3] = cfg->motion.coningDps + cfg->motion.coningAccelDps2 * cfg->durationS;
+    for (i = 0u; i < 4u; ++i) {
+        if (fabs(rates[i]) > SIM_MAX_RATE_DPS) {
+            (void)snprintf(err, errLen,
+                           "the %s rate reaches %g deg/s during the run (limit %g deg/s)",
+                           (i < 2u) ? "spin" : "coning", rates[i], SIM_MAX_RATE_DPS);
+            return -1;
+        }
+    }
+    for (i = 0u; i < 3u; ++i) {
+        if (!isfinite(cfg->scale[i]) || (fabs(cfg->scale[i]) > 0.5)) {
+            (void)snprintf(err, errLen, "scale factor out of range [-0.5, 0.5]");
+            return -1;
+        }
+    }
+    return 0;
+}
