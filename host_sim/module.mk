@@ -1,6 +1,6 @@
 # host_sim: the host simulator coneatt-sim (truth motion, gyro model, scenario presets, run loop),
 # its unit tests and the paper reproduction (`make paper`).
-SIM_LIB_SRCS  := host_sim/rng.c host_sim/truth.c host_sim/gyro_model.c \
+SIM_LIB_SRCS  := host_sim/rng.c host_sim/attitude.c host_sim/truth.c host_sim/gyro_model.c \
                  host_sim/presets.c host_sim/sim_config.c host_sim/flags.c host_sim/stream.c \
                  host_sim/run.c
 SIM_LIB_OBJS  := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(SIM_LIB_SRCS))
@@ -16,7 +16,7 @@ $(CONEATT_SIM): $(SIM_MAIN_OBJ) $(SIM_LIB_OBJS) $(CONEATT_HOST_LIB)
 # Unity tests (tests/unit/test_*.c). rng needs nothing else; truth, gyro and scenario use the library.
 UNIT_TESTS += test_rng test_truth test_gyro_model test_scenario
 test_rng_OBJS        := $(HOSTDIR)/obj/host_sim/rng.o
-test_truth_OBJS      := $(HOSTDIR)/obj/host_sim/truth.o $(CONEATT_HOST_OBJS)
+test_truth_OBJS      := $(HOSTDIR)/obj/host_sim/truth.o $(HOSTDIR)/obj/host_sim/attitude.o $(CONEATT_HOST_OBJS)
 test_gyro_model_OBJS := $(HOSTDIR)/obj/host_sim/gyro_model.o $(HOSTDIR)/obj/host_sim/rng.o \
                         $(CONEATT_HOST_OBJS)
 test_scenario_OBJS   := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)

@@ -81,13 +81,6 @@ static Dd ddFromDouble(double a)
     return r;
 }
 
-/* c0 + c1 t + c2 t² with double-double coefficients and time. */
-static Dd ddPoly2(Dd c0, Dd c1, Dd c2, Dd t)
-{
-    const Dd t2 = ddMul(t, t);
-    return ddAdd(ddAdd(c0, ddMul(c1, t)), ddMul(c2, t2));
-}
-
 /* Splits a double-double number of turns into whole turns + fraction in [0, 1). */
 static TruthStatus ddToTurns(Dd v, SimTurns *out)
 {
@@ -147,7 +140,8 @@ static int motionFinite(const TruthMotion *m)
     return isfinite(m->precession0Deg) && isfinite(m->spin0Deg) && isfinite(m->alpha0Deg) &&
            isfinite(m->alphaRateDps) && isfinite(m->coningDps) && isfinite(m->coningAccelDps2) &&
            isfinite(m->spinDps) && isfinite(m->spinAccelDps2) && isfinite(m->rippleDeg) &&
-           isfinite(m->rippleHz) && isfinite(m->ripplePhaseDeg);
+           isfinite(m->rippleHz) && isfinite(m->ripplePhaseDeg) && isfinite(m->axisRateDps) &&
+           isfinite(m->dynamicStartS);
 }
 
 TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion)
@@ -157,6 +151,9 @@ TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion)
     }
     if (!motionFinite(motion)) {
         return TRUTH_ERR_NON_FINITE;
+    }
+    if (motion->dynamicStartS < 0.0) {
+        return TRUTH_ERR_RANGE;
     }
     model->motion = *motion;
     /* turns: deg / 360; the ½ of the quadratic term is exact */
@@ -175,8 +172,11 @@ TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion)
     model->rippleRad = DEG_TO_RAD(motion->rippleDeg);
     model->rippleHz = motion->rippleHz;
     model->ripplePhaseRad = DEG_TO_RAD(motion->ripplePhaseDeg);
+    model->axisRateRadps = DEG_TO_RAD(motion->axisRateDps);
+    model->dynamicStartS = motion->dynamicStartS;
+    model->hasTurn = (motion->axisRateDps != 0.0) ? 1u : 0u;
     model->isStatic = ((motion->alphaRateDps == 0.0) && (motion->coningAccelDps2 == 0.0) &&
-                       (motion->spinAccelDps2 == 0.0) &&
+                       (motion->spinAccelDps2 == 0.0) && (model->hasTurn == 0u) &&
                        ((motion->rippleDeg == 0.0) || (motion->rippleHz == 0.0)))
                           ? 1u
                           : 0u;
@@ -226,14 +226,91 @@ TruthStatus TruthStaticRatesEq2(const TruthModel *model, double tHi, double tLo,
     return TRUTH_OK;
 }
 
-TruthStatus TruthAtTime(const TruthModel *model, double tHi, double tLo, TruthState *out)
+/* x − round(x): a number of turns reduced to [−½, ½] */
+static double reduceTurns(double x)
+{
+    return x - floor(x + 0.5);
+}
+
+/* a + d turns (|d| of order 1), normalised to frac in [0, 1) */
+static SimTurns addTurns(const SimTurns *a, double d)
+{
+    SimTurns r;
+    const double v = a->frac + d;
+    const double w = floor(v);
+    r.turns = a->turns + (int64_t)w;
+    r.frac = v - w;
+    if (r.frac >= 1.0) {
+        r.frac -= 1.0;
+        r.turns += 1;
+    }
+    return r;
+}
+
+/* The turning-axis part of the truth (truth.h): body rates of the turn added to r->bodyRates; with
+ * anglesToo, the launch-frame cone angles extracted from Ry(θ)·C_cone replace the cone's own. */
+static TruthStatus applyTurn(const TruthModel *model, double thetaRad, double thetaRate,
+                             const TruthState *hint, uint32_t anglesToo, TruthState *r)
+{
+    SimDcm cone;
+    SimDcm turn;
+    SimDcm c;
+    double e1;
+    double e2;
+    double epsi;
+    double dev1;
+    double dev3;
+    const double p1 = TWO_PI * r->precession.frac;
+    const double psi = TWO_PI * reduceTurns(SimTurnsDiff(&r->spin, &r->precession));
+    ConeattCone_f64 angles;
+    (void)model;
+    SimDcmFromCone(p1, r->nutationRad, psi, &cone);
+    /* ω += θ̇ C_coneᵀ e_y: row 1 of C_cone */
+    r->bodyRates.x += thetaRate * cone.m[1][0];
+    r->bodyRates.y += thetaRate * cone.m[1][1];
+    r->bodyRates.z += thetaRate * cone.m[1][2];
+    r->axisAngleRad = thetaRad;
+    if (anglesToo == 0u) {
+        return TRUTH_OK;
+    }
+    SimDcmRotY(thetaRad, &turn);
+    SimDcmMul(&turn, &cone, &c);
+    SimConeFromDcm(&c, &e1, &e2, &epsi);
+    dev1 = reduceTurns(e1 / TWO_PI - r->precession.frac);
+    dev3 = reduceTurns((e1 + epsi) / TWO_PI - r->spin.frac);
+    if ((hint != NULL) && isfinite(hint->precessionDevTurns) && isfinite(hint->spinDevTurns)) {
+        dev1 = hint->precessionDevTurns + reduceTurns(dev1 - hint->precessionDevTurns);
+        dev3 = hint->spinDevTurns + reduceTurns(dev3 - hint->spinDevTurns);
+    }
+    r->precession = addTurns(&r->precession, dev1);
+    r->spin = addTurns(&r->spin, dev3);
+    r->precessionDevTurns = dev1;
+    r->spinDevTurns = dev3;
+    r->nutationRad = e2;
+    angles.precession = e1;
+    angles.nutation = e2;
+    angles.spin = e1 + epsi;
+    if (ConeattConeRatesFromBody_f64(&angles, &r->bodyRates, 1e-300, &r->coneRates) !=
+        CONEATT_OK) {
+        r->coneRates.precession = (double)NAN;
+        r->coneRates.nutation = (double)NAN;
+        r->coneRates.spin = (double)NAN;
+    }
+    return TRUTH_OK;
+}
+
+static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo, const TruthState *hint,
+                             uint32_t ratesOnly, TruthState *out)
 {
     Dd t;
+    Dd tau;
     Dd rip;
     SimTurns ripTurns;
     TruthStatus st;
     double tD;
+    double tauD;
     double theta;
+    uint32_t active;
     ConeattCone_f64 angles;
     TruthState r;
     if ((model == NULL) || (out == NULL)) {
@@ -244,32 +321,45 @@ TruthStatus TruthAtTime(const TruthModel *model, double tHi, double tLo, TruthSt
     }
     t = ddQuickTwoSum(tHi, tLo);
     tD = t.hi;
-    st = ddToTurns(ddPoly2(ddFromDouble(model->precessionTurns[0]),
-                           ddFromDouble(model->precessionTurns[1]),
-                           ddFromDouble(model->precessionTurns[2]), t),
+    /* τ = max(0, t − T_d): the ramps, the ripple and the turn run on τ */
+    tau = (model->dynamicStartS != 0.0) ? ddAdd(t, ddFromDouble(-model->dynamicStartS)) : t;
+    active = (tau.hi >= 0.0) ? 1u : 0u;
+    if (active == 0u) {
+        tau = ddFromDouble(0.0);
+    }
+    tauD = tau.hi;
+    st = ddToTurns(ddAdd(ddAdd(ddFromDouble(model->precessionTurns[0]),
+                               ddMul(ddFromDouble(model->precessionTurns[1]), t)),
+                         ddMul(ddFromDouble(model->precessionTurns[2]), ddMul(tau, tau))),
                    &r.precession);
     if (st != TRUTH_OK) {
         return st;
     }
-    st = ddToTurns(ddPoly2(ddFromDouble(model->spinTurns[0]), ddFromDouble(model->spinTurns[1]),
-                           ddFromDouble(model->spinTurns[2]), t),
+    st = ddToTurns(ddAdd(ddAdd(ddFromDouble(model->spinTurns[0]),
+                               ddMul(ddFromDouble(model->spinTurns[1]), t)),
+                         ddMul(ddFromDouble(model->spinTurns[2]), ddMul(tau, tau))),
                    &r.spin);
     if (st != TRUTH_OK) {
         return st;
     }
-    /* ripple phase 2π f_r t + ψ, with f_r t reduced exactly to a fraction of a turn */
-    rip = ddMul(ddFromDouble(model->rippleHz), t);
+    /* ripple phase 2π f_r τ + ψ, with f_r τ reduced exactly to a fraction of a turn */
+    rip = ddMul(ddFromDouble(model->rippleHz), tau);
     st = ddToTurns(rip, &ripTurns);
     if (st != TRUTH_OK) {
         return st;
     }
     theta = TWO_PI * ripTurns.frac + model->ripplePhaseRad;
     r.tS = tD;
-    r.nutationRad = model->alpha0Rad + model->alphaRateRadps * tD + model->rippleRad * sin(theta);
-    r.coneRates.precession = model->coningRadps + model->coningAccelRadps2 * tD;
+    r.nutationRad = model->alpha0Rad + model->alphaRateRadps * tauD + model->rippleRad * sin(theta);
+    r.coneRates.precession = model->coningRadps + model->coningAccelRadps2 * tauD;
     r.coneRates.nutation =
-        model->alphaRateRadps + model->rippleRad * (TWO_PI * model->rippleHz) * cos(theta);
-    r.coneRates.spin = model->spinRadps + model->spinAccelRadps2 * tD;
+        (active != 0u)
+            ? (model->alphaRateRadps + model->rippleRad * (TWO_PI * model->rippleHz) * cos(theta))
+            : 0.0;
+    r.coneRates.spin = model->spinRadps + model->spinAccelRadps2 * tauD;
+    r.axisAngleRad = 0.0;
+    r.precessionDevTurns = 0.0;
+    r.spinDevTurns = 0.0;
     if (model->isStatic != 0u) {
         st = TruthStaticRatesEq2(model, tHi, tLo, &r.bodyRates);
         if (st != TRUTH_OK) {
@@ -284,27 +374,84 @@ TruthStatus TruthAtTime(const TruthModel *model, double tHi, double tLo, TruthSt
             return TRUTH_ERR_LIBRARY;
         }
     }
+    if (model->hasTurn != 0u) {
+        const double rate = (active != 0u) ? model->axisRateRadps : 0.0;
+        st = applyTurn(model, model->axisRateRadps * tauD, rate, hint,
+                       (ratesOnly != 0u) ? 0u : 1u, &r);
+        if (st != TRUTH_OK) {
+            return st;
+        }
+    }
     *out = r;
     return TRUTH_OK;
 }
 
-TruthStatus TruthAtSample(const TruthModel *model, uint64_t n, double sampleRateHz, TruthState *out)
+TruthStatus TruthAtTimeNear(const TruthModel *model, double tHi, double tLo, const TruthState *hint,
+                            TruthState *out)
 {
-    Dd t;
-    Dd p;
-    double nD;
-    if ((model == NULL) || (out == NULL)) {
+    return truthCore(model, tHi, tLo, hint, 0u, out);
+}
+
+TruthStatus TruthAtTime(const TruthModel *model, double tHi, double tLo, TruthState *out)
+{
+    return truthCore(model, tHi, tLo, NULL, 0u, out);
+}
+
+TruthStatus TruthBodyRatesAt(const TruthModel *model, double tHi, double tLo,
+                             ConeattVector3_f64 *bodyRates)
+{
+    TruthState r;
+    TruthStatus st;
+    if (bodyRates == NULL) {
         return TRUTH_ERR_NULL;
     }
+    st = truthCore(model, tHi, tLo, NULL, 1u, &r);
+    if (st == TRUTH_OK) {
+        *bodyRates = r.bodyRates;
+    }
+    return st;
+}
+
+/* t = n / fs as a double-double */
+static TruthStatus sampleTime(uint64_t n, double sampleRateHz, Dd *t)
+{
+    Dd p;
+    double nD;
     if (!isfinite(sampleRateHz) || !(sampleRateHz > 0.0) || (n > (1ull << 52))) {
         return TRUTH_ERR_RANGE;
     }
     nD = (double)n; /* exact below 2^53 */
-    t.hi = nD / sampleRateHz;
+    t->hi = nD / sampleRateHz;
     /* remainder n − t.hi·fs computed exactly, then divided: t = n/fs to double-double accuracy */
-    p = ddTwoProd(t.hi, sampleRateHz);
-    t.lo = ((nD - p.hi) - p.lo) / sampleRateHz;
-    return TruthAtTime(model, t.hi, t.lo, out);
+    p = ddTwoProd(t->hi, sampleRateHz);
+    t->lo = ((nD - p.hi) - p.lo) / sampleRateHz;
+    return TRUTH_OK;
+}
+
+TruthStatus TruthAtSampleNear(const TruthModel *model, uint64_t n, double sampleRateHz,
+                              const TruthState *hint, TruthState *out)
+{
+    Dd t;
+    TruthStatus st;
+    if ((model == NULL) || (out == NULL)) {
+        return TRUTH_ERR_NULL;
+    }
+    st = sampleTime(n, sampleRateHz, &t);
+    if (st != TRUTH_OK) {
+        return st;
+    }
+    return truthCore(model, t.hi, t.lo, hint, 0u, out);
+}
+
+TruthStatus TruthAtSample(const TruthModel *model, uint64_t n, double sampleRateHz, TruthState *out)
+{
+    return TruthAtSampleNear(model, n, sampleRateHz, NULL, out);
+}
+
+void TruthDcm(const TruthState *state, SimDcm *out)
+{
+    SimDcmFromCone(TWO_PI * state->precession.frac, state->nutationRad,
+                   TWO_PI * reduceTurns(SimTurnsDiff(&state->spin, &state->precession)), out);
 }
 
 TruthStatus TruthNutationBounds(const TruthModel *model, double durationS, double *minRad,
@@ -320,7 +467,7 @@ TruthStatus TruthNutationBounds(const TruthModel *model, double durationS, doubl
         return TRUTH_ERR_RANGE;
     }
     a0 = model->alpha0Rad;
-    a1 = model->alpha0Rad + model->alphaRateRadps * durationS;
+    a1 = model->alpha0Rad + model->alphaRateRadps * fmax(0.0, durationS - model->dynamicStartS);
     amp = fabs(model->rippleRad);
     if (model->rippleHz == 0.0) {
         amp = 0.0;
