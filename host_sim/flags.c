@@ -20,7 +20,9 @@ typedef enum {
     F_SCENARIO, F_READING, F_SPIN, F_CONING, F_ALPHA, F_RATE, F_DURATION, F_SCALE, F_SCALE_X,
     F_SCALE_Y, F_SCALE_Z, F_ARW, F_BIAS, F_SEED, F_CORRECTION, F_PRECISION, F_ALPHA_RATE,
     F_CONING_ACCEL, F_SPIN_ACCEL, F_RIPPLE, F_RIPPLE_HZ, F_RIPPLE_PHASE, F_PRECESSION0, F_SPIN0,
-    F_SATURATION, F_QUANT, F_COUNT
+    F_SATURATION, F_QUANT, F_BIAS_X, F_BIAS_Y, F_BIAS_Z, F_RRW, F_MISALIGN_X, F_MISALIGN_Y,
+    F_MISALIGN_Z, F_BANDWIDTH, F_SATURATION_X, F_SATURATION_R, F_AXIS_RATE, F_DYNAMIC_START,
+    F_COUNT
 } FlagId;
 
 typedef enum { K_NUMBER, K_WORD, K_U64 } FlagKind;
@@ -38,12 +40,13 @@ typedef struct {
 
 static const FlagDef FLAGS[] = {
     {"--scenario", F_SCENARIO, K_WORD, 0, 0, 0, "NAME",
-     "paper preset S1..S20 (or S5K..S8K: Table 4 as a k-sweep at 720 deg/s); default: none"},
+     "preset: the paper's S1..S20 (or S5K..S8K: Table 4 as a k-sweep at 720 deg/s), or the flight "
+     "envelope F1..F9 (physics only; list below); default: none"},
     {"--paper-reading", F_READING, K_WORD, 0, 0, 0, "fraction|percent",
      "how the paper's 'proportional error (%)' becomes k: fraction = the number itself (0.001 -> "
      "k = 1e-3, reproduces Tables 4 and 6), percent = number/100 (k = 1e-5)"},
     {"--spin-dps", F_SPIN, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "W0",
-     "spin rate w0 at t = 0 (deg/s)"},
+     "spin rate w0 at t = 0 (deg/s; the library takes up to 114,592 deg/s, GyroFd frames 134,217)"},
     {"--coning-dps", F_CONING, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "OMEGA",
      "coning (precession) rate at t = 0 (deg/s)"},
     {"--alpha-deg", F_ALPHA, K_NUMBER, SIM_MIN_NUTATION_DEG, SIM_MAX_NUTATION_DEG, 0, "ALPHA",
@@ -58,9 +61,31 @@ static const FlagDef FLAGS[] = {
     {"--arw-dps-rthz", F_ARW, K_NUMBER, 0.0, 10.0, 0, "N",
      "angle random walk density (deg/sqrt(s) = deg/s/sqrt(Hz)); per-sample sigma = N sqrt(fs)"},
     {"--bias-dps", F_BIAS, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias, all axes (deg/s)"},
+    {"--bias-x-dps", F_BIAS_X, K_NUMBER, -1000.0, 1000.0, 0, "B",
+     "constant bias of the x gyro (overrides --bias-dps for x)"},
+    {"--bias-y-dps", F_BIAS_Y, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the y gyro"},
+    {"--bias-z-dps", F_BIAS_Z, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the z gyro"},
+    {"--rrw-dps-rts", F_RRW, K_NUMBER, 0.0, 1.0, 0, "R",
+     "bias instability as rate random walk, every axis (deg/s per sqrt(s)): the bias moves by "
+     "R sqrt(1/fs) N(0,1) per sample from 0 at t = 0, variance R^2 t; own random stream, so the "
+     "white noise stays the same"},
+    {"--misalign-x-deg", F_MISALIGN_X, K_NUMBER, -5.0, 5.0, 0, "M",
+     "x sense axis tilted toward +y by M (exact rotation): x reads cos M wx + sin M wy"},
+    {"--misalign-y-deg", F_MISALIGN_Y, K_NUMBER, -5.0, 5.0, 0, "M",
+     "y sense axis tilted toward +x: y reads sin M wx + cos M wy (0.1 deg at 100,000 deg/s: "
+     "175 deg/s of spin on y)"},
+    {"--misalign-z-deg", F_MISALIGN_Z, K_NUMBER, -5.0, 5.0, 0, "M",
+     "z sense axis tilted toward +x: z reads sin M wx + cos M wz"},
+    {"--bandwidth-hz", F_BANDWIDTH, K_NUMBER, 0.0, 5.0e5, 0, "F",
+     "gyro bandwidth: 2nd-order Butterworth low-pass at F on every axis (0 = none; else 1 Hz to "
+     "below fs/2), run on the true rate oversampled M = max(8, ceil(64 F/fs)) times and then "
+     "sampled. Gain 1/sqrt(1+u^4), phase lag atan2(sqrt(2) u, 1-u^2) at u = f/F; the radial "
+     "signal is at f = |spin - coning cos(alpha)|/360 Hz: F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
+     "and lags 48.5 deg; the x rate is delayed by sqrt(2)/(2 pi F) = 0.45 ms"},
     {"--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)"},
-    {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, "none|paper",
-     "roll correction: none, or the paper's radial-gyro correction (eqs. 15-26)"},
+    {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
+     "roll correction mode of the library: none, paper (the paper's radial-gyro correction, eqs. "
+     "15-26)"},
     {"--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64",
      "library twin to run: f32 (flight) or f64 (host reference)"},
     {"--alpha-rate-dps", F_ALPHA_RATE, K_NUMBER, -100.0, 100.0, 0, "R",
@@ -68,7 +93,7 @@ static const FlagDef FLAGS[] = {
     {"--coning-accel-dps2", F_CONING_ACCEL, K_NUMBER, -1.0e5, 1.0e5, 0, "A",
      "dynamic coning: coning-rate ramp (deg/s^2)"},
     {"--spin-accel-dps2", F_SPIN_ACCEL, K_NUMBER, -1.0e6, 1.0e6, 0, "A",
-     "dynamic coning: spin-rate ramp (deg/s^2)"},
+     "dynamic coning: spin-rate ramp (deg/s^2; negative = spin decay)"},
     {"--ripple-deg", F_RIPPLE, K_NUMBER, -45.0, 45.0, 0, "A",
      "dynamic coning: nutation ripple amplitude (deg)"},
     {"--ripple-hz", F_RIPPLE_HZ, K_NUMBER, 0.0, 2.5e5, 0, "F",
@@ -80,6 +105,15 @@ static const FlagDef FLAGS[] = {
     {"--spin0-deg", F_SPIN0, K_NUMBER, -360.0, 360.0, 0, "D3", "initial spin angle (deg)"},
     {"--saturation-dps", F_SATURATION, K_NUMBER, 0.0, 1.0e6, 0, "L",
      "gyro range: outputs clamped to +-L (deg/s); 0 = no limit"},
+    {"--saturation-x-dps", F_SATURATION_X, K_NUMBER, 0.0, 1.0e6, 0, "L",
+     "range of the x (longitudinal) gyro, e.g. 20000 (ADXRS649); 0 = as --saturation-dps"},
+    {"--saturation-r-dps", F_SATURATION_R, K_NUMBER, 0.0, 1.0e6, 0, "L",
+     "range of the y and z (radial) gyros, e.g. 2000 (BMI088); 0 = as --saturation-dps"},
+    {"--axis-rate-dps", F_AXIS_RATE, K_NUMBER, -30.0, 30.0, 0, "R",
+     "gravity turn: the cone axis turns at R about the inertial y axis (0.7 = a shell at 800 m/s); "
+     "truth angles are the library's cone angles relative to the launch frame"},
+    {"--dynamic-start-s", F_DYNAMIC_START, K_NUMBER, 0.0, 3600.0, 0, "T",
+     "ramps, ripple, spin decay and axis turn start at T (static cone before), at most the duration"},
     {"--quant-dps", F_QUANT, K_NUMBER, 0.0, 100.0, 0, "Q",
      "gyro quantisation step (deg/s per LSB), round to nearest; 0 = none"},
 };
@@ -109,6 +143,18 @@ static double flagNumber(const SimConfig *cfg, FlagId id)
     case F_SPIN0: return cfg->motion.spin0Deg;
     case F_SATURATION: return cfg->saturationDps;
     case F_QUANT: return cfg->quantDps;
+    case F_BIAS_X: return cfg->biasDps[0];
+    case F_BIAS_Y: return cfg->biasDps[1];
+    case F_BIAS_Z: return cfg->biasDps[2];
+    case F_RRW: return cfg->rrwDpsRtS;
+    case F_MISALIGN_X: return cfg->misalignDeg[0];
+    case F_MISALIGN_Y: return cfg->misalignDeg[1];
+    case F_MISALIGN_Z: return cfg->misalignDeg[2];
+    case F_BANDWIDTH: return cfg->bandwidthHz;
+    case F_SATURATION_X: return cfg->saturationXDps;
+    case F_SATURATION_R: return cfg->saturationRDps;
+    case F_AXIS_RATE: return cfg->motion.axisRateDps;
+    case F_DYNAMIC_START: return cfg->motion.dynamicStartS;
     case F_SCENARIO:
     case F_READING:
     case F_SEED:
@@ -128,11 +174,6 @@ static void setNumber(SimConfig *cfg, FlagId id, double v)
     case F_RATE: cfg->rateHz = v; break;
     case F_DURATION: cfg->durationS = v; break;
     case F_ARW: cfg->arwDpsRtHz = v; break;
-    case F_BIAS:
-        cfg->biasDps[0] = v;
-        cfg->biasDps[1] = v;
-        cfg->biasDps[2] = v;
-        break;
     case F_ALPHA_RATE: cfg->motion.alphaRateDps = v; break;
     case F_CONING_ACCEL: cfg->motion.coningAccelDps2 = v; break;
     case F_SPIN_ACCEL: cfg->motion.spinAccelDps2 = v; break;
@@ -143,6 +184,19 @@ static void setNumber(SimConfig *cfg, FlagId id, double v)
     case F_SPIN0: cfg->motion.spin0Deg = v; break;
     case F_SATURATION: cfg->saturationDps = v; break;
     case F_QUANT: cfg->quantDps = v; break;
+    case F_RRW: cfg->rrwDpsRtS = v; break;
+    case F_MISALIGN_X: cfg->misalignDeg[0] = v; break;
+    case F_MISALIGN_Y: cfg->misalignDeg[1] = v; break;
+    case F_MISALIGN_Z: cfg->misalignDeg[2] = v; break;
+    case F_BANDWIDTH: cfg->bandwidthHz = v; break;
+    case F_SATURATION_X: cfg->saturationXDps = v; break;
+    case F_SATURATION_R: cfg->saturationRDps = v; break;
+    case F_AXIS_RATE: cfg->motion.axisRateDps = v; break;
+    case F_DYNAMIC_START: cfg->motion.dynamicStartS = v; break;
+    case F_BIAS:
+    case F_BIAS_X:
+    case F_BIAS_Y:
+    case F_BIAS_Z:
     case F_SCALE:
     case F_SCALE_X:
     case F_SCALE_Y:
@@ -168,7 +222,17 @@ void SimPrintFlagsHelp(FILE *out)
     for (i = 0u; i < FLAG_COUNT; ++i) {
         const FlagDef *f = &FLAGS[i];
         char head[64];
-        (void)snprintf(head, sizeof head, "%s %s", f->name, f->meta);
+        if (f->id == F_CORRECTION) {
+            /* the modes come from the one list in sim_config.c */
+            size_t used = (size_t)snprintf(head, sizeof head, "%s ", f->name);
+            uint32_t m;
+            for (m = 0u; (m < SimCorrectionCount()) && (used < sizeof head); ++m) {
+                used += (size_t)snprintf(&head[used], sizeof head - used, "%s%s",
+                                         (m == 0u) ? "" : "|", SimCorrectionNameAt(m));
+            }
+        } else {
+            (void)snprintf(head, sizeof head, "%s %s", f->name, f->meta);
+        }
         (void)fprintf(out, "  %-34s %s", head, f->help);
         if (f->kind == K_NUMBER) {
             (void)fprintf(out, " %s%g, %g], default %g", (f->minOpen != 0u) ? "(" : "[", f->min,
@@ -270,6 +334,10 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
     uint32_t haveAxis[3] = {0u, 0u, 0u};
     double scaleAll = 0.0;
     double scaleAxis[3] = {0.0, 0.0, 0.0};
+    uint32_t haveBias = 0u;
+    uint32_t haveBiasAxis[3] = {0u, 0u, 0u};
+    double biasAll = 0.0;
+    double biasAxis[3] = {0.0, 0.0, 0.0};
     if ((cfg == NULL) || (err == NULL) || (errLen == 0u) || ((argc > 0) && (argv == NULL))) {
         return SIM_ARGS_ERROR;
     }
@@ -340,7 +408,8 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
             }
             seen[F_SCENARIO] = 1u;
             if (SimScenarioApply(pairs[i].value, cfg) != 0) {
-                (void)snprintf(err, errLen, "--scenario: unknown scenario '%s' (S1..S20, S5K..S8K)",
+                (void)snprintf(err, errLen,
+                               "--scenario: unknown scenario '%s' (S1..S20, S5K..S8K, F1..F9)",
                                pairs[i].value);
                 return SIM_ARGS_ERROR;
             }
@@ -388,6 +457,13 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
                 const uint32_t ax = (uint32_t)(f->id - F_SCALE_X);
                 haveAxis[ax] = 1u;
                 scaleAxis[ax] = x;
+            } else if (f->id == F_BIAS) {
+                haveBias = 1u;
+                biasAll = x;
+            } else if ((f->id == F_BIAS_X) || (f->id == F_BIAS_Y) || (f->id == F_BIAS_Z)) {
+                const uint32_t ax = (uint32_t)(f->id - F_BIAS_X);
+                haveBiasAxis[ax] = 1u;
+                biasAxis[ax] = x;
             } else {
                 setNumber(cfg, f->id, x);
             }
@@ -396,12 +472,8 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
                 return SIM_ARGS_ERROR;
             }
         } else if (f->id == F_CORRECTION) {
-            if (strcmp(v, "none") == 0) {
-                cfg->correction = CONEATT_CORRECTION_NONE;
-            } else if (strcmp(v, "paper") == 0) {
-                cfg->correction = CONEATT_CORRECTION_PAPER;
-            } else {
-                (void)snprintf(err, errLen, "--correction: '%s' is not none or paper", v);
+            if (SimCorrectionFromName(v, &cfg->correction) != 0) {
+                (void)snprintf(err, errLen, "--correction: '%s' is not a mode (see --help)", v);
                 return SIM_ARGS_ERROR;
             }
         } else if (f->id == F_PRECISION) {
@@ -426,6 +498,14 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
     for (i = 0u; i < 3u; ++i) {
         if (haveAxis[i] != 0u) {
             cfg->scale[i] = scaleAxis[i];
+        }
+    }
+    for (i = 0u; i < 3u; ++i) {
+        if (haveBias != 0u) {
+            cfg->biasDps[i] = biasAll;
+        }
+        if (haveBiasAxis[i] != 0u) {
+            cfg->biasDps[i] = biasAxis[i];
         }
     }
     if ((haveScale != 0u) || (haveAxis[0] != 0u) || (haveAxis[1] != 0u) || (haveAxis[2] != 0u)) {

@@ -82,6 +82,36 @@ uint64_t SimRngNextU64(SimRng *rng)
     return result;
 }
 
+SimRngStatus SimRngJump(SimRng *rng)
+{
+    /* the jump polynomial of xoshiro256 (Blackman & Vigna), bit i of word j = coefficient 64 j + i */
+    static const uint64_t JUMP[4] = {0x180ec6d33cfd0abau, 0xd5a61266f0c9392cu, 0xa9582618e03fc9aau,
+                                     0x39abdc4529b1661cu};
+    uint64_t acc[4] = {0u, 0u, 0u, 0u};
+    uint32_t w;
+    uint32_t b;
+    uint32_t i;
+    if (rng == NULL) {
+        return SIM_RNG_ERR_NULL;
+    }
+    for (w = 0u; w < 4u; ++w) {
+        for (b = 0u; b < 64u; ++b) {
+            if (((JUMP[w] >> b) & 1u) != 0u) {
+                for (i = 0u; i < 4u; ++i) {
+                    acc[i] ^= rng->s[i];
+                }
+            }
+            (void)SimRngNextU64(rng);
+        }
+    }
+    for (i = 0u; i < 4u; ++i) {
+        rng->s[i] = acc[i];
+    }
+    rng->spare = 0.0;
+    rng->hasSpare = 0u;
+    return SIM_RNG_OK;
+}
+
 SimRngStatus SimRngUniform(SimRng *rng, double *out)
 {
     if ((rng == NULL) || (out == NULL)) {

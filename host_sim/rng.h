@@ -36,6 +36,11 @@ uint64_t SimSplitMix64(uint64_t *state);
 /* Seeds the generator (any seed, 0 included). */
 SimRngStatus SimRngSeed(SimRng *rng, uint64_t seed);
 
+/* Advances the generator by 2^128 outputs (the xoshiro256 jump polynomial): a second stream from
+ * the same seed that never overlaps the first in any run (e.g. the gyro's rate random walk). The
+ * cached spare normal is dropped. */
+SimRngStatus SimRngJump(SimRng *rng);
+
 /* Next raw 64-bit output of xoshiro256**. rng must not be NULL (returns 0 if it is). */
 uint64_t SimRngNextU64(SimRng *rng);
 

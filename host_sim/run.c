@@ -118,6 +118,29 @@ static double wrapDeg180(double d)
     return d - 360.0 * ceil((d - 180.0) / 360.0);
 }
 
+/* x − 2π·round(x / 2π) */
+static double wrapRad(double x)
+{
+    return x - SIM_TWO_PI * floor(x / SIM_TWO_PI + 0.5);
+}
+
+/* Frame-independent error (attitude.h) of one update; the roll (twist) is continued from the
+ * previous update's total *rollTotalRad. The estimate's DCM from its wrapped angles. */
+static void scoreAttitude(const LibAttitude *att, const TruthState *truth, double *rollTotalRad,
+                          SimUpdateRecord *rec)
+{
+    SimDcm est;
+    SimDcm tru;
+    double angle = 0.0;
+    double roll = 0.0;
+    SimDcmFromCone(att->rad[0], att->nutationRad, wrapRad(att->rad[1] - att->rad[0]), &est);
+    TruthDcm(truth, &tru);
+    SimAttitudeError(&est, &tru, &angle, &roll);
+    *rollTotalRad += wrapRad(roll - *rollTotalRad);
+    rec->attitudeErrDeg = angle * SIM_RAD_TO_DEG;
+    rec->rollErrDeg = *rollTotalRad * SIM_RAD_TO_DEG;
+}
+
 static void scoreRecord(const LibAttitude *att, const TruthState *truth, SimUpdateRecord *rec)
 {
     rec->sampleIndex = att->sampleIndex;
@@ -161,6 +184,7 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     SimStatus sst;
     uint64_t guard;
     uint32_t i;
+    double rollTotalRad = 0.0;
     char err[160];
 
     if ((cfg == NULL) || (result == NULL)) {
@@ -187,6 +211,7 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     }
     lastScored = att.sampleIndex;
     scoreRecord(&att, &truth, &rec);
+    scoreAttitude(&att, &truth, &rollTotalRad, &rec);
     if ((onUpdate != NULL) && (onUpdate(ctx, &rec) != 0)) {
         return SIM_ERR_CALLBACK;
     }
@@ -226,8 +251,8 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
         if (att.sampleIndex != lastScored) {
             const TruthState *tp = &truth;
             if ((uint64_t)att.sampleIndex != index) {
-                if (TruthAtSample(&stream.truth, att.sampleIndex, cfg->rateHz, &truthAt) !=
-                    TRUTH_OK) {
+                if (TruthAtSampleNear(&stream.truth, att.sampleIndex, cfg->rateHz, &stream.last,
+                                      &truthAt) != TRUTH_OK) {
                     *result = r;
                     return SIM_ERR_TRUTH;
                 }
@@ -235,6 +260,15 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             }
             lastScored = att.sampleIndex;
             scoreRecord(&att, tp, &rec);
+            scoreAttitude(&att, tp, &rollTotalRad, &rec);
+            if (rec.attitudeErrDeg > r.maxAttitudeErrDeg) {
+                r.maxAttitudeErrDeg = rec.attitudeErrDeg;
+            }
+            if (fabs(rec.rollErrDeg) > r.maxRollErrDeg) {
+                r.maxRollErrDeg = fabs(rec.rollErrDeg);
+            }
+            r.finalAttitudeErrDeg = rec.attitudeErrDeg;
+            r.finalRollErrDeg = rec.rollErrDeg;
             r.updates += 1u;
             for (i = 0u; i < 3u; ++i) {
                 const double e = rec.errDeg[i];

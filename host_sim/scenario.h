@@ -1,7 +1,8 @@
 /*
- * scenario.h — simulation settings, the paper's scenario presets S1–S20, the command-line flags
- * shared by the host simulators, the truth + gyro sample stream and the run loop that feeds the
- * coneatt library and scores its attitude against the truth.
+ * scenario.h — simulation settings, the scenario presets (the paper's S1–S20, the flight envelope
+ * F1–F9), the command-line flags shared by the host simulators, the truth + gyro sample stream and
+ * the run loop that feeds the coneatt library and scores its attitude against the truth.
+ * Sources: presets.c, sim_config.c (defaults, names, checks), flags.c, stream.c, run.c.
  *
  * Reused by coneatt-sim (host_sim/sim_main.c) and coneatt-gyrosim: both take the same flags and see
  * the same gyro stream for the same settings and seed.
@@ -49,8 +50,13 @@ typedef struct {
     uint32_t scaleFromPaper;         /* 1: scale[] came from paperStatedError via the reading */
     double arwDpsRtHz;
     double biasDps[3];
-    double saturationDps;            /* 0: none */
+    double saturationDps;            /* all axes; 0: none */
+    double saturationXDps;           /* x (longitudinal) only; 0: as saturationDps */
+    double saturationRDps;           /* y and z (radial); 0: as saturationDps */
     double quantDps;                 /* 0: none */
+    double rrwDpsRtS;                /* rate random walk (°/s/√s), 0: none */
+    double misalignDeg[3];           /* sense-axis tilts x→+y, y→+x, z→+x (deg) */
+    double bandwidthHz;              /* gyro filter cutoff (Hz), 0: none */
     uint64_t seed;
     ConeattCorrection correction;
     SimPrecision precision;
@@ -102,16 +108,30 @@ const char *SimPrecisionName(SimPrecision p);
 const char *SimReadingName(SimPaperReading r);
 const char *SimCorrectionName(ConeattCorrection c);
 
+/* The library's correction modes by name, one list (used by --correction, --help and make envelope):
+ * the number of modes, the i-th mode's name (NULL past the end) and its value. */
+uint32_t SimCorrectionCount(void);
+const char *SimCorrectionNameAt(uint32_t index);
+int SimCorrectionFromName(const char *name, ConeattCorrection *out); /* 0, or -1 if unknown */
+
+/* Effective range limit of axis i (0 x, 1 y, 2 z) in °/s (0: none). */
+double SimSaturationAxisDps(const SimConfig *cfg, uint32_t axis);
+
 /* Number of gyro samples of a run: round(duration·fs) + 1 (sample 0 at t = 0). */
 uint64_t SimSampleCount(const SimConfig *cfg);
 
 /* ---- the sample stream: truth + gyro model ---- */
+/* With a gyro bandwidth the true rates are also evaluated at M − 1 oversampled times between two
+ * samples (M = stream.oversample, gyro_model.h) and fed to the gyro's filter, after a pre-roll of
+ * the static cone before t = 0. */
 typedef struct {
     TruthModel truth;
     GyroModel gyro;
     double rateHz;
     uint64_t next;       /* index of the next sample */
     uint64_t count;      /* samples in the run */
+    uint32_t oversample; /* M: 1 without a gyro filter */
+    TruthState last;     /* truth at the last sample (continues a turning axis's angles) */
 } SimStream;
 
 typedef enum {
@@ -132,13 +152,18 @@ SimStatus SimStreamNext(SimStream *stream, uint64_t *index, TruthState *truth, G
 /* ---- the run ---- */
 #define SIM_STATUS_SLOTS 8u  /* ConeattStatus values 0..6, slot 7 = any other value */
 
-/* One scored attitude update (angles and errors in degrees; δ1, δ3 totals with revolutions). */
+/* One scored attitude update (angles and errors in degrees; δ1, δ3 totals with revolutions).
+ * attitudeErrDeg and rollErrDeg are frame-independent (attitude.h): the angle of the rotation
+ * C_trueᵀ C_est between the true and the estimated body, in [0, 180], and its twist about the body x
+ * axis, followed continuously from update to update (a total: it can exceed 180°). */
 typedef struct {
     uint32_t sampleIndex;
     double tS;
     double truthDeg[3];   /* precession (total), nutation, spin (total) */
     double estDeg[3];
     double errDeg[3];     /* estimate − truth, δ1 and δ3 as total-angle differences */
+    double attitudeErrDeg;
+    double rollErrDeg;
 } SimUpdateRecord;
 
 typedef int (*SimUpdateFn)(void *ctx, const SimUpdateRecord *rec); /* 0 = go on */
@@ -152,6 +177,10 @@ typedef struct {
     double finalErrDeg[3];
     double finalWrappedErrDeg[3]; /* final δ1, δ3 errors wrapped to (−180, 180] (δ2 as is) */
     double finalTimeS;
+    double maxAttitudeErrDeg;     /* largest attitude error angle (deg, 0..180) */
+    double maxRollErrDeg;         /* largest |roll error| (deg, continuous total) */
+    double finalAttitudeErrDeg;
+    double finalRollErrDeg;       /* signed */
     double rollCorrectionDeg;     /* Σ Δε applied by the library (paper correction) */
     uint32_t correctionSkips;
     uint64_t statusCounts[SIM_STATUS_SLOTS]; /* per ConeattUpdate return value */

@@ -26,6 +26,8 @@ void SimConfigDefault(SimConfig *cfg)
     cfg->motion.rippleDeg = 0.0;
     cfg->motion.rippleHz = 0.0;
     cfg->motion.ripplePhaseDeg = 0.0;
+    cfg->motion.axisRateDps = 0.0;
+    cfg->motion.dynamicStartS = 0.0;
     cfg->rateHz = SIM_DEFAULT_RATE_HZ;
     cfg->durationS = 60.0;
     cfg->scale[0] = 0.0;
@@ -38,7 +40,14 @@ void SimConfigDefault(SimConfig *cfg)
     cfg->biasDps[1] = 0.0;
     cfg->biasDps[2] = 0.0;
     cfg->saturationDps = 0.0;
+    cfg->saturationXDps = 0.0;
+    cfg->saturationRDps = 0.0;
     cfg->quantDps = 0.0;
+    cfg->rrwDpsRtS = 0.0;
+    cfg->misalignDeg[0] = 0.0;
+    cfg->misalignDeg[1] = 0.0;
+    cfg->misalignDeg[2] = 0.0;
+    cfg->bandwidthHz = 0.0;
     cfg->seed = SIM_DEFAULT_SEED;
     cfg->correction = CONEATT_CORRECTION_NONE;
     cfg->precision = SIM_PRECISION_F32;
@@ -55,9 +64,62 @@ const char *SimReadingName(SimPaperReading r)
     return (r == SIM_READING_PERCENT) ? "percent" : "fraction";
 }
 
+/* The library's correction modes: a new mode is one line here. */
+typedef struct {
+    const char *name;
+    ConeattCorrection mode;
+} SimCorrectionEntry;
+
+static const SimCorrectionEntry CORRECTIONS[] = {
+    {"none", CONEATT_CORRECTION_NONE},
+    {"paper", CONEATT_CORRECTION_PAPER},
+};
+#define CORRECTION_COUNT ((uint32_t)(sizeof CORRECTIONS / sizeof CORRECTIONS[0]))
+
+uint32_t SimCorrectionCount(void)
+{
+    return CORRECTION_COUNT;
+}
+
+const char *SimCorrectionNameAt(uint32_t index)
+{
+    return (index < CORRECTION_COUNT) ? CORRECTIONS[index].name : NULL;
+}
+
+int SimCorrectionFromName(const char *name, ConeattCorrection *out)
+{
+    uint32_t i;
+    if ((name == NULL) || (out == NULL)) {
+        return -1;
+    }
+    for (i = 0u; i < CORRECTION_COUNT; ++i) {
+        if (strcmp(name, CORRECTIONS[i].name) == 0) {
+            *out = CORRECTIONS[i].mode;
+            return 0;
+        }
+    }
+    return -1;
+}
+
 const char *SimCorrectionName(ConeattCorrection c)
 {
-    return (c == CONEATT_CORRECTION_PAPER) ? "paper" : "none";
+    uint32_t i;
+    for (i = 0u; i < CORRECTION_COUNT; ++i) {
+        if (CORRECTIONS[i].mode == c) {
+            return CORRECTIONS[i].name;
+        }
+    }
+    return "unknown";
+}
+
+double SimSaturationAxisDps(const SimConfig *cfg, uint32_t axis)
+{
+    double own;
+    if ((cfg == NULL) || (axis > 2u)) {
+        return 0.0;
+    }
+    own = (axis == 0u) ? cfg->saturationXDps : cfg->saturationRDps;
+    return (own > 0.0) ? own : cfg->saturationDps;
 }
 
 uint64_t SimSampleCount(const SimConfig *cfg)
@@ -107,6 +169,41 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
                        "[%g, %g] deg (alpha, alpha ramp, ripple)",
                        nMin * SIM_RAD_TO_DEG, nMax * SIM_RAD_TO_DEG, SIM_MIN_NUTATION_DEG,
                        SIM_MAX_NUTATION_DEG);
+        return -1;
+    }
+    if (cfg->motion.dynamicStartS > cfg->durationS) {
+        (void)snprintf(err, errLen, "--dynamic-start-s %g is beyond the duration %g s",
+                       cfg->motion.dynamicStartS, cfg->durationS);
+        return -1;
+    }
+    if (nMax * SIM_RAD_TO_DEG +
+            fabs(cfg->motion.axisRateDps) * (cfg->durationS - cfg->motion.dynamicStartS) >
+        SIM_MAX_NUTATION_DEG) {
+        (void)snprintf(err, errLen,
+                       "--axis-rate-dps %g turns the cone axis so far that the nutation seen from the "
+                       "launch frame can pass %g deg during the run",
+                       cfg->motion.axisRateDps, SIM_MAX_NUTATION_DEG);
+        return -1;
+    }
+    if ((cfg->bandwidthHz != 0.0) &&
+        (!(cfg->bandwidthHz >= 1.0) || !(cfg->bandwidthHz < cfg->rateHz / 2.0))) {
+        (void)snprintf(err, errLen,
+                       "--bandwidth-hz %g: must be 0 (no filter) or in [1, fs/2) = [1, %g) Hz",
+                       cfg->bandwidthHz, cfg->rateHz / 2.0);
+        return -1;
+    }
+    for (i = 0u; i < 3u; ++i) {
+        if (!isfinite(cfg->misalignDeg[i]) || (fabs(cfg->misalignDeg[i]) > 5.0) ||
+            !isfinite(cfg->biasDps[i]) || (fabs(cfg->biasDps[i]) > 1000.0)) {
+            (void)snprintf(err, errLen, "misalignment (|m| <= 5 deg) or bias (|b| <= 1000 deg/s) "
+                                        "out of range");
+            return -1;
+        }
+    }
+    if (!isfinite(cfg->rrwDpsRtS) || (cfg->rrwDpsRtS < 0.0) || !isfinite(cfg->saturationXDps) ||
+        (cfg->saturationXDps < 0.0) || !isfinite(cfg->saturationRDps) ||
+        (cfg->saturationRDps < 0.0)) {
+        (void)snprintf(err, errLen, "rate random walk or saturation out of range");
         return -1;
     }
     if (cfg->motion.rippleHz > cfg->rateHz / 4.0) {

@@ -102,7 +102,11 @@ static void printHelp(void)
         "  every maximum scales with N; a least-squares fit of log(ours/paper) over the 12\n"
         "  entries of Table 2 (our maxima averaged over 30 seeds) gives 5.1e-4, rounded to 5e-4.\n"
         "  Seed %llu, the same for every scenario (\"the same Gaussian white noise\").\n\n"
-        "scenarios (alpha = 5 deg, coning 180 deg/s, 60 s, noise on; scale error on all axes):\n",
+        "scenarios: S* are the paper's (alpha = 5 deg, coning 180 deg/s, 60 s, noise on; scale\n"
+        "  error on all axes; they set their correction). F* are the flight envelope: physics\n"
+        "  only, the correction stays yours (default none); unless the line says otherwise\n"
+        "  f32, ARW 7e-4 deg/sqrt(s) on every axis, coning 180 deg/s, alpha 5 deg, k_x = 1e-4\n"
+        "  (x only), 60 s:\n",
         SIM_DEFAULT_RATE_HZ, SIM_DEFAULT_ARW_DPS_RTHZ,
         SIM_DEFAULT_ARW_DPS_RTHZ * sqrt(SIM_DEFAULT_RATE_HZ), SIM_DEFAULT_RATE_HZ,
         (unsigned long long)SIM_DEFAULT_SEED);
@@ -114,7 +118,16 @@ static void printHelp(void)
         "  k = 0.001 for '0.001 %%': reproduces Tables 4 and 6) or percent (k = 1e-5).\n\n"
         "truth: static cone -> body rates by the closed form of eq. (2); dynamic cone (any ramp or\n"
         "  ripple) -> eq. (3) through the library. Truth angles in whole turns + fraction,\n"
-        "  double-double time: < 1e-15 rad at any run length.\n"
+        "  double-double time: < 1e-15 rad at any run length. With --axis-rate-dps the body\n"
+        "  attitude is Ry(theta) C_cone and the truth angles are the library's cone angles of that\n"
+        "  rotation relative to the launch frame (d2 seen from the launch frame passes near 0\n"
+        "  when theta reaches alpha: the d1/d3 split is ill-conditioned there).\n"
+        "scores: besides the d1/d2/d3 errors, the attitude error = the angle of the rotation\n"
+        "  E = C_true^T C_est between the true and the estimated body (C = Rx(d1) Rz(d2)\n"
+        "  Rx(d3 - d1), derived from eq. (3)), in [0, 180] deg, and the roll error = the twist of\n"
+        "  E about the body x axis, followed continuously (a total that can exceed 180 deg).\n"
+        "  JSON: max_attitude_err_deg, max_roll_err_deg (of |roll|), final_attitude_err_deg,\n"
+        "  final_roll_err_deg (signed).\n"
         "exit status: 0 ok, 1 run failed (library refused settings or samples, I/O error),\n"
         "  2 bad command line.\n");
 }
@@ -244,8 +257,28 @@ static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r,
     jnum(f, cfg->biasDps[2]);
     (void)fprintf(f, "},\n    \"saturation_dps\": ");
     jnum(f, cfg->saturationDps);
+    (void)fprintf(f, ",\n    \"saturation_x_dps\": ");
+    jnum(f, SimSaturationAxisDps(cfg, 0u));
+    (void)fprintf(f, ",\n    \"saturation_r_dps\": ");
+    jnum(f, SimSaturationAxisDps(cfg, 1u));
     (void)fprintf(f, ",\n    \"quant_dps\": ");
     jnum(f, cfg->quantDps);
+    (void)fprintf(f, ",\n    \"rrw_dps_rts\": ");
+    jnum(f, cfg->rrwDpsRtS);
+    (void)fprintf(f, ",\n    \"misalign_deg\": {\"x\": ");
+    jnum(f, cfg->misalignDeg[0]);
+    (void)fprintf(f, ", \"y\": ");
+    jnum(f, cfg->misalignDeg[1]);
+    (void)fprintf(f, ", \"z\": ");
+    jnum(f, cfg->misalignDeg[2]);
+    (void)fprintf(f, "},\n    \"bandwidth_hz\": ");
+    jnum(f, cfg->bandwidthHz);
+    (void)fprintf(f, ",\n    \"oversample\": %lu",
+                  (unsigned long)GyroOversampleFactor(cfg->bandwidthHz, cfg->rateHz));
+    (void)fprintf(f, ",\n    \"axis_rate_dps\": ");
+    jnum(f, cfg->motion.axisRateDps);
+    (void)fprintf(f, ",\n    \"dynamic_start_s\": ");
+    jnum(f, cfg->motion.dynamicStartS);
     (void)fprintf(f, ",\n    \"seed\": %llu", (unsigned long long)cfg->seed);
     (void)fprintf(f, ",\n    \"correction\": \"%s\"", SimCorrectionName(cfg->correction));
     (void)fprintf(f, ",\n    \"precision\": \"%s\"", SimPrecisionName(cfg->precision));
@@ -267,7 +300,19 @@ static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r,
     jtriple(f, "final_err_deg", r->finalErrDeg, "precession", "nutation", "spin", ",");
     jtriple(f, "final_wrapped_err_deg", r->finalWrappedErrDeg, "precession", "nutation", "spin",
             ",");
-    (void)fprintf(f, "  \"roll_correction_deg\": ");
+    (void)fprintf(f, "  \"attitude_error_convention\": \"E = C_true^T C_est (body frame, C = "
+                     "Rx(d1) Rz(d2) Rx(d3 - d1)); attitude error = angle of E in [0, 180] deg; roll "
+                     "error = twist of E about body x, followed continuously (a total, can exceed "
+                     "180 deg)\",\n");
+    (void)fprintf(f, "  \"max_attitude_err_deg\": ");
+    jnum(f, r->maxAttitudeErrDeg);
+    (void)fprintf(f, ",\n  \"max_roll_err_deg\": ");
+    jnum(f, r->maxRollErrDeg);
+    (void)fprintf(f, ",\n  \"final_attitude_err_deg\": ");
+    jnum(f, r->finalAttitudeErrDeg);
+    (void)fprintf(f, ",\n  \"final_roll_err_deg\": ");
+    jnum(f, r->finalRollErrDeg);
+    (void)fprintf(f, ",\n  \"roll_correction_deg\": ");
     jnum(f, r->rollCorrectionDeg);
     (void)fprintf(f, ",\n  \"correction_skips\": %lu,\n", (unsigned long)r->correctionSkips);
     (void)fprintf(f, "  \"status\": {\"name\": \"%s\", \"run\": \"%s\", \"counts\": {", statusName,
@@ -375,6 +420,10 @@ int main(int argc, char **argv)
                  res.maxSignedErrDeg[0], res.maxSignedErrDeg[1], res.maxSignedErrDeg[2]);
     (void)printf("  final error (deg) at t = %g s: precession %.6g  nutation %.6g  spin %.6g\n",
                  res.finalTimeS, res.finalErrDeg[0], res.finalErrDeg[1], res.finalErrDeg[2]);
+    (void)printf("  attitude error (deg): max %.6g  final %.6g;  roll error (deg): max |.| %.6g  "
+                 "final %.6g\n",
+                 res.maxAttitudeErrDeg, res.finalAttitudeErrDeg, res.maxRollErrDeg,
+                 res.finalRollErrDeg);
     (void)printf("  samples %llu, updates %llu, non-ok library statuses %llu, saturated %llu\n",
                  (unsigned long long)res.samples, (unsigned long long)res.updates,
                  (unsigned long long)nonOkCount(&res),
