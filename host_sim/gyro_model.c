@@ -128,6 +128,37 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     return GYRO_OK;
 }
 
+GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
+{
+    double w[3];
+    double u[3];
+    uint32_t i;
+    GyroFilter *f;
+    if ((model == NULL) || (trueRates == NULL)) {
+        return GYRO_ERR_NULL;
+    }
+    if (model->filtered == 0u) {
+        return GYRO_OK;
+    }
+    w[0] = trueRates->x;
+    w[1] = trueRates->y;
+    w[2] = trueRates->z;
+    for (i = 0u; i < 3u; ++i) {
+        if (!isfinite(w[i])) {
+            return GYRO_ERR_INPUT;
+        }
+    }
+    sense(model, w, u);
+    f = &model->filter;
+    /* transposed direct form II at rest with input u and output u */
+    for (i = 0u; i < 3u; ++i) {
+        f->y[i] = u[i];
+        f->z1[i] = u[i] - f->b0 * u[i];
+        f->z2[i] = f->b2 * u[i] - f->a2 * u[i];
+    }
+    return GYRO_OK;
+}
+
 GyroStatus GyroModelFilterPush(GyroModel *model, const ConeattVector3_f64 *trueRates)
 {
     double w[3];

@@ -22,8 +22,9 @@
  * oversampled rate M·fs (M = GyroOversampleFactor: at least 8, and at least 64 F/fs so that the
  * bilinear frequency warping stays below 1e-3 up to the cutoff) and sampled at fs (every M-th
  * output), so the gyro's signal is filtered before it is sampled, not aliased. The filter state at
- * t = 0 comes from running it over a pre-roll of GYRO_PREROLL_TIME_CONSTANTS / (ζ ωc) seconds
- * (ζ = 1/√2) of the motion before t = 0 (the caller feeds it; the cone is static before t = 0).
+ * t = 0 comes from setting it to the steady state of the first pre-roll input and then running it
+ * over a pre-roll of GYRO_PREROLL_TIME_CONSTANTS / (ζ ωc) seconds (ζ = 1/√2) of the motion before
+ * t = 0 (the caller feeds it; the cone is static before t = 0).
  * Rate random walk R (°/s/√s): r_i(0) = 0, r_i(t_k) = r_i(t_{k−1}) + R √(1/fs) m_{i,k}, with its own
  * normals m from a second stream of the generator (the seed's stream jumped by 2^128), so adding it
  * does not change the white-noise draws n. Var r_i(t) = R² t.
@@ -108,6 +109,10 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
 
 /* Oversampling factor M of the filter input for a cutoff F at fs (1 for F = 0). */
 uint32_t GyroOversampleFactor(double bandwidthHz, double sampleRateHz);
+
+/* Filter on: sets the filter to its steady state for a constant input trueRates (output = input),
+ * e.g. before a pre-roll, so that a large constant rate (the spin) needs no settling. */
+GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates);
 
 /* Filter on: feeds one oversampled true rate (rad/s, at t_{k−1} + j/(M fs), j = 1..M; the last one
  * at the sample time t_k) through the sense axes and the filter. No-op without a filter. */

@@ -48,10 +48,13 @@ static SimStatus preroll(SimStream *stream, double bandwidthHz)
         const double tHi = -k / fo;
         const double tLo = fma(tHi, -fo, -k) / fo; /* −k/fo − tHi */
         ConeattVector3_f64 w;
+        GyroStatus gs;
         if (TruthBodyRatesAt(&stream->truth, tHi, tLo, &w) != TRUTH_OK) {
             return SIM_ERR_TRUTH;
         }
-        if (GyroModelFilterPush(&stream->gyro, &w) != GYRO_OK) {
+        gs = (i == n) ? GyroModelFilterSettle(&stream->gyro, &w)
+                      : GyroModelFilterPush(&stream->gyro, &w);
+        if (gs != GYRO_OK) {
             return SIM_ERR_GYRO;
         }
     }
