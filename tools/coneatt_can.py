@@ -474,7 +474,49 @@ SIM_SETTINGS_KEYS = (
     "spin0_deg", "rate_hz", "duration_s", "scale", "paper_stated_proportional_error",
     "scale_from_paper", "paper_reading", "arw_dps_rthz", "noise_sigma_dps", "bias_dps",
     "saturation_dps", "quant_dps", "seed", "correction", "precision", "truth_model",
-    "noise_choice")
+    "noise_choice", "saturation_x_dps", "saturation_r_dps", "rrw_dps_rts", "misalign_deg",
+    "bandwidth_hz", "oversample", "axis_rate_dps", "dynamic_start_s")
+
+ATTITUDE_ERROR_CONVENTION = (
+    "E = C_true^T C_est (body frame, C = Rx(d1) Rz(d2) Rx(d3 - d1)); attitude error = angle of E "
+    "in [0, 180] deg; roll error = twist of E about body x, followed continuously (a total, can "
+    "exceed 180 deg)")
+
+
+def cone_dcm(precession, nutation, spin):
+    """Rotation body -> cone frame of the cone attitude (rad): Rx(d1) Rz(d2) Rx(d3 - d1), as
+    host_sim/attitude.h (derived from the paper's eq. 3). Row-major 3x3 list."""
+    ca, sa = math.cos(precession), math.sin(precession)
+    cb, sb = math.cos(nutation), math.sin(nutation)
+    psi = math.remainder(spin - precession, 2.0 * math.pi)
+    cc, sc = math.cos(psi), math.sin(psi)
+    m1 = (sb, cb * cc, -cb * sc)
+    m2 = (0.0, sc, cc)
+    return [[cb, -sb * cc, sb * sc],
+            [ca * m1[j] - sa * m2[j] for j in range(3)],
+            [sa * m1[j] + ca * m2[j] for j in range(3)]]
+
+
+def attitude_error(est, truth):
+    """(angle, twist about body x) in rad of E = truth^T est (3x3 lists), from its quaternion."""
+    e = [[sum(truth[k][i] * est[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+    tr = e[0][0] + e[1][1] + e[2][2]
+    if tr >= max(e[0][0], e[1][1], e[2][2]):
+        s = 2.0 * math.sqrt(1.0 + tr)
+        q = (0.25 * s, (e[2][1] - e[1][2]) / s, (e[0][2] - e[2][0]) / s, (e[1][0] - e[0][1]) / s)
+    elif e[0][0] >= e[1][1] and e[0][0] >= e[2][2]:
+        s = 2.0 * math.sqrt(1.0 + e[0][0] - e[1][1] - e[2][2])
+        q = ((e[2][1] - e[1][2]) / s, 0.25 * s, (e[0][1] + e[1][0]) / s, (e[0][2] + e[2][0]) / s)
+    elif e[1][1] >= e[2][2]:
+        s = 2.0 * math.sqrt(1.0 + e[1][1] - e[0][0] - e[2][2])
+        q = ((e[0][2] - e[2][0]) / s, (e[0][1] + e[1][0]) / s, 0.25 * s, (e[1][2] + e[2][1]) / s)
+    else:
+        s = 2.0 * math.sqrt(1.0 + e[2][2] - e[0][0] - e[1][1])
+        q = ((e[1][0] - e[0][1]) / s, (e[0][2] + e[2][0]) / s, (e[1][2] + e[2][1]) / s, 0.25 * s)
+    w, x, y, z = q
+    if w < 0.0:
+        w, x, y, z = -w, -x, -y, -z
+    return (2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), w), 2.0 * math.atan2(x, w))
 
 
 class LogAnalysis:
@@ -589,6 +631,19 @@ class LogAnalysis:
                                           float(t[SIGNAL_OF_AXIS[ax]])) for ax in AXES]))
         return rows
 
+    def attitude_errors_deg(self):
+        """[(sample_index, attitude error, roll error)] in deg, frame-independent (see
+        ATTITUDE_ERROR_CONVENTION); the roll error is followed continuously over the pairs."""
+        out = []
+        roll = 0.0
+        for k, a, t in self.matched():
+            est = cone_dcm(*(float(a[SIGNAL_OF_AXIS[ax]]) for ax in AXES))
+            tru = cone_dcm(*(float(t[SIGNAL_OF_AXIS[ax]]) for ax in AXES))
+            angle, twist = attitude_error(est, tru)
+            roll += math.remainder(twist - roll, 2.0 * math.pi)
+            out.append((k, math.degrees(angle), math.degrees(roll)))
+        return out
+
     def score(self, scenario=None, settings=None, fs=None):
         """A dict with the keys of `coneatt-sim --json` (plus "bus"), from this log."""
         fs = fs or self.sample_rate_hz()
@@ -634,6 +689,12 @@ class LogAnalysis:
         res["final_wrapped_err_deg"] = triple([None if v is None else
                                                (wrap_deg(v) if i != 1 else v)
                                                for i, v in enumerate(fin)])
+        res["attitude_error_convention"] = ATTITUDE_ERROR_CONVENTION
+        att = self.attitude_errors_deg()
+        res["max_attitude_err_deg"] = max((a for _, a, _ in att), default=None)
+        res["max_roll_err_deg"] = max((abs(r) for _, _, r in att), default=None)
+        res["final_attitude_err_deg"] = att[-1][1] if att else None
+        res["final_roll_err_deg"] = att[-1][2] if att else None
         res["roll_correction_deg"] = None        # internal to the library, not on the bus
         res["correction_skips"] = None
         lib_errors = int(status["LibraryErrors"]) if status else None
