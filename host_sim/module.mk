@@ -58,3 +58,12 @@ paper-report: paper-run                             ## paper Tables 2, 4, 6-8 (o
 sim-coneatt: $(CONEATT_SIM)
 	@mkdir -p $(BUILD)/sim
 	$(CONEATT_SIM) --scenario S9 --json $(BUILD)/sim/S9.json --csv $(BUILD)/sim/S9.csv
+
+# ---- the flight envelope: F1-F9 x every correction mode (from coneatt-sim --help) x seeds 1-3,
+# f32, two runs at a time; table on stdout, build/envelope/envelope.json and envelope.png.
+ENVELOPE_DIR  ?= $(BUILD)/envelope
+ENVELOPE_ARGS ?=
+
+.PHONY: envelope
+envelope: $(CONEATT_SIM)                            ## F1-F9 x correction modes x 3 seeds: table, JSON, PNG
+	$(PYTHON) tools/envelope --sim $(CONEATT_SIM) --out $(ENVELOPE_DIR) $(ENVELOPE_ARGS)
