@@ -2,7 +2,10 @@
 # venv under .venv/). `make help` lists the targets.
 #
 # Conventions for module fragments (lib/*/module.mk, hal/module.mk, hal/*/module.mk,
-# firmware/module.mk, host_sim/module.mk, tests/module.mk, tests/*/module.mk, included in that order):
+# firmware/module.mk, host_sim/module.mk, host_sim/*/module.mk, tests/module.mk, tests/*/module.mk,
+# included in that order: a fragment may use what the fragments of the layers below define).
+# Each fragment builds what its folder is (an image is linked by the fragment of its main) and
+# registers the tests of its folder. Include paths are per layer (mk/layers.mk), not per fragment.
 #   HOST_BINS  += <host outputs>           built by `make all`
 #   M4F_ELFS   += <build/m4f/....elf>      built by `make firmware`, sized by `make size`;
 #                                          link with $(eval $(call M4F_ELF_template,<elf>,<objs>))
@@ -25,6 +28,7 @@ MAKEFLAGS += --no-builtin-rules
 .DELETE_ON_ERROR:
 
 include mk/config.mk
+include mk/layers.mk
 include mk/rules.mk
 
 # Module fragments add to these lists.
@@ -37,7 +41,8 @@ BENCH_DEPS    :=
 
 include $(sort $(wildcard lib/*/module.mk)) $(wildcard hal/module.mk) \
         $(sort $(wildcard hal/*/module.mk)) $(wildcard firmware/module.mk) \
-        $(wildcard host_sim/module.mk) $(wildcard tests/module.mk) \
+        $(wildcard host_sim/module.mk) $(sort $(wildcard host_sim/*/module.mk)) \
+        $(wildcard tests/module.mk) \
         $(sort $(wildcard tests/*/module.mk))
 
 $(foreach t,$(UNIT_TESTS),$(eval $(call UNIT_TEST_template,$(t))))
@@ -45,8 +50,9 @@ UNIT_TEST_BINS := $(addprefix $(TESTBINDIR)/,$(UNIT_TESTS))
 
 # ---- flags files (see mk/rules.mk): rewritten only when the compile command line changes --------
 HOST_FLAGS_TEXT = $(HOST_CC) $(HOST_ALL_CFLAGS) $(HOST_CPPFLAGS) | $(TEST_EXT_CFLAGS) $(TEST_CPPFLAGS) \
-                  | $(HOST_LDLIBS)
-M4F_FLAGS_TEXT  = $(ARM_CC) $(M4F_ALL_CFLAGS) $(M4F_CPPFLAGS) | $(M4F_LDFLAGS) $(M4F_LDLIBS)
+                  | $(HOST_LDLIBS) | $(LAYERS_FLAGS_TEXT)
+M4F_FLAGS_TEXT  = $(ARM_CC) $(M4F_ALL_CFLAGS) $(M4F_CPPFLAGS) | $(M4F_LDFLAGS) $(M4F_LDLIBS) \
+                  | $(LAYERS_FLAGS_TEXT)
 ifneq ($(filter-out clean help deps,$(or $(MAKECMDGOALS),all)),)
 ifneq ($(file <$(HOST_FLAGS_FILE)),$(strip $(HOST_FLAGS_TEXT)))
 $(shell mkdir -p $(dir $(HOST_FLAGS_FILE)))$(file >$(HOST_FLAGS_FILE),$(strip $(HOST_FLAGS_TEXT)))
@@ -79,7 +85,8 @@ TEST_BUILD_FAILED := $(BUILD)/test/build-failed
 .PHONY: all help deps test sim paper bench firmware size target-test clean unit-tests \
         _test-build _firmware-build _target-test-build _sim _paper _bench
 
-all: $(HOST_BINS)                                   ## host build: library (f32 + f64 twin), simulators, tools
+all: $(HOST_BINS)                                   ## host build: library (f32 + f64 twin), simulators, tools; build/compile_commands.json
+	$(CCDB_WRITE)
 
 unit-tests: $(UNIT_TEST_BINS)                       ## build every Unity test binary (no run)
 
@@ -88,7 +95,8 @@ test:                                               ## deps check, build everyth
 	@mkdir -p $(BUILD)/test && rm -f $(TEST_BUILD_FAILED)
 	+@$(MAKE) --no-print-directory -k _test-build || touch $(TEST_BUILD_FAILED)
 	@$(RUN_TESTS_ENV) tests/run_tests.sh --build-failed-marker $(TEST_BUILD_FAILED) $(RUN_TESTS_ARGS)
-_test-build: $(TEST_BUILD_PREREQS) ; @:
+_test-build: $(TEST_BUILD_PREREQS)
+	$(CCDB_WRITE)
 
 target-test:                                        ## lib/coneatt on mps2-an386 under QEMU vs the same source on the host
 	@$(DEPS_QUICK)
@@ -101,7 +109,8 @@ firmware:                                           ## Cortex-M4F build: library
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory _firmware-build
 	@$(ARM_SIZE) -t $(CONEATT_M4F_LIB) $(M4F_ELFS)
-_firmware-build: $(CONEATT_M4F_LIB) $(M4F_ELFS) ; @:
+_firmware-build: $(CONEATT_M4F_LIB) $(M4F_ELFS)
+	$(CCDB_WRITE)
 
 size: _firmware-build                               ## arm-none-eabi-size of the M4F library objects and ELF images
 	@echo "== M4F library objects ($(CONEATT_M4F_LIB))"

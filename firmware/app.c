@@ -193,13 +193,12 @@ static ProtocolHealth Health(const App *app)
 
 static bool AngleWithOffset(const ConeattAngle_f32 *angle, int32_t revOffset, int64_t *value)
 {
-    ConeattAngle_f32 total = *angle;
     int64_t revs = (int64_t)angle->revolutions + (int64_t)revOffset;
     if ((revs > INT32_MAX) || (revs < INT32_MIN)) {
         return false;
     }
-    total.revolutions = (int32_t)revs;
-    return ProtocolAngle64FromConeatt(&total, value) == PROTOCOL_OK;
+    return ProtocolAngle64FromParts((int32_t)revs, angle->angle, angle->angleLow, value) ==
+           PROTOCOL_OK;
 }
 
 AppStatus AppGetAttitude(const App *app, ProtocolAttitude *attitude)
@@ -617,17 +616,21 @@ static void CountFrameError(App *app, ProtocolStatus status)
 
 static void HandleCommandFrame(App *app, const HalCanFrame *frame)
 {
-    ProtocolFrameKind kind = PROTOCOL_FRAME_KIND_COUNT;
-    ProtocolCounterCheck verdict = E2E_P05_CHECK_ERROR;
-    ProtocolStatus status = ProtocolIdentify(frame, &kind);
+    ProtocolMessage message;
+    ProtocolCounterCheck verdict;
+    ProtocolStatus status;
 
-    if (status != PROTOCOL_OK) {
-        Inc(&app->counters.frameErrors);       /* unknown identifier */
+    message.counter = E2E_P05_CHECK_ERROR;     /* written by the decode on success only */
+    status = ProtocolDecode(&app->rx, frame,
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN), &message);
+    verdict = message.counter;
+
+    if ((status == PROTOCOL_ERR_UNKNOWN_ID) || (status == PROTOCOL_ERR_WRONG_KIND)) {
+        Inc(&app->counters.frameErrors);       /* not a coneatt frame, or one that is not for us */
         return;
     }
-    if (kind == PROTOCOL_FRAME_COMMAND) {
-        ProtocolCommand cmd;
-        status = ProtocolDecodeCommand(&app->rx, frame, &cmd, &verdict);
+    if (message.kind == PROTOCOL_FRAME_COMMAND) {
         if (status == PROTOCOL_ERR_RANGE) {
             CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
             return;
@@ -639,16 +642,15 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
         }
         if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
             Inc(&app->counters.counterErrors);
-            CommandResult(app, cmd.code, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+            CommandResult(app, message.payload.command.code, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
             return;
         }
         if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
             Inc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
         }
-        CommandResult(app, cmd.code, ExecuteCommand(app, &cmd));
-    } else if (kind == PROTOCOL_FRAME_END_OF_RUN) {
-        ProtocolEndOfRun eor;
-        status = ProtocolDecodeEndOfRun(&app->rx, frame, &eor, &verdict);
+        CommandResult(app, message.payload.command.code,
+                      ExecuteCommand(app, &message.payload.command));
+    } else {                                   /* PROTOCOL_FRAME_END_OF_RUN */
         if (status != PROTOCOL_OK) {
             CountFrameError(app, status);
             if (status == PROTOCOL_ERR_RANGE) {
@@ -661,9 +663,7 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
             return;
         }
         app->endRequested = true;
-        app->endSamplesSent = eor.samplesSent;
-    } else {
-        Inc(&app->counters.frameErrors);       /* a coneatt frame that is not for us */
+        app->endSamplesSent = message.payload.endOfRun.samplesSent;
     }
 }
 

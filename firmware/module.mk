@@ -1,63 +1,50 @@
-# firmware: the coneatt firmware (app step function, frame protocol with AUTOSAR E2E Profile 5) and
-# its host programs:
-#   build/host/coneatt-fw         the firmware on the Linux HAL (SocketCAN)
-#   build/host/coneatt-gyrosim    gyro + truth frames from the host_sim truth/gyro model (SocketCAN)
-#   build/host/coneatt-frametool  frame encode/decode over stdin (DBC cross-checks in tests/py)
-#   build/host/coneatt-fw-blank   the firmware on hal/blank (link check / target-main template)
+# firmware: the coneatt loop (app step function: gyro -> coneatt -> CAN, commands) and the images
+# it is the main of:
+#   build/m4f/coneatt-fw.elf        the flight image: firmware/main_stm32g4.c on hal/stm32g4
+#                                   (+ .map, .hex); built and checked (`make stm32g4-check`), not run
+#   build/host/coneatt-fw-blank     the firmware on hal/blank (link check / target-main template)
 #   build/m4f/coneatt-fw-blank.elf  the same for Cortex-M4F (QEMU mps2-an386)
-FW_INC             := -Ifirmware
-HOST_CPPFLAGS      += $(FW_INC)
-M4F_CPPFLAGS       += $(FW_INC)
+# The host programs (coneatt-fw on SocketCAN, the frame tool) are host_sim/programs/module.mk's.
+# The frame codec is lib/coneatt_can. Include paths per layer: mk/layers.mk.
+FW_APP_SRCS        := firmware/app.c
+FW_APP_OBJS        := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_OBJS)
+FW_APP_M4F_OBJS    := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_M4F_OBJS)
 
-FW_PROTOCOL_SRCS   := firmware/protocol.c firmware/e2e_p05.c
-FW_APP_SRCS        := firmware/app.c $(FW_PROTOCOL_SRCS)
-FW_PROTOCOL_OBJS   := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FW_PROTOCOL_SRCS))
-FW_APP_OBJS        := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FW_APP_SRCS))
-FW_APP_M4F_OBJS    := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(FW_APP_SRCS))
-FW_TEXT_OBJ        := $(HOSTDIR)/obj/firmware/status_text.o
-
-CONEATT_FW         := $(HOSTDIR)/coneatt-fw
-CONEATT_FW_BLANK   := $(HOSTDIR)/coneatt-fw-blank
-CONEATT_FRAMETOOL  := $(HOSTDIR)/coneatt-frametool
-CONEATT_GYROSIM    := $(HOSTDIR)/coneatt-gyrosim
+CONEATT_FW_BLANK     := $(HOSTDIR)/coneatt-fw-blank
 CONEATT_FW_BLANK_ELF := $(M4FDIR)/coneatt-fw-blank.elf
-
-# coneatt-gyrosim reuses host_sim's truth + gyro model (host_sim/module.mk is read after this
-# fragment): every host_sim source except the programs' mains.
-GYROSIM_SIM_SRCS   := $(filter-out host_sim/sim_main.c host_sim/gyrosim_main.c %_main.c, \
-                        $(wildcard host_sim/*.c))
-GYROSIM_SIM_OBJS   := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(GYROSIM_SIM_SRCS))
-
-$(CONEATT_FW): $(HOSTDIR)/obj/firmware/main_linux.o $(FW_APP_OBJS) $(FW_TEXT_OBJ) $(HAL_LINUX_OBJS) \
-               $(CONEATT_HOST_LIB)
-	@mkdir -p $(@D)
-	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
 
 $(CONEATT_FW_BLANK): $(HOSTDIR)/obj/firmware/main_blank.o $(FW_APP_OBJS) $(HAL_BLANK_OBJS) \
                      $(CONEATT_HOST_LIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
 
-$(CONEATT_FRAMETOOL): $(HOSTDIR)/obj/firmware/frametool_main.o $(FW_PROTOCOL_OBJS)
-	@mkdir -p $(@D)
-	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
-
-$(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(GYROSIM_SIM_OBJS) $(FW_PROTOCOL_OBJS) \
-                    $(FW_TEXT_OBJ) $(HOSTDIR)/obj/hal/linux/hal_can_socketcan.o \
-                    $(HOSTDIR)/obj/hal/linux/hal_clock_linux.o $(CONEATT_HOST_LIB)
-	@mkdir -p $(@D)
-	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
-
-HOST_BINS += $(CONEATT_FW) $(CONEATT_FW_BLANK) $(CONEATT_FRAMETOOL) $(CONEATT_GYROSIM)
+HOST_BINS += $(CONEATT_FW_BLANK)
 
 $(eval $(call M4F_ELF_template,$(CONEATT_FW_BLANK_ELF),$(M4FDIR)/obj/firmware/main_blank.o \
     $(FW_APP_M4F_OBJS) $(HAL_BLANK_M4F_OBJS) $(CONEATT_M4F_LIB)))
 M4F_ELFS += $(CONEATT_FW_BLANK_ELF)
 
+# ---- the flight image: STM32G474RE (hal/stm32g4/module.mk gives the port, its script and flags) --
+STM32G4_ELF      := $(M4FDIR)/coneatt-fw.elf
+STM32G4_MAIN_OBJ := $(M4FDIR)/obj/firmware/main_stm32g4.o
+# the flight main configures its port: it sees that port's headers (same layer)
+$(STM32G4_MAIN_OBJ): LAYER_INC = $(INC_FIRMWARE) -I$(STM32G4_DIR)
+
+$(STM32G4_ELF): $(STM32G4_OBJS) $(FW_APP_M4F_OBJS) $(STM32G4_MAIN_OBJ) $(CONEATT_M4F_OBJS) \
+                $(STM32G4_LDSCRIPT) $(STM32G4_DIR)/module.mk firmware/module.mk $(M4F_FLAGS_FILE)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(STM32G4_LDFLAGS) -T$(STM32G4_LDSCRIPT) -Wl,-Map=$(basename $@).map \
+	    -o $@ $(filter %.o,$^) $(STM32G4_LDLIBS)
+	$(ARM_OBJCOPY) -O ihex $@ $(basename $@).hex
+
+M4F_ELFS += $(STM32G4_ELF)
+
+.PHONY: stm32g4-check
+stm32g4-check: $(STM32G4_ELF)                       ## static checks of the STM32G474 image (not run: no board)
+	@$(STM32G4_DIR)/check_image.sh $(STM32G4_ELF) $(ARM_PREFIX)
+
 # ---- Unity tests (mocked HAL) -------------------------------------------------------------------
-UNIT_TESTS += test_protocol test_protocol_e2e test_fw_app test_fw_commands
-test_protocol_OBJS     := $(FW_PROTOCOL_OBJS)
-test_protocol_e2e_OBJS := $(HOSTDIR)/obj/firmware/e2e_p05.o
+UNIT_TESTS += test_fw_app test_fw_commands
 test_fw_app_OBJS       := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_app_MOCKS      := hal_can hal_gyro
 test_fw_commands_OBJS  := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)

@@ -1,13 +1,10 @@
 # hal: the portable HAL headers (hal/include: hal_can.h, hal_gyro.h, hal_clock.h, mocked by CMock
 # in the unit tests) and the host ports:
 #   hal/linux  SocketCAN CAN (the only code including <linux/can.h>), CLOCK_MONOTONIC clock and the
-#              "bus gyro" (samples decoded from gyro frames; uses firmware/protocol.c);
+#              "bus gyro" (samples decoded from gyro frames with lib/coneatt_can);
 #   hal/blank  a port that compiles anywhere and does nothing (template for new ports).
-# The Cortex-M4F register-level port (hal/stm32g4) comes later.
-HAL_INC            := -Ihal/include
-HOST_CPPFLAGS      += $(HAL_INC)
-M4F_CPPFLAGS       += $(HAL_INC)
-
+# The Cortex-M4F ports have their own fragments (hal/stm32g4, hal/mps2_an386). Include paths per
+# layer: mk/layers.mk.
 HAL_LINUX_SRCS     := hal/linux/hal_can_socketcan.c hal/linux/hal_clock_linux.c hal/linux/hal_gyro_bus.c
 HAL_BLANK_SRCS     := hal/blank/hal_can_blank.c hal/blank/hal_clock_blank.c hal/blank/hal_gyro_blank.c
 HAL_LINUX_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(HAL_LINUX_SRCS))

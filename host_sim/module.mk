@@ -1,15 +1,27 @@
 # host_sim: the host simulator coneatt-sim (truth motion, gyro model, scenario presets, run loop),
-# its unit tests and the paper reproduction (`make paper`).
+# the gyro source coneatt-gyrosim (the same truth and gyro model, as frames on SocketCAN), their
+# unit tests and the paper reproduction (`make paper`). The other host programs: host_sim/programs.
 SIM_LIB_SRCS  := host_sim/rng.c host_sim/truth.c host_sim/gyro_model.c host_sim/scenario.c
 SIM_LIB_OBJS  := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(SIM_LIB_SRCS))
 SIM_MAIN_OBJ  := $(HOSTDIR)/obj/host_sim/sim_main.o
 CONEATT_SIM   := $(HOSTDIR)/coneatt-sim
 
-HOST_BINS += $(CONEATT_SIM)
+CONEATT_GYROSIM := $(HOSTDIR)/coneatt-gyrosim
+
+HOST_BINS += $(CONEATT_SIM) $(CONEATT_GYROSIM)
 
 $(CONEATT_SIM): $(SIM_MAIN_OBJ) $(SIM_LIB_OBJS) $(CONEATT_HOST_LIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $(SIM_MAIN_OBJ) $(SIM_LIB_OBJS) $(CONEATT_HOST_LIB) $(HOST_LDLIBS)
+
+# coneatt-gyrosim: host_sim's truth + gyro model, frames by lib/coneatt_can, SocketCAN by hal/linux;
+# status_text.o is host_sim/programs' (that fragment is read after this one: named here by path).
+$(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(SIM_LIB_OBJS) $(CONEATT_CAN_OBJS) \
+                    $(HOSTDIR)/obj/host_sim/programs/status_text.o \
+                    $(HOSTDIR)/obj/hal/linux/hal_can_socketcan.o \
+                    $(HOSTDIR)/obj/hal/linux/hal_clock_linux.o $(CONEATT_HOST_LIB)
+	@mkdir -p $(@D)
+	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
 
 # Unity tests (tests/unit/test_*.c). rng needs nothing else; truth, gyro and scenario use the library.
 UNIT_TESTS += test_rng test_truth test_gyro_model test_scenario
@@ -18,10 +30,6 @@ test_truth_OBJS      := $(HOSTDIR)/obj/host_sim/truth.o $(CONEATT_HOST_OBJS)
 test_gyro_model_OBJS := $(HOSTDIR)/obj/host_sim/gyro_model.o $(HOSTDIR)/obj/host_sim/rng.o \
                         $(CONEATT_HOST_OBJS)
 test_scenario_OBJS   := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)
-test_rng_CPPFLAGS        := -Ihost_sim
-test_truth_CPPFLAGS      := -Ihost_sim
-test_gyro_model_CPPFLAGS := -Ihost_sim
-test_scenario_CPPFLAGS   := -Ihost_sim
 
 # ---- paper reproduction: S1-S20 (+ S5K-S8K, Table 4 as a k-sweep), JSON + CSV per run, tables
 # and figures by tools/paper_report.py (formatting and plotting only; the model is the C program).

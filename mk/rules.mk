@@ -6,15 +6,19 @@
 HOST_FLAGS_FILE := $(HOSTDIR)/compile.flags
 M4F_FLAGS_FILE  := $(M4FDIR)/compile.flags
 
+# LAYER_INC: the include folders of the object's layer (mk/layers.mk).
+HOST_COMPILE = $(HOST_CC) $(HOST_ALL_CFLAGS) $(LAYER_INC) $(HOST_CPPFLAGS) -c $< -o $@
+M4F_COMPILE  = $(ARM_CC) $(M4F_ALL_CFLAGS) $(LAYER_INC) $(M4F_CPPFLAGS) -c $< -o $@
+
 $(HOSTDIR)/obj/%.o: %.c $(HOST_FLAGS_FILE)
-	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_ALL_CFLAGS) $(HOST_CPPFLAGS) -c $< -o $@
+	@mkdir -p $(@D)$(call CCDB_RECORD,$(HOST_COMPILE))
+	$(HOST_COMPILE)
 
 # Objects with the f64 twin / extra defines go through explicit rules in the module fragments.
 
 $(M4FDIR)/obj/%.o: %.c $(M4F_FLAGS_FILE)
-	@mkdir -p $(@D)
-	$(ARM_CC) $(M4F_ALL_CFLAGS) $(M4F_CPPFLAGS) -c $< -o $@
+	@mkdir -p $(@D)$(call CCDB_RECORD,$(M4F_COMPILE))
+	$(M4F_COMPILE)
 
 $(M4FDIR)/obj/%.o: %.S $(M4F_FLAGS_FILE)
 	@mkdir -p $(@D)
@@ -49,10 +53,14 @@ TESTBINDIR   := $(HOSTDIR)/tests
 # Unity/CMock sources are third-party: compiled without our -Werror -Wconversion set.
 TEST_EXT_CFLAGS := -std=c99 -O1 -g -ffp-contract=off -DUNITY_INCLUDE_DOUBLE -DUNITY_DOUBLE_PRECISION=1e-12 \
                    -DUNITY_SUPPORT_64 -DCMOCK_MEM_SIZE=65536
-TEST_CPPFLAGS   := -I$(UNITY_DIR)/src -I$(CMOCK_DIR)/src -I$(MOCKDIR) -Itests/unit -Ihal/include \
+# Tests sit on top: they see every layer (INC_TOP, mk/layers.mk).
+TEST_CPPFLAGS   := -I$(UNITY_DIR)/src -I$(CMOCK_DIR)/src -I$(MOCKDIR) -Itests/unit $(INC_TOP) \
                    -DUNITY_INCLUDE_DOUBLE -DUNITY_DOUBLE_PRECISION=1e-12 -DUNITY_SUPPORT_64
 # Test sources: our warnings, less -pedantic/-Wconversion (Unity's macros trip them).
 TEST_CFLAGS     = $(STD_FLAGS) -Wall -Wextra -Werror -Wshadow -Wdouble-promotion $(HOST_CFLAGS) -MMD -MP
+# (in a recipe of the test object of <name>: $(TEST_NAME) is set target-specifically)
+TEST_COMPILE    = $(HOST_CC) $(TEST_CFLAGS) $(TEST_CPPFLAGS) $(HOST_CPPFLAGS) $($(TEST_NAME)_CPPFLAGS) \
+                  -c $< -o $@
 
 $(HOSTDIR)/ext/unity.o: $(UNITY_DIR)/src/unity.c $(HOST_FLAGS_FILE)
 	@mkdir -p $(@D)
@@ -75,6 +83,7 @@ $(MOCKDIR)/mock_%.o: $(MOCKDIR)/mock_%.c $(HOST_FLAGS_FILE)
 # generate_test_runner.rb's stderr (two harmless ERB deprecation warnings under ruby 3.1) is kept
 # in a log next to the runner and shown only when the generator fails.
 define UNITY_TEST_template
+$(HOSTDIR)/testobj/$(1).o: TEST_NAME := $(1)
 $(1)_MOCK_OBJS := $$(patsubst %,$(MOCKDIR)/mock_%.o,$$($(1)_MOCKS))
 $(1)_MOCK_HDRS := $$(patsubst %,$(MOCKDIR)/mock_%.h,$$($(1)_MOCKS))
 $(3): $(HOSTDIR)/testobj/$(1).o $(HOSTDIR)/testobj/$(1)_runner.o $$($(1)_OBJS) $$($(1)_MOCK_OBJS) \
@@ -82,8 +91,8 @@ $(3): $(HOSTDIR)/testobj/$(1).o $(HOSTDIR)/testobj/$(1)_runner.o $$($(1)_OBJS) $
 	@mkdir -p $$(@D)
 	$$(HOST_CC) -o $$@ $$(filter %.o %.a,$$^) $$(HOST_LDLIBS)
 $(HOSTDIR)/testobj/$(1).o: $(2) $$($(1)_MOCK_HDRS) $(HOST_FLAGS_FILE)
-	@mkdir -p $$(@D)
-	$$(HOST_CC) $$(TEST_CFLAGS) $$(TEST_CPPFLAGS) $$(HOST_CPPFLAGS) $$($(1)_CPPFLAGS) -c $$< -o $$@
+	@mkdir -p $$(@D)$$(call CCDB_RECORD,$$(TEST_COMPILE))
+	$$(TEST_COMPILE)
 $(RUNNERDIR)/$(1)_runner.c: $(2) tests/cmock.yml
 	@mkdir -p $$(@D)
 	$$(RUBY) $$(UNITY_DIR)/auto/generate_test_runner.rb tests/cmock.yml $$< $$@ 2>$$@.log \

@@ -20,3 +20,9 @@ $(TARGET_TEST_HOST): $(HOSTDIR)/obj/tests/target/target_test.o $(CONEATT_HOST_LI
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^ $(HOST_LDLIBS)
 $(eval $(call M4F_ELF_template,$(TARGET_TEST_ELF),$(M4FDIR)/obj/tests/target/target_test.o $(CONEATT_M4F_LIB)))
+
+# ---- the layers (mk/layers.mk): tests/py/test_layers.py on build/compile_commands.json ----------
+# (part of `make test` through tests/py; this target runs it alone, after a host + M4F build)
+.PHONY: layers-check
+layers-check: _firmware-build all                   ## prove no #include runs back up a layer (probe compiles on the real commands)
+	@$(PYTHON) -m pytest -q tests/py/test_layers.py

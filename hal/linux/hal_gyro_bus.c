@@ -1,7 +1,8 @@
 /*
  * hal_gyro_bus.c — hal_gyro.h for the host: a "bus gyro" whose samples arrive as GyroFd (up to 5
  * samples per CAN FD frame) or GyroClassic (one axis per classic frame) frames, decoded by
- * firmware/protocol.c. Portable C: it talks to the bus through hal_can.h only (its own channel,
+ * lib/coneatt_can's frame codec (protocol.h; a host port may use that library, which sits below
+ * the ports). Portable C: it talks to the bus through hal_can.h only (its own channel,
  * settings.canChannel, on settings.deviceName, filtered to the two gyro identifiers).
  *
  * Frames with a bad CRC, wrong length/format or a reserved bit set are dropped and counted; E2E
@@ -23,6 +24,22 @@
 
 #define RING_CAPACITY          8u      /* > PROTOCOL_GYRO_FD_MAX_SAMPLES */
 #define FRAMES_PER_READ        16u     /* frames examined per HalGyroRead at most */
+
+/* hal_gyro.h's saturation mask of axis a (0 = x, 1 = y, 2 = z): the frame's flag of that axis is
+ * ProtocolGyroSatFlag(a). The two bit layouts are mapped here axis by axis, not assumed equal. */
+static const uint8_t halAxisMask[3] = { HAL_GYRO_AXIS_X, HAL_GYRO_AXIS_Y, HAL_GYRO_AXIS_Z };
+
+static uint8_t SaturatedMaskFromFlags(uint8_t flags)
+{
+    uint8_t mask = 0u;
+    uint32_t a;
+    for (a = 0u; a < 3u; ++a) {
+        if ((flags & ProtocolGyroSatFlag(a)) != 0u) {
+            mask = (uint8_t)(mask | halAxisMask[a]);
+        }
+    }
+    return mask;
+}
 
 const HalGyroSettings halGyroSettingsDefault = {
     1000.0f, 1745.3293f, "vcan0", 1u
@@ -94,8 +111,7 @@ static void PushBlock(const ProtocolGyroBlock *block, uint64_t rxTimeUs)
         }
         s.timestampUs = (rxTimeUs > back) ? (rxTimeUs - back) : 0u;
         s.sequence = block->firstSequence + i;
-        s.saturatedMask = (uint8_t)(block->flags[i] & (HAL_GYRO_AXIS_X | HAL_GYRO_AXIS_Y |
-                                                       HAL_GYRO_AXIS_Z));
+        s.saturatedMask = SaturatedMaskFromFlags(block->flags[i]);
         if ((block->flags[i] & PROTOCOL_GYRO_FAULT) != 0u) {
             status = HAL_GYRO_FAULT;
         } else if (s.saturatedMask != 0u) {
@@ -125,36 +141,28 @@ static void CountCounter(ProtocolCounterCheck verdict)
 
 static void HandleFrame(const HalCanFrame *frame)
 {
-    ProtocolFrameKind kind = PROTOCOL_FRAME_KIND_COUNT;
-    ProtocolCounterCheck verdict = E2E_P05_CHECK_ERROR;
-    ProtocolGyroBlock block;
+    ProtocolMessage message;
     ProtocolStatus status;
 
     bus.diagnostics.transportFrames++;
-    status = ProtocolIdentify(frame, &kind);
+    /* anything but a good gyro frame (foreign or other coneatt identifier, bad length/format,
+     * reserved bits) is a malformed transfer; a bad CRC an integrity error */
+    status = ProtocolDecode(&bus.rx, frame,
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_FD) |
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC), &message);
     if (status != PROTOCOL_OK) {
-        bus.diagnostics.lengthErrors++;  /* not a gyro frame although the filter let it through */
+        CountDecodeError(status);
         return;
     }
-    if (kind == PROTOCOL_FRAME_GYRO_FD) {
-        status = ProtocolDecodeGyroFd(&bus.rx, frame, &block, &verdict);
-        if (status != PROTOCOL_OK) {
-            CountDecodeError(status);
-            return;
-        }
-        CountCounter(verdict);
-        PushBlock(&block, frame->timestampUs);
-    } else if (kind == PROTOCOL_FRAME_GYRO_CLASSIC) {
-        ProtocolGyroAxis axis;
+    CountCounter(message.counter);
+    if (message.kind == PROTOCOL_FRAME_GYRO_FD) {
+        PushBlock(&message.payload.gyroFd, frame->timestampUs);
+    } else {
+        ProtocolGyroBlock block;
         bool complete = false;
         uint32_t incompleteBefore = bus.assembler.incompleteSamples;
-        status = ProtocolDecodeGyroClassic(&bus.rx, frame, &axis, &verdict);
-        if (status != PROTOCOL_OK) {
-            CountDecodeError(status);
-            return;
-        }
-        CountCounter(verdict);
-        status = ProtocolClassicAssemblerAdd(&bus.assembler, &axis, &block, &complete);
+        status = ProtocolClassicAssemblerAdd(&bus.assembler, &message.payload.gyroClassic, &block,
+                                             &complete);
         if (status != PROTOCOL_OK) {
             bus.diagnostics.lengthErrors++;
             return;
@@ -164,8 +172,6 @@ static void HandleFrame(const HalCanFrame *frame)
         if (complete) {
             PushBlock(&block, frame->timestampUs);
         }
-    } else {
-        bus.diagnostics.lengthErrors++;
     }
 }
 

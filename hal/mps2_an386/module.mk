@@ -5,4 +5,4 @@
 MPS2_AN386_SRCS     := hal/mps2_an386/startup.c hal/mps2_an386/syscalls.c hal/mps2_an386/semihost.c
 MPS2_AN386_OBJS     := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(MPS2_AN386_SRCS))
 MPS2_AN386_LDSCRIPT := hal/mps2_an386/mps2_an386.ld
-M4F_CPPFLAGS        += -Ihal/mps2_an386
+# (its include folder: mk/layers.mk)

@@ -1,10 +1,10 @@
 # lib/coneatt: the float32 library (host and Cortex-M4F) and its float64 twin (host only).
-CONEATT_INC        := -Ilib/coneatt/include
+CONEATT_INC        := $(INC_LIB_CONEATT)
 CONEATT_SRCS_F32   := lib/coneatt/src/coneatt_f32.c lib/coneatt/src/coneatt_common.c
 CONEATT_SRCS_F64   := lib/coneatt/src/coneatt_f64.c
 
-HOST_CPPFLAGS      += $(CONEATT_INC) -DCONEATT_ENABLE_F64
-M4F_CPPFLAGS       += $(CONEATT_INC)
+# (include paths: mk/layers.mk) Host builds have the float64 twin.
+HOST_CPPFLAGS      += -DCONEATT_ENABLE_F64
 
 # Host objects: f32 + f64 twin. Target objects: f32 only.
 CONEATT_HOST_OBJS  := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64))
@@ -21,6 +21,11 @@ $(CONEATT_M4F_LIB): $(CONEATT_M4F_OBJS)
 
 HOST_BINS += $(CONEATT_HOST_LIB)
 
-# Unity tests of the library
-UNIT_TESTS += test_coneatt
-test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+# Unity tests of the library (sources in tests/unit; the bodies of the bad-input and branch-coverage
+# tests are written once for both twins in tests/reliability/coneatt_*_twin.inc)
+UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust
+test_coneatt_OBJS          := $(CONEATT_HOST_OBJS)
+test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
+test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
+test_coneatt_coverage_CPPFLAGS := -Itests/reliability
+test_coneatt_robust_CPPFLAGS   := -Itests/reliability

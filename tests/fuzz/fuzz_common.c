@@ -186,60 +186,14 @@ bool FuzzWriteFrame(uint8_t *buf, size_t cap, size_t *len, const HalCanFrame *fr
 }
 
 /* ---- the protocol oracle ------------------------------------------------------------------ */
-typedef struct {
-    ProtocolCommand command;
-    ProtocolGyroBlock gyro;
-    ProtocolGyroAxis axis;
-    ProtocolAttitude attitude;
-    ProtocolStatusFrame status;
-    ProtocolTruth truth;
-    ProtocolEndOfRun endOfRun;
-} Payloads;
-
-static ProtocolStatus DecodeKind(ProtocolFrameKind kind, ProtocolRxState *rx,
-                                 const HalCanFrame *frame, Payloads *p,
-                                 ProtocolCounterCheck *verdict)
-{
-    switch (kind) {
-    case PROTOCOL_FRAME_COMMAND: return ProtocolDecodeCommand(rx, frame, &p->command, verdict);
-    case PROTOCOL_FRAME_GYRO_FD: return ProtocolDecodeGyroFd(rx, frame, &p->gyro, verdict);
-    case PROTOCOL_FRAME_GYRO_CLASSIC: return ProtocolDecodeGyroClassic(rx, frame, &p->axis, verdict);
-    case PROTOCOL_FRAME_ATTITUDE: return ProtocolDecodeAttitude(rx, frame, &p->attitude, verdict);
-    case PROTOCOL_FRAME_STATUS: return ProtocolDecodeStatus(rx, frame, &p->status, verdict);
-    case PROTOCOL_FRAME_TRUTH: return ProtocolDecodeTruth(rx, frame, &p->truth, verdict);
-    case PROTOCOL_FRAME_END_OF_RUN: return ProtocolDecodeEndOfRun(rx, frame, &p->endOfRun, verdict);
-    case PROTOCOL_FRAME_KIND_COUNT:
-    default: break;
-    }
-    FUZZ_CHECK(false);
-    return PROTOCOL_ERR_INTERNAL;
-}
-
-static ProtocolStatus EncodeKind(ProtocolFrameKind kind, ProtocolTxState *tx, const Payloads *p,
-                                 HalCanFrame *frame)
-{
-    switch (kind) {
-    case PROTOCOL_FRAME_COMMAND: return ProtocolEncodeCommand(tx, &p->command, frame);
-    case PROTOCOL_FRAME_GYRO_FD: return ProtocolEncodeGyroFd(tx, &p->gyro, frame);
-    case PROTOCOL_FRAME_GYRO_CLASSIC: return ProtocolEncodeGyroClassic(tx, &p->axis, frame);
-    case PROTOCOL_FRAME_ATTITUDE: return ProtocolEncodeAttitude(tx, &p->attitude, frame);
-    case PROTOCOL_FRAME_STATUS: return ProtocolEncodeStatus(tx, &p->status, frame);
-    case PROTOCOL_FRAME_TRUTH: return ProtocolEncodeTruth(tx, &p->truth, frame);
-    case PROTOCOL_FRAME_END_OF_RUN: return ProtocolEncodeEndOfRun(tx, &p->endOfRun, frame);
-    case PROTOCOL_FRAME_KIND_COUNT:
-    default: break;
-    }
-    FUZZ_CHECK(false);
-    return PROTOCOL_ERR_INTERNAL;
-}
-
-static void CheckRoundTrip(ProtocolFrameKind kind, const Payloads *p, const HalCanFrame *frame)
+static void CheckRoundTrip(ProtocolFrameKind kind, const ProtocolPayload *p,
+                           const HalCanFrame *frame)
 {
     ProtocolTxState tx;
     HalCanFrame again;
     FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
     tx.counters[kind].counter = frame->data[2];
-    FUZZ_CHECK(EncodeKind(kind, &tx, p, &again) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolEncode(&tx, kind, p, &again) == PROTOCOL_OK);
     FUZZ_CHECK(again.id == frame->id);
     FUZZ_CHECK(again.length == frame->length);
     FUZZ_CHECK(((again.flags ^ frame->flags) & HAL_CAN_FLAG_FD) == 0u);
@@ -274,22 +228,34 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
     ProtocolFrameKind kind = PROTOCOL_FRAME_KIND_COUNT;
     ProtocolStatus idStatus;
     ProtocolStatus own = PROTOCOL_ERR_UNKNOWN_ID;
+    ProtocolCounterCheck ownVerdict = E2E_P05_CHECK_ERROR;
     const bool extended = (frame->flags & HAL_CAN_FLAG_EXTENDED) != 0u;
+    ProtocolRxState probe = *rx;
+    ProtocolRxState viaDecode = *rx;
+    ProtocolMessage message;
+    ProtocolStatus decodeStatus;
     uint32_t k;
 
-    idStatus = ProtocolIdentify(frame, &kind);
-    if (idStatus == PROTOCOL_OK) {
+    /* identify only (an empty set of accepted kinds): nothing decoded, no counter touched */
+    idStatus = ProtocolDecode(&probe, frame, 0u, &message);
+    FUZZ_CHECK(memcmp(&probe, rx, sizeof(probe)) == 0);
+    kind = message.kind;
+    if (idStatus == PROTOCOL_ERR_WRONG_KIND) {
         FUZZ_CHECK(!extended);
+        FUZZ_CHECK(kind < PROTOCOL_FRAME_KIND_COUNT);
         FUZZ_CHECK(IdOfKind(kind) == frame->id);
     } else {
         FUZZ_CHECK(idStatus == PROTOCOL_ERR_UNKNOWN_ID);
-        kind = PROTOCOL_FRAME_KIND_COUNT;
+        FUZZ_CHECK(kind == PROTOCOL_FRAME_KIND_COUNT);
     }
+    /* the tagged decode of every kind must agree with the frame's own decoder (checked below) */
+    decodeStatus = ProtocolDecode(&viaDecode, frame, PROTOCOL_KINDS_ALL, &message);
+    FUZZ_CHECK(message.kind == kind);
     for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
         const ProtocolFrameKind dk = (ProtocolFrameKind)k;
         ProtocolRxState before = *rx;
-        Payloads p;
-        Payloads sentinel;
+        ProtocolPayload p;
+        ProtocolPayload sentinel;
         ProtocolCounterCheck verdict;
         ProtocolCounterCheck verdictSentinel;
         ProtocolStatus st;
@@ -297,13 +263,14 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
         (void)memset(&verdict, 0x5A, sizeof(verdict));
         sentinel = p;
         verdictSentinel = verdict;
-        st = DecodeKind(dk, rx, frame, &p, &verdict);
+        st = ProtocolDecodeAs(rx, frame, dk, &p, &verdict);
         if (extended) {
             FUZZ_CHECK(st == PROTOCOL_ERR_UNKNOWN_ID);
         } else if (dk != kind) {
             FUZZ_CHECK(st == PROTOCOL_ERR_WRONG_KIND);
         } else {
             own = st;
+            ownVerdict = verdict;
         }
         if (st != PROTOCOL_OK) {
             FUZZ_CHECK(st != PROTOCOL_ERR_NULL_POINTER);
@@ -323,8 +290,14 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
         FUZZ_CHECK(rx->counters[k].lastCounter == frame->data[2]);
         CheckRoundTrip(dk, &p, frame);
         if ((dk == PROTOCOL_FRAME_GYRO_CLASSIC) && (assembler != NULL)) {
-            CheckAssembler(assembler, &p.axis);
+            CheckAssembler(assembler, &p.gyroClassic);
         }
+    }
+    FUZZ_CHECK(decodeStatus == own);
+    FUZZ_CHECK(memcmp(&viaDecode, rx, sizeof(viaDecode)) == 0);
+    if (own == PROTOCOL_OK) {
+        FUZZ_CHECK(message.counter == ownVerdict);
+        CheckRoundTrip(kind, &message.payload, frame);
     }
     return own;
 }

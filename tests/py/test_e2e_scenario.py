@@ -42,7 +42,7 @@ VM_TIMEOUT_S = 420
 SCENARIO = ["--scenario", "S20", "--quant-dps", "0.001"]
 
 # Run A tolerances. The library state is the same; what differs is the frames' representation:
-# the firmware's Attitude encoder (ProtocolAngle64FromConeatt) rounds the wrapped angle to 1e-9
+# the firmware's Attitude encoder (ProtocolAngle64FromParts) rounds the wrapped angle to 1e-9
 # rad but truncates the revolutions' fractional nanoradians, so a total precession/spin is within
 # 1.5e-9 rad; nutation is rounded to 1e-8 rad (0.5e-8). The Truth frame rounds to 0.5e-9 rad
 # (nutation 0.5e-8). coneatt-sim's JSON is exact to ~1e-12 rad.

@@ -8,7 +8,8 @@
 # and registers in `make test` (through the Unity runner tests/run_tests.sh):
 #   test_fuzz_regressions  seeds + tests/fuzz/regressions/<harness>/* replayed through every harness
 #   test_fuzz_smoke        each libFuzzer harness for FUZZ_SMOKE_SECONDS (3)
-#   test_coneatt_coverage, test_coneatt_robust  extra library tests (branch coverage, bad input)
+# (test_coneatt_coverage, test_coneatt_robust — the extra library tests whose bodies are in this
+# folder — are registered with the library, lib/coneatt/module.mk)
 # and tests/py/test_static_analysis.py (pytest) runs the static analysis.
 #
 # Second host trees: `$(MAKE) HOSTDIR=build/<tree> HOST_CFLAGS=... HOST_LDLIBS=...` reuses every
@@ -32,13 +33,7 @@ endef
 $(foreach h,$(REL_MOCK_HEADERS),$(eval $(call REL_MOCK_template,$(h))))
 endif
 
-# ---- extra library tests (tests/unit) ------------------------------------------------------------
-UNIT_TESTS += test_coneatt_coverage test_coneatt_robust
-test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
-test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
-# the test bodies are written once for both twins (tests/reliability/coneatt_*_twin.inc)
-test_coneatt_coverage_CPPFLAGS := -I$(REL_DIR)
-test_coneatt_robust_CPPFLAGS   := -I$(REL_DIR)
+# (the extra library tests test_coneatt_coverage/_robust are registered by lib/coneatt/module.mk)
 
 # ---- fuzz harnesses: host (gcc) objects for the regression replay and the seed generator --------
 FUZZ_HARNESS_NAMES := gyro_fd gyro_classic command telemetry e2e gyro_bus fw_app coneatt \
@@ -48,13 +43,13 @@ FUZZ_HARNESS_SRCS  := $(addprefix $(FUZZ_SRC_DIR)/,fuzz_common.c fuzz_fake_can.c
                         fuzz_sim_args.c fuzz_seeds.c)
 # What the harnesses exercise: the protocol, the firmware loop, the host gyro HAL's decode path,
 # the library (both twins) and host_sim's flag parser. No real CAN port: fuzz_fake_can.c is one.
-FUZZ_UNDER_TEST_SRCS := firmware/protocol.c firmware/e2e_p05.c firmware/app.c \
+FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) firmware/app.c \
                         hal/linux/hal_gyro_bus.c $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) \
                         $(SIM_LIB_SRCS)
 FUZZ_HOST_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_HARNESS_SRCS))
 FUZZ_HOST_DEP_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_UNDER_TEST_SRCS))
 $(FUZZ_HOST_OBJS) $(HOSTDIR)/obj/$(FUZZ_SRC_DIR)/seedgen_main.o: \
-    HOST_CPPFLAGS += -I$(FUZZ_SRC_DIR) -Ihost_sim
+    HOST_CPPFLAGS += -I$(FUZZ_SRC_DIR)
 
 UNIT_TESTS += test_fuzz_regressions
 test_fuzz_regressions_SRC      := $(FUZZ_SRC_DIR)/test_fuzz_regressions.c
@@ -67,7 +62,7 @@ FUZZ_CC       ?= clang
 FUZZ_SAN      := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all \
                  -fno-omit-frame-pointer
 FUZZ_CFLAGS   := $(STD_FLAGS) $(WARN_FLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link -MMD -MP
-FUZZ_CPPFLAGS  = $(HOST_CPPFLAGS) -I$(FUZZ_SRC_DIR) -Ihost_sim
+FUZZ_CPPFLAGS  = $(LAYER_INC) $(HOST_CPPFLAGS) -I$(FUZZ_SRC_DIR)
 FUZZ_SECONDS  ?= 60
 FUZZ_JOBS     ?= 1
 FUZZ_SMOKE_SECONDS ?= 3
@@ -77,7 +72,9 @@ FUZZ_SEEDS    := $(FUZZ_BUILD)/seeds/.stamp
 FUZZ_BINS     := $(addprefix $(FUZZ_BUILD)/,$(FUZZ_HARNESS_NAMES))
 
 fz_obj = $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(1))
-FUZZ_BASE_OBJS := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_common.c firmware/protocol.c firmware/e2e_p05.c)
+# the same include set per layer as the gcc trees (mk/layers.mk)
+$(eval $(call LAYER_INC_template,$(FUZZ_BUILD)/obj,$$(INC_TOP)))
+FUZZ_BASE_OBJS := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_common.c $(CONEATT_CAN_SRCS))
 FUZZ_BUS_OBJS  := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fake_can.c hal/linux/hal_gyro_bus.c)
 FUZZ_LIB_F32   := $(call fz_obj,$(CONEATT_SRCS_F32))
 FUZZ_LIB_ALL   := $(call fz_obj,$(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64))

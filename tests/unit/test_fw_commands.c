@@ -271,8 +271,11 @@ void test_set_correction_while_running_is_continuous(void)
     {
         int64_t spin = 0;
         int64_t prec = 0;
-        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromConeatt(&refAtt.spin, &spin));
-        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromConeatt(&refAtt.precession, &prec));
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(refAtt.spin.revolutions, refAtt.spin.angle,
+                                                                refAtt.spin.angleLow, &spin));
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(refAtt.precession.revolutions,
+                                                                refAtt.precession.angle,
+                                                                refAtt.precession.angleLow, &prec));
         TEST_ASSERT_INT64_WITHIN(1000, spin, b.spin);
         TEST_ASSERT_INT64_WITHIN(1000, prec, b.precession);
     }

@@ -409,25 +409,25 @@ void test_rate_conversions(void)
 
 void test_angle_conversions(void)
 {
-    ConeattAngle_f32 a;
+    struct { int32_t revolutions; float angle; float angleLow; } a; /* ConeattAngle_f32's fields */
     int64_t v64 = 0;
     int32_t v32 = 0;
     float f = 0.0f;
     a.revolutions = 27000;
     a.angle = 0.5f;
     a.angleLow = 0.0f;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromConeatt(&a, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     /* 27000·2π·1e9 = 169,646,003,293,848.8 -> 169646003293848 (exact integer part), + 0.5e9 */
     TEST_ASSERT_EQUAL_INT64(169646003293848LL + 500000000LL, v64);
     a.revolutions = -1;
     a.angle = 0.0f;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromConeatt(&a, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     TEST_ASSERT_EQUAL_INT64(-6283185307LL, v64);
     a.revolutions = 1500000000;
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromConeatt(&a, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     a.revolutions = 0;
     a.angle = NAN;
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromConeatt(&a, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromRad(-1.5, &v64));
     TEST_ASSERT_EQUAL_INT64(-1500000000LL, v64);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromRad(1e10, &v64));

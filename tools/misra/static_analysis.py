@@ -6,14 +6,15 @@ tests/py/test_static_analysis.py (part of `make test`).
 usage: tools/misra/static_analysis.py [--json FILE] [--tool cppcheck|clang-tidy|all]
                                       [--jobs N] [--verbose]
 
-What is analysed: lib/coneatt, firmware/ and hal/ (every .c there must belong to a unit below,
+What is analysed: lib/coneatt, lib/coneatt_can, firmware/, hal/ and the host programs of
+host_sim/programs (every .c there must belong to a unit below,
 or it is reported as the finding `unanalysed-file`), one *unit* per program/configuration, with
 that program's defines, include paths and platform:
   lib-host     lib/coneatt, float32 + float64 twins (CONEATT_ENABLE_F64), LP64 host
   lib-m4f      lib/coneatt, float32 only, 32-bit target (ILP32), the Cortex-M4F build
-  fw-linux     firmware on hal/linux (build/host/coneatt-fw)
+  fw-linux     firmware on hal/linux (build/host/coneatt-fw: host_sim/programs/main_linux.c)
   fw-blank     firmware on hal/blank (build/host/coneatt-fw-blank and its M4F image)
-  frametool    firmware/frametool_main.c + the protocol (build/host/coneatt-frametool)
+  frametool    host_sim/programs/frametool_main.c + lib/coneatt_can (build/host/coneatt-frametool)
   fw-stm32g4   firmware on hal/stm32g4, ILP32, ARM defines (build/m4f/coneatt-fw.elf)
   mps2-an386   the QEMU board support hal/mps2_an386, ILP32
 cppcheck runs once per unit (its cross-file MISRA rules, e.g. 8.6/8.7, see the whole program);
@@ -45,9 +46,14 @@ SUPPRESSIONS = HERE / "suppressions.txt"
 TIDY_CONFIG = HERE / "clang-tidy.yaml"
 DEVIATIONS_DOC = REPO / "docs" / "MISRA.md"
 BUILD_DIR = REPO / "build" / "static"
-SCOPE = ("lib/coneatt", "firmware", "hal")
+SCOPE = ("lib/coneatt", "lib/coneatt_can", "firmware", "hal", "host_sim/programs")
 
-COMMON_INC = ["lib/coneatt/include", "hal/include", "firmware"]
+# the include sets of mk/layers.mk
+LIB_INC = ["lib/coneatt/include"]
+CAN_INC = ["lib/coneatt_can/include", "hal/include"]
+PORT_INC = ["hal/include", "lib/coneatt/include", "lib/coneatt_can/include"]
+COMMON_INC = PORT_INC + ["firmware"]
+HOST_PROG_INC = COMMON_INC + ["host_sim", "host_sim/programs"]
 ARM_DEFINES = ["__arm__", "__thumb__", "__thumb2__", "__ARM_ARCH_7EM__", "__ARM_ARCH=7",
                "__ARM_FP=4", "__ARMEL__", "__GNUC__=12"]
 ARM_NEWLIB = "/usr/lib/arm-none-eabi/include"
@@ -58,7 +64,8 @@ def glob(pattern):
 
 
 def units():
-    fw_core = ["firmware/app.c", "firmware/protocol.c", "firmware/e2e_p05.c"]
+    can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/e2e_p05.c"]
+    fw_core = ["firmware/app.c"] + can
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
@@ -68,15 +75,15 @@ def units():
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c"],
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
-         "files": ["firmware/main_linux.c", "firmware/status_text.c"] + fw_core +
-                  glob("hal/linux/*.c"),
-         "inc": COMMON_INC, "defs": ["CONEATT_ENABLE_F64"]},
+         "files": ["host_sim/programs/main_linux.c", "host_sim/programs/status_text.c"] +
+                  fw_core + glob("hal/linux/*.c"),
+         "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-blank", "target": "host",
          "files": ["firmware/main_blank.c"] + fw_core + glob("hal/blank/*.c"),
          "inc": COMMON_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "frametool", "target": "host",
-         "files": ["firmware/frametool_main.c", "firmware/protocol.c", "firmware/e2e_p05.c"],
-         "inc": COMMON_INC, "defs": ["CONEATT_ENABLE_F64"]},
+         "files": ["host_sim/programs/frametool_main.c"] + can,
+         "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-stm32g4", "target": "m4f",
          "files": glob("hal/stm32g4/*.c") + ["firmware/main_stm32g4.c"] + fw_core,
          "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},

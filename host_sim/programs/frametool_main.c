@@ -1,6 +1,7 @@
 /*
- * frametool_main.c — build/host/coneatt-frametool: encode/decode coneatt frames with the firmware's
- * protocol module, for cross-checks against tools/coneatt.dbc (tests/py/test_dbc_roundtrip.py).
+ * frametool_main.c — build/host/coneatt-frametool: encode/decode coneatt frames with the frame
+ * codec of lib/coneatt_can, for cross-checks against tools/coneatt.dbc
+ * (tests/py/test_dbc_roundtrip.py).
  *
  * Reads commands from stdin, one per line, writes one answer line per command:
  *   encode KIND COUNTER NAME=VALUE ...   ->  ok ID LENGTH FD HEXDATA      |  err STATUS
@@ -120,19 +121,10 @@ static int64_t GetField(const Field *f)
     }
 }
 
-/* ---- payload storage and field tables per kind --------------------------------------------- */
-typedef struct {
-    ProtocolCommand command;
-    ProtocolGyroBlock gyro;
-    ProtocolGyroAxis axis;
-    ProtocolAttitude attitude;
-    ProtocolStatusFrame status;
-    ProtocolTruth truth;
-    ProtocolEndOfRun endOfRun;
-} Payloads;
+/* ---- field tables per kind (over the payload union of protocol.h) -------------------------- */
 
 /* Command fields depend on the code: all are registered; decode prints only the code's own. */
-static void BuildTable(ProtocolFrameKind kind, Payloads *p, FieldTable *t, uint8_t commandCode)
+static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t, uint8_t commandCode)
 {
     char name[40];
     uint32_t i;
@@ -162,36 +154,36 @@ static void BuildTable(ProtocolFrameKind kind, Payloads *p, FieldTable *t, uint8
         }
         break;
     case PROTOCOL_FRAME_GYRO_FD:
-        AddField(t, "FirstSequence", F_U32, &p->gyro.firstSequence, 0u);
-        AddField(t, "SampleCount", F_U8, &p->gyro.count, 0u);
+        AddField(t, "FirstSequence", F_U32, &p->gyroFd.firstSequence, 0u);
+        AddField(t, "SampleCount", F_U8, &p->gyroFd.count, 0u);
         for (i = 0u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
             (void)snprintf(name, sizeof(name), "Sat%" PRIu32, i);
-            AddField(t, name, F_BIT, &p->gyro.flags[i], PROTOCOL_GYRO_SAT_X);
+            AddField(t, name, F_BIT, &p->gyroFd.flags[i], PROTOCOL_GYRO_SAT_X);
             t->fields[t->count - 1u].type = F_U8;  /* 3-bit mask: whole low bits */
             (void)snprintf(name, sizeof(name), "Fault%" PRIu32, i);
-            AddField(t, name, F_BIT, &p->gyro.flags[i], PROTOCOL_GYRO_FAULT);
+            AddField(t, name, F_BIT, &p->gyroFd.flags[i], PROTOCOL_GYRO_FAULT);
             (void)snprintf(name, sizeof(name), "RateX%" PRIu32, i);
-            AddField(t, name, F_S32, &p->gyro.rate[i][0], 0u);
+            AddField(t, name, F_S32, &p->gyroFd.rate[i][0], 0u);
             (void)snprintf(name, sizeof(name), "RateY%" PRIu32, i);
-            AddField(t, name, F_S32, &p->gyro.rate[i][1], 0u);
+            AddField(t, name, F_S32, &p->gyroFd.rate[i][1], 0u);
             (void)snprintf(name, sizeof(name), "RateZ%" PRIu32, i);
-            AddField(t, name, F_S32, &p->gyro.rate[i][2], 0u);
+            AddField(t, name, F_S32, &p->gyroFd.rate[i][2], 0u);
         }
         break;
     case PROTOCOL_FRAME_GYRO_CLASSIC:
-        AddField(t, "SequenceLow", F_U8, &p->axis.sequenceLow, 0u);
-        AddField(t, "Axis", F_U8, &p->axis.axis, 0u);
-        AddField(t, "Saturated", F_BIT, &p->axis.flags, PROTOCOL_GYRO_SAT_X);
-        AddField(t, "Fault", F_BIT, &p->axis.flags, PROTOCOL_GYRO_FAULT);
+        AddField(t, "SequenceLow", F_U8, &p->gyroClassic.sequenceLow, 0u);
+        AddField(t, "Axis", F_U8, &p->gyroClassic.axis, 0u);
+        AddField(t, "Saturated", F_BIT, &p->gyroClassic.flags, PROTOCOL_GYRO_SAT_X);
+        AddField(t, "Fault", F_BIT, &p->gyroClassic.flags, PROTOCOL_GYRO_FAULT);
         /* the rate signal's name depends on the axis (multiplexed) */
         if ((commandCode == 0u) || (commandCode == 1u)) {
-            AddField(t, "RateX", F_S32, &p->axis.rate, 0u);
+            AddField(t, "RateX", F_S32, &p->gyroClassic.rate, 0u);
         }
         if ((commandCode == 0u) || (commandCode == 2u)) {
-            AddField(t, "RateY", F_S32, &p->axis.rate, 0u);
+            AddField(t, "RateY", F_S32, &p->gyroClassic.rate, 0u);
         }
         if ((commandCode == 0u) || (commandCode == 3u)) {
-            AddField(t, "RateZ", F_S32, &p->axis.rate, 0u);
+            AddField(t, "RateZ", F_S32, &p->gyroClassic.rate, 0u);
         }
         break;
     case PROTOCOL_FRAME_ATTITUDE:
@@ -305,7 +297,7 @@ static void DoEncode(char **tok, uint32_t ntok)
 {
     ProtocolFrameKind kind;
     ProtocolTxState tx;
-    Payloads p;
+    ProtocolPayload p;
     FieldTable table;
     HalCanFrame frame;
     ProtocolStatus status;
@@ -354,15 +346,7 @@ static void DoEncode(char **tok, uint32_t ntok)
         return;
     }
     tx.counters[kind].counter = (uint8_t)counter;
-    switch (kind) {
-    case PROTOCOL_FRAME_COMMAND: status = ProtocolEncodeCommand(&tx, &p.command, &frame); break;
-    case PROTOCOL_FRAME_GYRO_FD: status = ProtocolEncodeGyroFd(&tx, &p.gyro, &frame); break;
-    case PROTOCOL_FRAME_GYRO_CLASSIC: status = ProtocolEncodeGyroClassic(&tx, &p.axis, &frame); break;
-    case PROTOCOL_FRAME_ATTITUDE: status = ProtocolEncodeAttitude(&tx, &p.attitude, &frame); break;
-    case PROTOCOL_FRAME_STATUS: status = ProtocolEncodeStatus(&tx, &p.status, &frame); break;
-    case PROTOCOL_FRAME_TRUTH: status = ProtocolEncodeTruth(&tx, &p.truth, &frame); break;
-    default: status = ProtocolEncodeEndOfRun(&tx, &p.endOfRun, &frame); break;
-    }
+    status = ProtocolEncode(&tx, kind, &p, &frame);
     if (status != PROTOCOL_OK) {
         printf("err %s\n", StatusName(status));
         return;
@@ -383,9 +367,10 @@ static void DoDecode(char **tok, uint32_t ntok)
     HalCanFrame frame;
     ProtocolRxState rx;
     ProtocolFrameKind kind;
-    ProtocolCounterCheck verdict = E2E_P05_CHECK_ERROR;
+    ProtocolCounterCheck verdict;
     ProtocolStatus status;
-    Payloads p;
+    ProtocolMessage message;
+    ProtocolPayload p;
     FieldTable table;
     size_t hexLen;
     uint32_t i;
@@ -417,30 +402,19 @@ static void DoDecode(char **tok, uint32_t ntok)
         printf("err INTERNAL\n");
         return;
     }
-    status = ProtocolIdentify(&frame, &kind);
+    (void)memset(&message, 0, sizeof(message));
+    status = ProtocolDecode(&rx, &frame, PROTOCOL_KINDS_ALL, &message);
     if (status != PROTOCOL_OK) {
         printf("err %s\n", StatusName(status));
         return;
     }
-    (void)memset(&p, 0, sizeof(p));
-    switch (kind) {
-    case PROTOCOL_FRAME_COMMAND:
-        status = ProtocolDecodeCommand(&rx, &frame, &p.command, &verdict);
+    kind = message.kind;
+    verdict = message.counter;
+    p = message.payload;
+    if (kind == PROTOCOL_FRAME_COMMAND) {
         selector = p.command.code;
-        break;
-    case PROTOCOL_FRAME_GYRO_FD: status = ProtocolDecodeGyroFd(&rx, &frame, &p.gyro, &verdict); break;
-    case PROTOCOL_FRAME_GYRO_CLASSIC:
-        status = ProtocolDecodeGyroClassic(&rx, &frame, &p.axis, &verdict);
-        selector = (uint8_t)(p.axis.axis + 1u);
-        break;
-    case PROTOCOL_FRAME_ATTITUDE: status = ProtocolDecodeAttitude(&rx, &frame, &p.attitude, &verdict); break;
-    case PROTOCOL_FRAME_STATUS: status = ProtocolDecodeStatus(&rx, &frame, &p.status, &verdict); break;
-    case PROTOCOL_FRAME_TRUTH: status = ProtocolDecodeTruth(&rx, &frame, &p.truth, &verdict); break;
-    default: status = ProtocolDecodeEndOfRun(&rx, &frame, &p.endOfRun, &verdict); break;
-    }
-    if (status != PROTOCOL_OK) {
-        printf("err %s\n", StatusName(status));
-        return;
+    } else if (kind == PROTOCOL_FRAME_GYRO_CLASSIC) {
+        selector = (uint8_t)(p.gyroClassic.axis + 1u);
     }
     BuildTable(kind, &p, &table, selector);
     printf("ok %s %s Counter=%u", kindNames[kind], verdictNames[verdict], (unsigned)frame.data[2]);

@@ -1,5 +1,5 @@
 /*
- * protocol.c — coneatt CAN frame layouts, see protocol.h and tools/coneatt.dbc.
+ * protocol.c — coneatt CAN frame layouts, see protocol.h and lib/coneatt_can/coneatt.dbc.
  *
  * Bit positions below are DBC start bits (little endian, LSB first): bit n = bit n%8 of byte n/8.
  */
@@ -828,6 +828,52 @@ ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *fr
     return PROTOCOL_OK;
 }
 
+/* ---- by kind: the one place that maps a frame kind to its encoder ---------------------------- */
+/* (the decoders' map is ProtocolDecodeKind in protocol.h, inline so that an image links only the
+ * decoders of the kinds it accepts) */
+ProtocolStatus ProtocolDecodeAs(ProtocolRxState *rx, const HalCanFrame *frame,
+                                ProtocolFrameKind kind, ProtocolPayload *payload,
+                                ProtocolCounterCheck *counter)
+{
+    return ProtocolDecodeKind(rx, frame, kind, PROTOCOL_KINDS_ALL, payload, counter);
+}
+
+ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
+                              const ProtocolPayload *payload, HalCanFrame *frame)
+{
+    ProtocolStatus status;
+    if (payload == NULL) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    switch (kind) {
+    case PROTOCOL_FRAME_COMMAND:
+        status = ProtocolEncodeCommand(tx, &payload->command, frame);
+        break;
+    case PROTOCOL_FRAME_GYRO_FD:
+        status = ProtocolEncodeGyroFd(tx, &payload->gyroFd, frame);
+        break;
+    case PROTOCOL_FRAME_GYRO_CLASSIC:
+        status = ProtocolEncodeGyroClassic(tx, &payload->gyroClassic, frame);
+        break;
+    case PROTOCOL_FRAME_ATTITUDE:
+        status = ProtocolEncodeAttitude(tx, &payload->attitude, frame);
+        break;
+    case PROTOCOL_FRAME_STATUS:
+        status = ProtocolEncodeStatus(tx, &payload->status, frame);
+        break;
+    case PROTOCOL_FRAME_TRUTH:
+        status = ProtocolEncodeTruth(tx, &payload->truth, frame);
+        break;
+    case PROTOCOL_FRAME_END_OF_RUN:
+        status = ProtocolEncodeEndOfRun(tx, &payload->endOfRun, frame);
+        break;
+    default:
+        status = PROTOCOL_ERR_RANGE;
+        break;
+    }
+    return status;
+}
+
 /* ---- GyroClassic reassembly ------------------------------------------------------------ */
 ProtocolStatus ProtocolClassicAssemblerInit(ProtocolClassicAssembler *assembler)
 {
@@ -947,25 +993,32 @@ ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps)
 #define TWO_PI_NRAD_FRAC  179586477LL    /* fractional part of 2π·1e9, times 1e9 */
 #define MAX_REVOLUTIONS   1400000000L    /* |revolutions| for which 2π·rev·1e9 fits an int64 */
 
-ProtocolStatus ProtocolAngle64FromConeatt(const ConeattAngle_f32 *angle, int64_t *value)
+ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float angleLow,
+                                        int64_t *value)
 {
-    int64_t revolutions;
+    int64_t revs;
     double wrapped;
-    if ((angle == NULL) || (value == NULL)) {
+    if (value == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    if ((angle->revolutions > MAX_REVOLUTIONS) || (angle->revolutions < -MAX_REVOLUTIONS) ||
-        !isfinite(angle->angle) || !isfinite(angle->angleLow)) {
+    if ((revolutions > MAX_REVOLUTIONS) || (revolutions < -MAX_REVOLUTIONS) ||
+        !isfinite(angle) || !isfinite(angleLow)) {
         return PROTOCOL_ERR_RANGE;
     }
-    wrapped = ((double)angle->angle + (double)angle->angleLow) * 1e9;
+    wrapped = ((double)angle + (double)angleLow) * 1e9;
     if ((wrapped > 1e12) || (wrapped < -1e12)) {
         return PROTOCOL_ERR_RANGE;     /* not a wrapped angle */
     }
-    revolutions = (int64_t)angle->revolutions;
-    *value = revolutions * TWO_PI_NRAD_INT + (revolutions * TWO_PI_NRAD_FRAC) / 1000000000LL +
+    revs = (int64_t)revolutions;
+    *value = revs * TWO_PI_NRAD_INT + (revs * TWO_PI_NRAD_FRAC) / 1000000000LL +
              (int64_t)llround(wrapped);
     return PROTOCOL_OK;
+}
+
+uint8_t ProtocolGyroSatFlag(uint32_t axis)
+{
+    static const uint8_t sat[3] = { PROTOCOL_GYRO_SAT_X, PROTOCOL_GYRO_SAT_Y, PROTOCOL_GYRO_SAT_Z };
+    return (axis < 3u) ? sat[axis] : 0u;
 }
 
 ProtocolStatus ProtocolAngle64FromRad(double rad, int64_t *value)

@@ -1,13 +1,15 @@
 /*
  * protocol.h — every coneatt CAN frame: identifiers, layouts, encode and decode.
  *
- * All frame layouts live here and in tools/coneatt.dbc, which must agree (tests/py/test_dbc*.py
+ * Part of lib/coneatt_can (the frame codec, E2E Profile 5 and lib/coneatt_can/coneatt.dbc; tools/
+ * coneatt.dbc is a link to it). It depends on hal/include/hal_can.h (the frame type) only.
+ * All frame layouts live here and in the DBC, which must agree (tests/py/test_dbc*.py
  * checks both directions with cantools).
  *
  * Conventions
  *   - 11-bit identifiers. Signals little endian ("Intel"); bit n of a frame is bit (n % 8) of byte
  *     n / 8, as in a DBC "@1" signal whose start bit is its least significant bit.
- *   - Every frame is protected with AUTOSAR E2E Profile 5 at offset 0 (firmware/e2e_p05.h):
+ *   - Every frame is protected with AUTOSAR E2E Profile 5 at offset 0 (e2e_p05.h):
  *     bytes 0..1 CRC-16/CCITT-FALSE (low byte first), byte 2 alive counter, Data ID (not sent)
  *     = 0xC000 | CAN identifier.
  *   - Every frame has a fixed length; a frame of another length is rejected before its CRC is
@@ -30,9 +32,9 @@
 #define PROTOCOL_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
-#include "coneatt.h"
 #include "e2e_p05.h"
 #include "hal_can.h"
 
@@ -63,7 +65,10 @@
 #define PROTOCOL_ANGLE64_RAD_PER_LSB 1e-9          /* rad */
 #define PROTOCOL_ANGLE32_RAD_PER_LSB 1e-8          /* rad */
 
-/* Flag bits in a gyro sample's flags (GyroFd: Sat_i + Fault_i; GyroClassic: Saturated, Fault). */
+/* Flag bits in a gyro sample's flags (GyroFd: Sat_i + Fault_i; GyroClassic: Saturated, Fault).
+ * Bit a (a = 0, 1, 2) is axis a saturated. Ports that map them onto hal_gyro.h's
+ * HAL_GYRO_AXIS_* masks do so axis by axis through ProtocolGyroSatFlag(axis),
+ * not by the values happening to coincide. */
 #define PROTOCOL_GYRO_SAT_X        0x01u
 #define PROTOCOL_GYRO_SAT_Y        0x02u
 #define PROTOCOL_GYRO_SAT_Z        0x04u
@@ -120,7 +125,7 @@ typedef struct {
 } ProtocolGyroAxis;
 
 typedef struct {
-    uint8_t correctionMode;            /* ConeattCorrection */
+    uint8_t correctionMode;            /* coneatt.h's ConeattCorrection: 0 none, 1 paper */
     uint32_t sampleIndex;              /* sample index (since reset) the attitude belongs to */
     int64_t precession;                /* δ1, total (1e-9 rad) */
     int32_t nutation;                  /* δ2 (1e-8 rad) */
@@ -211,6 +216,28 @@ typedef struct {
     uint32_t samplesSent;              /* gyro samples sent (= last sequence + 1) */
 } ProtocolEndOfRun;
 
+/* Every payload, one per frame kind (the member named after the kind). */
+typedef union {
+    ProtocolCommand command;           /* PROTOCOL_FRAME_COMMAND */
+    ProtocolGyroBlock gyroFd;          /* PROTOCOL_FRAME_GYRO_FD */
+    ProtocolGyroAxis gyroClassic;      /* PROTOCOL_FRAME_GYRO_CLASSIC */
+    ProtocolAttitude attitude;         /* PROTOCOL_FRAME_ATTITUDE */
+    ProtocolStatusFrame status;        /* PROTOCOL_FRAME_STATUS */
+    ProtocolTruth truth;               /* PROTOCOL_FRAME_TRUTH */
+    ProtocolEndOfRun endOfRun;         /* PROTOCOL_FRAME_END_OF_RUN */
+} ProtocolPayload;
+
+/* A decoded frame: its kind, the E2E counter verdict and the payload of that kind. */
+typedef struct {
+    ProtocolFrameKind kind;            /* PROTOCOL_FRAME_KIND_COUNT: identifier not a coneatt one */
+    E2eP05CheckStatus counter;         /* INITIAL/OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE */
+    ProtocolPayload payload;
+} ProtocolMessage;
+
+/* Set of frame kinds for ProtocolDecode. */
+#define PROTOCOL_KIND_BIT(kind)    (1u << (uint32_t)(kind))
+#define PROTOCOL_KINDS_ALL         ((1u << (uint32_t)PROTOCOL_FRAME_KIND_COUNT) - 1u)
+
 /* ---- E2E state ------------------------------------------------------------------------- */
 typedef struct {
     E2eP05ProtectState counters[PROTOCOL_FRAME_KIND_COUNT];
@@ -252,6 +279,16 @@ ProtocolStatus ProtocolEncodeCommand(ProtocolTxState *tx, const ProtocolCommand 
 ProtocolStatus ProtocolEncodeEndOfRun(ProtocolTxState *tx, const ProtocolEndOfRun *endOfRun,
                                       HalCanFrame *frame);
 
+/* Decodes *frame as the frame kind `kind` (the decoder of that kind below, by kind; a frame of
+ * another kind gives that decoder's PROTOCOL_ERR_WRONG_KIND). */
+ProtocolStatus ProtocolDecodeAs(ProtocolRxState *rx, const HalCanFrame *frame,
+                                ProtocolFrameKind kind, ProtocolPayload *payload,
+                                ProtocolCounterCheck *counter);
+
+/* Encodes the payload of kind `kind` (the encoder of that kind below, by kind). */
+ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
+                              const ProtocolPayload *payload, HalCanFrame *frame);
+
 /* Decoders: check id, length, FD flag, CRC, then the fields; on PROTOCOL_OK the payload and the
  * counter verdict are written and the receive counter advanced. On an error nothing is written
  * and the counter state is unchanged. */
@@ -269,6 +306,84 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
                                      ProtocolCommand *command, ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *frame,
                                       ProtocolEndOfRun *endOfRun, ProtocolCounterCheck *counter);
+
+/* ---- decode by kind ------------------------------------------------------------------------ */
+
+/* The decoder of `kind` if it is in the set `accept`, else PROTOCOL_ERR_WRONG_KIND (nothing
+ * decoded). Inline: with a constant `accept` (ProtocolDecode in an image) the compiler drops the
+ * other kinds' calls, so the image does not link decoders it never uses. */
+static inline ProtocolStatus ProtocolDecodeKind(ProtocolRxState *rx, const HalCanFrame *frame,
+                                                ProtocolFrameKind kind, uint32_t accept,
+                                                ProtocolPayload *payload,
+                                                ProtocolCounterCheck *counter)
+{
+    ProtocolStatus status = PROTOCOL_ERR_WRONG_KIND;
+    if (payload == NULL) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    if (kind >= PROTOCOL_FRAME_KIND_COUNT) {
+        return PROTOCOL_ERR_WRONG_KIND;
+    }
+    switch (kind) {
+    case PROTOCOL_FRAME_COMMAND:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND)) != 0u) {
+            status = ProtocolDecodeCommand(rx, frame, &payload->command, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_GYRO_FD:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_FD)) != 0u) {
+            status = ProtocolDecodeGyroFd(rx, frame, &payload->gyroFd, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_GYRO_CLASSIC:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC)) != 0u) {
+            status = ProtocolDecodeGyroClassic(rx, frame, &payload->gyroClassic, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_ATTITUDE:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_ATTITUDE)) != 0u) {
+            status = ProtocolDecodeAttitude(rx, frame, &payload->attitude, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_STATUS:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_STATUS)) != 0u) {
+            status = ProtocolDecodeStatus(rx, frame, &payload->status, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_TRUTH:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_TRUTH)) != 0u) {
+            status = ProtocolDecodeTruth(rx, frame, &payload->truth, counter);
+        }
+        break;
+    default:                           /* PROTOCOL_FRAME_END_OF_RUN */
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN)) != 0u) {
+            status = ProtocolDecodeEndOfRun(rx, frame, &payload->endOfRun, counter);
+        }
+        break;
+    }
+    return status;
+}
+
+/* Identifies *frame and decodes it as its kind: message->kind is written as soon as the
+ * identifier is known (PROTOCOL_FRAME_KIND_COUNT and PROTOCOL_ERR_UNKNOWN_ID for a foreign one).
+ * A kind outside the set `accept` (PROTOCOL_KIND_BIT(...) | ..., or PROTOCOL_KINDS_ALL) is not
+ * decoded: PROTOCOL_ERR_WRONG_KIND, counter state untouched. Otherwise the result of that kind's
+ * decoder, which writes message->counter and message->payload only on PROTOCOL_OK. */
+static inline ProtocolStatus ProtocolDecode(ProtocolRxState *rx, const HalCanFrame *frame,
+                                            uint32_t accept, ProtocolMessage *message)
+{
+    ProtocolFrameKind kind = PROTOCOL_FRAME_KIND_COUNT;
+    ProtocolStatus status;
+    if ((rx == NULL) || (frame == NULL) || (message == NULL)) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    status = ProtocolIdentify(frame, &kind);
+    message->kind = (status == PROTOCOL_OK) ? kind : PROTOCOL_FRAME_KIND_COUNT;
+    if (status != PROTOCOL_OK) {
+        return status;
+    }
+    return ProtocolDecodeKind(rx, frame, kind, accept, &message->payload, &message->counter);
+}
 
 /* ---- GyroClassic reassembly: three axis frames -> one sample ------------------------------ */
 typedef struct {
@@ -300,9 +415,13 @@ ProtocolStatus ProtocolRateCountsFromRadps(double radps, int32_t *counts);
 /* 0.001 °/s counts -> rad/s. */
 ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps);
 
-/* Total angle of the library (revolutions + wrapped part) -> 1e-9 rad, exact integer arithmetic
- * for the revolutions. */
-ProtocolStatus ProtocolAngle64FromConeatt(const ConeattAngle_f32 *angle, int64_t *value);
+/* Total angle 2π·revolutions + angle + angleLow (coneatt.h's ConeattAngle_f32 fields) -> 1e-9 rad,
+ * exact integer arithmetic for the revolutions. */
+ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float angleLow,
+                                        int64_t *value);
+
+/* Saturation flag bit (PROTOCOL_GYRO_SAT_*) of axis 0..2; 0 for any other axis. */
+uint8_t ProtocolGyroSatFlag(uint32_t axis);
 /* rad -> 1e-9 rad (|rad| <= 9.2e9) / 1e-8 rad (|rad| <= 21.47), rounded; RANGE otherwise. */
 ProtocolStatus ProtocolAngle64FromRad(double rad, int64_t *value);
 ProtocolStatus ProtocolAngle32FromRad(double rad, int32_t *value);
