@@ -25,12 +25,12 @@
 #define RING_CAPACITY          8u      /* > PROTOCOL_GYRO_FD_MAX_SAMPLES */
 #define FRAMES_PER_READ        16u     /* frames examined per HalGyroRead at most */
 
-/* hal_gyro.h's saturation mask of axis a (0 = x, 1 = y, 2 = z): the frame's flag of that axis is
- * ProtocolGyroSatFlag(a). The two bit layouts are mapped here axis by axis, not assumed equal. */
-static const uint8_t halAxisMask[3] = { HAL_GYRO_AXIS_X, HAL_GYRO_AXIS_Y, HAL_GYRO_AXIS_Z };
-
+/* hal_gyro.h's saturation mask from a frame's sample flags: axis a (0 = x, 1 = y, 2 = z) is
+ * ProtocolGyroSatFlag(a) in the frame and halAxisMask[a] in the HAL. The two bit layouts are mapped
+ * axis by axis, not assumed equal. */
 static uint8_t SaturatedMaskFromFlags(uint8_t flags)
 {
+    static const uint8_t halAxisMask[3] = { HAL_GYRO_AXIS_X, HAL_GYRO_AXIS_Y, HAL_GYRO_AXIS_Z };
     uint8_t mask = 0u;
     uint32_t a;
     for (a = 0u; a < 3u; ++a) {

@@ -415,6 +415,8 @@ static void DoDecode(char **tok, uint32_t ntok)
         selector = p.command.code;
     } else if (kind == PROTOCOL_FRAME_GYRO_CLASSIC) {
         selector = (uint8_t)(p.gyroClassic.axis + 1u);
+    } else {
+        /* the other kinds have no multiplexer */
     }
     BuildTable(kind, &p, &table, selector);
     printf("ok %s %s Counter=%u", kindNames[kind], verdictNames[verdict], (unsigned)frame.data[2]);

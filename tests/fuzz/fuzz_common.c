@@ -53,7 +53,7 @@ uint32_t FuzzReadU32(FuzzReader *r)
     return lo | (hi << 16);
 }
 
-float FuzzReadF32(FuzzReader *r)
+float FuzzRead_f32(FuzzReader *r)
 {
     const uint32_t bits = FuzzReadU32(r);
     float f;
@@ -61,7 +61,7 @@ float FuzzReadF32(FuzzReader *r)
     return f;
 }
 
-double FuzzReadF64(FuzzReader *r)
+double FuzzRead_f64(FuzzReader *r)
 {
     const uint64_t lo = FuzzReadU32(r);
     const uint64_t hi = FuzzReadU32(r);

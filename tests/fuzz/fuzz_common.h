@@ -70,8 +70,8 @@ bool FuzzReaderDone(const FuzzReader *r);
 uint8_t FuzzReadU8(FuzzReader *r);
 uint16_t FuzzReadU16(FuzzReader *r);   /* little endian */
 uint32_t FuzzReadU32(FuzzReader *r);   /* little endian */
-float FuzzReadF32(FuzzReader *r);      /* raw IEEE-754 bits, little endian: NaN, Inf included */
-double FuzzReadF64(FuzzReader *r);
+float FuzzRead_f32(FuzzReader *r);      /* raw IEEE-754 bits, little endian: NaN, Inf included */
+double FuzzRead_f64(FuzzReader *r);
 
 /* Reads one frame record (see above) into *frame; *ctl gets the control byte. False when the
  * input was already exhausted (nothing read). */

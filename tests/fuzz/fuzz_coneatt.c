@@ -24,25 +24,13 @@
 #include "fuzz_common.h"
 #include "fuzz_harnesses.h"
 
-#define FZ_REAL float
-#define FZ_NAME(name) name##_f32
-#define FZ_READ FuzzReadF32
-#define FZ_FABS fabsf
+#define CA_TWIN 32
+#include "coneatt_twin.h"
 #include "fuzz_coneatt_impl.inc"
-#undef FZ_REAL
-#undef FZ_NAME
-#undef FZ_READ
-#undef FZ_FABS
-
-#define FZ_REAL double
-#define FZ_NAME(name) name##_f64
-#define FZ_READ FuzzReadF64
-#define FZ_FABS fabs
+#undef CA_TWIN
+#define CA_TWIN 64
+#include "coneatt_twin.h"
 #include "fuzz_coneatt_impl.inc"
-#undef FZ_REAL
-#undef FZ_NAME
-#undef FZ_READ
-#undef FZ_FABS
 
 int FuzzOne_coneatt(const uint8_t *data, size_t size)
 {

@@ -1,136 +1,136 @@
 /*
  * fuzz_coneatt_impl.inc — the body of the `coneatt` harness for one precision twin; included by
- * fuzz_coneatt.c with FZ_REAL (float/double), FZ_NAME(x) (x##_f32/_f64), FZ_READ (reader of one
- * real) and FZ_FABS defined. See fuzz_coneatt.c for the input format and the contracts checked.
+ * fuzz_coneatt.c once per twin, in the twin vocabulary of coneatt_twin.h (CA_REAL, CA_NAME(x),
+ * CA_FABS; CA_NAME(FuzzRead) reads one real). See fuzz_coneatt.c for the input format and the contracts checked.
  */
 
-static void FZ_NAME(CheckAttitude)(const FZ_NAME(ConeattState) *st)
+static void CA_NAME(CheckAttitude)(const CA_NAME(ConeattState) *st)
 {
-    FZ_NAME(ConeattAttitude) att;
-    FZ_NAME(ConeattAngle) corr;
+    CA_NAME(ConeattAttitude) att;
+    CA_NAME(ConeattAngle) corr;
     uint32_t skips = 0u;
-    FUZZ_CHECK(FZ_NAME(ConeattGetAttitude)(st, &att) == CONEATT_OK);
+    FUZZ_CHECK(CA_NAME(ConeattGetAttitude)(st, &att) == CONEATT_OK);
     /* no NaN (or infinity) ever comes out */
     FUZZ_CHECK(isfinite(att.nutation) && isfinite(att.precession.angle) &&
                isfinite(att.precession.angleLow) && isfinite(att.spin.angle) &&
                isfinite(att.spin.angleLow));
     /* the wrapped part stays near [-pi, pi) (TwoSum rounding may leave it one ulp outside) */
-    FUZZ_CHECK((FZ_FABS(att.precession.angle) <= (FZ_REAL)3.2) &&
-               (FZ_FABS(att.spin.angle) <= (FZ_REAL)3.2));
+    FUZZ_CHECK((CA_FABS(att.precession.angle) <= (CA_REAL)3.2) &&
+               (CA_FABS(att.spin.angle) <= (CA_REAL)3.2));
     FUZZ_CHECK(att.sampleIndex == st->sampleIndex);
-    FUZZ_CHECK(FZ_NAME(ConeattGetRollCorrection)(st, &corr, &skips) == CONEATT_OK);
+    FUZZ_CHECK(CA_NAME(ConeattGetRollCorrection)(st, &corr, &skips) == CONEATT_OK);
     FUZZ_CHECK(isfinite(corr.angle) && isfinite(corr.angleLow));
-    FUZZ_CHECK(FZ_FABS(corr.angle) <= (FZ_REAL)3.2);
+    FUZZ_CHECK(CA_FABS(corr.angle) <= (CA_REAL)3.2);
 }
 
-static bool FZ_NAME(Finite3)(const FZ_NAME(ConeattVector3) *v)
+static bool CA_NAME(Finite3)(const CA_NAME(ConeattVector3) *v)
 {
     return isfinite(v->x) && isfinite(v->y) && isfinite(v->z);
 }
 
-static void FZ_NAME(PureFunctions)(FuzzReader *r)
+static void CA_NAME(PureFunctions)(FuzzReader *r)
 {
-    FZ_NAME(ConeattCone) angles;
-    FZ_NAME(ConeattCone) rates;
-    FZ_NAME(ConeattCone) out;
-    FZ_NAME(ConeattCone) outBefore;
-    FZ_NAME(ConeattVector3) body;
-    FZ_REAL limit;
+    CA_NAME(ConeattCone) angles;
+    CA_NAME(ConeattCone) rates;
+    CA_NAME(ConeattCone) out;
+    CA_NAME(ConeattCone) outBefore;
+    CA_NAME(ConeattVector3) body;
+    CA_REAL limit;
     ConeattStatus s;
-    angles.precession = FZ_READ(r);
-    angles.nutation = FZ_READ(r);
-    angles.spin = FZ_READ(r);
-    rates.precession = FZ_READ(r);
-    rates.nutation = FZ_READ(r);
-    rates.spin = FZ_READ(r);
-    limit = FZ_READ(r);
-    FUZZ_CHECK(FZ_NAME(ConeattBodyRatesFromCone)(&angles, &rates, &body) == CONEATT_OK);
+    angles.precession = CA_NAME(FuzzRead)(r);
+    angles.nutation = CA_NAME(FuzzRead)(r);
+    angles.spin = CA_NAME(FuzzRead)(r);
+    rates.precession = CA_NAME(FuzzRead)(r);
+    rates.nutation = CA_NAME(FuzzRead)(r);
+    rates.spin = CA_NAME(FuzzRead)(r);
+    limit = CA_NAME(FuzzRead)(r);
+    FUZZ_CHECK(CA_NAME(ConeattBodyRatesFromCone)(&angles, &rates, &body) == CONEATT_OK);
     (void)memset(&out, 0x5A, sizeof(out));
     outBefore = out;
-    s = FZ_NAME(ConeattConeRatesFromBody)(&angles, &body, limit, &out);
+    s = CA_NAME(ConeattConeRatesFromBody)(&angles, &body, limit, &out);
     FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_SINGULAR_NUTATION));
     if (s != CONEATT_OK) {
         FUZZ_CHECK(memcmp(&out, &outBefore, sizeof(out)) == 0);
     }
-    FUZZ_CHECK(FZ_NAME(ConeattBodyRatesFromCone)(NULL, &rates, &body) == CONEATT_ERR_NULL_POINTER);
-    FUZZ_CHECK(FZ_NAME(ConeattConeRatesFromBody)(&angles, NULL, limit, &out) ==
+    FUZZ_CHECK(CA_NAME(ConeattBodyRatesFromCone)(NULL, &rates, &body) == CONEATT_ERR_NULL_POINTER);
+    FUZZ_CHECK(CA_NAME(ConeattConeRatesFromBody)(&angles, NULL, limit, &out) ==
                CONEATT_ERR_NULL_POINTER);
-    FUZZ_CHECK(FZ_NAME(ConeattAngleToDouble)(NULL) == 0.0);
+    FUZZ_CHECK(CA_NAME(ConeattAngleToDouble)(NULL) == 0.0);
 }
 
-static void FZ_NAME(Run)(FuzzReader *r)
+static void CA_NAME(Run)(FuzzReader *r)
 {
-    static FZ_NAME(ConeattState) st;
-    FZ_NAME(ConeattState) before;
-    FZ_NAME(ConeattSettings) cfg = FZ_NAME(coneattSettingsDefault);
-    FZ_NAME(ConeattVector3) last = {(FZ_REAL)0.0, (FZ_REAL)0.0, (FZ_REAL)0.0};
+    static CA_NAME(ConeattState) st;
+    CA_NAME(ConeattState) before;
+    CA_NAME(ConeattSettings) cfg = CA_NAME(coneattSettingsDefault);
+    CA_NAME(ConeattVector3) last = {(CA_REAL)0.0, (CA_REAL)0.0, (CA_REAL)0.0};
     const uint8_t fields = FuzzReadU8(r);
     ConeattStatus s;
     uint32_t n;
     bool initialised;
 
-    if ((fields & 0x01u) != 0u) { cfg.sampleRateHz = FZ_READ(r); }
+    if ((fields & 0x01u) != 0u) { cfg.sampleRateHz = CA_NAME(FuzzRead)(r); }
     if ((fields & 0x02u) != 0u) {
-        cfg.initial.precession = FZ_READ(r);
-        cfg.initial.nutation = FZ_READ(r);
-        cfg.initial.spin = FZ_READ(r);
+        cfg.initial.precession = CA_NAME(FuzzRead)(r);
+        cfg.initial.nutation = CA_NAME(FuzzRead)(r);
+        cfg.initial.spin = CA_NAME(FuzzRead)(r);
     }
     if ((fields & 0x04u) != 0u) { cfg.correction = (ConeattCorrection)FuzzReadU8(r); }
-    if ((fields & 0x08u) != 0u) { cfg.referenceNutationRad = FZ_READ(r); }
-    if ((fields & 0x10u) != 0u) { cfg.nutationLimitRad = FZ_READ(r); }
-    if ((fields & 0x20u) != 0u) { cfg.minRadialRateRadps = FZ_READ(r); }
-    if ((fields & 0x40u) != 0u) { cfg.maxRateRadps = FZ_READ(r); }
+    if ((fields & 0x08u) != 0u) { cfg.referenceNutationRad = CA_NAME(FuzzRead)(r); }
+    if ((fields & 0x10u) != 0u) { cfg.nutationLimitRad = CA_NAME(FuzzRead)(r); }
+    if ((fields & 0x20u) != 0u) { cfg.minRadialRateRadps = CA_NAME(FuzzRead)(r); }
+    if ((fields & 0x40u) != 0u) { cfg.maxRateRadps = CA_NAME(FuzzRead)(r); }
 
     /* an uninitialised (garbage) state is refused by every call and left alone */
     (void)memset(&st, (int)(fields | 0x01u), sizeof(st));
     before = st;
-    FUZZ_CHECK(FZ_NAME(ConeattUpdate)(&st, &last) == CONEATT_ERR_NOT_INITIALISED);
+    FUZZ_CHECK(CA_NAME(ConeattUpdate)(&st, &last) == CONEATT_ERR_NOT_INITIALISED);
     FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);
 
-    s = FZ_NAME(ConeattInitialise)(&st, &cfg);
+    s = CA_NAME(ConeattInitialise)(&st, &cfg);
     FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_INVALID_SETTINGS));
     initialised = (s == CONEATT_OK);
     if (!initialised) {
         FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);
         /* the default settings always work */
-        FUZZ_CHECK(FZ_NAME(ConeattInitialise)(&st, &FZ_NAME(coneattSettingsDefault)) == CONEATT_OK);
-        cfg = FZ_NAME(coneattSettingsDefault);
+        FUZZ_CHECK(CA_NAME(ConeattInitialise)(&st, &CA_NAME(coneattSettingsDefault)) == CONEATT_OK);
+        cfg = CA_NAME(coneattSettingsDefault);
     }
-    FZ_NAME(CheckAttitude)(&st);
+    CA_NAME(CheckAttitude)(&st);
 
     for (n = 0u; (n < 4096u) && !FuzzReaderDone(r); ++n) {
         const uint8_t op = FuzzReadU8(r);
-        FZ_NAME(ConeattVector3) w = last;
+        CA_NAME(ConeattVector3) w = last;
         uint32_t indexBefore;
         uint32_t inStepBefore;
         switch (op & 0x03u) {
         case 0u:                       /* raw IEEE values: NaN, Inf, huge, denormal */
-            w.x = FZ_READ(r);
-            w.y = FZ_READ(r);
-            w.z = FZ_READ(r);
+            w.x = CA_NAME(FuzzRead)(r);
+            w.y = CA_NAME(FuzzRead)(r);
+            w.z = CA_NAME(FuzzRead)(r);
             break;
         case 1u:                       /* a plausible rate: int16 steps of 0.05 rad/s */
-            w.x = (FZ_REAL)(int16_t)FuzzReadU16(r) * (FZ_REAL)0.05;
-            w.y = (FZ_REAL)(int16_t)FuzzReadU16(r) * (FZ_REAL)0.05;
-            w.z = (FZ_REAL)(int16_t)FuzzReadU16(r) * (FZ_REAL)0.05;
+            w.x = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
+            w.y = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
+            w.z = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
             break;
         case 2u:                       /* the previous sample again */
             break;
         default:                       /* the pure functions of eqs. (3) and (4) */
-            FZ_NAME(PureFunctions)(r);
+            CA_NAME(PureFunctions)(r);
             continue;
         }
         before = st;
         indexBefore = st.sampleIndex;
         inStepBefore = st.samplesInStep;
-        s = FZ_NAME(ConeattUpdate)(&st, &w);
+        s = CA_NAME(ConeattUpdate)(&st, &w);
         if (s != CONEATT_OK) {
             FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);   /* errors change nothing */
         }
-        if (!FZ_NAME(Finite3)(&w)) {
+        if (!CA_NAME(Finite3)(&w)) {
             FUZZ_CHECK(s == CONEATT_ERR_NON_FINITE_INPUT);
-        } else if ((FZ_FABS(w.x) > cfg.maxRateRadps) || (FZ_FABS(w.y) > cfg.maxRateRadps) ||
-                   (FZ_FABS(w.z) > cfg.maxRateRadps)) {
+        } else if ((CA_FABS(w.x) > cfg.maxRateRadps) || (CA_FABS(w.y) > cfg.maxRateRadps) ||
+                   (CA_FABS(w.z) > cfg.maxRateRadps)) {
             FUZZ_CHECK(s == CONEATT_ERR_INPUT_RANGE);
         } else if (inStepBefore < 2u) {
             FUZZ_CHECK(s == CONEATT_OK);  /* the first two samples of a step are only stored */
@@ -149,13 +149,13 @@ static void FZ_NAME(Run)(FuzzReader *r)
             }
             last = w;
         }
-        FZ_NAME(CheckAttitude)(&st);
+        CA_NAME(CheckAttitude)(&st);
     }
     /* NULL anywhere: a status, nothing written */
     before = st;
-    FUZZ_CHECK(FZ_NAME(ConeattUpdate)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
-    FUZZ_CHECK(FZ_NAME(ConeattGetAttitude)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
-    FUZZ_CHECK(FZ_NAME(ConeattGetRollCorrection)(&st, NULL, NULL) == CONEATT_ERR_NULL_POINTER);
-    FUZZ_CHECK(FZ_NAME(ConeattInitialise)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
+    FUZZ_CHECK(CA_NAME(ConeattUpdate)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
+    FUZZ_CHECK(CA_NAME(ConeattGetAttitude)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
+    FUZZ_CHECK(CA_NAME(ConeattGetRollCorrection)(&st, NULL, NULL) == CONEATT_ERR_NULL_POINTER);
+    FUZZ_CHECK(CA_NAME(ConeattInitialise)(&st, NULL) == CONEATT_ERR_NULL_POINTER);
     FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);
 }

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""`make coverage` report: statement (line) and branch coverage of lib/coneatt and firmware/ from
-the unit tests, out of the gcov data of build/coverage (HOST_CFLAGS=-O0 -g --coverage).
+"""`make coverage` report: statement (line) and branch coverage of lib/coneatt, lib/coneatt_can and
+firmware/ from the unit tests, out of the gcov data of build/coverage (HOST_CFLAGS=-O0 -g --coverage).
 
 usage: coverage_report.py --build DIR --out DIR --annotations FILE [--min-lib-branch PCT]
 
 lcov's geninfo turns each object's .gcda into a tracefile on its own, so the two precision twins
 of lib/coneatt (coneatt_impl.inc compiled as coneatt_f32.o and coneatt_f64.o) are counted
 separately: a branch is covered only where that twin's tests take it. Prints per object and per
-part (lib/coneatt = f32 + f64 + common; firmware/), then every branch not taken, with its source
-line and the reason from the annotations file (tests/reliability/coverage_annotations.txt).
+part (lib/coneatt = f32 + f64 + common; lib/coneatt_can; firmware/), then every branch not
+taken, with its source line and the reason from the annotations file (tests/reliability/coverage_annotations.txt).
 Writes an HTML report (genhtml) to OUT/html.
 
 Fails (exit 1) when lib/coneatt's branch coverage is below --min-lib-branch (95), when a branch of
@@ -31,8 +31,8 @@ PARTS = [
     ("lib/coneatt", "lib/coneatt/src/coneatt_f64.gcda", "coneatt_impl.inc as float64"),
     ("lib/coneatt", "lib/coneatt/src/coneatt_common.gcda", "coneatt_common.c"),
     ("firmware", "firmware/app.gcda", "app.c"),
-    ("firmware", "firmware/protocol.gcda", "protocol.c"),
-    ("firmware", "firmware/e2e_p05.gcda", "e2e_p05.c"),
+    ("lib/coneatt_can", "lib/coneatt_can/src/protocol.gcda", "protocol.c"),
+    ("lib/coneatt_can", "lib/coneatt_can/src/e2e_p05.gcda", "e2e_p05.c"),
 ]
 TWIN = {"coneatt_f32": "f32", "coneatt_f64": "f64"}
 
@@ -141,12 +141,12 @@ def main():
         t[3] += bt
 
     print("== coverage from the unit tests (gcov -O0; each precision twin counted on its own)")
-    print("  %-12s %-30s %22s %22s" % ("part", "object", "statements (lines)", "branches"))
+    print("  %-16s %-30s %22s %22s" % ("part", "object", "statements (lines)", "branches"))
     for part, label, lh, lt, bh, bt in rows:
-        print("  %-12s %-30s %7.1f%% %6d/%-6d %7.1f%% %6d/%-6d"
+        print("  %-16s %-30s %7.1f%% %6d/%-6d %7.1f%% %6d/%-6d"
               % (part, label, pct(lh, lt), lh, lt, pct(bh, bt), bh, bt))
     for part, (lh, lt, bh, bt) in totals.items():
-        print("  %-12s %-30s %7.1f%% %6d/%-6d %7.1f%% %6d/%-6d"
+        print("  %-16s %-30s %7.1f%% %6d/%-6d %7.1f%% %6d/%-6d"
               % (part, "TOTAL", pct(lh, lt), lh, lt, pct(bh, bt), bh, bt))
 
     failed = False

@@ -20,25 +20,13 @@
 void setUp(void) {}
 void tearDown(void) {}
 
-#define CT_REAL float
-#define CT(name) name##_f32
-#define CT_C(x) ((float)(x))
-#define CT_TINY nextafterf(0.0f, 1.0f)      /* the smallest subnormal */
+#define CA_TWIN 32
+#include "coneatt_twin.h"
 #include "coneatt_coverage_twin.inc"
-#undef CT_REAL
-#undef CT
-#undef CT_C
-#undef CT_TINY
-
-#define CT_REAL double
-#define CT(name) name##_f64
-#define CT_C(x) ((double)(x))
-#define CT_TINY nextafter(0.0, 1.0)
+#undef CA_TWIN
+#define CA_TWIN 64
+#include "coneatt_twin.h"
 #include "coneatt_coverage_twin.inc"
-#undef CT_REAL
-#undef CT
-#undef CT_C
-#undef CT_TINY
 
 void test_SettingsOutOfRange_EachField_f32(void) { SettingsRanges_f32(); }
 void test_SettingsOutOfRange_EachField_f64(void) { SettingsRanges_f64(); }

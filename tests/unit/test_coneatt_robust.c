@@ -25,29 +25,13 @@
 void setUp(void) {}
 void tearDown(void) {}
 
-#define RT_REAL float
-#define RT(name) name##_f32
-#define RT_C(x) ((float)(x))
-#define RT_MAX FLT_MAX
-#define RT_NEXTUP(x) nextafterf((x), INFINITY)
+#define CA_TWIN 32
+#include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
-#undef RT_REAL
-#undef RT
-#undef RT_C
-#undef RT_MAX
-#undef RT_NEXTUP
-
-#define RT_REAL double
-#define RT(name) name##_f64
-#define RT_C(x) ((double)(x))
-#define RT_MAX DBL_MAX
-#define RT_NEXTUP(x) nextafter((x), INFINITY)
+#undef CA_TWIN
+#define CA_TWIN 64
+#include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
-#undef RT_REAL
-#undef RT
-#undef RT_C
-#undef RT_MAX
-#undef RT_NEXTUP
 
 void test_NullPointers_f32(void) { NullPointers_f32(); }
 void test_NullPointers_f64(void) { NullPointers_f64(); }

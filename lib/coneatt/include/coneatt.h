@@ -21,12 +21,19 @@
  * sample; ConeattGetAttitude reports the sample index it belongs to.
  *
  * Every function exists as a float32 twin (suffix _f32, for the target) and, where
- * CONEATT_ENABLE_F64 is defined (host builds), a float64 twin (_f64) compiled from the same source.
- * The declarations are generated from coneatt_api.inc; the names are:
- *     ConeattSettings_fXX, ConeattState_fXX, ConeattVector3_fXX, ConeattCone_fXX,
- *     ConeattAttitude_fXX, coneattSettingsDefault_fXX,
- *     ConeattInitialise_fXX, ConeattUpdate_fXX, ConeattGetAttitude_fXX, ConeattGetRollCorrection_fXX,
- *     ConeattBodyRatesFromCone_fXX (eq. 3), ConeattConeRatesFromBody_fXX (eq. 4).
+ * CONEATT_ENABLE_F64 is defined (host builds), a float64 twin (_f64) compiled from the same source
+ * (src/coneatt_impl.inc, once per precision by coneatt_f32.c / coneatt_f64.c). The types of a twin
+ * are generated from coneatt_api.inc; every function and constant is declared below, written out
+ * per twin (the compiler checks each against its definition):
+ *     types      ConeattVector3, ConeattCone, ConeattSettings, ConeattAngle, ConeattAttitude,
+ *                ConeattState                                                     (each _f32/_f64)
+ *     constant   coneattSettingsDefault
+ *     functions  ConeattInitialise, ConeattUpdate, ConeattGetAttitude, ConeattGetRollCorrection,
+ *                ConeattBodyRatesFromCone (eq. 3), ConeattConeRatesFromBody (eq. 4),
+ *                ConeattAngleToDouble
+ *     one only   ConeattStatusName, the enums ConeattStatus and ConeattCorrection
+ * Code written once for both twins (the library, its twin tests, the fuzz harness) uses the one
+ * vocabulary of coneatt_twin.h (CA_REAL, CA_NAME(name), ...); include coneatt.h first.
  */
 #ifndef CONEATT_H
 #define CONEATT_H
@@ -59,18 +66,73 @@ typedef enum {
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);
 
-#define CONEATT_REAL float
-#define CONEATT_NAME(name) name##_f32
+/* ---- the types of each twin (coneatt_api.inc, generated per precision) ------------------------ */
+#undef CA_TWIN
+#define CA_TWIN 32
+#include "coneatt_twin.h"
 #include "coneatt_api.inc"
-#undef CONEATT_REAL
-#undef CONEATT_NAME
-
 #if defined(CONEATT_ENABLE_F64)
-#define CONEATT_REAL double
-#define CONEATT_NAME(name) name##_f64
+#undef CA_TWIN
+#define CA_TWIN 64
+#include "coneatt_twin.h"
 #include "coneatt_api.inc"
-#undef CONEATT_REAL
-#undef CONEATT_NAME
+#endif
+#undef CA_TWIN
+#include "coneatt_twin.h" /* CA_TWIN undefined: removes the CA_ names again */
+
+/* ---- functions and constants, float32 twin ------------------------------------------------------ */
+
+/* Defaults: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0; correction PAPER with reference nutation 5°;
+ * nutation limit 0.05° (sin = 8.7e-4); min radial rate 1e-3 rad/s; max rate 2000 rad/s
+ * (≈ 114,600 °/s, above the ±100,000 °/s frame range). The same for the _f64 twin. */
+extern const ConeattSettings_f32 coneattSettingsDefault_f32;
+
+/* Checks the settings and sets the state to the initial attitude. On error the state is not
+ * touched. */
+ConeattStatus ConeattInitialise_f32(ConeattState_f32 *state, const ConeattSettings_f32 *settings);
+
+/* Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of 2/fs and
+ * moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the sample is
+ * then not counted: the caller decides how to fill the gap). */
+ConeattStatus ConeattUpdate_f32(ConeattState_f32 *state, const ConeattVector3_f32 *rates);
+
+/* Copies the current attitude out. */
+ConeattStatus ConeattGetAttitude_f32(const ConeattState_f32 *state, ConeattAttitude_f32 *attitude);
+
+/* Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction steps. */
+ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
+                                           ConeattAngle_f32 *correction, uint32_t *skippedSteps);
+
+/* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
+ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
+                                           const ConeattCone_f32 *coneRates,
+                                           ConeattVector3_f32 *bodyRates);
+
+/* Eq. (4): cone-attitude rates from body rates. Fails with CONEATT_ERR_SINGULAR_NUTATION when
+ * |sin δ2| < sinNutationLimit (pass e.g. sin of the settings' limit); output untouched then. */
+ConeattStatus ConeattConeRatesFromBody_f32(const ConeattCone_f32 *angles,
+                                           const ConeattVector3_f32 *bodyRates,
+                                           float sinNutationLimit, ConeattCone_f32 *coneRates);
+
+/* Total value of a ConeattAngle in rad, in double (host/test use; on the target this pulls in
+ * soft-double arithmetic, so firmware uses the fields). */
+double ConeattAngleToDouble_f32(const ConeattAngle_f32 *angle);
+
+/* ---- functions and constants, float64 twin (host builds: CONEATT_ENABLE_F64), as above --------- */
+#if defined(CONEATT_ENABLE_F64)
+extern const ConeattSettings_f64 coneattSettingsDefault_f64;
+ConeattStatus ConeattInitialise_f64(ConeattState_f64 *state, const ConeattSettings_f64 *settings);
+ConeattStatus ConeattUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f64 *rates);
+ConeattStatus ConeattGetAttitude_f64(const ConeattState_f64 *state, ConeattAttitude_f64 *attitude);
+ConeattStatus ConeattGetRollCorrection_f64(const ConeattState_f64 *state,
+                                           ConeattAngle_f64 *correction, uint32_t *skippedSteps);
+ConeattStatus ConeattBodyRatesFromCone_f64(const ConeattCone_f64 *angles,
+                                           const ConeattCone_f64 *coneRates,
+                                           ConeattVector3_f64 *bodyRates);
+ConeattStatus ConeattConeRatesFromBody_f64(const ConeattCone_f64 *angles,
+                                           const ConeattVector3_f64 *bodyRates,
+                                           double sinNutationLimit, ConeattCone_f64 *coneRates);
+double ConeattAngleToDouble_f64(const ConeattAngle_f64 *angle);
 #endif
 
 #endif /* CONEATT_H */

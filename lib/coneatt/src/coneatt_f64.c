@@ -9,19 +9,7 @@
 #error "coneatt_f64.c needs CONEATT_ENABLE_F64 (host builds only)"
 #endif
 
-#define CA_REAL double
-#define CA_NAME(name) name##_f64
-#define CA_C(literal) literal
-#define CA_SIN sin
-#define CA_COS cos
-#define CA_ATAN2 atan2
-#define CA_SQRT sqrt
-#define CA_FMA fma
-#define CA_FABS fabs
-#define CA_TWO_PI_HI 6.283185307179586
-#define CA_TWO_PI_LO 2.4492935982947064e-16
-#define CA_PI_HI 3.141592653589793
-#define CA_INV_TWO_PI 0.15915494309189535
-#define CA_DEG 0.017453292519943295
+#define CA_TWIN 64
+#include "coneatt_twin.h"
 
 #include "coneatt_impl.inc"

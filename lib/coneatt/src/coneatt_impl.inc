@@ -1,7 +1,7 @@
 /*
  * coneatt_impl.inc — the cone-attitude update and the radial-gyro roll correction, written once and
- * compiled per precision by coneatt_f32.c (float) and coneatt_f64.c (double). The including file
- * defines CA_REAL, CA_NAME, CA_C (literal suffix) and the math functions CA_SIN ... CA_FMA.
+ * compiled per precision by coneatt_f32.c (float) and coneatt_f64.c (double), in the twin
+ * vocabulary of coneatt_twin.h (CA_REAL, CA_NAME, CA_C, CA_SIN ... CA_FMA, the constants).
  *
  * Where each equation of the paper lives:
  *   eq. (3)          ConeattBodyRatesFromCone       body rates from the cone attitude
@@ -10,7 +10,7 @@
  *   eqs. (27)–(31)   Rk4Step                         RK4 over samples k, k+1, k+2
  *   eq. (15)         RadialPhase                     δ1 − δ3 from the radial gyros
  *   eq. (16)         RadialPhaseIncrement            Σ of eq. (15), unwrapped
- *   eqs. (20)–(22)   PhaseRateIntegrand, Sum2Step     δ3' − δ1' from the gyros, integrated
+ *   eqs. (20)–(22)   PhaseRateIntegrandLessX, Sum2Step  δ3' − δ1' from the gyros, integrated
  *   eqs. (25)–(26)   RollErrorStep                   Δε = Sum1 + Sum2, applied to δ3
  *
  * Precision. At 300 rev/s the total roll after 120 s is 2.3e5 rad; float32 resolves 6e-8 of a
