@@ -24,7 +24,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ROOT=$PWD
 
 APT_PACKAGES=(ruby gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
-              valgrind qemu-system-x86 busybox-static clang cppcheck lcov libclang-rt-14-dev clang-tidy)
+              valgrind qemu-system-x86 busybox-static clang cppcheck lcov libclang-rt-14-dev clang-tidy
+              cmake pkg-config doxygen)
+# Doxygen's warnings differ between releases and `make docs` treats them as errors: pinned.
+DOXYGEN_VERSION=1.9.4-4
 CMOCK_VERSION=2.5.3+git40-g379a9a8-2
 CMOCK_SUITE=trixie
 CMOCK_FILES=(/usr/share/cmock/lib/cmock.rb /usr/share/cmock/src/cmock.c
@@ -77,6 +80,8 @@ cmock_ok() {
     for f in "${CMOCK_FILES[@]}"; do [[ -f $f ]] || return 1; done
 }
 
+doxygen_ok() { [[ $(dpkg-query -W -f='${Version}' doxygen 2>/dev/null || true) == "$DOXYGEN_VERSION" ]]; }
+
 requirements_hash() { sha256sum "$REQUIREMENTS" | cut -d' ' -f1; }
 
 venv_ok() {
@@ -92,7 +97,7 @@ fingerprint() {
 }
 
 if [[ $MODE == quick ]]; then
-    if [[ -f $STAMP && "$(cat "$STAMP")" == "$(fingerprint)" ]] && cmock_ok && venv_ok \
+    if [[ -f $STAMP && "$(cat "$STAMP")" == "$(fingerprint)" ]] && cmock_ok && venv_ok && doxygen_ok \
        && [[ -z $(missing_debs "${APT_PACKAGES[@]}") ]]; then
         exit 0
     fi
@@ -134,6 +139,8 @@ if [[ ${#MISSING[@]} -gt 0 ]]; then
 else
     log "debian packages: all ${#APT_PACKAGES[@]} present"
 fi
+doxygen_ok || die "doxygen $(dpkg-query -W -f='${Version}' doxygen 2>/dev/null) is installed; make docs is \
+tested with $DOXYGEN_VERSION (its warnings are errors): apt-get install doxygen=$DOXYGEN_VERSION"
 
 # ---- 2. Unity + CMock from Debian trixie (private apt config) -------------------------------------
 STEP="cmock"

@@ -24,3 +24,4 @@ HOST_BINS += $(CONEATT_HOST_LIB)
 # Unity tests of the library
 UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+include lib/coneatt/dist.mk

@@ -34,6 +34,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "coneatt_version.h"
+
 /* One status enum for the whole library. Every error leaves the state exactly as it was. */
 typedef enum {
     CONEATT_OK = 0,
@@ -58,6 +60,13 @@ typedef enum {
 
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);
+
+/* The version of the linked library as CONEATT_VERSION (0x00MMmmpp): compare it with the
+ * header's CONEATT_VERSION to catch a header/library mismatch. */
+uint32_t ConeattVersion(void);
+
+/* The version of the linked library as "MAJOR.MINOR.PATCH" (static string, never NULL). */
+const char *ConeattVersionString(void);
 
 #define CONEATT_REAL float
 #define CONEATT_NAME(name) name##_f32

@@ -1,0 +1,31 @@
+# `make install PREFIX=DIR` (default /usr/local): the host library for consumers — headers,
+# static archives, pkg-config files and the CMake package config (find_package(coneatt)) — under
+# DIR only (tools/install-coneatt writes every file atomically and lists what it wrote).
+# Cross builds: consumers compile the sources with lib/coneatt/CMakeLists.txt and the toolchain
+# file lib/coneatt/cmake/arm-none-eabi.cmake instead.
+PREFIX ?= /usr/local
+INSTALL_LIBS    := coneatt=$(CONEATT_HOST_LIB)
+INSTALL_HEADERS := lib/coneatt/include
+
+.PHONY: install
+install: $(CONEATT_HOST_LIB)                        ## install headers, static libs, coneatt.pc, CMake config under PREFIX
+	tools/install-coneatt --prefix "$(PREFIX)" --lib $(INSTALL_LIBS) --headers $(INSTALL_HEADERS)
+
+# The library's source lists, for the consumer tests (the CMake, Zephyr and PlatformIO files must
+# name the same sources).
+.PHONY: coneatt-sources
+coneatt-sources:
+	@echo "f32: $(CONEATT_SRCS_F32)"
+	@echo "f64: $(CONEATT_SRCS_F64)"
+
+# `make docs`: the API reference with Doxygen (Debian's 1.9.4, pinned by tools/deps.sh); warnings
+# are errors (lib/coneatt/Doxyfile). Output: build/docs/html/index.html.
+CONEATT_VERSION_TEXT = $(shell sed -n 's/^\#define CONEATT_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\)$$/\2/p' \
+                         lib/coneatt/include/coneatt_version.h | paste -sd.)
+.PHONY: docs
+docs:                                               ## API reference (Doxygen, warnings are errors) -> build/docs/html
+	@$(DEPS_QUICK)
+	@mkdir -p $(BUILD)/docs
+	@( cat lib/coneatt/Doxyfile; echo "PROJECT_NUMBER = $(CONEATT_VERSION_TEXT)" ) | doxygen - \
+	    || { echo "make docs: doxygen reported warnings (see above): document every public declaration" >&2; exit 1; }
+	@echo "make docs: build/docs/html/index.html (coneatt $(CONEATT_VERSION_TEXT))"

@@ -1,0 +1,31 @@
+# A consumer project that takes coneatt as a dependency, the way a firmware team would. Two modes:
+#   -DCONEATT_FROM=subdir   (default) add_subdirectory(lib/coneatt) from this repository
+#   -DCONEATT_FROM=package  find_package(coneatt CONFIG) from an install prefix (CMAKE_PREFIX_PATH)
+# Cross-compiled with lib/coneatt/cmake/arm-none-eabi.cmake (CONEATT_ARM_CPU=cortex-m4f), it links
+# the QEMU mps2-an386 board support of hal/mps2_an386 (startup, semihosting) so the image runs
+# under qemu-system-arm -M mps2-an386.
+cmake_minimum_required(VERSION 3.13)
+project(coneatt_consumer C)
+
+set(CONEATT_FROM subdir CACHE STRING "subdir or package")
+get_filename_component(REPO_ROOT "${CMAKE_CURRENT_LIST_DIR}/../.." ABSOLUTE)
+if(CONEATT_FROM STREQUAL "package")
+    find_package(coneatt 0.2 REQUIRED CONFIG)
+else()
+    add_subdirectory("${REPO_ROOT}/lib/coneatt" coneatt)
+endif()
+
+add_executable(consumer main.c)
+set_target_properties(consumer PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -pedantic -ffp-contract=off)
+target_link_libraries(consumer PRIVATE coneatt::coneatt)
+
+if(CMAKE_CROSSCOMPILING)
+    set(BOARD "${REPO_ROOT}/hal/mps2_an386")
+    target_sources(consumer PRIVATE "${BOARD}/startup.c" "${BOARD}/syscalls.c" "${BOARD}/semihost.c")
+    target_include_directories(consumer PRIVATE "${BOARD}")
+    # newlib-nano formats floats only when asked (-u _printf_float); our own startup code.
+    target_link_options(consumer PRIVATE -nostartfiles -T "${BOARD}/mps2_an386.ld" -u _printf_float)
+    target_link_libraries(consumer PRIVATE c gcc)
+    set_target_properties(consumer PROPERTIES SUFFIX ".elf")
+endif()
