@@ -254,6 +254,8 @@ def test_platformio_manifest():
 
 def test_every_version_statement_agrees(reference):
     version = header_version()
+    text = (LIB / "include" / "coneatt_version.h").read_text()
+    assert re.search(r'^#define CONEATT_VERSION_STRING "([^"]*)"$', text, re.M).group(1) == version
     changelog = (REPO / "CHANGELOG.md").read_text()
     first = re.search(r"^## (\d+\.\d+\.\d+)", changelog, re.M).group(1)
     assert first == version, "CHANGELOG's newest entry is %s, the header says %s" % (first, version)

@@ -19,6 +19,9 @@
 /** Patch version: backwards-compatible fixes. */
 #define CONEATT_VERSION_PATCH 0
 
+/** The version as text, "MAJOR.MINOR.PATCH" (tests check it against the three numbers above). */
+#define CONEATT_VERSION_STRING "0.2.0"
+
 /** The version as one number, 0x00MMmmpp (major, minor, patch: one byte each). */
 #define CONEATT_VERSION                                                                   \
     ((((uint32_t)CONEATT_VERSION_MAJOR) << 16u) | (((uint32_t)CONEATT_VERSION_MINOR) << 8u) |  \

@@ -14,14 +14,10 @@ const char *ConeattStatusName(ConeattStatus status) {
     }
 }
 
-#define CONEATT_STRINGIFY_(x) #x
-#define CONEATT_STRINGIFY(x) CONEATT_STRINGIFY_(x)
-
 uint32_t ConeattVersion(void) {
     return CONEATT_VERSION;
 }
 
 const char *ConeattVersionString(void) {
-    return CONEATT_STRINGIFY(CONEATT_VERSION_MAJOR) "." CONEATT_STRINGIFY(
-        CONEATT_VERSION_MINOR) "." CONEATT_STRINGIFY(CONEATT_VERSION_PATCH);
+    return CONEATT_VERSION_STRING;
 }
