@@ -29,3 +29,4 @@ test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_CPPFLAGS := -Itests/reliability
 test_coneatt_robust_CPPFLAGS   := -Itests/reliability
+include lib/coneatt/dist.mk

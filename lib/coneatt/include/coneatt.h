@@ -31,7 +31,8 @@
  *     functions  ConeattInitialise, ConeattUpdate, ConeattGetAttitude, ConeattGetRollCorrection,
  *                ConeattBodyRatesFromCone (eq. 3), ConeattConeRatesFromBody (eq. 4),
  *                ConeattAngleToDouble
- *     one only   ConeattStatusName, the enums ConeattStatus and ConeattCorrection
+ *     one only   ConeattStatusName, ConeattVersion, ConeattVersionString, the enums
+ *                ConeattStatus and ConeattCorrection (coneatt_version.h: CONEATT_VERSION)
  * Code written once for both twins (the library, its twin tests, the fuzz harness) uses the one
  * vocabulary of coneatt_twin.h (CA_REAL, CA_NAME(name), ...); include coneatt.h first.
  */
@@ -40,6 +41,8 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+
+#include "coneatt_version.h"
 
 /* One status enum for the whole library. Every error leaves the state exactly as it was. */
 typedef enum {
@@ -65,6 +68,13 @@ typedef enum {
 
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);
+
+/* The version of the linked library as CONEATT_VERSION (0x00MMmmpp): compare it with the
+ * header's CONEATT_VERSION to catch a header/library mismatch. */
+uint32_t ConeattVersion(void);
+
+/* The version of the linked library as "MAJOR.MINOR.PATCH" (static string, never NULL). */
+const char *ConeattVersionString(void);
 
 /* ---- the types of each twin (coneatt_api.inc, generated per precision) ------------------------ */
 #undef CA_TWIN
