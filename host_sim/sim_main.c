@@ -81,10 +81,11 @@ static void printHelp(void)
     SimPrintFlagsHelp(stdout);
     (void)printf(
         "  %-34s write results and every setting used as JSON\n"
-        "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, deg),\n"
+        "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, attitude\n"
+        "  %-34s and roll error, deg),\n"
         "  %-34s decimated to at most %u rows\n"
         "  %-34s this text\n\n",
-        "--json FILE", "--csv FILE", "", (unsigned)CSV_MAX_ROWS, "--help");
+        "--json FILE", "--csv FILE", "", "", (unsigned)CSV_MAX_ROWS, "--help");
     (void)printf(
         "precedence: defaults < --scenario preset < any other explicit flag, wherever it stands on\n"
         "  the line (so --scenario S9 --seed 7 and --seed 7 --scenario S9 are the same run).\n"
@@ -144,9 +145,10 @@ static int csvCallback(void *ctx, const SimUpdateRecord *rec)
     if (((k % s->stride) != 0u) && (rec->sampleIndex != s->lastIndex)) {
         return 0;
     }
-    n = fprintf(s->f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g\n", rec->tS,
-                rec->truthDeg[0], rec->truthDeg[1], rec->truthDeg[2], rec->estDeg[0],
-                rec->estDeg[1], rec->estDeg[2], rec->errDeg[0], rec->errDeg[1], rec->errDeg[2]);
+    n = fprintf(s->f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                rec->tS, rec->truthDeg[0], rec->truthDeg[1], rec->truthDeg[2], rec->estDeg[0],
+                rec->estDeg[1], rec->estDeg[2], rec->errDeg[0], rec->errDeg[1], rec->errDeg[2],
+                rec->attitudeErrDeg, rec->rollErrDeg);
     if (n < 0) {
         s->ioError = 1u;
         return 1;
@@ -382,7 +384,8 @@ int main(int argc, char **argv)
         }
         if (fprintf(sink.f, "t_s,truth_precession_deg,truth_nutation_deg,truth_spin_deg,"
                             "est_precession_deg,est_nutation_deg,est_spin_deg,"
-                            "err_precession_deg,err_nutation_deg,err_spin_deg\n") < 0) {
+                            "err_precession_deg,err_nutation_deg,err_spin_deg,"
+                            "attitude_err_deg,roll_err_deg\n") < 0) {
             sink.ioError = 1u;
         }
     }
