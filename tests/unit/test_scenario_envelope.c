@@ -255,8 +255,10 @@ void test_roll_error_is_a_continuous_total(void)
 }
 
 /* A turning axis: the library integrates the true rates (which include the turn) in the launch
- * frame; the truth's launch-frame angles must agree with it. F7 without errors for 5 s (before the
- * axis has turned by the cone angle): all errors small. */
+ * frame; the truth's launch-frame angles, δ1 and δ3 as continued totals, must agree with it. F7
+ * without gyro errors, f64, the whole 60 s: the axis passes the cone angle at 7 s (δ2 of the launch
+ * frame dips to 0.45° at 6.5 s; δ1 then stops turning, 1357° in all instead of 10,800°); measured
+ * errors below 1e-9°. */
 void test_gravity_turn_truth_agrees_with_the_library(void)
 {
     SimConfig c;
@@ -265,11 +267,11 @@ void test_gravity_turn_truth_agrees_with_the_library(void)
     TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("F7", &c));
     c.arwDpsRtHz = 0.0;
     c.scale[0] = 0.0;
-    c.durationS = 5.0;
     c.precision = SIM_PRECISION_F64;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[0] < 1e-3);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[1] < 1e-4);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 1e-3);
-    TEST_ASSERT_TRUE(r.maxAttitudeErrDeg < 1e-4);
+    TEST_ASSERT_EQUAL_UINT64(0u, r.filledSamples);
+    TEST_ASSERT_TRUE(r.maxAbsErrDeg[0] < 1e-6);
+    TEST_ASSERT_TRUE(r.maxAbsErrDeg[1] < 1e-6);
+    TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 1e-6);
+    TEST_ASSERT_TRUE(r.maxAttitudeErrDeg < 1e-6);
 }
