@@ -80,7 +80,8 @@ static const FlagDef FLAGS[] = {
      "gyro bandwidth: 2nd-order Butterworth low-pass at F on every axis (0 = none; else 1 Hz to "
      "below fs/2), run on the true rate oversampled M = max(8, ceil(64 F/fs)) times and then "
      "sampled. Gain 1/sqrt(1+u^4), phase lag atan2(sqrt(2) u, 1-u^2) at u = f/F; the radial "
-     "signal is at f = |spin - coning cos(alpha)|/360 Hz: F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
+     "signal is at f = |w0 - coning|/360 Hz (w0 = --spin-dps; = |wx - coning cos(alpha)|/360 with "
+     "the x rate wx): F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
      "and lags 48.5 deg; the x rate is delayed by sqrt(2)/(2 pi F) = 0.45 ms"},
     {"--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)"},
     {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
