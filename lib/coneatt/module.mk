@@ -24,3 +24,13 @@ HOST_BINS += $(CONEATT_HOST_LIB)
 # Unity tests of the library
 UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+
+# ---- the fixed-point twin _q31 (integer only) ---------------------------------------------------
+# coneatt_q31.c is the twin (host and every Cortex-M build); coneatt_q31_si.c, the SI conversions,
+# is host only (it uses double). Both are part of the host library and CONEATT_HOST_OBJS.
+CONEATT_SRCS_Q31    := lib/coneatt/src/coneatt_q31.c
+CONEATT_SRCS_Q31_SI := lib/coneatt/src/coneatt_q31_si.c
+CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI))
+CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
+$(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
+

@@ -73,4 +73,6 @@ const char *ConeattStatusName(ConeattStatus status);
 #undef CONEATT_NAME
 #endif
 
+#include "coneatt_q31.h" /* the fixed-point twin _q31 (integer only) */
+
 #endif /* CONEATT_H */

@@ -1,0 +1,182 @@
+/*
+ * coneatt_q31.h — the fixed-point twin `_q31` of the coneatt library: the same RK4 cone-attitude
+ * update (h = 2/fs over samples k, k+1, k+2) and the same radial-gyro roll correction (paper eqs.
+ * 15–26), in integer arithmetic only: no float, no double, no libm in lib/coneatt/src/coneatt_q31.c
+ * (`make q31-check` verifies it with nm on the Cortex-M0/M3/M4F objects). For FPU-less parts
+ * (Cortex-M0/M0+/M3). Included by coneatt.h; may also be included on its own.
+ *
+ * Same structure and error contract as the float twins: caller-allocated state, a settings struct
+ * with a default constant, one status enum (ConeattStatus); every error leaves the state exactly as
+ * it was; bad settings are refused; NaN cannot occur, overflow can: every intermediate that could
+ * leave its format is checked and the sample refused with CONEATT_ERR_INPUT_RANGE, never wrapped.
+ * Correction modes: CONEATT_CORRECTION_NONE and CONEATT_CORRECTION_PAPER (the modes that existed
+ * when this twin was written; any other value is refused as invalid settings).
+ *
+ * Formats (the full table of every variable is in lib/coneatt/src/coneatt_q31.c, "Q formats"):
+ *   rate     int32, Q20 rad/s (CONEATT_Q31_RATE_ONE = 1 rad/s): range ±2048 rad/s (±117,340 °/s),
+ *            resolution 2^-20 rad/s = 9.5e-7 rad/s = 5.5e-5 °/s (the CAN frame's LSB is 1e-3 °/s)
+ *   angle    uint32 binary angle: 2^32 = one turn (wraps exactly), LSB 8.4e-8 °
+ *   total    ConeattAngle_q31: revolutions (int32) + angle (uint32, 2^-32 turn) + angleLow
+ *            (uint16, 2^-48 turn: the sub-LSB part the integration carries, so rounding does not
+ *            build up over millions of steps)
+ *   sin/cos  int32 Q30 (1.0 = 2^30)
+ *
+ * Conversions to and from SI units (double) for hosts and tests: ConeattQ31RateFromRadps etc.,
+ * declared below when CONEATT_ENABLE_F64 is defined (host builds); they are in coneatt_q31_si.c,
+ * which is not part of the integer-only twin and not needed on the target.
+ */
+#ifndef CONEATT_Q31_H
+#define CONEATT_Q31_H
+
+#include <stdint.h>
+
+#include "coneatt.h"
+
+#define CONEATT_Q31_RATE_FRAC_BITS 20
+#define CONEATT_Q31_RATE_ONE ((int32_t)1 << CONEATT_Q31_RATE_FRAC_BITS) /* 1 rad/s */
+#define CONEATT_Q31_TRIG_ONE ((int32_t)1 << 30)                         /* 1.0 in Q30 */
+#define CONEATT_Q31_QUARTER_TURN UINT32_C(0x40000000)                   /* 90° as a binary angle */
+
+/* A body-frame vector of rates, int32 Q20 rad/s. x = longitudinal axis, y and z radial. */
+typedef struct {
+    int32_t x;
+    int32_t y;
+    int32_t z;
+} ConeattVector3_q31;
+
+/* Cone angles as binary angles (uint32, 2^32 = one turn): δ1 precession, δ2 nutation, δ3 spin. */
+typedef struct {
+    uint32_t precession;
+    uint32_t nutation;
+    uint32_t spin;
+} ConeattCone_q31;
+
+/* Cone-attitude rates, int32 Q20 rad/s (the float twins use ConeattCone for both; here angles and
+ * rates have different types). */
+typedef struct {
+    int32_t precession;
+    int32_t nutation;
+    int32_t spin;
+} ConeattConeRates_q31;
+
+typedef struct {
+    uint32_t sampleRateHz;          /* gyro sample rate fs (Hz), a whole number in [1, 1,000,000] */
+    ConeattCone_q31 initial;        /* cone attitude at the first sample (binary angles) */
+    ConeattCorrection correction;   /* NONE or PAPER */
+    uint32_t referenceNutation;     /* δ2 of eq. (22), binary angle: give the initial nutation */
+    uint32_t nutationLimit;         /* sin δ2 must stay >= sin(limit); (0, 45°] as a binary angle */
+    int32_t minRadialRate;          /* Q20 rad/s, >= 0: below it the radial phase is not observable
+                                     * and the correction of that step is skipped (counted) */
+    int32_t maxRate;                /* Q20 rad/s, > 0: inputs with |ω| above it are rejected */
+} ConeattSettings_q31;
+
+/* Defaults, the float twins' defaults in these formats: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0;
+ * PAPER with reference nutation 5°; nutation limit 0.05°; min radial rate 1e-3 rad/s; max rate
+ * 2000 rad/s. */
+extern const ConeattSettings_q31 coneattSettingsDefault_q31;
+
+/* An angle that grows without bound. Value in turns = revolutions + angle·2^-32 + angleLow·2^-48. */
+typedef struct {
+    int32_t revolutions;
+    uint32_t angle;     /* 2^-32 turn */
+    uint16_t angleLow;  /* 2^-48 turn */
+} ConeattAngle_q31;
+
+typedef struct {
+    uint32_t sampleIndex;           /* index (from 0) of the sample this attitude belongs to */
+    ConeattAngle_q31 precession;    /* δ1 total */
+    uint32_t nutation;              /* δ2, binary angle (rounded to 2^-32 turn) */
+    ConeattAngle_q31 spin;          /* δ3 total roll */
+} ConeattAttitude_q31;
+
+/* The state (116 bytes on 32-bit targets). Caller-allocated; treat the fields as private. */
+typedef struct {
+    uint32_t guard;
+    uint8_t correction;             /* ConeattCorrection */
+    uint8_t samplesInStep;          /* 0, 1 or 2 */
+    uint8_t stepShift;               /* h/6 constant: stepMant·2^-stepShift (2^-48 turn per Q20) */
+    uint8_t corrShift;               /* 2^-48 turn of Δε → Q20 rad/s of Δε/h: corrMant·2^-corrShift */
+    int32_t maxRate;                /* Q20 rad/s */
+    int32_t minRadialRate;          /* Q20 rad/s */
+    int32_t sinNutationLimit;       /* Q30 */
+    uint32_t stepMant;
+    uint32_t corrMant;
+    uint32_t cotMant;               /* |cot(reference nutation)| = cotMant·2^-cotShift */
+    uint8_t cotShift;
+    uint8_t cotNegative;            /* 1: reference nutation above 90° */
+    uint16_t nutationLow;           /* δ2, 2^-48 turn below `nutation` */
+    uint32_t nutation;              /* δ2, 2^-32 turn */
+    ConeattAngle_q31 precession;
+    ConeattAngle_q31 spin;
+    ConeattAngle_q31 rollCorrection;
+    ConeattVector3_q31 sampleK;
+    ConeattVector3_q31 sampleMid;
+    uint32_t sampleIndex;
+    uint32_t correctionSkips;
+} ConeattState_q31;
+
+/* Checks the settings and sets the state to the initial attitude. On error the state is not
+ * touched. */
+ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettings_q31 *settings);
+
+/* Feeds one gyro sample (Q20 rad/s). Every second sample completes an RK4 step of 2/fs. Returns
+ * CONEATT_OK or an error with the state unchanged: CONEATT_ERR_INPUT_RANGE for |ω| > maxRate (or
+ * INT32_MIN) and for a step whose intermediate rates or angles would leave their formats;
+ * CONEATT_ERR_SINGULAR_NUTATION as the float twins. (CONEATT_ERR_NON_FINITE_INPUT cannot occur.) */
+ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates);
+
+/* Copies the current attitude out. */
+ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttitude_q31 *attitude);
+
+/* Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction steps. */
+ConeattStatus ConeattGetRollCorrection_q31(const ConeattState_q31 *state,
+                                           ConeattAngle_q31 *correction, uint32_t *skippedSteps);
+
+/* Eq. (3): body rates from the cone attitude and its rates. CONEATT_ERR_INPUT_RANGE (output
+ * untouched) when a result leaves Q20. */
+ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
+                                           const ConeattConeRates_q31 *coneRates,
+                                           ConeattVector3_q31 *bodyRates);
+
+/* Eq. (4): cone-attitude rates from body rates. CONEATT_ERR_SINGULAR_NUTATION when sin δ2 (Q30) <
+ * sinNutationLimitQ30, CONEATT_ERR_INPUT_RANGE when a rate leaves Q20; output untouched then. */
+ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
+                                           const ConeattVector3_q31 *bodyRates,
+                                           int32_t sinNutationLimitQ30,
+                                           ConeattConeRates_q31 *coneRates);
+
+/* ---- the fixed-point primitives (public so they can be tested on their own) ---- */
+
+/* sin and cos of a binary angle, Q30. Max error 2.5 LSB (2.3e-9), tested exhaustively over all 2^32
+ * angles by `make q31-exhaustive` and on a dense grid by the unit test. Either output may be NULL. */
+void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30);
+
+/* atan2(y, x) as a binary angle (any common scale of x and y; atan2(0, 0) = 0). Max error 8·2^-32
+ * turn = 6.7e-7° (CORDIC, 30 iterations), tested on a dense grid of directions and magnitudes. */
+uint32_t ConeattAtan2_q31(int32_t y, int32_t x);
+
+/* round(sqrt(x)) for any uint64 x (exact: the result r satisfies (r - 1/2)² <= x < (r + 1/2)²;
+ * sqrt(2^64 - 1) rounds to 2^32, returned as UINT32_MAX). */
+uint32_t ConeattSqrt_q31(uint64_t x);
+
+/* Reciprocal of a normalised mantissa: for m in [2^31, 2^32), round(2^63 / m) (in (2^31, 2^32]),
+ * returned as UINT32_MAX for m = 2^31; 0 for m < 2^31. Max error 1 LSB, tested exhaustively over
+ * all 2^31 inputs by `make q31-exhaustive` and on a dense grid by the unit test. */
+uint32_t ConeattReciprocal_q31(uint32_t m);
+
+#if defined(CONEATT_ENABLE_F64)
+/* ---- SI conversions (host/test only; coneatt_q31_si.c, uses double) ---- */
+/* rad/s -> Q20, rounded to nearest; saturates at INT32_MIN+1 / INT32_MAX (NaN -> 0). */
+int32_t ConeattQ31RateFromRadps(double radps);
+double ConeattQ31RateToRadps(int32_t rate);
+/* rad -> binary angle (reduced modulo one turn) and back ([0, 2π)). */
+uint32_t ConeattQ31AngleFromRad(double rad);
+double ConeattQ31AngleToRad(uint32_t angle);
+/* Total value of an unbounded angle in rad. */
+double ConeattQ31AngleTotalRad(const ConeattAngle_q31 *angle);
+/* Settings from the float64 twin's settings (the sample rate rounded to a whole number of Hz).
+ * Returns CONEATT_OK or CONEATT_ERR_INVALID_SETTINGS when a value does not fit its format. */
+ConeattStatus ConeattQ31SettingsFromF64(const ConeattSettings_f64 *in, ConeattSettings_q31 *out);
+#endif
+
+#endif /* CONEATT_Q31_H */
