@@ -5,3 +5,42 @@
 UNIT_TESTS += test_coneatt_q31
 test_coneatt_q31_OBJS := $(CONEATT_HOST_OBJS) $(SIM_LIB_OBJS)
 test_coneatt_q31_CPPFLAGS := -Ihost_sim
+
+# ---- the twin's objects per core, and the nm check ------------------------------------------------
+Q31_DIR       := $(BUILD)/q31
+Q31_M0_ARCH   := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
+Q31_M3_ARCH   := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+Q31_M4F_ARCH  := $(M4F_ARCH)
+Q31_CFLAGS    := $(STD_FLAGS) $(WARN_FLAGS) -O2 -g -ffunction-sections -fdata-sections -MMD -MP \
+                 $(CONEATT_INC) -Itests/bench/boards
+
+# $(call Q31_CORE_template,<core>,<arch flags>)
+define Q31_CORE_template
+$(Q31_DIR)/$(1)/obj/%.o: %.c tests/q31/module.mk mk/config.mk
+	@mkdir -p $$(@D)
+	$$(ARM_CC) $$(Q31_CFLAGS) $(2) -c $$< -o $$@
+Q31_$(1)_LIB_OBJ := $(Q31_DIR)/$(1)/obj/lib/coneatt/src/coneatt_q31.o
+endef
+$(eval $(call Q31_CORE_template,m0,$(Q31_M0_ARCH)))
+$(eval $(call Q31_CORE_template,m3,$(Q31_M3_ARCH)))
+$(eval $(call Q31_CORE_template,m4f,$(Q31_M4F_ARCH)))
+Q31_CORE_OBJS := $(Q31_m0_LIB_OBJ) $(Q31_m3_LIB_OBJ) $(Q31_m4f_LIB_OBJ)
+
+# ---- the target test: host vs microbit (M0) vs mps2-an385 (M3), bit-identical ---------------------
+Q31_TARGET_HOST := $(HOSTDIR)/q31/q31_target
+Q31_TARGET_M0   := $(Q31_DIR)/m0/q31_target.elf
+Q31_TARGET_M3   := $(Q31_DIR)/m3/q31_target.elf
+$(HOSTDIR)/obj/tests/q31/q31_target.o: HOST_CPPFLAGS += -DQ31_TARGET_HOST
+$(Q31_TARGET_HOST): $(HOSTDIR)/obj/tests/q31/q31_target.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+	@mkdir -p $(@D)
+	$(HOST_CC) -o $@ $^
+Q31_LINK = $(ARM_CC) $(1) --specs=nano.specs -nostartfiles -Wl,--gc-sections -T$(2) \
+    -Wl,-Map=$(basename $@).map -o $@ $(filter %.o,$^) -lc -lgcc
+$(Q31_TARGET_M0): $(Q31_DIR)/m0/obj/tests/q31/q31_target.o $(Q31_m0_LIB_OBJ) \
+        $(Q31_DIR)/m0/obj/tests/q31/microbit_startup.o tests/q31/microbit.ld
+	$(call Q31_LINK,$(Q31_M0_ARCH),tests/q31/microbit.ld)
+$(Q31_TARGET_M3): $(Q31_DIR)/m3/obj/tests/q31/q31_target.o $(Q31_m3_LIB_OBJ) \
+        $(Q31_DIR)/m3/obj/tests/bench/boards/mps2_bench_startup.o tests/bench/boards/mps2_bench.ld
+	$(call Q31_LINK,$(Q31_M3_ARCH),tests/bench/boards/mps2_bench.ld)
+
+-include $(shell find $(Q31_DIR) -name '*.d' 2>/dev/null)
