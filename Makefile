@@ -63,7 +63,8 @@ $(M4F_FLAGS_FILE):
 
 # What the runner gets from the fragments (tests/module.mk defines the target-test and self-check).
 TEST_BUILD_PREREQS := $(HOST_BINS) $(UNIT_TEST_BINS) $(CONEATT_M4F_LIB) $(M4F_ELFS) \
-                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF)
+                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF) \
+                      $(Q31_TEST_PREREQS)
 RUN_TESTS_ENV := PYTHON=$(PYTHON) QEMU_M4F_CMD="$(QEMU_ARM) $(QEMU_M4F_FLAGS)" \
                  QEMU_TIMEOUT_S=$(QEMU_TIMEOUT_S) TEST_WORKDIR=$(BUILD)/test
 RUN_TESTS_ARGS := --pytest tests/py \
@@ -90,11 +91,12 @@ test:                                               ## deps check, build everyth
 	@$(RUN_TESTS_ENV) tests/run_tests.sh --build-failed-marker $(TEST_BUILD_FAILED) $(RUN_TESTS_ARGS)
 _test-build: $(TEST_BUILD_PREREQS) ; @:
 
-target-test:                                        ## lib/coneatt on mps2-an386 under QEMU vs the same source on the host
+target-test:                                        ## lib/coneatt on mps2-an386 under QEMU vs the same source on the host; the q31 twin on microbit (M0) and mps2-an385 (M3)
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory _target-test-build
 	@$(PYTHON) tests/target/compare.py --host $(TARGET_TEST_HOST) --elf $(TARGET_TEST_ELF) \
 	    --qemu-cmd "$(QEMU_ARM) $(QEMU_M4F_FLAGS)" --timeout $(QEMU_TIMEOUT_S)
+	+@$(MAKE) --no-print-directory q31-target-test
 _target-test-build: $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) ; @:
 
 firmware:                                           ## Cortex-M4F build: library + every image in M4F_ELFS, with sizes

@@ -44,3 +44,22 @@ $(Q31_TARGET_M3): $(Q31_DIR)/m3/obj/tests/q31/q31_target.o $(Q31_m3_LIB_OBJ) \
 	$(call Q31_LINK,$(Q31_M3_ARCH),tests/bench/boards/mps2_bench.ld)
 
 -include $(shell find $(Q31_DIR) -name '*.d' 2>/dev/null)
+
+# ---- make targets ---------------------------------------------------------------------------------
+Q31_PY := $(if $(wildcard $(PYTHON)),$(PYTHON),python3)
+Q31_TEST_PREREQS := $(Q31_CORE_OBJS) $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3)
+
+.PHONY: q31-check q31-target-test q31-exhaustive
+q31-check: $(Q31_CORE_OBJS)                          ## the q31 twin's M0/M3/M4F objects: no soft-float, libm or FPU use (nm, objdump)
+	@$(Q31_PY) tests/q31/q31_check.py --nm $(ARM_PREFIX)nm --objdump $(ARM_PREFIX)objdump $^
+
+q31-target-test: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3)   ## the q31 twin on QEMU microbit (M0) and mps2-an385 (M3), bit-identical to the host
+	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
+	    --m3 $(Q31_TARGET_M3) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) --json $(Q31_DIR)/target.json
+
+Q31_EXHAUSTIVE := $(HOSTDIR)/q31/q31_exhaustive
+$(Q31_EXHAUSTIVE): $(HOSTDIR)/obj/tests/q31/q31_exhaustive.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+	@mkdir -p $(@D)
+	$(HOST_CC) -o $@ $^ -lm
+q31-exhaustive: $(Q31_EXHAUSTIVE)                   ## q31 sin/cos over all 2^32 angles, reciprocal over all 2^31 inputs (minutes)
+	nice $(Q31_EXHAUSTIVE)

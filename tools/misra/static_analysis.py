@@ -62,10 +62,12 @@ def units():
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
-                   "lib/coneatt/src/coneatt_common.c"],
+                   "lib/coneatt/src/coneatt_common.c", "lib/coneatt/src/coneatt_q31.c",
+                   "lib/coneatt/src/coneatt_q31_si.c"],
          "inc": ["lib/coneatt/include"], "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "lib-m4f", "target": "m4f",
-         "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c"],
+         "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c",
+                   "lib/coneatt/src/coneatt_q31.c"],
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
          "files": ["firmware/main_linux.c", "firmware/status_text.c"] + fw_core +

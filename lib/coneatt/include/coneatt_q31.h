@@ -151,8 +151,8 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
  * angles by `make q31-exhaustive` and on a dense grid by the unit test. Either output may be NULL. */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30);
 
-/* atan2(y, x) as a binary angle (any common scale of x and y; atan2(0, 0) = 0). Max error 8·2^-32
- * turn = 6.7e-7° (CORDIC, 30 iterations), tested on a dense grid of directions and magnitudes. */
+/* atan2(y, x) as a binary angle (any common scale of x and y; atan2(0, 0) = 0). Max error 16·2^-32
+ * turn = 1.3e-6° (CORDIC, 30 iterations on 32 bits), tested on a dense grid of directions and magnitudes. */
 uint32_t ConeattAtan2_q31(int32_t y, int32_t x);
 
 /* round(sqrt(x)) for any uint64 x (exact: the result r satisfies (r - 1/2)² <= x < (r + 1/2)²;

@@ -223,34 +223,36 @@ static const uint32_t kAtanBam[30] = {
     2670163u, 1335087u, 667544u, 333772u, 166886u, 83443u, 41722u, 20861u, 10430u, 5215u, 2608u,
     1304u, 652u, 326u, 163u, 81u, 41u, 20u, 10u, 5u, 3u, 1u};
 
-/* CORDIC vectoring on the first octant (0 <= yy <= xx, xx > 0), the vector scaled so that
- * xx is in [2^29, 2^30): 30 iterations, rounded shifts. Returns the angle (BAM, <= 1/8 turn). */
+/* CORDIC vectoring on the first octant (0 <= yy <= xx, xx > 0), the vector scaled so that xx is in
+ * [2^28, 2^29) (with the CORDIC gain 1.65 the magnitude stays below 2^31): 30 iterations with
+ * rounded shifts. Returns the angle (BAM, <= 1/8 turn). The shifts of y, which can be negative,
+ * use >> on a signed value: implementation-defined in C99, arithmetic on every compiler this
+ * project builds with (gcc, clang); the unit test's dense grid and the target test would show
+ * anything else. */
 static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
     const uint32_t lz = Clz32(xx);
-    int64_t x;
-    int64_t y;
+    int32_t x;
+    int32_t y;
     uint32_t z = 0u;
     uint32_t i;
-    if (lz >= 2u) {
-        x = (int64_t)((uint64_t)xx << (lz - 2u));
-        y = (int64_t)((uint64_t)yy << (lz - 2u));
+    if (lz >= 3u) {
+        x = (int32_t)(xx << (lz - 3u));
+        y = (int32_t)(yy << (lz - 3u));
     } else {
-        x = (int64_t)(xx >> (2u - lz));
-        y = (int64_t)(yy >> (2u - lz));
+        x = (int32_t)(xx >> (3u - lz));
+        y = (int32_t)(yy >> (3u - lz));
     }
-    for (i = 0u; i < 30u; i++) {
-        const int64_t dx = (i == 0u) ? y : RoundAsr64(y, i);
-        const int64_t dy = (i == 0u) ? x : RoundAsr64(x, i);
+    for (i = 0u; i < 30u && y != 0; i++) {
+        const int32_t dx = (i == 0u) ? y : ((y + (1 << (i - 1u))) >> i);
+        const int32_t dy = (i == 0u) ? x : ((x + (1 << (i - 1u))) >> i);
         if (y > 0) {
             x += dx;
             y -= dy;
             z += kAtanBam[i];
-        } else if (y < 0) {
+        } else {
             x -= dx;
             y += dy;
             z -= kAtanBam[i];
-        } else {
-            break;
         }
     }
     return z;
@@ -277,15 +279,13 @@ uint32_t ConeattAtan2_q31(int32_t y, int32_t x) {
     return a;
 }
 
-uint32_t ConeattSqrt_q31(uint64_t x) {
-    uint64_t op = x;
-    uint64_t res = 0u;
-    uint64_t one = UINT64_C(1) << 62;
+/* floor(sqrt(v)) for v in [2^30, 2^32): digit by digit, 16 iterations on 32 bits. */
+static uint32_t FloorSqrt32(uint32_t v) {
+    uint32_t op = v;
+    uint32_t res = 0u;
+    uint32_t one = UINT32_C(1) << 30;
     uint32_t i;
-    for (i = 0u; i < 32u && one > op; i++) {
-        one >>= 2;
-    }
-    for (i = 0u; i < 32u && one != 0u; i++) {
+    for (i = 0u; i < 16u; i++) {
         if (op >= res + one) {
             op -= res + one;
             res = (res >> 1) + one;
@@ -294,11 +294,42 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
         }
         one >>= 2;
     }
-    /* res = floor(sqrt x), op = x - res²; (res + 1/2)² = res² + res + 1/4 */
-    if (op > res) {
-        res++;
+    return res;
+}
+
+/* x normalised by an even shift to v in [2^62, 2^64); s = floor(sqrt(v >> 32))·2^16 is within
+ * 2^16 of sqrt(v); one Newton step s + (v - s²)/(2s), with the quotient from a 32-bit division,
+ * and a bounded correction give floor(sqrt(v)); floor(sqrt(x)) = floor(floor(sqrt(v))/2^(shift/2)),
+ * then rounded with the exact remainder. */
+uint32_t ConeattSqrt_q31(uint64_t x) {
+    uint32_t shift;
+    uint64_t v;
+    uint64_t s;
+    uint64_t rem;
+    uint32_t i;
+    if (x == 0u) {
+        return 0u;
     }
-    return (res > (uint64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)res;
+    shift = Clz64(x) & ~1u;
+    v = x << shift;
+    s = (uint64_t)FloorSqrt32((uint32_t)(v >> 32)) << 16;                /* s <= sqrt(v) */
+    rem = v - s * s;                                                     /* < 2^50 */
+    s += (uint64_t)((uint32_t)(rem >> 17) / (uint32_t)(s >> 16));        /* s >= floor(sqrt(v)) - 1 */
+    if (s > (uint64_t)UINT32_MAX) {
+        s = UINT32_MAX;
+    }
+    for (i = 0u; i < 4u && s * s > v; i++) {
+        s--;
+    }
+    for (i = 0u; i < 4u && s < (uint64_t)UINT32_MAX && (s + 1u) * (s + 1u) <= v; i++) {
+        s++;
+    }
+    s >>= shift / 2u;
+    rem = x - s * s;                  /* x - floor(sqrt x)²; (s + 1/2)² = s² + s + 1/4 */
+    if (rem > s) {
+        s++;
+    }
+    return (s > (uint64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)s;
 }
 
 /* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start of ConeattReciprocal_q31. */
