@@ -90,6 +90,10 @@ def main():
                 fig["instructions_per_step_" + mode] = round(
                     (ticks[mode + ".loop"] - ticks[mode + ".empty"]) * scale / ticks["steps"])
             fig["instructions_per_tick"] = round(scale, 3)
+            for prim in ("sincos", "atan2", "sqrt", "reciprocal"):
+                if "prim." + prim in ticks:
+                    fig["instructions_per_call_" + prim] = round(ticks["prim." + prim] * scale /
+                                                                 (2 * ticks["steps"]))
         else:
             problems.append("%s: no instruction counts printed" % machine)
         fig["stack_update_bytes"] = stack.get("update_paper")
@@ -100,6 +104,9 @@ def main():
                                          fig.get("instructions_per_step_none"),
                                          fig.get("instructions_per_step_paper"),
                                          fig["stack_update_bytes"]))
+        print("q31 %-10s primitives, instructions per call (with the loop): %s" % (machine, ", ".join(
+            "%s %s" % (k[len("instructions_per_call_"):], v) for k, v in fig.items()
+            if k.startswith("instructions_per_call_"))))
     if a.json:
         d = os.path.dirname(os.path.abspath(a.json))
         os.makedirs(d, exist_ok=True)

@@ -245,6 +245,8 @@ void SysTick_Handler(void) {
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
 #define SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
 
+static volatile int32_t sink;
+
 static uint64_t Ticks(void) {
     uint32_t w;
     uint32_t cvr;
@@ -319,7 +321,35 @@ static void Bench(void) {
         PutLine("TICKS", (mode == 0u) ? "none.empty" : "paper.empty", "", (int64_t)empty);
     }
     PutLine("TICKS", "nops100000", "", (int64_t)TimeNops());
-    PutLine("TICKS", "steps", "", (int64_t)(BENCH_SAMPLES / 2u));
+    {
+        /* the primitives, 400 calls each (per-call figures in compare.py) */
+        uint64_t t0;
+        uint32_t k;
+        int32_t sv;
+        int32_t cv;
+        t0 = Ticks();
+        for (k = 0u; k < BENCH_SAMPLES; k++) {
+            ConeattSinCos_q31(k * 10737419u, &sv, &cv);
+            sink = sv + cv;
+        }
+        PutLine("TICKS", "prim.sincos", "", (int64_t)(Ticks() - t0));
+        t0 = Ticks();
+        for (k = 0u; k < BENCH_SAMPLES; k++) {
+            sink = (int32_t)ConeattAtan2_q31(benchRates[k].z, benchRates[k].y);
+        }
+        PutLine("TICKS", "prim.atan2", "", (int64_t)(Ticks() - t0));
+        t0 = Ticks();
+        for (k = 0u; k < BENCH_SAMPLES; k++) {
+            sink = (int32_t)ConeattSqrt_q31((uint64_t)k * 0x9E3779B97F4Au + 12345u);
+        }
+        PutLine("TICKS", "prim.sqrt", "", (int64_t)(Ticks() - t0));
+        t0 = Ticks();
+        for (k = 0u; k < BENCH_SAMPLES; k++) {
+            sink = (int32_t)ConeattReciprocal_q31(0x80000000u | (k * 5368709u));
+        }
+        PutLine("TICKS", "prim.reciprocal", "", (int64_t)(Ticks() - t0));
+    }
+    PutLine("TICKS", "steps", "", (int64_t)(BENCH_SAMPLES / 2u) + (int64_t)(sink & 0));
 }
 
 /* Stack used by one update (the step-completing sample): paint below SP, run, find the low mark. */

@@ -89,13 +89,16 @@ typedef struct {
     ConeattAngle_q31 spin;          /* δ3 total roll */
 } ConeattAttitude_q31;
 
-/* The state (116 bytes on 32-bit targets). Caller-allocated; treat the fields as private. */
+/* The state (128 bytes). Caller-allocated; treat the fields as private. */
 typedef struct {
     uint32_t guard;
     uint8_t correction;             /* ConeattCorrection */
     uint8_t samplesInStep;          /* 0, 1 or 2 */
     uint8_t stepShift;               /* h/6 constant: stepMant·2^-stepShift (2^-48 turn per Q20) */
     uint8_t corrShift;               /* 2^-48 turn of Δε → Q20 rad/s of Δε/h: corrMant·2^-corrShift */
+    int64_t cacheLessX;             /* sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
+    uint32_t cachePhase;            /* sample k's radial phase (binary angle), when cacheValid */
+    uint32_t cacheValid;            /* 1: the two above were computed from sampleK (PAPER only) */
     int32_t maxRate;                /* Q20 rad/s */
     int32_t minRadialRate;          /* Q20 rad/s */
     int32_t sinNutationLimit;       /* Q30 */

@@ -242,9 +242,15 @@ static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
         x = (int32_t)(xx >> (3u - lz));
         y = (int32_t)(yy >> (3u - lz));
     }
-    for (i = 0u; i < 30u && y != 0; i++) {
-        const int32_t dx = (i == 0u) ? y : ((y + (1 << (i - 1u))) >> i);
-        const int32_t dy = (i == 0u) ? x : ((x + (1 << (i - 1u))) >> i);
+    if (y != 0) {               /* i = 0: rotate by -45° (y > 0 in the first octant) */
+        const int32_t x0 = x;
+        x += y;
+        y -= x0;
+        z = kAtanBam[0];
+    }
+    for (i = 1u; i < 30u && y != 0; i++) {
+        const int32_t dx = (y + (1 << (i - 1u))) >> i;
+        const int32_t dy = (x + (1 << (i - 1u))) >> i;
         if (y > 0) {
             x += dx;
             y -= dy;
@@ -555,28 +561,55 @@ static bool Sum2Step(const ConeattState_q31 *st, int64_t simpsonX, const int64_t
     return StepIncrement(st, total, 4u, sum2);
 }
 
+/* The per-sample part of the correction: the radial phase (eq. 15) and the Sum 2 integrand less
+ * ωx (eq. 22) of one sample. 1: computed; 0: the radial phase is not observable (|ω_r| <= the
+ * settings' minimum); -1: a value out of its format. A pure function of the sample and the
+ * settings, so the values of sample k+2 are kept in the state for the next step's sample k. */
+typedef struct {
+    int64_t lessX;
+    uint32_t phase;
+    uint32_t valid;
+} Q31Radial;
+
+static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31 *w, uint64_t minSq,
+                            Q31Radial *out) {
+    const uint64_t radialSq = (uint64_t)((int64_t)w->y * w->y) + (uint64_t)((int64_t)w->z * w->z);
+    if (!(radialSq > minSq)) {
+        return 0;
+    }
+    if (!PhaseRateIntegrandLessX(st, w, radialSq, &out->lessX)) {
+        return -1;
+    }
+    out->phase = RadialPhase(w);
+    out->valid = 1u;
+    return 1;
+}
+
 /* Eqs. (25)–(26): the roll error of this step, Δε = ΔSum1 + ΔSum2 (T48). 1: Δε in *err; 0: the
- * radial phase not observable (|ω_r| <= the settings' minimum), correction skipped; -1: a value
- * out of its format (CONEATT_ERR_INPUT_RANGE). */
+ * radial phase not observable, correction skipped; -1: a value out of its format
+ * (CONEATT_ERR_INPUT_RANGE). *last gets sample k+2's per-sample values when they were computed. */
 static int32_t RollErrorStep(const ConeattState_q31 *st, const ConeattVector3_q31 *const w[3],
-                             int64_t simpsonX, int64_t *err) {
+                             int64_t simpsonX, int64_t *err, Q31Radial *last) {
     const uint64_t minSq = (uint64_t)((int64_t)st->minRadialRate * st->minRadialRate);
+    Q31Radial r[3];
     int64_t lessX[3];
-    uint32_t phase[3];
     int64_t sum1 = 0;
     int64_t sum2;
     uint32_t i;
     for (i = 0u; i < 3u; i++) {
-        const uint64_t radialSq = (uint64_t)((int64_t)w[i]->y * w[i]->y) +
-                                  (uint64_t)((int64_t)w[i]->z * w[i]->z);
-        if (!(radialSq > minSq)) {
-            return 0;
+        if (i == 0u && st->cacheValid == 1u) {
+            r[0].lessX = st->cacheLessX;
+            r[0].phase = st->cachePhase;
+            r[0].valid = 1u;
+        } else {
+            const int32_t status = SampleRadial(st, w[i], minSq, &r[i]);
+            if (status <= 0) {
+                return status;
+            }
         }
-        if (!PhaseRateIntegrandLessX(st, w[i], radialSq, &lessX[i])) {
-            return -1;
-        }
-        phase[i] = RadialPhase(w[i]);
+        lessX[i] = r[i].lessX;
     }
+    *last = r[2];
     for (i = 0u; i < 2u; i++) {
         /* predicted increment over one sample interval: -(g_i + g_i+1)/2·Δt (trapezoid), with
          * Δt = 3·(h/6): -1.5·(g_i + g_i+1)·(h/6) */
@@ -585,7 +618,7 @@ static int32_t RollErrorStep(const ConeattState_q31 *st, const ConeattVector3_q3
         if (!StepIncrement(st, gSum, 4u, &t) || t >= (Q31_T48_BOUND / 2) || t <= -(Q31_T48_BOUND / 2)) {
             return -1;
         }
-        sum1 += RadialPhaseIncrement(phase[i], phase[i + 1u], -(t + RoundAsr64(t, 1u)));
+        sum1 += RadialPhaseIncrement(r[i].phase, r[i + 1u].phase, -(t + RoundAsr64(t, 1u)));
     }
     if (!Sum2Step(st, simpsonX, lessX, &sum2)) {
         return -1;
@@ -777,6 +810,9 @@ ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettin
     st.sampleMid = st.sampleK;
     st.sampleIndex = 0u;
     st.correctionSkips = 0u;
+    st.cacheLessX = 0;
+    st.cachePhase = 0u;
+    st.cacheValid = 0u;
     if (!StateValid(&st)) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
@@ -801,7 +837,8 @@ static bool StateValid(const ConeattState_q31 *s) {
            s->corrMant >= UINT32_C(0x80000000) && s->stepShift <= 60u &&
            s->corrShift >= 32u && s->corrShift <= 90u && s->cotShift <= 64u &&
            (s->cotMant == 0u || s->cotMant >= UINT32_C(0x80000000)) && s->cotNegative <= 1u &&
-           SampleValid(&s->sampleK, s->maxRate) && SampleValid(&s->sampleMid, s->maxRate);
+           SampleValid(&s->sampleK, s->maxRate) && SampleValid(&s->sampleMid, s->maxRate) &&
+           s->cacheValid <= 1u && s->cacheLessX < Q31_LESSX_BOUND && s->cacheLessX > -Q31_LESSX_BOUND;
 }
 
 ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates) {
@@ -818,6 +855,10 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     int64_t nutation;
     ConeattStatus status;
     bool skipped = false;
+    Q31Radial next;         /* sample k+2's correction values, cached for the next step */
+    next.lessX = 0;
+    next.phase = 0u;
+    next.valid = 0u;
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -830,6 +871,7 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     }
     if (state->samplesInStep == 0u) {
         state->sampleK = w;
+        state->cacheValid = 0u;
         state->samplesInStep = 1u;
         return CONEATT_OK;
     }
@@ -844,7 +886,7 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     samples[2] = &w;
     simpsonX = (int64_t)samples[0]->x + 4 * (int64_t)samples[1]->x + (int64_t)samples[2]->x;
     if (state->correction == (uint8_t)CONEATT_CORRECTION_PAPER) {
-        const int32_t r = RollErrorStep(state, samples, simpsonX, &err);
+        const int32_t r = RollErrorStep(state, samples, simpsonX, &err, &next);
         if (r < 0) {
             return CONEATT_ERR_INPUT_RANGE;
         }
@@ -888,6 +930,9 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
         state->correctionSkips++;
     }
     state->sampleK = w;
+    state->cacheLessX = next.lessX;
+    state->cachePhase = next.phase;
+    state->cacheValid = next.valid;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
     return CONEATT_OK;
