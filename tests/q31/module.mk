@@ -63,3 +63,23 @@ $(Q31_EXHAUSTIVE): $(HOSTDIR)/obj/tests/q31/q31_exhaustive.o $(HOSTDIR)/obj/lib/
 	$(HOST_CC) -o $@ $^ -lm
 q31-exhaustive: $(Q31_EXHAUSTIVE)                   ## q31 sin/cos over all 2^32 angles, reciprocal over all 2^31 inputs (minutes)
 	nice $(Q31_EXHAUSTIVE)
+
+# ---- fuzz harness: Unity replay in make test (+ make check), libFuzzer in make q31-fuzz -------------
+UNIT_TESTS += test_q31_fuzz
+test_q31_fuzz_SRC      := tests/q31/test_q31_fuzz.c
+test_q31_fuzz_OBJS     := $(HOSTDIR)/obj/tests/q31/fuzz_q31.o $(CONEATT_HOST_OBJS)
+test_q31_fuzz_CPPFLAGS := -Itests/q31
+
+Q31_FUZZ_DIR     := $(Q31_DIR)/fuzz
+Q31_FUZZ_BIN     := $(Q31_FUZZ_DIR)/fuzz_q31
+Q31_FUZZ_SECONDS ?= 60
+Q31_FUZZ_CC      ?= clang
+Q31_FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+$(Q31_FUZZ_BIN): tests/q31/fuzz_q31.c tests/q31/fuzz_q31_entry.c lib/coneatt/src/coneatt_q31.c \
+        lib/coneatt/src/coneatt_common.c tests/q31/fuzz_q31.h lib/coneatt/include/coneatt_q31.h
+	@mkdir -p $(@D)
+	$(Q31_FUZZ_CC) $(STD_FLAGS) $(WARN_FLAGS) -O1 -g $(Q31_FUZZ_SAN) -fsanitize=fuzzer \
+	    $(CONEATT_INC) -Itests/q31 -o $@ $(filter %.c,$^)
+q31-fuzz: $(Q31_FUZZ_BIN)                          ## libFuzzer (ASan+UBSan) on the q31 twin for Q31_FUZZ_SECONDS (60) s; crashes in build/q31/fuzz/
+	@mkdir -p $(Q31_FUZZ_DIR)/corpus
+	cd $(Q31_FUZZ_DIR) && ./fuzz_q31 -max_total_time=$(Q31_FUZZ_SECONDS) -max_len=4096 corpus

@@ -51,11 +51,10 @@
 
 #include "coneatt.h"
 
-#define Q31_GUARD UINT32_C(0x51333143) /* "Q31C" */
+#define Q31_GUARD 0x51333143u /* "Q31C" */
 
 /* Bounds (see the table above). */
 #define Q31_RATE_BOUND (INT64_C(1) << 34)      /* cone rates K, Δε/h (Q20) */
-#define Q31_PHASE_RATE_BOUND (INT64_C(1) << 36)
 #define Q31_T48_BOUND (INT64_C(1) << 62)       /* angle increments (T48) */
 #define Q31_LESSX_BOUND (INT64_C(1) << 58)     /* Sum 2 integrand (Q24) */
 #define Q31_TURN_T48 (INT64_C(1) << 48)
@@ -84,22 +83,17 @@ static int32_t WrapInt32(uint32_t v) {
     return (v <= (uint32_t)INT32_MAX) ? (int32_t)v : (-(int32_t)(~v) - 1);
 }
 
-/* Low 32 bits of v as a binary angle (reduction modulo one turn). */
-static uint32_t Low32(int64_t v) {
-    return (uint32_t)((uint64_t)v & UINT64_C(0xFFFFFFFF));
-}
-
 static uint32_t Clz32(uint32_t v) {
     uint32_t n = 0u;
     uint32_t x = v;
     if (x == 0u) {
         return 32u;
     }
-    if ((x & UINT32_C(0xFFFF0000)) == 0u) { n += 16u; x <<= 16; }
-    if ((x & UINT32_C(0xFF000000)) == 0u) { n += 8u; x <<= 8; }
-    if ((x & UINT32_C(0xF0000000)) == 0u) { n += 4u; x <<= 4; }
-    if ((x & UINT32_C(0xC0000000)) == 0u) { n += 2u; x <<= 2; }
-    if ((x & UINT32_C(0x80000000)) == 0u) { n += 1u; }
+    if ((x & 0xFFFF0000u) == 0u) { n += 16u; x <<= 16; }
+    if ((x & 0xFF000000u) == 0u) { n += 8u; x <<= 8; }
+    if ((x & 0xF0000000u) == 0u) { n += 4u; x <<= 4; }
+    if ((x & 0xC0000000u) == 0u) { n += 2u; x <<= 2; }
+    if ((x & 0x80000000u) == 0u) { n += 1u; }
     return n;
 }
 
@@ -112,7 +106,7 @@ static uint32_t Clz64(uint64_t v) {
  * (the 96-bit product is formed from 32x32 partial products). False when |result| >= 2^62. */
 static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
     const uint64_t ua = AbsU64(a);
-    const uint64_t pLo = (ua & UINT64_C(0xFFFFFFFF)) * (uint64_t)m;
+    const uint64_t pLo = (ua & 0xFFFFFFFFu) * (uint64_t)m;
     const uint64_t pHi = (ua >> 32) * (uint64_t)m;          /* < 2^63 */
     const uint64_t hi = pHi + (pLo >> 32);                   /* bits 32..95 of the product */
     const uint32_t lo = (uint32_t)pLo;                       /* bits 0..31 */
@@ -167,27 +161,26 @@ static bool ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out) {
 
 /* ---- the primitives ---------------------------------------------------------------------------- */
 
-/* sin(k·90°/64), k = 0..64, Q30 (round(sin·2^30); checked against libm by the unit test). */
-static const int32_t kSinQ30[65] = {
-    0, 26350943, 52686014, 78989349, 105245103, 131437462, 157550647, 183568930, 209476638,
-    235258165, 260897982, 286380643, 311690799, 336813204, 361732726, 386434353, 410903207,
-    435124548, 459083786, 482766489, 506158392, 529245404, 552013618, 574449320, 596538995,
-    618269338, 639627258, 660599890, 681174602, 701339000, 721080937, 740388522, 759250125,
-    777654384, 795590213, 813046808, 830013654, 846480531, 862437520, 877875009, 892783698,
-    907154608, 920979082, 934248793, 946955747, 959092290, 970651112, 981625251, 992008094,
-    1001793390, 1010975242, 1019548121, 1027506862, 1034846671, 1041563127, 1047652185,
-    1053110176, 1057933813, 1062120190, 1065666786, 1068571464, 1070832474, 1072448455,
-    1073418433, 1073741824};
-
 #define Q31_PI_Q29 INT64_C(1686629713) /* round(π·2^29) */
 
 /* Table + Taylor: a = a0 + d with a0 the nearest of 64 points per quadrant (|d| <= 0.0123 rad),
  * sin(a0 + d) = sin a0·cos d + cos a0·sin d, cos d = 1 - d²/2 + d⁴/24, sin d = d - d³/6
  * (truncation < 3e-12). d and the Taylor terms in Q31 rad. */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
+    /* sin(k·90°/64), k = 0..64, Q30 (round(sin·2^30); checked against libm by the unit test) */
+    static const int32_t kSinQ30[65] = {
+        0, 26350943, 52686014, 78989349, 105245103, 131437462, 157550647, 183568930, 209476638,
+        235258165, 260897982, 286380643, 311690799, 336813204, 361732726, 386434353, 410903207,
+        435124548, 459083786, 482766489, 506158392, 529245404, 552013618, 574449320, 596538995,
+        618269338, 639627258, 660599890, 681174602, 701339000, 721080937, 740388522, 759250125,
+        777654384, 795590213, 813046808, 830013654, 846480531, 862437520, 877875009, 892783698,
+        907154608, 920979082, 934248793, 946955747, 959092290, 970651112, 981625251, 992008094,
+        1001793390, 1010975242, 1019548121, 1027506862, 1034846671, 1041563127, 1047652185,
+        1053110176, 1057933813, 1062120190, 1065666786, 1068571464, 1070832474, 1072448455,
+        1073418433, 1073741824};
     const uint32_t quadrant = angle >> 30;
-    const uint32_t r = angle & UINT32_C(0x3FFFFFFF);
-    const uint32_t idx = (r + UINT32_C(0x800000)) >> 24;            /* 0..64 */
+    const uint32_t r = angle & 0x3FFFFFFFu;
+    const uint32_t idx = (r + 0x800000u) >> 24;            /* 0..64 */
     const int32_t d = (int32_t)r - (int32_t)(idx << 24);             /* [-2^23, 2^23] BAM */
     const int64_t dRad = RoundAsr64((int64_t)d * Q31_PI_Q29, 29);    /* Q31 rad = d·π */
     const int64_t d2 = RoundAsr64(dRad * dRad, 31);                  /* Q31, < 3.3e5 */
@@ -217,12 +210,6 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
     }
 }
 
-/* atan(2^-i) as binary angles, i = 0..29 (round(atan(2^-i)·2^32/2π)). */
-static const uint32_t kAtanBam[30] = {
-    536870912u, 316933406u, 167458907u, 85004756u, 42667331u, 21354465u, 10679838u, 5340245u,
-    2670163u, 1335087u, 667544u, 333772u, 166886u, 83443u, 41722u, 20861u, 10430u, 5215u, 2608u,
-    1304u, 652u, 326u, 163u, 81u, 41u, 20u, 10u, 5u, 3u, 1u};
-
 /* CORDIC vectoring on the first octant (0 <= yy <= xx, xx > 0), the vector scaled so that xx is in
  * [2^28, 2^29) (with the CORDIC gain 1.65 the magnitude stays below 2^31): 30 iterations with
  * rounded shifts. Returns the angle (BAM, <= 1/8 turn). The shifts of y, which can be negative,
@@ -230,6 +217,11 @@ static const uint32_t kAtanBam[30] = {
  * project builds with (gcc, clang); the unit test's dense grid and the target test would show
  * anything else. */
 static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
+    /* atan(2^-i) as binary angles, i = 0..29 (round(atan(2^-i)·2^32/2π)) */
+    static const uint32_t kAtanBam[30] = {
+        536870912u, 316933406u, 167458907u, 85004756u, 42667331u, 21354465u, 10679838u, 5340245u,
+        2670163u, 1335087u, 667544u, 333772u, 166886u, 83443u, 41722u, 20861u, 10430u, 5215u, 2608u,
+        1304u, 652u, 326u, 163u, 81u, 41u, 20u, 10u, 5u, 3u, 1u};
     const uint32_t lz = Clz32(xx);
     int32_t x;
     int32_t y;
@@ -277,7 +269,7 @@ uint32_t ConeattAtan2_q31(int32_t y, int32_t x) {
         a = CONEATT_Q31_QUARTER_TURN - CordicOctant(ay, ax);
     }
     if (x < 0) {
-        a = UINT32_C(0x80000000) - a;            /* 180° - a */
+        a = 0x80000000u - a;            /* 180° - a */
     }
     if (y < 0) {
         a = (uint32_t)0 - a;                     /* -a */
@@ -338,19 +330,6 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
     return (s > (uint64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)s;
 }
 
-/* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start of ConeattReciprocal_q31. */
-static const uint32_t kRecipStart[64] = {
-    4261672976u, 4196609266u, 4133502360u, 4072265288u, 4012816160u, 3955077798u, 3898977403u,
-    3844446251u, 3791419406u, 3739835469u, 3689636335u, 3640766979u, 3593175254u, 3546811703u,
-    3501629388u, 3457583735u, 3414632384u, 3372735055u, 3331853418u, 3291950981u, 3252992982u,
-    3214946280u, 3177779271u, 3141461794u, 3105965050u, 3071261530u, 3037324939u, 3004130131u,
-    2971653048u, 2939870663u, 2908760920u, 2878302691u, 2848475720u, 2819260584u, 2790638649u,
-    2762592030u, 2735103552u, 2708156719u, 2681735678u, 2655825188u, 2630410593u, 2605477791u,
-    2581013211u, 2557003786u, 2533436930u, 2510300520u, 2487582868u, 2465272708u, 2443359173u,
-    2421831779u, 2400680410u, 2379895298u, 2359467012u, 2339386442u, 2319644784u, 2300233531u,
-    2281144456u, 2262369604u, 2243901281u, 2225732040u, 2207854674u, 2190262207u, 2172947881u,
-    2155905153u};
-
 /* 2^63 - p as a signed value (p < 2^64). */
 static int64_t RemainderFromHalf(uint64_t p) {
     const uint64_t half = UINT64_C(1) << 63;
@@ -358,10 +337,22 @@ static int64_t RemainderFromHalf(uint64_t p) {
 }
 
 uint32_t ConeattReciprocal_q31(uint32_t m) {
+    /* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start */
+    static const uint32_t kRecipStart[64] = {
+        4261672976u, 4196609266u, 4133502360u, 4072265288u, 4012816160u, 3955077798u, 3898977403u,
+        3844446251u, 3791419406u, 3739835469u, 3689636335u, 3640766979u, 3593175254u, 3546811703u,
+        3501629388u, 3457583735u, 3414632384u, 3372735055u, 3331853418u, 3291950981u, 3252992982u,
+        3214946280u, 3177779271u, 3141461794u, 3105965050u, 3071261530u, 3037324939u, 3004130131u,
+        2971653048u, 2939870663u, 2908760920u, 2878302691u, 2848475720u, 2819260584u, 2790638649u,
+        2762592030u, 2735103552u, 2708156719u, 2681735678u, 2655825188u, 2630410593u, 2605477791u,
+        2581013211u, 2557003786u, 2533436930u, 2510300520u, 2487582868u, 2465272708u, 2443359173u,
+        2421831779u, 2400680410u, 2379895298u, 2359467012u, 2339386442u, 2319644784u, 2300233531u,
+        2281144456u, 2262369604u, 2243901281u, 2225732040u, 2207854674u, 2190262207u, 2172947881u,
+        2155905153u};
     uint64_t x;
     int64_t rem;
     uint32_t i;
-    if (m < UINT32_C(0x80000000)) {
+    if (m < 0x80000000u) {
         return 0u;
     }
     x = (uint64_t)kRecipStart[(m >> 25) & 63u];
@@ -639,10 +630,17 @@ typedef struct {
     int64_t spinLessX;
 } Q31Increment;
 
+/* round(inc·sixths / 2^16) modulo 2^32: a stage offset (T48 per h/6 times the sixths of h) as a
+ * binary angle; exact modulo one turn for any inc. */
+static uint32_t StageOffset(int64_t inc, uint64_t sixths) {
+    const uint64_t frac = (uint64_t)inc & 0xFFFFFFFFFFFFu;         /* inc modulo one turn */
+    return (uint32_t)(((frac * sixths) + 0x8000u) >> 16);
+}
+
 static ConeattStatus Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q31 *const w[3],
                              int64_t correctionRate, Q31Increment *inc) {
     static const uint32_t stageSample[4] = {0u, 1u, 1u, 2u};
-    static const int64_t stageOffsetSixths[4] = {0, 3, 3, 6};  /* 0, h/2, h/2, h in units of h/6 */
+    static const uint64_t stageOffsetSixths[4] = {0u, 3u, 3u, 6u};  /* 0, h/2, h/2, h in units of h/6 */
     static const int64_t stageWeight[4] = {1, 2, 2, 1};
     const uint32_t phase0 = st->precession.angle - st->spin.angle;
     int64_t phaseRate = 0;
@@ -664,8 +662,10 @@ static ConeattStatus Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q3
                 !StepIncrement(st, nutationRate, 0u, &dNutation)) {
                 return CONEATT_ERR_INPUT_RANGE;
             }
-            phase += Low32(RoundAsr64(dPhase * stageOffsetSixths[i], 16u));
-            nutation += Low32(RoundAsr64(dNutation * stageOffsetSixths[i], 16u));
+            /* the offsets matter modulo one turn (binary angles wrap): take the increments
+             * modulo 2^48 T48 first, so the product cannot overflow whatever the rates */
+            phase += StageOffset(dPhase, stageOffsetSixths[i]);
+            nutation += StageOffset(dNutation, stageOffsetSixths[i]);
         }
         status = ConeRatesFromBodySplit(phase, nutation, wi, st->sinNutationLimit, &k);
         if (status != CONEATT_OK) {
@@ -700,8 +700,8 @@ const ConeattSettings_q31 coneattSettingsDefault_q31 = {
     2097152000                           /* maxRate: 2000 rad/s in Q20 */
 };
 
-#define Q31_INV_TWO_PI_Q64 UINT64_C(2935890503282001226) /* round(2^64/2π) */
-#define Q31_PI_Q30 UINT64_C(3373259426)                  /* round(π·2^30) */
+#define Q31_INV_TWO_PI_Q64 2935890503282001226u /* round(2^64/2π) */
+#define Q31_PI_Q30 3373259426u                  /* round(π·2^30) */
 #define Q31_MAX_RATE_HZ 1000000u
 
 static int32_t SinQ30(uint32_t angle) {
@@ -833,10 +833,10 @@ static bool StateValid(const ConeattState_q31 *s) {
            (s->correction == (uint8_t)CONEATT_CORRECTION_NONE ||
             s->correction == (uint8_t)CONEATT_CORRECTION_PAPER) &&
            s->maxRate > 0 && s->minRadialRate >= 0 && s->sinNutationLimit > 0 &&
-           s->sinNutationLimit <= CONEATT_Q31_TRIG_ONE && s->stepMant >= UINT32_C(0x80000000) &&
-           s->corrMant >= UINT32_C(0x80000000) && s->stepShift <= 60u &&
-           s->corrShift >= 32u && s->corrShift <= 90u && s->cotShift <= 64u &&
-           (s->cotMant == 0u || s->cotMant >= UINT32_C(0x80000000)) && s->cotNegative <= 1u &&
+           s->sinNutationLimit <= CONEATT_Q31_TRIG_ONE && s->stepMant >= 0x80000000u &&
+           s->corrMant >= 0x80000000u && s->stepShift >= 8u && s->stepShift <= 28u &&
+           s->corrShift >= 38u && s->corrShift <= 58u && s->cotShift <= 64u &&
+           (s->cotMant == 0u || s->cotMant >= 0x80000000u) && s->cotNegative <= 1u &&
            SampleValid(&s->sampleK, s->maxRate) && SampleValid(&s->sampleMid, s->maxRate) &&
            s->cacheValid <= 1u && s->cacheLessX < Q31_LESSX_BOUND && s->cacheLessX > -Q31_LESSX_BOUND;
 }
