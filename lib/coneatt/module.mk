@@ -34,3 +34,4 @@ CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $
 CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
 $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 
+include lib/coneatt/dist.mk
