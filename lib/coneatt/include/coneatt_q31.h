@@ -33,8 +33,8 @@
 #include "coneatt.h"
 
 #define CONEATT_Q31_RATE_FRAC_BITS 20
-#define CONEATT_Q31_RATE_ONE ((int32_t)1 << CONEATT_Q31_RATE_FRAC_BITS) /* 1 rad/s */
-#define CONEATT_Q31_TRIG_ONE ((int32_t)1 << 30)                         /* 1.0 in Q30 */
+#define CONEATT_Q31_RATE_ONE ((int32_t)1048576) /* 1 rad/s = 2^CONEATT_Q31_RATE_FRAC_BITS */
+#define CONEATT_Q31_TRIG_ONE ((int32_t)1073741824) /* 1.0 in Q30 = 2^30 */
 #define CONEATT_Q31_QUARTER_TURN UINT32_C(0x40000000)                   /* 90° as a binary angle */
 
 /* A body-frame vector of rates, int32 Q20 rad/s. x = longitudinal axis, y and z radial. */

@@ -124,9 +124,12 @@ static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
         if (hi >= (UINT64_C(1) << (30u + sh))) {
             return false;
         }
-        r = (hi << (32u - sh)) | (uint64_t)((sh == 0u) ? lo : (lo >> sh));
+        const uint64_t low = (uint64_t)lo;
+        const uint64_t top = hi << (32u - sh);
+        r = top | (low >> sh);
         if (sh > 0u) {
-            r += (uint64_t)((lo >> (sh - 1u)) & 1u);
+            const uint64_t roundBit = (low >> (sh - 1u)) & UINT64_C(1);
+            r += roundBit;
         }
     }
     if (r >= (UINT64_C(1) << 62)) {
@@ -186,7 +189,7 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
     const int64_t d2 = RoundAsr64(dRad * dRad, 31);                  /* Q31, < 3.3e5 */
     const int64_t d4 = RoundAsr64(d2 * d2, 31);                      /* Q31, <= 51 */
     const int64_t d4over24 = RoundAsr64(d4 * INT64_C(89478485), 31);  /* d⁴/24: 2^31/24 */
-    const int64_t oneMinusCosD = ((d2 + 1) >> 1) - d4over24;         /* Q31, >= 0 */
+    const int64_t oneMinusCosD = RoundAsr64(d2, 1u) - d4over24;         /* Q31, >= 0 */
     const int64_t d2over6 = RoundAsr64(d2 * INT64_C(715827883), 32); /* d²/6: 2^32/6 */
     const int64_t sinD = dRad - RoundAsr64(dRad * d2over6, 31);      /* Q31 */
     const int64_t s0 = (int64_t)kSinQ30[idx];
@@ -301,6 +304,7 @@ static uint32_t FloorSqrt32(uint32_t v) {
  * then rounded with the exact remainder. */
 uint32_t ConeattSqrt_q31(uint64_t x) {
     uint32_t shift;
+    uint32_t halfShift;
     uint64_t v;
     uint64_t s;
     uint64_t rem;
@@ -309,6 +313,7 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
         return 0u;
     }
     shift = Clz64(x) & ~1u;
+    halfShift = shift / 2u;
     v = x << shift;
     s = (uint64_t)FloorSqrt32((uint32_t)(v >> 32)) << 16;                /* s <= sqrt(v) */
     rem = v - s * s;                                                     /* < 2^50 */
@@ -322,7 +327,7 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
     for (i = 0u; i < 4u && s < (uint64_t)UINT32_MAX && (s + 1u) * (s + 1u) <= v; i++) {
         s++;
     }
-    s >>= shift / 2u;
+    s >>= halfShift;
     rem = x - s * s;                  /* x - floor(sqrt x)²; (s + 1/2)² = s² + s + 1/4 */
     if (rem > s) {
         s++;
@@ -525,7 +530,7 @@ static bool PhaseRateIntegrandLessX(const ConeattState_q31 *st, const ConeattVec
         magnitude >= (uint64_t)Q31_LESSX_BOUND) {
         return false;
     }
-    negative = (w->x >= 0) != (st->cotNegative != 0u);
+    negative = (w->x >= 0) ? (st->cotNegative == 0u) : (st->cotNegative != 0u);
     *lessX = negative ? -(int64_t)magnitude : (int64_t)magnitude;
     return true;
 }
