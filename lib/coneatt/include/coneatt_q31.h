@@ -37,112 +37,136 @@
 #define CONEATT_Q31_TRIG_ONE ((int32_t)1073741824) /* 1.0 in Q30 = 2^30 */
 #define CONEATT_Q31_QUARTER_TURN UINT32_C(0x40000000)                   /* 90° as a binary angle */
 
-/* A body-frame vector of rates, int32 Q20 rad/s. x = longitudinal axis, y and z radial. */
+/** A body-frame vector of rates, int32 Q20 rad/s. x = longitudinal axis, y and z radial. */
 typedef struct {
-    int32_t x;
-    int32_t y;
-    int32_t z;
+    int32_t x; /**< longitudinal rate ωx (Q20 rad/s) */
+    int32_t y; /**< radial rate ωy (Q20 rad/s) */
+    int32_t z; /**< radial rate ωz (Q20 rad/s) */
 } ConeattVector3_q31;
 
-/* Cone angles as binary angles (uint32, 2^32 = one turn): δ1 precession, δ2 nutation, δ3 spin. */
+/** Cone angles as binary angles (uint32, 2^32 = one turn). */
 typedef struct {
-    uint32_t precession;
-    uint32_t nutation;
-    uint32_t spin;
+    uint32_t precession; /**< δ1 (binary angle) */
+    uint32_t nutation;   /**< δ2 (binary angle) */
+    uint32_t spin;       /**< δ3 (binary angle) */
 } ConeattCone_q31;
 
-/* Cone-attitude rates, int32 Q20 rad/s (the float twins use ConeattCone for both; here angles and
+/** Cone-attitude rates, int32 Q20 rad/s (the float twins use ConeattCone for both; here angles and
  * rates have different types). */
 typedef struct {
-    int32_t precession;
-    int32_t nutation;
-    int32_t spin;
+    int32_t precession; /**< δ1' (Q20 rad/s) */
+    int32_t nutation;   /**< δ2' (Q20 rad/s) */
+    int32_t spin;       /**< δ3' (Q20 rad/s) */
 } ConeattConeRates_q31;
 
+/** Settings of the q31 twin (start from coneattSettingsDefault_q31). */
 typedef struct {
-    uint32_t sampleRateHz;          /* gyro sample rate fs (Hz), a whole number in [1, 1,000,000] */
-    ConeattCone_q31 initial;        /* cone attitude at the first sample (binary angles) */
-    ConeattCorrection correction;   /* NONE or PAPER */
-    uint32_t referenceNutation;     /* δ2 of eq. (22), binary angle: give the initial nutation */
-    uint32_t nutationLimit;         /* sin δ2 must stay >= sin(limit); (0, 45°] as a binary angle */
-    int32_t minRadialRate;          /* Q20 rad/s, >= 0: below it the radial phase is not observable
-                                     * and the correction of that step is skipped (counted) */
-    int32_t maxRate;                /* Q20 rad/s, > 0: inputs with |ω| above it are rejected */
+    uint32_t sampleRateHz;          /**< gyro sample rate fs (Hz), a whole number in [1, 1,000,000] */
+    ConeattCone_q31 initial;        /**< cone attitude at the first sample (binary angles) */
+    ConeattCorrection correction;   /**< CONEATT_CORRECTION_NONE or CONEATT_CORRECTION_PAPER */
+    uint32_t referenceNutation;     /**< δ2 of eq. (22), binary angle: give the initial nutation */
+    uint32_t nutationLimit;         /**< sin δ2 must stay >= sin(limit); (0, 45°] as a binary angle */
+    int32_t minRadialRate;          /**< Q20 rad/s, >= 0: below it the radial phase is not
+                                     * observable and the correction of that step is skipped */
+    int32_t maxRate;                /**< Q20 rad/s, > 0: inputs with |ω| above it are rejected */
 } ConeattSettings_q31;
 
-/* Defaults, the float twins' defaults in these formats: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0;
+/** Defaults, the float twins' defaults in these formats: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0;
  * PAPER with reference nutation 5°; nutation limit 0.05°; min radial rate 1e-3 rad/s; max rate
  * 2000 rad/s. */
 extern const ConeattSettings_q31 coneattSettingsDefault_q31;
 
-/* An angle that grows without bound. Value in turns = revolutions + angle·2^-32 + angleLow·2^-48. */
+/** An angle that grows without bound. Value in turns = revolutions + angle·2^-32 + angleLow·2^-48. */
 typedef struct {
-    int32_t revolutions;
-    uint32_t angle;     /* 2^-32 turn */
-    uint16_t angleLow;  /* 2^-48 turn */
+    int32_t revolutions; /**< whole turns */
+    uint32_t angle;      /**< the wrapped part, 2^-32 turn */
+    uint16_t angleLow;   /**< below the wrapped part, 2^-48 turn */
 } ConeattAngle_q31;
 
+/** The reported attitude. */
 typedef struct {
-    uint32_t sampleIndex;           /* index (from 0) of the sample this attitude belongs to */
-    ConeattAngle_q31 precession;    /* δ1 total */
-    uint32_t nutation;              /* δ2, binary angle (rounded to 2^-32 turn) */
-    ConeattAngle_q31 spin;          /* δ3 total roll */
+    uint32_t sampleIndex;           /**< index (from 0) of the sample this attitude belongs to */
+    ConeattAngle_q31 precession;    /**< δ1 total */
+    uint32_t nutation;              /**< δ2, binary angle (2^-32 turn; the low part dropped) */
+    ConeattAngle_q31 spin;          /**< δ3 total roll */
 } ConeattAttitude_q31;
 
-/* The state (128 bytes). Caller-allocated; treat the fields as private. */
+/** The state (128 bytes). Caller-allocated; treat the fields as private. */
 typedef struct {
-    uint32_t guard;
-    uint8_t correction;             /* ConeattCorrection */
-    uint8_t samplesInStep;          /* 0, 1 or 2 */
-    uint8_t stepShift;               /* h/6 constant: stepMant·2^-stepShift (2^-48 turn per Q20) */
-    uint8_t corrShift;               /* 2^-48 turn of Δε → Q20 rad/s of Δε/h: corrMant·2^-corrShift */
-    int64_t cacheLessX;             /* sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
-    uint32_t cachePhase;            /* sample k's radial phase (binary angle), when cacheValid */
-    uint32_t cacheValid;            /* 1: the two above were computed from sampleK (PAPER only) */
-    int32_t maxRate;                /* Q20 rad/s */
-    int32_t minRadialRate;          /* Q20 rad/s */
-    int32_t sinNutationLimit;       /* Q30 */
-    uint32_t stepMant;
-    uint32_t corrMant;
-    uint32_t cotMant;               /* |cot(reference nutation)| = cotMant·2^-cotShift */
-    uint8_t cotShift;
-    uint8_t cotNegative;            /* 1: reference nutation above 90° */
-    uint16_t nutationLow;           /* δ2, 2^-48 turn below `nutation` */
-    uint32_t nutation;              /* δ2, 2^-32 turn */
-    ConeattAngle_q31 precession;
-    ConeattAngle_q31 spin;
-    ConeattAngle_q31 rollCorrection;
-    ConeattVector3_q31 sampleK;
-    ConeattVector3_q31 sampleMid;
-    uint32_t sampleIndex;
-    uint32_t correctionSkips;
+    uint32_t guard;                 /**< set by ConeattInitialise_q31; detects misuse */
+    uint8_t correction;             /**< ConeattCorrection */
+    uint8_t samplesInStep;          /**< 0, 1 or 2 samples of the current step */
+    uint8_t stepShift;              /**< h/6 per Q20 unit in 2^-48 turn = stepMant·2^-stepShift */
+    uint8_t corrShift;              /**< Δε (2^-48 turn) to Δε/h (Q20) = corrMant·2^-corrShift */
+    int64_t cacheLessX;             /**< sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
+    uint32_t cachePhase;            /**< sample k's radial phase (binary angle), when cacheValid */
+    uint32_t cacheValid;            /**< 1: the two above were computed from sampleK (PAPER only) */
+    int32_t maxRate;                /**< settings.maxRate (Q20 rad/s) */
+    int32_t minRadialRate;          /**< settings.minRadialRate (Q20 rad/s) */
+    int32_t sinNutationLimit;       /**< sin of settings.nutationLimit (Q30) */
+    uint32_t stepMant;              /**< mantissa of the h/6 constant, [2^31, 2^32) */
+    uint32_t corrMant;              /**< mantissa of the Δε/h constant, [2^31, 2^32) */
+    uint32_t cotMant;               /**< |cot(reference nutation)| = cotMant·2^-cotShift */
+    uint8_t cotShift;               /**< exponent of cotMant */
+    uint8_t cotNegative;            /**< 1: reference nutation above 90° (cot < 0) */
+    uint16_t nutationLow;           /**< δ2 below `nutation`, 2^-48 turn */
+    uint32_t nutation;              /**< δ2, 2^-32 turn */
+    ConeattAngle_q31 precession;    /**< δ1 */
+    ConeattAngle_q31 spin;          /**< δ3 */
+    ConeattAngle_q31 rollCorrection;/**< Σ Δε applied to δ3 so far, eqs. (25)–(26) */
+    ConeattVector3_q31 sampleK;     /**< sample k: start of the current RK4 step */
+    ConeattVector3_q31 sampleMid;   /**< sample k+1 */
+    uint32_t sampleIndex;           /**< index of the attitude (sample k) */
+    uint32_t correctionSkips;       /**< steps whose radial phase was unobservable */
 } ConeattState_q31;
 
-/* Checks the settings and sets the state to the initial attitude. On error the state is not
- * touched. */
+/** Checks the settings and sets the state to the initial attitude; on error the state is not
+ * touched.
+ * @param state    caller-allocated state
+ * @param settings the settings (e.g. a copy of coneattSettingsDefault_q31, edited)
+ * @return CONEATT_OK, CONEATT_ERR_NULL_POINTER or CONEATT_ERR_INVALID_SETTINGS */
 ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettings_q31 *settings);
 
-/* Feeds one gyro sample (Q20 rad/s). Every second sample completes an RK4 step of 2/fs. Returns
- * CONEATT_OK or an error with the state unchanged: CONEATT_ERR_INPUT_RANGE for |ω| > maxRate (or
- * INT32_MIN) and for a step whose intermediate rates or angles would leave their formats;
- * CONEATT_ERR_SINGULAR_NUTATION as the float twins. (CONEATT_ERR_NON_FINITE_INPUT cannot occur.) */
+/** Feeds one gyro sample. Every second sample completes an RK4 step of 2/fs.
+ * @param state an initialised state
+ * @param rates body rates (Q20 rad/s)
+ * @return CONEATT_OK, or an error with the state unchanged: CONEATT_ERR_INPUT_RANGE for |ω| >
+ *         maxRate (or INT32_MIN) and for a step whose intermediate rates or angles would leave
+ *         their formats; CONEATT_ERR_SINGULAR_NUTATION as the float twins;
+ *         CONEATT_ERR_NOT_INITIALISED, CONEATT_ERR_NULL_POINTER. (CONEATT_ERR_NON_FINITE_INPUT
+ *         cannot occur.) */
 ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates);
 
-/* Copies the current attitude out. */
+/** Copies the current attitude out.
+ * @param state    an initialised state
+ * @param attitude where the attitude goes
+ * @return CONEATT_OK, CONEATT_ERR_NOT_INITIALISED or CONEATT_ERR_NULL_POINTER */
 ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttitude_q31 *attitude);
 
-/* Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction steps. */
+/** Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction steps.
+ * @param state        an initialised state
+ * @param correction   where Σ Δε goes
+ * @param skippedSteps where the count of skipped correction steps goes
+ * @return CONEATT_OK, CONEATT_ERR_NOT_INITIALISED or CONEATT_ERR_NULL_POINTER */
 ConeattStatus ConeattGetRollCorrection_q31(const ConeattState_q31 *state,
                                            ConeattAngle_q31 *correction, uint32_t *skippedSteps);
 
-/* Eq. (3): body rates from the cone attitude and its rates. CONEATT_ERR_INPUT_RANGE (output
- * untouched) when a result leaves Q20. */
+/** Eq. (3): body rates from the cone attitude and its rates.
+ * @param angles    cone attitude (binary angles)
+ * @param coneRates its rates (Q20 rad/s)
+ * @param bodyRates where the body rates go (untouched on error)
+ * @return CONEATT_OK, CONEATT_ERR_INPUT_RANGE (a result leaves Q20) or CONEATT_ERR_NULL_POINTER */
 ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
                                            const ConeattConeRates_q31 *coneRates,
                                            ConeattVector3_q31 *bodyRates);
 
-/* Eq. (4): cone-attitude rates from body rates. CONEATT_ERR_SINGULAR_NUTATION when sin δ2 (Q30) <
- * sinNutationLimitQ30, CONEATT_ERR_INPUT_RANGE when a rate leaves Q20; output untouched then. */
+/** Eq. (4): cone-attitude rates from body rates.
+ * @param angles              cone attitude (binary angles)
+ * @param bodyRates           body rates (Q20 rad/s)
+ * @param sinNutationLimitQ30 smallest sin δ2 accepted (Q30)
+ * @param coneRates           where the cone rates go (untouched on error)
+ * @return CONEATT_OK, CONEATT_ERR_SINGULAR_NUTATION (sin δ2 below the limit),
+ *         CONEATT_ERR_INPUT_RANGE (a rate leaves Q20) or CONEATT_ERR_NULL_POINTER */
 ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
                                            const ConeattVector3_q31 *bodyRates,
                                            int32_t sinNutationLimitQ30,
@@ -150,35 +174,58 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
 
 /* ---- the fixed-point primitives (public so they can be tested on their own) ---- */
 
-/* sin and cos of a binary angle, Q30. Max error 2.5 LSB (2.3e-9), tested exhaustively over all 2^32
- * angles by `make q31-exhaustive` and on a dense grid by the unit test. Either output may be NULL. */
+/** sin and cos of a binary angle, Q30. Max error 2.5 LSB (2.3e-9), checked over all 2^32 angles
+ * by `make q31-exhaustive` and on a dense grid by the unit test.
+ * @param angle  binary angle
+ * @param sinQ30 where sin goes (may be NULL)
+ * @param cosQ30 where cos goes (may be NULL) */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30);
 
-/* atan2(y, x) as a binary angle (any common scale of x and y; atan2(0, 0) = 0). Max error 16·2^-32
- * turn = 1.3e-6° (CORDIC, 30 iterations on 32 bits), tested on a dense grid of directions and magnitudes. */
+/** atan2(y, x) as a binary angle (CORDIC, 30 iterations on 32 bits). Max error 16·2^-32 turn
+ * (1.3e-6°), checked on a dense grid of directions and magnitudes.
+ * @param y any scale, common with x
+ * @param x any scale, common with y
+ * @return the angle of (x, y), 2^32 per turn; 0 for (0, 0) */
 uint32_t ConeattAtan2_q31(int32_t y, int32_t x);
 
-/* round(sqrt(x)) for any uint64 x (exact: the result r satisfies (r - 1/2)² <= x < (r + 1/2)²;
- * sqrt(2^64 - 1) rounds to 2^32, returned as UINT32_MAX). */
+/** Correctly rounded square root.
+ * @param x any value
+ * @return r = round(sqrt(x)), i.e. (r - 1/2)² <= x < (r + 1/2)²; UINT32_MAX when that is 2^32 */
 uint32_t ConeattSqrt_q31(uint64_t x);
 
-/* Reciprocal of a normalised mantissa: for m in [2^31, 2^32), round(2^63 / m) (in (2^31, 2^32]),
- * returned as UINT32_MAX for m = 2^31; 0 for m < 2^31. Max error 1 LSB, tested exhaustively over
- * all 2^31 inputs by `make q31-exhaustive` and on a dense grid by the unit test. */
+/** Reciprocal of a normalised mantissa, correctly rounded (checked over all 2^31 inputs by
+ * `make q31-exhaustive`, on a dense grid by the unit test).
+ * @param m mantissa in [2^31, 2^32)
+ * @return round(2^63 / m), in (2^31, 2^32]; UINT32_MAX for m = 2^31; 0 for m < 2^31 */
 uint32_t ConeattReciprocal_q31(uint32_t m);
 
 #if defined(CONEATT_ENABLE_F64)
 /* ---- SI conversions (host/test only; coneatt_q31_si.c, uses double) ---- */
-/* rad/s -> Q20, rounded to nearest; saturates at INT32_MIN+1 / INT32_MAX (NaN -> 0). */
+/** rad/s to Q20, rounded to nearest, saturated at ±INT32_MAX.
+ * @param radps rate (rad/s)
+ * @return Q20 rate (0 for NaN) */
 int32_t ConeattQ31RateFromRadps(double radps);
+/** Q20 to rad/s (exact).
+ * @param rate Q20 rate
+ * @return rate in rad/s */
 double ConeattQ31RateToRadps(int32_t rate);
-/* rad -> binary angle (reduced modulo one turn) and back ([0, 2π)). */
+/** rad to binary angle, reduced modulo one turn.
+ * @param rad angle (rad)
+ * @return binary angle (0 for a non-finite input) */
 uint32_t ConeattQ31AngleFromRad(double rad);
+/** Binary angle to rad.
+ * @param angle binary angle
+ * @return angle in [0, 2π) */
 double ConeattQ31AngleToRad(uint32_t angle);
-/* Total value of an unbounded angle in rad. */
+/** Total value of an unbounded angle.
+ * @param angle the angle
+ * @return its value in rad (0 for NULL) */
 double ConeattQ31AngleTotalRad(const ConeattAngle_q31 *angle);
-/* Settings from the float64 twin's settings (the sample rate rounded to a whole number of Hz).
- * Returns CONEATT_OK or CONEATT_ERR_INVALID_SETTINGS when a value does not fit its format. */
+/** Settings from the float64 twin's settings (the sample rate rounded to a whole number of Hz).
+ * @param in  float64 settings
+ * @param out where the q31 settings go
+ * @return CONEATT_OK, CONEATT_ERR_INVALID_SETTINGS (a value does not fit its format) or
+ *         CONEATT_ERR_NULL_POINTER */
 ConeattStatus ConeattQ31SettingsFromF64(const ConeattSettings_f64 *in, ConeattSettings_q31 *out);
 #endif
 

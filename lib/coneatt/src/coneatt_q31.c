@@ -125,10 +125,12 @@ static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
             return false;
         }
         const uint64_t low = (uint64_t)lo;
-        const uint64_t top = hi << (32u - sh);
+        const uint32_t up = 32u - sh;
+        const uint64_t top = hi << up;
         r = top | (low >> sh);
         if (sh > 0u) {
-            const uint64_t roundBit = (low >> (sh - 1u)) & UINT64_C(1);
+            const uint32_t down = sh - 1u;
+            const uint64_t roundBit = (low >> down) & UINT64_C(1);
             r += roundBit;
         }
     }
