@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Runs the q31 target test (tests/q31/q31_target.c) on the host and on QEMU `microbit` (Cortex-M0)
-and `mps2-an385` (Cortex-M3), and requires every value line to be bit-identical (the twin is integer
+and `mps2-an385` (Cortex-M3) (and `mps2-an386`, Cortex-M4F, when given), and requires every value line to be bit-identical (the twin is integer
 only). Prints the instructions per RK4 step and the stack each image measured for itself.
 
-usage: compare.py --host BIN --m0 ELF --m3 ELF [--qemu qemu-system-arm] [--timeout S] [--json FILE]
+usage: compare.py --host BIN --m0 ELF --m3 ELF [--m4f ELF] [--qemu qemu-system-arm] [--timeout S] [--json FILE]
 Exit 0 when everything matches, 1 on any difference or failure; one line on stderr per problem.
 """
 import argparse
@@ -13,7 +13,8 @@ import subprocess
 import sys
 import tempfile
 
-MACHINES = (("m0", "microbit", "Cortex-M0"), ("m3", "mps2-an385", "Cortex-M3"))
+MACHINES = (("m0", "microbit", "Cortex-M0"), ("m3", "mps2-an385", "Cortex-M3"),
+            ("m4f", "mps2-an386", "Cortex-M4F"))
 
 
 def run(cmd, timeout):
@@ -51,6 +52,7 @@ def main():
     ap.add_argument("--host", required=True)
     ap.add_argument("--m0", required=True)
     ap.add_argument("--m3", required=True)
+    ap.add_argument("--m4f", help="optional: the mps2-an386 image")
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--timeout", type=float, default=120.0)
     ap.add_argument("--json")
@@ -67,6 +69,8 @@ def main():
     result = {"value_lines": len(host_values), "targets": {}}
     for key, machine, core in MACHINES:
         elf = getattr(a, key)
+        if elf is None:
+            continue
         cmd = [a.qemu, "-M", machine, "-nographic", "-semihosting-config", "enable=on,target=native",
                "-icount", "shift=0", "-kernel", elf]
         p, err = run(cmd, a.timeout)

@@ -42,20 +42,37 @@ $(Q31_TARGET_M0): $(Q31_DIR)/m0/obj/tests/q31/q31_target.o $(Q31_m0_LIB_OBJ) \
 $(Q31_TARGET_M3): $(Q31_DIR)/m3/obj/tests/q31/q31_target.o $(Q31_m3_LIB_OBJ) \
         $(Q31_DIR)/m3/obj/tests/bench/boards/mps2_bench_startup.o tests/bench/boards/mps2_bench.ld
 	$(call Q31_LINK,$(Q31_M3_ARCH),tests/bench/boards/mps2_bench.ld)
+# the same image for mps2-an386 (Cortex-M4F): the q31 twin beside the f32 twin's figures there
+Q31_TARGET_M4F  := $(Q31_DIR)/m4f/q31_target.elf
+$(Q31_TARGET_M4F): $(Q31_DIR)/m4f/obj/tests/q31/q31_target.o $(Q31_m4f_LIB_OBJ) \
+        $(Q31_DIR)/m4f/obj/tests/bench/boards/mps2_bench_startup.o tests/bench/boards/mps2_bench.ld
+	$(call Q31_LINK,$(Q31_M4F_ARCH),tests/bench/boards/mps2_bench.ld)
 
 -include $(shell find $(Q31_DIR) -name '*.d' 2>/dev/null)
 
 # ---- make targets ---------------------------------------------------------------------------------
 Q31_PY := $(if $(wildcard $(PYTHON)),$(PYTHON),python3)
-Q31_TEST_PREREQS := $(Q31_CORE_OBJS) $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3)
+Q31_TEST_PREREQS := $(Q31_CORE_OBJS) $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F)
 
 .PHONY: q31-check q31-target-test q31-exhaustive
 q31-check: $(Q31_CORE_OBJS)                          ## the q31 twin's M0/M3/M4F objects: no soft-float, libm or FPU use (nm, objdump)
 	@$(Q31_PY) tests/q31/q31_check.py --nm $(ARM_PREFIX)nm --objdump $(ARM_PREFIX)objdump $^
 
-q31-target-test: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3)   ## the q31 twin on QEMU microbit (M0) and mps2-an385 (M3), bit-identical to the host
+q31-target-test: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F)   ## the q31 twin on QEMU microbit (M0), mps2-an385 (M3), mps2-an386 (M4F), bit-identical to the host
 	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
-	    --m3 $(Q31_TARGET_M3) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) --json $(Q31_DIR)/target.json
+	    --m3 $(Q31_TARGET_M3) --m4f $(Q31_TARGET_M4F) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) \
+	    --json $(Q31_DIR)/target.json
+
+# `make bench` rows: the same run, written to build/bench/q31.json, plus the twin's code size per core
+.PHONY: q31-bench
+BENCH_DEPS += q31-bench
+q31-bench: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F) $(Q31_CORE_OBJS)
+	@echo "== q31 twin (tests/q31): instructions per RK4 step counted by the images (QEMU -icount shift=0)"
+	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
+	    --m3 $(Q31_TARGET_M3) --m4f $(Q31_TARGET_M4F) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) \
+	    --json $(BUILD)/bench/q31.json
+	@echo "== q31 twin: code + tables (text of coneatt_q31.o, -O2) per core"
+	@$(ARM_SIZE) $(Q31_CORE_OBJS)
 
 Q31_EXHAUSTIVE := $(HOSTDIR)/q31/q31_exhaustive
 $(Q31_EXHAUSTIVE): $(HOSTDIR)/obj/tests/q31/q31_exhaustive.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
