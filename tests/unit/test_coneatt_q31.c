@@ -2,7 +2,7 @@
  * test_coneatt_q31.c — the fixed-point twin _q31: its primitives (sin/cos, atan2, sqrt,
  * reciprocal) against libm in double on dense grids, settings, the error contract (every error
  * leaves the state unchanged), and the whole update against the float64 twin fed the same samples
- * (S1–S20 of host_sim's stream, 60 s; 100,000 °/s at 20 kHz for 120 s).
+ * (S1–S20 and F1 of host_sim's stream, 60 s; 100,000 °/s at 20 kHz for 120 s).
  *
  * "The same samples": the q31 twin gets the stream's rates rounded to Q20; the f64 twin gets those
  * Q20 values converted back to rad/s (exactly representable in double), and the same initial
@@ -431,13 +431,13 @@ static double SimTurnsRad(const SimTurns *t) {
     return ((double)t->turns + t->frac) * 2.0 * kPi;
 }
 
-void test_Twin_MatchesF64OnS1ToS20(void) {
+void test_Twin_MatchesF64OnS1ToS20AndF1(void) {
     static const char *const names[] = {"S1", "S2", "S3", "S4", "S5", "S6", "S7", "S8", "S9",
                                         "S10", "S11", "S12", "S13", "S14", "S15", "S16", "S17",
-                                        "S18", "S19", "S20"};
+                                        "S18", "S19", "S20", "F1", "F1"};
     double worst = 0.0;
     uint32_t n;
-    for (n = 0u; n < 20u; n++) {
+    for (n = 0u; n < 22u; n++) {
         SimConfig cfg;
         SimStream stream;
         Twins t;
@@ -447,6 +447,9 @@ void test_Twin_MatchesF64OnS1ToS20(void) {
         int first = 1;
         SimConfigDefault(&cfg);
         TEST_ASSERT_EQUAL_INT(0, SimScenarioApply(names[n], &cfg));
+        if (n == 21u) {
+            cfg.correction = CONEATT_CORRECTION_PAPER; /* F1 twice: as preset, then corrected */
+        }
         TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInit(&stream, &cfg));
         while (SimStreamNext(&stream, &idx, &truth, &g) == SIM_OK) {
             if (first) {
@@ -457,13 +460,14 @@ void test_Twin_MatchesF64OnS1ToS20(void) {
             }
             TwinsFeed(&t, g.rates64.x, g.rates64.y, g.rates64.z, 1);
         }
-        printf("%-4s q31 - f64 max |diff| (deg): prec %.2e  nut %.2e  spin %.2e\n", names[n],
+        printf("%-4s %-5s q31 - f64 max |diff| (deg): prec %.2e  nut %.2e  spin %.2e\n", names[n],
+               SimCorrectionName(cfg.correction),
                t.maxDiffDeg[0], t.maxDiffDeg[1], t.maxDiffDeg[2]);
         if (t.maxDiffDeg[0] > worst) { worst = t.maxDiffDeg[0]; }
         if (t.maxDiffDeg[1] > worst) { worst = t.maxDiffDeg[1]; }
         if (t.maxDiffDeg[2] > worst) { worst = t.maxDiffDeg[2]; }
     }
-    printf("S1-S20 worst q31 - f64: %.2e deg\n", worst);
+    printf("S1-S20, F1 worst q31 - f64: %.2e deg\n", worst);
     TEST_ASSERT_TRUE(worst <= 0.01);
 }
 
