@@ -86,8 +86,9 @@ static const FlagDef FLAGS[] = {
     {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
      "roll correction mode of the library: none, paper (the paper's radial-gyro correction, eqs. "
      "15-26)"},
-    {"--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64",
-     "library twin to run: f32 (flight) or f64 (host reference)"},
+    {"--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64|q31",
+     "library twin to run: f32 (flight), f64 (host reference) or q31 (fixed point, integer only; "
+     "corrections none and paper; rates rounded to Q20 rad/s)"},
     {"--alpha-rate-dps", F_ALPHA_RATE, K_NUMBER, -100.0, 100.0, 0, "R",
      "dynamic coning: half-cone-angle ramp (deg/s)"},
     {"--coning-accel-dps2", F_CONING_ACCEL, K_NUMBER, -1.0e5, 1.0e5, 0, "A",
@@ -481,8 +482,10 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
                 cfg->precision = SIM_PRECISION_F32;
             } else if (strcmp(v, "f64") == 0) {
                 cfg->precision = SIM_PRECISION_F64;
+            } else if (strcmp(v, "q31") == 0) {
+                cfg->precision = SIM_PRECISION_Q31;
             } else {
-                (void)snprintf(err, errLen, "--precision: '%s' is not f32 or f64", v);
+                (void)snprintf(err, errLen, "--precision: '%s' is not f32, f64 or q31", v);
                 return SIM_ARGS_ERROR;
             }
         } else {

@@ -1,5 +1,5 @@
 /*
- * run.c — the run loop: stream -> library (f32 or f64) -> scored against the truth
+ * run.c — the run loop: stream -> library (f32, f64 or q31) -> scored against the truth
  * (see scenario.h). Reentrant: every state lives in the caller's frame.
  */
 #include <math.h>
@@ -10,11 +10,13 @@
 /* ---------------------------------------------------------------------------------------------
  * run
  * ------------------------------------------------------------------------------------------- */
-/* The library, either twin, behind one face. */
+/* The library, any twin, behind one face. The q31 twin gets the settings and the rates converted
+ * with its SI helpers (rates rounded to Q20 rad/s, angles to binary angles). */
 typedef struct {
     SimPrecision precision;
     ConeattState_f32 s32;
     ConeattState_f64 s64;
+    ConeattState_q31 s31;
 } LibBox;
 
 typedef struct {
@@ -30,6 +32,22 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
     const double s0 = SimTurnsToRad(&t0->spin);
     const double refNut = t0->nutationRad;
     box->precision = cfg->precision;
+    if (cfg->precision == SIM_PRECISION_Q31) {
+        ConeattSettings_f64 s = coneattSettingsDefault_f64;
+        ConeattSettings_q31 q;
+        ConeattStatus st;
+        s.sampleRateHz = cfg->rateHz;
+        s.initial.precession = p0;
+        s.initial.nutation = t0->nutationRad;
+        s.initial.spin = s0;
+        s.correction = cfg->correction;
+        s.referenceNutationRad = refNut;
+        st = ConeattQ31SettingsFromF64(&s, &q);
+        if (st != CONEATT_OK) {
+            return st;
+        }
+        return ConeattInitialise_q31(&box->s31, &q);
+    }
     if (cfg->precision == SIM_PRECISION_F64) {
         ConeattSettings_f64 s = coneattSettingsDefault_f64;
         s.sampleRateHz = cfg->rateHz;
@@ -53,6 +71,13 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
 
 static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
 {
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattVector3_q31 w;
+        w.x = ConeattQ31RateFromRadps(g->rates64.x);
+        w.y = ConeattQ31RateFromRadps(g->rates64.y);
+        w.z = ConeattQ31RateFromRadps(g->rates64.z);
+        return ConeattUpdate_q31(&box->s31, &w);
+    }
     if (box->precision == SIM_PRECISION_F64) {
         return ConeattUpdate_f64(&box->s64, &g->rates64);
     }
@@ -62,6 +87,24 @@ static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
 static ConeattStatus libAttitude(const LibBox *box, LibAttitude *out)
 {
     ConeattStatus st;
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattAttitude_q31 a;
+        st = ConeattGetAttitude_q31(&box->s31, &a);
+        if (st == CONEATT_OK) {
+            ConeattAngle_q31 wrapped;
+            out->sampleIndex = a.sampleIndex;
+            wrapped = a.precession;
+            wrapped.revolutions = 0;
+            out->rev[0] = a.precession.revolutions;
+            out->rad[0] = ConeattQ31AngleTotalRad(&wrapped);
+            wrapped = a.spin;
+            wrapped.revolutions = 0;
+            out->rev[1] = a.spin.revolutions;
+            out->rad[1] = ConeattQ31AngleTotalRad(&wrapped);
+            out->nutationRad = ConeattQ31AngleToRad(a.nutation);
+        }
+        return st;
+    }
     if (box->precision == SIM_PRECISION_F64) {
         ConeattAttitude_f64 a;
         st = ConeattGetAttitude_f64(&box->s64, &a);
@@ -91,6 +134,14 @@ static ConeattStatus libAttitude(const LibBox *box, LibAttitude *out)
 static ConeattStatus libRollCorrection(const LibBox *box, double *totalRad, uint32_t *skips)
 {
     ConeattStatus st;
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattAngle_q31 c;
+        st = ConeattGetRollCorrection_q31(&box->s31, &c, skips);
+        if (st == CONEATT_OK) {
+            *totalRad = ConeattQ31AngleTotalRad(&c);
+        }
+        return st;
+    }
     if (box->precision == SIM_PRECISION_F64) {
         ConeattAngle_f64 c;
         st = ConeattGetRollCorrection_f64(&box->s64, &c, skips);

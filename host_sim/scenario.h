@@ -31,7 +31,8 @@
 #define SIM_DEFAULT_SEED 1u
 #define SIM_NAME_LEN 16u
 
-typedef enum { SIM_PRECISION_F32 = 0, SIM_PRECISION_F64 = 1 } SimPrecision;
+/* Library twin: float32, float64, or the fixed-point q31 twin (modes none and paper only). */
+typedef enum { SIM_PRECISION_F32 = 0, SIM_PRECISION_F64 = 1, SIM_PRECISION_Q31 = 2 } SimPrecision;
 
 /* How the paper's "proportional error (%)" column becomes the scale factor k. */
 typedef enum {

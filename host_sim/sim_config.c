@@ -56,6 +56,9 @@ void SimConfigDefault(SimConfig *cfg)
 
 const char *SimPrecisionName(SimPrecision p)
 {
+    if (p == SIM_PRECISION_Q31) {
+        return "q31";
+    }
     return (p == SIM_PRECISION_F64) ? "f64" : "f32";
 }
 

@@ -100,3 +100,9 @@ $(Q31_FUZZ_BIN): tests/q31/fuzz_q31.c tests/q31/fuzz_q31_entry.c lib/coneatt/src
 q31-fuzz: $(Q31_FUZZ_BIN)                          ## libFuzzer (ASan+UBSan) on the q31 twin for Q31_FUZZ_SECONDS (60) s; crashes in build/q31/fuzz/
 	@mkdir -p $(Q31_FUZZ_DIR)/corpus
 	cd $(Q31_FUZZ_DIR) && ./fuzz_q31 -max_total_time=$(Q31_FUZZ_SECONDS) -max_len=4096 corpus
+
+# ---- `make paper` column: S1-S20 and F1 with the three twins (tests/q31/q31_paper.py) -------------
+.PHONY: q31-paper
+PAPER_DEPS += q31-paper
+q31-paper: $(CONEATT_SIM)                          ## S1-S20 + F1 with coneatt-sim --precision f32/f64/q31 side by side
+	@$(Q31_PY) tests/q31/q31_paper.py --sim $(CONEATT_SIM) --out $(BUILD)/paper/q31

@@ -499,3 +499,31 @@ void test_Twin_MatchesF64At100000DpsAnd20kHzFor120s(void) {
     TEST_ASSERT_TRUE(none[0] <= 0.01 && none[1] <= 0.01 && none[2] <= 0.01);
     TEST_ASSERT_TRUE(paper[0] <= 0.01 && paper[1] <= 0.01 && paper[2] <= 0.01);
 }
+
+/* coneatt-sim --precision q31: the run loop drives the q31 twin (rates rounded to Q20) and scores
+ * it like the others; its errors against the truth match the f64 twin's within 0.01°. */
+void test_Sim_PrecisionQ31RunsAndMatchesF64(void) {
+    char err[200];
+    char *argv[] = {"coneatt-sim", "--scenario", "S20", "--precision", "q31"};
+    SimConfig cfg;
+    SimResult r31;
+    SimResult r64;
+    uint32_t i;
+    SimConfigDefault(&cfg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(SIM_ARGS_OK, SimParseArgs(5, argv, &cfg, NULL, NULL, err, sizeof err), err);
+    TEST_ASSERT_EQUAL_INT(SIM_PRECISION_Q31, cfg.precision);
+    TEST_ASSERT_EQUAL_STRING("q31", SimPrecisionName(cfg.precision));
+    TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&cfg, NULL, NULL, &r31));
+    cfg.precision = SIM_PRECISION_F64;
+    TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&cfg, NULL, NULL, &r64));
+    TEST_ASSERT_EQUAL_UINT64(r64.updates, r31.updates);
+    TEST_ASSERT_EQUAL_UINT64(r31.samples, r31.statusCounts[CONEATT_OK]);
+    for (i = 0u; i < 3u; i++) {
+        TEST_ASSERT_DOUBLE_WITHIN(0.01, r64.maxAbsErrDeg[i], r31.maxAbsErrDeg[i]);
+        TEST_ASSERT_DOUBLE_WITHIN(0.01, r64.finalErrDeg[i], r31.finalErrDeg[i]);
+    }
+    TEST_ASSERT_DOUBLE_WITHIN(0.01, r64.rollCorrectionDeg, r31.rollCorrectionDeg);
+    argv[4] = "q64";
+    SimConfigDefault(&cfg);
+    TEST_ASSERT_EQUAL_INT(SIM_ARGS_ERROR, SimParseArgs(5, argv, &cfg, NULL, NULL, err, sizeof err));
+}
