@@ -292,6 +292,7 @@ static void SendStatus(App *app)
     st.lastCommandResult = app->lastCommandResult;
     st.busState = (uint8_t)((unsigned)bus.state & 3u);
     st.correctionMode = (uint8_t)app->librarySettings.correction;
+    st.protocolVersion = (uint8_t)PROTOCOL_VERSION;
     st.txErrorCounter = bus.txErrorCounter;
     st.rxErrorCounter = bus.rxErrorCounter;
     if (ProtocolEncodeStatus(&app->tx, &st, &frame) != PROTOCOL_OK) {

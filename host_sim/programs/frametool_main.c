@@ -221,6 +221,7 @@ static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t
         AddField(t, "LastCommandResult", F_U8, &p->status.lastCommandResult, 0u);
         AddField(t, "BusState", F_U8, &p->status.busState, 0u);
         AddField(t, "CorrectionMode", F_U8, &p->status.correctionMode, 0u);
+        AddField(t, "ProtocolVersion", F_U8, &p->status.protocolVersion, 0u);
         AddField(t, "TxErrorCounter", F_U8, &p->status.txErrorCounter, 0u);
         AddField(t, "RxErrorCounter", F_U8, &p->status.rxErrorCounter, 0u);
         break;

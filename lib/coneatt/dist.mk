@@ -4,12 +4,15 @@
 # Cross builds: consumers compile the sources with lib/coneatt/CMakeLists.txt and the toolchain
 # file lib/coneatt/cmake/arm-none-eabi.cmake instead.
 PREFIX ?= /usr/local
-INSTALL_LIBS    := coneatt=$(CONEATT_HOST_LIB)
-INSTALL_HEADERS := lib/coneatt/include
+# (this fragment is read before lib/coneatt_can/module.mk: the archive's name is spelt out here)
+INSTALL_LIBS    := coneatt=$(CONEATT_HOST_LIB) coneatt_can=$(HOSTDIR)/lib/libconeatt_can.a
+# the frame codec's headers need the HAL's frame type: hal_can.h goes along
+INSTALL_HEADERS := lib/coneatt/include lib/coneatt_can/include
+INSTALL_EXTRA_HEADERS := hal/include/hal_can.h
 
 .PHONY: install
-install: $(CONEATT_HOST_LIB)                        ## install headers, static libs, coneatt.pc, CMake config under PREFIX
-	tools/install-coneatt --prefix "$(PREFIX)" --lib $(INSTALL_LIBS) --headers $(INSTALL_HEADERS)
+install: $(CONEATT_HOST_LIB) $(HOSTDIR)/lib/libconeatt_can.a                      ## install headers, static libs, coneatt.pc, CMake config under PREFIX
+	tools/install-coneatt --prefix "$(PREFIX)" --lib $(INSTALL_LIBS) --headers $(INSTALL_HEADERS) --header-files $(INSTALL_EXTRA_HEADERS)
 
 # The library's source lists, for the consumer tests (the CMake, Zephyr and PlatformIO files must
 # name the same sources).
@@ -17,6 +20,7 @@ install: $(CONEATT_HOST_LIB)                        ## install headers, static l
 coneatt-sources:
 	@echo "f32: $(CONEATT_SRCS_F32)"
 	@echo "f64: $(CONEATT_SRCS_F64)"
+	@echo "can: $(CONEATT_CAN_SRCS)"
 
 # `make docs`: the API reference with Doxygen (Debian's 1.9.4, pinned by tools/deps.sh); warnings
 # are errors (lib/coneatt/Doxyfile). Output: build/docs/html/index.html.

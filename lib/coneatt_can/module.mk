@@ -7,6 +7,11 @@ CONEATT_CAN_SRCS     := lib/coneatt_can/src/protocol.c lib/coneatt_can/src/e2e_p
 CONEATT_CAN_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_CAN_SRCS))
 CONEATT_CAN_M4F_OBJS := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(CONEATT_CAN_SRCS))
 CONEATT_CAN_DBC      := lib/coneatt_can/coneatt.dbc
+# the host archive, for `make install` (lib/coneatt/dist.mk) and consumers
+CONEATT_CAN_HOST_LIB := $(HOSTDIR)/lib/libconeatt_can.a
+$(CONEATT_CAN_HOST_LIB): $(CONEATT_CAN_OBJS)
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
 
 # Unity tests (sources in tests/unit)
 UNIT_TESTS += test_protocol test_protocol_e2e

@@ -7,8 +7,10 @@
  * reference every other build must reproduce.
  *
  * It runs the paper's static cone, eq. (2): α = 5°, Ω = 180 °/s, ω0 = 1440 °/s at 1 kHz for 1 s,
- * with a longitudinal scale error k = 1e-3 and the paper's correction, and prints the attitude:
+ * with a longitudinal scale error k = 1e-3 and the paper's correction, and prints the attitude,
+ * then the same attitude as a CAN Attitude frame from the frame codec library (lib/coneatt_can):
  *     consumer.<quantity> real <value>        (%.9g)
+ *     consumer.attitude_frame hex <bytes>
  * framed by "consumer begin <version>" and "consumer end". Exit status: 0, or 1 when a library
  * call failed or the header and the linked library disagree on the version.
  */
@@ -17,6 +19,7 @@
 #include <stdio.h>
 
 #include "coneatt.h"
+#include "protocol.h"
 
 #define DEG 0.0174532925199432957692f
 #define SAMPLES 1001u
@@ -33,6 +36,9 @@ int main(void) {
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattState_f32 st;
     ConeattAttitude_f32 att;
+    ProtocolTxState tx;
+    ProtocolAttitude frameAtt = {0};
+    HalCanFrame frame;
     uint32_t k;
     if (ConeattVersion() != CONEATT_VERSION) {
         printf("consumer: header version %lu, library %lu\n", (unsigned long)CONEATT_VERSION,
@@ -71,6 +77,23 @@ int main(void) {
     PrintReal("precession_rad", ConeattAngleToDouble_f32(&att.precession));
     PrintReal("nutation_rad", (double)att.nutation);
     PrintReal("spin_rad", ConeattAngleToDouble_f32(&att.spin));
+    frameAtt.correctionMode = (uint8_t)CONEATT_CORRECTION_PAPER;
+    frameAtt.sampleIndex = att.sampleIndex;
+    if (ProtocolAngle64FromParts(att.precession.revolutions, att.precession.angle,
+                                 att.precession.angleLow, &frameAtt.precession) != PROTOCOL_OK ||
+        ProtocolAngle64FromParts(att.spin.revolutions, att.spin.angle, att.spin.angleLow,
+                                 &frameAtt.spin) != PROTOCOL_OK ||
+        ProtocolAngle32FromRadF(att.nutation, &frameAtt.nutation) != PROTOCOL_OK ||
+        ProtocolTxInit(&tx) != PROTOCOL_OK ||
+        ProtocolEncodeAttitude(&tx, &frameAtt, &frame) != PROTOCOL_OK) {
+        printf("consumer: encoding the Attitude frame failed\n");
+        return 1;
+    }
+    printf("consumer.attitude_frame hex ");
+    for (k = 0u; k < (uint32_t)frame.length; ++k) {
+        printf("%02x", (unsigned)frame.data[k]);
+    }
+    printf("\n");
     printf("consumer end\n");
     return 0;
 }

@@ -2,7 +2,7 @@
 # is made here with the project's own rules; tests/py/test_consumer.py builds the same main.c with
 # CMake (host and Cortex-M4F), pkg-config and find_package and compares each run with this one.
 CONSUMER_REF := $(HOSTDIR)/consumer/consumer_ref
-$(CONSUMER_REF): $(HOSTDIR)/obj/tests/consumer/main.o $(CONEATT_HOST_LIB)
+$(CONSUMER_REF): $(HOSTDIR)/obj/tests/consumer/main.o $(CONEATT_CAN_OBJS) $(CONEATT_HOST_LIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^ $(HOST_LDLIBS)
 HOST_BINS += $(CONSUMER_REF)

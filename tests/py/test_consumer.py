@@ -25,6 +25,7 @@ from conftest import HOST_BUILD, REPO, require_binary
 
 CONSUMER_SRC = REPO / "tests" / "consumer"
 LIB = REPO / "lib" / "coneatt"
+CAN = REPO / "lib" / "coneatt_can"
 TOOLCHAIN = LIB / "cmake" / "arm-none-eabi.cmake"
 QEMU_M4F = ["qemu-system-arm", "-M", "mps2-an386", "-nographic",
             "-semihosting-config", "enable=on,target=native"]
@@ -46,10 +47,13 @@ def parse_output(text):
     assert lines[-1] == "consumer end", text
     values = {}
     for line in lines[1:-1]:
-        m = re.fullmatch(r"consumer\.(\w+) real (\S+)", line)
+        m = re.fullmatch(r"consumer\.(\w+) (real|hex) (\S+)", line)
         assert m, "unexpected line %r" % line
-        values[m.group(1)] = float(m.group(2))
-    assert set(values) == {"sample_index", "precession_rad", "nutation_rad", "spin_rad"}, values
+        values[m.group(1)] = float(m.group(3)) if m.group(2) == "real" else m.group(3)
+    assert set(values) == {"sample_index", "precession_rad", "nutation_rad", "spin_rad",
+                           "attitude_frame"}, values
+    # an Attitude frame: 32 bytes (lib/coneatt_can/coneatt.dbc)
+    assert re.fullmatch(r"[0-9a-f]{64}", values["attitude_frame"]), values["attitude_frame"]
     return lines[0].split()[2], values
 
 
@@ -85,16 +89,16 @@ def prefix(tmp_path_factory):
                  ".", ":!build", ":!.venv"], cwd=REPO)
     assert before == after, "make install wrote into the source tree"
     files = sorted(str(p.relative_to(dest)) for p in dest.rglob("*") if p.is_file())
-    headers = sorted("include/coneatt/" + p.name for p in (LIB / "include").iterdir()
+    headers = sorted("include/coneatt/" + p.name
+                     for d in (LIB / "include", CAN / "include") for p in d.iterdir()
                      if p.suffix in (".h", ".inc"))
-    expected = sorted(headers + ["lib/libconeatt.a", "lib/pkgconfig/coneatt.pc",
+    expected = sorted(headers + ["include/coneatt/hal_can.h",
+                                 "lib/libconeatt.a", "lib/pkgconfig/coneatt.pc",
+                                 "lib/libconeatt_can.a", "lib/pkgconfig/coneatt_can.pc",
                                  "lib/cmake/coneatt/coneattConfig.cmake",
                                  "lib/cmake/coneatt/coneattConfigVersion.cmake"])
     extra = sorted(set(files) - set(expected))
     missing = sorted(set(expected) - set(files))
-    # the frame codec library may be installed too (lib/coneatt_can): allowed, named by pattern
-    extra = [f for f in extra if not re.fullmatch(
-        r"include/coneatt/.*\.(h|inc)|lib/libconeatt_\w+\.a|lib/pkgconfig/coneatt_\w+\.pc", f)]
     assert not missing and not extra, "missing %s, unexpected %s" % (missing, extra)
     for f in files:
         assert ("installed %s" % (dest / f)) in out, "install did not list %s" % f
@@ -104,7 +108,11 @@ def prefix(tmp_path_factory):
 def assert_same(values, reference, tolerance=None):
     for key, ref in reference.items():
         got = values[key]
-        if tolerance is None:
+        if isinstance(ref, str):
+            # the frame's integer angles round float results: equal only where the floats are
+            if tolerance is None:
+                assert got == ref, "%s: %s vs reference %s" % (key, got, ref)
+        elif tolerance is None:
             assert got == ref, "%s: %r vs reference %r" % (key, got, ref)
         else:
             assert abs(got - ref) <= tolerance(ref), "%s: %r vs reference %r" % (key, got, ref)
@@ -153,8 +161,9 @@ def test_cmake_toolchain_rejects_unknown_cpu(tmp_path):
 
 def test_pkg_config_against_make_install(tmp_path, prefix, reference):
     env = dict(os.environ, PKG_CONFIG_PATH=str(prefix / "lib" / "pkgconfig"))
-    assert run(["pkg-config", "--modversion", "coneatt"], env=env).strip() == header_version()
-    flags = run(["pkg-config", "--cflags", "--libs", "coneatt"], env=env).split()
+    for lib in ("coneatt", "coneatt_can"):
+        assert run(["pkg-config", "--modversion", lib], env=env).strip() == header_version()
+    flags = run(["pkg-config", "--cflags", "--libs", "coneatt", "coneatt_can"], env=env).split()
     assert "-I%s" % (prefix / "include" / "coneatt") in flags
     exe = tmp_path / "consumer"
     run(["cc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o", exe,
@@ -196,9 +205,12 @@ def test_install_errors_are_one_line(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def make_sources():
+def make_sources(part=None):
+    """The Makefile's source lists: (f32, f64) file names, or one part ("can")."""
     out = run(["make", "--no-print-directory", "-s", "coneatt-sources"], cwd=REPO)
     lists = dict(line.split(": ", 1) for line in out.strip().splitlines())
+    if part is not None:
+        return [Path(s).name for s in lists[part].split()]
     return ([Path(s).name for s in lists["f32"].split()],
             [Path(s).name for s in lists["f64"].split()])
 
@@ -210,6 +222,9 @@ def test_cmake_names_the_makefile_sources():
     assert sorted(Path(s).name for s in base) == sorted(f32)
     for name in f64:
         assert "src/%s" % name in text
+    text = (CAN / "CMakeLists.txt").read_text()
+    listed = re.search(r"set\(CONEATT_CAN_SOURCES ([^)]*)\)", text).group(1).split()
+    assert sorted(Path(s).name for s in listed) == sorted(make_sources(part="can"))
 
 
 def test_zephyr_module():

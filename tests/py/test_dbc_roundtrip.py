@@ -77,7 +77,8 @@ def random_values(name, rng):
                 "Health": r(0, 3), "SubstitutedSamples": r(0, 65535)}
     if name == "Status":
         v = {"Health": r(0, 3), "LastCommand": r(0, 5), "LastCommandResult": r(0, 5),
-             "BusState": r(0, 3), "CorrectionMode": r(0, 1), "TxErrorCounter": r(0, 255),
+             "BusState": r(0, 3), "CorrectionMode": r(0, 1), "ProtocolVersion": r(0, 15),
+             "TxErrorCounter": r(0, 255),
              "RxErrorCounter": r(0, 255)}
         for s in ("UptimeMs", "SamplesProcessed", "CrcErrors", "FrameErrors", "CounterErrors",
                   "LostSamples", "DuplicateSamples", "OutOfOrderSamples", "Saturations",
@@ -275,3 +276,13 @@ def test_encoder_refuses_out_of_range(frametool):
     assert frametool.encode("Status", 0, {"Health": 4}) == ("err", "RANGE")
     assert frametool.encode("Attitude", 0, {"CorrectionMode": 2}) == ("err", "RANGE")
     assert frametool.encode("GyroFd", 0, {"SampleCount": 1, "Bogus": 1})[0] == "err"
+
+
+def test_dbc_version_is_the_protocol_version(dbc):
+    """The DBC's VERSION string names the frame-layout version the firmware sends in Status."""
+    import re
+    header = (REPO / "lib" / "coneatt_can" / "include" / "protocol.h").read_text()
+    version = int(re.search(r"^#define PROTOCOL_VERSION (\d+)u$", header, re.M).group(1))
+    assert dbc.version == "coneatt-%d" % version
+    signal = dbc.get_message_by_name("Status").get_signal_by_name("ProtocolVersion")
+    assert signal.length == 4 and version < 16

@@ -230,6 +230,15 @@ void test_set_correction_before_data_applies_at_once(void)
     TEST_ASSERT_EQUAL_UINT8(0u, LastStatus().correctionMode);
 }
 
+void test_status_frame_carries_the_protocol_version(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
+    HalCanFrame f = Encode(&c);
+    StepWithCommand(&f, true);
+    TEST_ASSERT_EQUAL_UINT8(2u, PROTOCOL_VERSION);
+    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_VERSION, LastStatus().protocolVersion);
+}
+
 void test_set_correction_while_running_is_continuous(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);

@@ -187,6 +187,12 @@ typedef struct {
     int32_t referenceNutation;         /* 1e-8 rad, 0 = use the initial nutation, else (0, π/2) */
 } ProtocolCommand;
 
+/* The version of the frame layouts (every frame of lib/coneatt_can/coneatt.dbc, whose VERSION string
+ * is "coneatt-<PROTOCOL_VERSION>"). Sent in every Status frame, so a log says which protocol the
+ * firmware that wrote it speaks. 1: coneatt 0.1.0; 2: coneatt 0.2.0 (Status.ProtocolVersion,
+ * Status.CorrectionMode 2 bits). */
+#define PROTOCOL_VERSION 2u
+
 typedef struct {
     uint8_t health;                    /* ProtocolHealth */
     uint32_t uptimeMs;                 /* ms since start */
@@ -206,7 +212,8 @@ typedef struct {
     uint8_t lastCommand;               /* ProtocolCommandCode, 4 bits */
     uint8_t lastCommandResult;         /* ProtocolCommandResult, 4 bits */
     uint8_t busState;                  /* HalCanBusState, 2 bits */
-    uint8_t correctionMode;            /* 1 bit */
+    uint8_t correctionMode;            /* 2 bits (coneatt.h's ConeattCorrection) */
+    uint8_t protocolVersion;           /* PROTOCOL_VERSION of the sender, 4 bits */
     uint8_t txErrorCounter;            /* TEC */
     uint8_t rxErrorCounter;            /* REC */
 } ProtocolStatusFrame;

@@ -62,8 +62,8 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
 #define ST_LAST_COMMAND        480u    /* 4 bits */
 #define ST_LAST_RESULT         484u    /* 4 bits */
 #define ST_BUS_STATE           488u    /* 2 bits */
-#define ST_MODE                490u    /* 1 bit */
-#define ST_RESERVED            491u    /* 5 bits */
+#define ST_MODE                490u    /* 2 bits */
+#define ST_PROTOCOL_VERSION    492u    /* 4 bits */
 #define ST_TEC                 496u
 #define ST_REC                 504u
 
@@ -339,7 +339,8 @@ static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
            (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_FAILED) &&
-           (status->busState <= 3u) && (status->correctionMode <= 1u);
+           (status->busState <= 3u) && (status->correctionMode <= 1u) &&
+           (status->protocolVersion <= 15u);
 }
 
 static bool Angle2PiValid(int32_t angle)
@@ -624,7 +625,8 @@ ProtocolStatus ProtocolEncodeStatus(ProtocolTxState *tx, const ProtocolStatusFra
     PutBits(frame->data, ST_LAST_COMMAND, 4u, status->lastCommand);
     PutBits(frame->data, ST_LAST_RESULT, 4u, status->lastCommandResult);
     PutBits(frame->data, ST_BUS_STATE, 2u, status->busState);
-    PutBits(frame->data, ST_MODE, 1u, status->correctionMode);
+    PutBits(frame->data, ST_MODE, 2u, status->correctionMode);
+    PutBits(frame->data, ST_PROTOCOL_VERSION, 4u, status->protocolVersion);
     PutBits(frame->data, ST_TEC, 8u, status->txErrorCounter);
     PutBits(frame->data, ST_REC, 8u, status->rxErrorCounter);
     return FinishFrame(tx, PROTOCOL_FRAME_STATUS, frame);
@@ -646,9 +648,6 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
     result = CheckFrame(rx, PROTOCOL_FRAME_STATUS, frame, &newState, &verdict);
     if (result != PROTOCOL_OK) {
         return result;
-    }
-    if (GetBits(frame->data, ST_RESERVED, 5u) != 0u) {
-        return PROTOCOL_ERR_RANGE;
     }
     for (i = 0u; i < ST_COUNTER_COUNT; ++i) {
         v[i] = GetU32(frame->data, ST_COUNTERS + 32u * i, 32u);
@@ -672,7 +671,8 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
     out.lastCommand = GetU8(frame->data, ST_LAST_COMMAND, 4u);
     out.lastCommandResult = GetU8(frame->data, ST_LAST_RESULT, 4u);
     out.busState = GetU8(frame->data, ST_BUS_STATE, 2u);
-    out.correctionMode = GetU8(frame->data, ST_MODE, 1u);
+    out.correctionMode = GetU8(frame->data, ST_MODE, 2u);
+    out.protocolVersion = GetU8(frame->data, ST_PROTOCOL_VERSION, 4u);
     out.txErrorCounter = GetU8(frame->data, ST_TEC, 8u);
     out.rxErrorCounter = GetU8(frame->data, ST_REC, 8u);
     if (!StatusValid(&out)) {
