@@ -37,7 +37,7 @@ paper-run: $(CONEATT_SIM)                           ## run S1-S20 into build/pap
 	@set -e; for s in $(PAPER_SCENARIOS); do \
 	    $(CONEATT_SIM) --scenario $$s --precision $(PAPER_PRECISION) \
 	        --paper-reading $(PAPER_READING) \
-	        --json $(PAPER_DIR)/$$s.json --csv $(PAPER_DIR)/$$s.csv >/dev/null; \
+	        --json $(PAPER_DIR)/$$s.json --csv $(PAPER_DIR)/$$s.csv --force yes >/dev/null; \
 	done
 
 .PHONY: paper-report sim-coneatt
@@ -48,4 +48,4 @@ paper-report: paper-run                             ## paper Tables 2, 4, 6-8 (o
 # `make sim`: one run of S9 (uncorrected, k = 1e-3 at 1440 deg/s) as a smoke run.
 sim-coneatt: $(CONEATT_SIM)
 	@mkdir -p $(BUILD)/sim
-	$(CONEATT_SIM) --scenario S9 --json $(BUILD)/sim/S9.json --csv $(BUILD)/sim/S9.csv
+	$(CONEATT_SIM) --scenario S9 --json $(BUILD)/sim/S9.json --csv $(BUILD)/sim/S9.csv --force yes

@@ -1,12 +1,23 @@
 /*
  * sim_main.c — coneatt-sim: runs one scenario through the coneatt library against the truth and
  * reports the attitude errors (stdout summary, optional JSON and CSV). `coneatt-sim --help`.
+ *
+ * Output files are checked and opened (as temporary files in their directory) before the run,
+ * and renamed over their names only when complete: a failed run or write leaves an existing file
+ * as it was. An existing file is replaced only with --force.
  */
+#define _POSIX_C_SOURCE 200809L /* open, fdopen, fsync, link, stat: host program only */
+
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "coneatt.h"
 #include "scenario.h"
@@ -20,7 +31,16 @@ typedef struct {
     char csvPath[PATH_LEN];
     uint32_t haveJson;
     uint32_t haveCsv;
+    uint32_t force;
+    uint32_t haveForce;
 } MainFlags;
+
+/* One output written atomically: FILE on a temporary file beside the target. */
+typedef struct {
+    const char *path;
+    char tmp[PATH_LEN + 64u];
+    FILE *f;
+} OutFile;
 
 typedef struct {
     FILE *f;
@@ -66,6 +86,160 @@ static int extraFlag(void *ctx, const char *flag, const char *value, char *err, 
         m->haveCsv = 1u;
         return (takePath(m->csvPath, flag, value, err, errLen) == 0) ? 1 : -1;
     }
+    if (strcmp(flag, "--force") == 0) {
+        if (m->haveForce != 0u) {
+            (void)snprintf(err, errLen, "--force given twice");
+            return -1;
+        }
+        if ((value != NULL) && ((strcmp(value, "yes") == 0) || (strcmp(value, "1") == 0))) {
+            m->force = 1u;
+        } else if ((value == NULL) ||
+                   ((strcmp(value, "no") != 0) && (strcmp(value, "0") != 0))) {
+            (void)snprintf(err, errLen, "--force: '%s' is not yes/1 or no/0",
+                           (value != NULL) ? value : "");
+            return -1;
+        }
+        m->haveForce = 1u;
+        return 1;
+    }
+    return 0;
+}
+
+/* The directory part of path ("." if none) into dir; the base name's offset in path. */
+static size_t splitPath(const char *path, char *dir, size_t dirLen)
+{
+    const char *slash = strrchr(path, '/');
+    size_t n;
+    if (slash == NULL) {
+        (void)snprintf(dir, dirLen, ".");
+        return 0u;
+    }
+    n = (size_t)(slash - path);
+    if (n == 0u) {
+        n = 1u; /* "/x" */
+    }
+    if (n >= dirLen) {
+        n = dirLen - 1u;
+    }
+    memcpy(dir, path, n);
+    dir[n] = '\0';
+    return (size_t)(slash - path) + 1u;
+}
+
+/* Nonzero when the two names are one file (same directory by device+inode, same base name). */
+static int sameTarget(const char *a, const char *b)
+{
+    char da[PATH_LEN];
+    char db[PATH_LEN];
+    struct stat sa;
+    struct stat sb;
+    const size_t ba = splitPath(a, da, sizeof da);
+    const size_t bb = splitPath(b, db, sizeof db);
+    if (strcmp(a, b) == 0) {
+        return 1;
+    }
+    if (strcmp(a + ba, b + bb) != 0) {
+        return 0;
+    }
+    if ((stat(da, &sa) != 0) || (stat(db, &sb) != 0)) {
+        return 0;
+    }
+    return ((sa.st_dev == sb.st_dev) && (sa.st_ino == sb.st_ino)) ? 1 : 0;
+}
+
+/* Checks the target and opens its temporary file; 0, or -1 with the reason in err. */
+static int outOpen(OutFile *o, const char *flag, const char *path, uint32_t force, char *err,
+                   size_t errLen)
+{
+    struct stat st;
+    char dir[PATH_LEN];
+    const size_t base = splitPath(path, dir, sizeof dir);
+    int fd;
+    o->path = path;
+    o->f = NULL;
+    o->tmp[0] = '\0';
+    if (path[base] == '\0') {
+        (void)snprintf(err, errLen, "%s %s: not a file name", flag, path);
+        return -1;
+    }
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            (void)snprintf(err, errLen, "%s %s: is a directory", flag, path);
+            return -1;
+        }
+        if (!S_ISREG(st.st_mode)) {
+            (void)snprintf(err, errLen, "%s %s: not a regular file", flag, path);
+            return -1;
+        }
+        if (force == 0u) {
+            (void)snprintf(err, errLen, "%s %s exists (give --force to replace it)", flag, path);
+            return -1;
+        }
+    }
+    (void)snprintf(o->tmp, sizeof o->tmp, "%s/.%s.%ld.tmp", dir, path + base, (long)getpid());
+    fd = open(o->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0) {
+        (void)snprintf(err, errLen, "cannot write %s: %s", path, strerror(errno));
+        o->tmp[0] = '\0';
+        return -1;
+    }
+    o->f = fdopen(fd, "w");
+    if (o->f == NULL) {
+        (void)snprintf(err, errLen, "cannot write %s: %s", path, strerror(errno));
+        (void)close(fd);
+        (void)unlink(o->tmp);
+        o->tmp[0] = '\0';
+        return -1;
+    }
+    return 0;
+}
+
+static void outAbort(OutFile *o)
+{
+    if (o->f != NULL) {
+        (void)fclose(o->f);
+        o->f = NULL;
+    }
+    if (o->tmp[0] != '\0') {
+        (void)unlink(o->tmp);
+        o->tmp[0] = '\0';
+    }
+}
+
+/* Flushes, syncs and renames the temporary file over the target; 0 or -1 (reason in err). */
+static int outCommit(OutFile *o, uint32_t force, char *err, size_t errLen)
+{
+    int e = 0;
+    if ((fflush(o->f) != 0) || (ferror(o->f) != 0)) {
+        e = (errno != 0) ? errno : EIO;
+    } else if (fsync(fileno(o->f)) != 0) {
+        e = errno;
+    }
+    if (fclose(o->f) != 0) {
+        if (e == 0) {
+            e = errno;
+        }
+    }
+    o->f = NULL;
+    if (e == 0) {
+        if (force != 0u) {
+            if (rename(o->tmp, o->path) != 0) {
+                e = errno;
+            }
+        } else if (link(o->tmp, o->path) != 0) { /* never replaces a file that appeared */
+            e = errno;
+        }
+    }
+    if (e != 0) {
+        (void)snprintf(err, errLen, "cannot write %s: %s (an existing file is left as it was)",
+                       o->path, strerror(e));
+        outAbort(o);
+        return -1;
+    }
+    if (force == 0u) {
+        (void)unlink(o->tmp);
+    }
+    o->tmp[0] = '\0';
     return 0;
 }
 
@@ -83,8 +257,10 @@ static void printHelp(void)
         "  %-34s write results and every setting used as JSON\n"
         "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, deg),\n"
         "  %-34s decimated to at most %u rows\n"
+        "  %-34s replace existing --json/--csv files (without it they are refused);\n"
+        "  %-34s outputs are checked before the run and written atomically\n"
         "  %-34s this text\n\n",
-        "--json FILE", "--csv FILE", "", (unsigned)CSV_MAX_ROWS, "--help");
+        "--json FILE", "--csv FILE", "", (unsigned)CSV_MAX_ROWS, "--force yes|no", "", "--help");
     (void)printf(
         "precedence: defaults < --scenario preset < any other explicit flag, wherever it stands on\n"
         "  the line (so --scenario S9 --seed 7 and --seed 7 --scenario S9 are the same run).\n"
@@ -173,20 +349,16 @@ static void jtriple(FILE *f, const char *key, const double v[3], const char *n0,
     (void)fprintf(f, "}%s\n", tail);
 }
 
-static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r, SimStatus runStatus)
+static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStatus runStatus)
 {
     static const char *const STATUS_NAMES[SIM_STATUS_SLOTS] = {
         "ok", "null_pointer", "not_initialised", "invalid_settings", "non_finite_input",
         "singular_nutation", "input_range", "other"};
-    FILE *f = fopen(path, "w");
     uint32_t i;
     uint32_t first = 1u;
     TruthModel tm;
     const char *truthModel = "eq3_dynamic";
     const char *statusName;
-    if (f == NULL) {
-        return -1;
-    }
     if ((TruthInit(&tm, &cfg->motion) == TRUTH_OK) && (TruthIsStatic(&tm) != 0u)) {
         truthModel = "eq2_static";
     }
@@ -289,11 +461,6 @@ static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r,
     (void)fprintf(f, ", \"filled_samples\": %llu, \"saturated_samples\": %llu, \"aborted\": %s}\n}\n",
                   (unsigned long long)r->filledSamples, (unsigned long long)r->saturatedSamples,
                   (r->aborted != 0u) ? "true" : "false");
-    if (ferror(f) != 0) {
-        (void)fclose(f);
-        return -1;
-    }
-    return (fclose(f) == 0) ? 0 : -1;
 }
 
 int main(int argc, char **argv)
@@ -302,6 +469,8 @@ int main(int argc, char **argv)
     static MainFlags mf;
     SimResult res;
     CsvSink sink;
+    OutFile jsonOut;
+    OutFile csvOut;
     SimStatus st;
     SimArgsResult ar;
     char err[256];
@@ -322,6 +491,8 @@ int main(int argc, char **argv)
     }
 
     memset(&sink, 0, sizeof sink);
+    memset(&jsonOut, 0, sizeof jsonOut);
+    memset(&csvOut, 0, sizeof csvOut);
     count = SimSampleCount(&cfg);
     records = (count - 1u) / 2u + 1u; /* initial attitude + one per RK4 step */
     sink.stride = (records + (CSV_MAX_ROWS - 1u) - 1u) / (CSV_MAX_ROWS - 1u);
@@ -329,12 +500,24 @@ int main(int argc, char **argv)
         sink.stride = 1u;
     }
     sink.lastIndex = (uint32_t)(2u * ((count - 1u) / 2u));
+    /* every output is checked and opened before the run (a bad path costs nothing) */
+    if ((mf.haveJson != 0u) && (mf.haveCsv != 0u) && (sameTarget(mf.jsonPath, mf.csvPath) != 0)) {
+        (void)fprintf(stderr, PROG ": --json and --csv name the same file %s\n", mf.jsonPath);
+        return 2;
+    }
+    if ((mf.haveJson != 0u) &&
+        (outOpen(&jsonOut, "--json", mf.jsonPath, mf.force, err, sizeof err) != 0)) {
+        (void)fprintf(stderr, PROG ": %s\n", err);
+        return 2;
+    }
+    if ((mf.haveCsv != 0u) &&
+        (outOpen(&csvOut, "--csv", mf.csvPath, mf.force, err, sizeof err) != 0)) {
+        (void)fprintf(stderr, PROG ": %s\n", err);
+        outAbort(&jsonOut);
+        return 2;
+    }
     if (mf.haveCsv != 0u) {
-        sink.f = fopen(mf.csvPath, "w");
-        if (sink.f == NULL) {
-            (void)fprintf(stderr, PROG ": cannot open %s for writing\n", mf.csvPath);
-            return 1;
-        }
+        sink.f = csvOut.f;
         if (fprintf(sink.f, "t_s,truth_precession_deg,truth_nutation_deg,truth_spin_deg,"
                             "est_precession_deg,est_nutation_deg,est_spin_deg,"
                             "err_precession_deg,err_nutation_deg,err_spin_deg\n") < 0) {
@@ -344,10 +527,18 @@ int main(int argc, char **argv)
 
     st = SimRun(&cfg, csvCallback, &sink, &res);
 
-    if (sink.f != NULL) {
-        if ((fclose(sink.f) != 0) || (sink.ioError != 0u)) {
-            (void)fprintf(stderr, PROG ": error writing %s\n", mf.csvPath);
-            exitCode = 1;
+    if (mf.haveCsv != 0u) {
+        if (sink.ioError != 0u) {
+            (void)fprintf(stderr, PROG ": cannot write %s: %s (an existing file is left as it "
+                                  "was)\n", mf.csvPath, strerror((errno != 0) ? errno : EIO));
+            outAbort(&csvOut);
+            outAbort(&jsonOut);
+            return 1;
+        }
+        if (outCommit(&csvOut, mf.force, err, sizeof err) != 0) {
+            (void)fprintf(stderr, PROG ": %s\n", err);
+            outAbort(&jsonOut);
+            return 1;
         }
     }
     if (st != SIM_OK) {
@@ -359,8 +550,9 @@ int main(int argc, char **argv)
         exitCode = 1;
     }
     if (mf.haveJson != 0u) {
-        if (writeJson(mf.jsonPath, &cfg, &res, st) != 0) {
-            (void)fprintf(stderr, PROG ": error writing %s\n", mf.jsonPath);
+        writeJson(jsonOut.f, &cfg, &res, st);
+        if (outCommit(&jsonOut, mf.force, err, sizeof err) != 0) {
+            (void)fprintf(stderr, PROG ": %s\n", err);
             exitCode = 1;
         }
     }

@@ -70,12 +70,8 @@ def _use_venv():
 _use_venv()
 
 
-class ToolError(Exception):
-    """A usage/input problem: one line on stderr, exit status 2."""
-
-
-class RunError(Exception):
-    """A runtime failure: one line on stderr, exit status 1."""
+from coneatt_cli import (ArgParser, AtomicOutput, RunError, ToolError, number,  # noqa: E402,F401
+                         parse_number, write_marker, writable_parent)
 
 
 class UnknownFrame(ToolError):
@@ -442,16 +438,29 @@ def read_log(path):
 
 
 def open_writer(path):
-    """can.Logger for .log/.blf/.asc; ToolError if it cannot be created."""
+    """can.Logger for .log/.blf/.asc at path (give an AtomicOutput's .tmp: the suffix chooses the
+    format); ToolError if it cannot be created."""
     can = import_can()
     check_log_suffix(path, "output file")
-    parent = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(parent):
-        raise ToolError("cannot write %s: directory %s does not exist" % (path, parent))
+    writable_parent(path)
     try:
         return can.Logger(path)
     except OSError as e:
         raise ToolError("cannot write %s: %s" % (path, e.strerror or e))
+
+
+def log_output(path, force):
+    """AtomicOutput for a log file the tool will write (suffix and target checked first)."""
+    check_log_suffix(path, "output file")
+    return AtomicOutput(path, force, "output file")
+
+
+def stop_writer(writer, out):
+    """Stops a can.Logger writing out.tmp; RunError (one line) if the last writes fail."""
+    try:
+        writer.stop()
+    except OSError as e:
+        raise RunError("cannot write %s: %s" % (out.path, e.strerror or e))
 
 
 # ---- scoring ----------------------------------------------------------------------------------

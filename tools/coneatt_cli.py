@@ -87,10 +87,12 @@ def parse_number(text, integer=False, lo=None, hi=None, lo_open=False, whole=Fal
         v = int(s)
     else:
         if not _DECIMAL.fullmatch(s):
-            raise ValueError("'%s' is not a finite decimal number" % text)
+            if s.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+                raise ValueError("'%s' is not finite" % text)
+            raise ValueError("'%s' is not a decimal number" % text)
         v = float(s)
         if v != v or v in (float("inf"), float("-inf")):
-            raise ValueError("'%s' is not finite" % text)
+            raise ValueError("'%s' is not finite (out of the double range)" % text)
         if whole and v != int(v):
             raise ValueError("'%s' is not a whole number" % text)
     if lo is not None and (v <= lo if lo_open else v < lo):

@@ -156,7 +156,7 @@ class Session:
         ready = self.path(name + ".ready")
         if os.path.exists(ready):
             os.unlink(ready)
-        proc = self.start(name, tool("log") + ["-c", self.iface, "-o", log_path,
+        proc = self.start(name, tool("log") + ["-c", self.iface, "-o", log_path, "--force",
                                                "--ready-file", ready] + list(extra))
         proc.ready_file = ready
         if wait:

@@ -583,7 +583,8 @@ class Bench:
             for prec in ("f32", "f64"):
                 path = os.path.join(jdir, "%s-%s.json" % (s, prec))
                 try:
-                    p = subprocess.run([exe, "--scenario", s, "--precision", prec, "--json", path],
+                    p = subprocess.run([exe, "--scenario", s, "--precision", prec, "--json", path,
+                                        "--force", "yes"],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                        timeout=120, universal_newlines=True)
                     if p.returncode != 0:

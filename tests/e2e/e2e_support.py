@@ -55,7 +55,8 @@ class StaticCone:
 
 def inject_to_log(csv_path, log_path, extra=()):
     """tools/inject --csv ... --output LOG (encodes with cantools; no bus needed)."""
-    r = subprocess.run(cvm.tool("inject") + ["--csv", str(csv_path), "--output", str(log_path)] +
+    r = subprocess.run(cvm.tool("inject") + ["--csv", str(csv_path), "--output", str(log_path),
+                                             "--force"] +
                        list(extra), cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True, timeout=120)
     assert r.returncode == 0, r.stderr

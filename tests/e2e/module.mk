@@ -20,7 +20,11 @@ SIM_CAN_PY  := $(if $(wildcard $(PYTHON)),$(PYTHON),python3)
 
 .PHONY: sim-can
 SIM_DEPS += sim-can
+# The values are checked by tools/sim_over_can before any run starts (and REALTIME here), so a
+# bad one costs seconds, not a guest boot. build/sim is make's own output: --force replaces the
+# previous results, only once the new run has succeeded.
 sim-can: $(CONEATT_FW) $(CONEATT_GYROSIM) $(CONEATT_SIM)   ## make sim: SCENARIO over CAN (vcan), scored and plotted
-	$(SIM_CAN_PY) tools/sim_over_can --scenario $(SCENARIO) --rate-hz $(RATE) \
-	    --duration-s $(DURATION) --output-rate $(OUTPUT_RATE) --out $(BUILD)/sim \
+	$(if $(filter-out 0 1 yes no true false,$(REALTIME)),$(error REALTIME=$(REALTIME): give 1/yes/true or 0/no/false))
+	$(SIM_CAN_PY) tools/sim_over_can --scenario '$(SCENARIO)' --rate-hz '$(RATE)' \
+	    --duration-s '$(DURATION)' --output-rate '$(OUTPUT_RATE)' --out $(BUILD)/sim --force \
 	    $(if $(filter 1 yes true,$(REALTIME)),--realtime)

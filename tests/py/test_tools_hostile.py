@@ -126,7 +126,7 @@ def test_coneatt_sim_outputs_atomic_and_checked_first(tmp_path):
     assert r.returncode == 2 and "exists" in r.stderr and r.stdout == "", r.stderr
     intact(j)
     for args in (["--json", j, "--csv", c], ["--csv", c]):
-        r = run_limited(base + args + ["--force"], 700)
+        r = run_limited(base + args + ["--force", "yes"], 700)
         assert r.returncode == 1 and len(r.stderr.splitlines()) == 1, r.stderr
         assert "File too large" in r.stderr, r.stderr          # the reason, not just "error"
         intact(j)
@@ -143,7 +143,7 @@ def test_coneatt_sim_outputs_atomic_and_checked_first(tmp_path):
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
                        timeout=60)
     assert r.returncode == 2 and "same file" in r.stderr, r.stderr
-    r = subprocess.run([str(a) for a in base + ["--json", j, "--csv", c, "--force"]],
+    r = subprocess.run([str(a) for a in base + ["--json", j, "--csv", c, "--force", "yes"]],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
                        timeout=60)
     assert r.returncode == 0, r.stderr
@@ -190,14 +190,17 @@ def test_sim_over_can_refuses_bad_out_and_values_before_any_vm(tmp_path):
     intact(afile)
 
 
-def test_make_sim_validates_variables_before_building():
-    for var in ("OUTPUT_RATE=-5", "RATE=1000.5", "DURATION=0", "REALTIME=maybe",
-                "SCENARIO=S99"):
-        r = subprocess.run(["make", "--no-print-directory", "-n", "sim-can", var],
+def test_make_sim_validates_variables_before_any_guest():
+    """Each bad make variable is refused in seconds (before the in-process run and any VM)."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("MAKE", "MFLAGS"))}
+    for var, needle in (("OUTPUT_RATE=-5", "--output-rate"), ("RATE=1000.5", "--rate-hz"),
+                        ("DURATION=0", "--duration-s"), ("REALTIME=maybe", "REALTIME"),
+                        ("SCENARIO=S99", "S99")):
+        r = subprocess.run(["make", "-s", "--no-print-directory", "sim-can", var],
                            cwd=str(REPO), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           universal_newlines=True, timeout=120)
+                           universal_newlines=True, timeout=90, env=env)
         assert r.returncode != 0, (var, r.stdout[-500:])
-        assert var.split("=")[0] in r.stderr, (var, r.stderr)
+        assert needle in r.stderr and "vcan-vm" not in r.stdout + r.stderr, (var, r.stderr)
 
 
 # ---- item 10: log --------------------------------------------------------------------------------
