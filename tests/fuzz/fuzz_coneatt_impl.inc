@@ -44,13 +44,30 @@ static void FZ_NAME(PureFunctions)(FuzzReader *r)
     rates.nutation = FZ_READ(r);
     rates.spin = FZ_READ(r);
     limit = FZ_READ(r);
-    FUZZ_CHECK(FZ_NAME(ConeattBodyRatesFromCone)(&angles, &rates, &body) == CONEATT_OK);
+    /* OK only with finite inputs and finite outputs; on error nothing written (issue 11) */
+    (void)memset(&body, 0x5A, sizeof(body));
+    s = FZ_NAME(ConeattBodyRatesFromCone)(&angles, &rates, &body);
+    FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_NON_FINITE_INPUT) ||
+               (s == CONEATT_ERR_INPUT_RANGE));
+    if (s != CONEATT_OK) {
+        FZ_NAME(ConeattVector3) untouched;
+        (void)memset(&untouched, 0x5A, sizeof(untouched));
+        FUZZ_CHECK(memcmp(&body, &untouched, sizeof(body)) == 0);
+        body.x = angles.precession;   /* feed eq. (4) something anyway */
+        body.y = rates.precession;
+        body.z = limit;
+    } else {
+        FUZZ_CHECK(FZ_NAME(Finite3)(&body));
+    }
     (void)memset(&out, 0x5A, sizeof(out));
     outBefore = out;
     s = FZ_NAME(ConeattConeRatesFromBody)(&angles, &body, limit, &out);
-    FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_SINGULAR_NUTATION));
+    FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_SINGULAR_NUTATION) ||
+               (s == CONEATT_ERR_NON_FINITE_INPUT) || (s == CONEATT_ERR_INPUT_RANGE));
     if (s != CONEATT_OK) {
         FUZZ_CHECK(memcmp(&out, &outBefore, sizeof(out)) == 0);
+    } else {
+        FUZZ_CHECK(isfinite(out.precession) && isfinite(out.nutation) && isfinite(out.spin));
     }
     FUZZ_CHECK(FZ_NAME(ConeattBodyRatesFromCone)(NULL, &rates, &body) == CONEATT_ERR_NULL_POINTER);
     FUZZ_CHECK(FZ_NAME(ConeattConeRatesFromBody)(&angles, NULL, limit, &out) ==

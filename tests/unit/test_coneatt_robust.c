@@ -31,6 +31,7 @@ void tearDown(void) {}
 #define RT_MAX FLT_MAX
 #define RT_NEXTUP(x) nextafterf((x), INFINITY)
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
 #undef RT_REAL
 #undef RT
 #undef RT_C
@@ -43,11 +44,22 @@ void tearDown(void) {}
 #define RT_MAX DBL_MAX
 #define RT_NEXTUP(x) nextafter((x), INFINITY)
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
 #undef RT_REAL
 #undef RT
 #undef RT_C
 #undef RT_MAX
 #undef RT_NEXTUP
+
+/* issue 11, item 12 (tests/unit/coneatt_edges_twin.inc) */
+void test_NutationOutsideZeroPi_Refused_f32(void) { EdgeNutationOutsideZeroPi_f32(); }
+void test_NutationOutsideZeroPi_Refused_f64(void) { EdgeNutationOutsideZeroPi_f64(); }
+void test_SampleIndex_RefusesToWrap_f32(void) { EdgeSampleIndexDoesNotWrap_f32(); }
+void test_SampleIndex_RefusesToWrap_f64(void) { EdgeSampleIndexDoesNotWrap_f64(); }
+void test_CorrectionSkips_Saturate_f32(void) { EdgeCorrectionSkipsSaturate_f32(); }
+void test_CorrectionSkips_Saturate_f64(void) { EdgeCorrectionSkipsSaturate_f64(); }
+void test_PureFunctions_RefuseNonFinite_f32(void) { EdgePureFunctionsRefuseNonFinite_f32(); }
+void test_PureFunctions_RefuseNonFinite_f64(void) { EdgePureFunctionsRefuseNonFinite_f64(); }
 
 void test_NullPointers_f32(void) { NullPointers_f32(); }
 void test_NullPointers_f64(void) { NullPointers_f64(); }

@@ -19,12 +19,14 @@ typedef struct {
 } CONEATT_NAME(ConeattCone);
 
 typedef struct {
-    CONEATT_REAL sampleRateHz;          /* gyro sample rate fs (Hz), finite, > 0 */
-    CONEATT_NAME(ConeattCone) initial;  /* cone attitude at the first sample (rad) */
+    CONEATT_REAL sampleRateHz;          /* gyro sample rate fs (Hz), in [1, 1e6] */
+    CONEATT_NAME(ConeattCone) initial;  /* cone attitude at the first sample (rad): |δ1|, |δ3| <= 1e6,
+                                         * δ2 in (0, π) with sin δ2 >= sin(nutationLimitRad) */
     ConeattCorrection correction;       /* NONE or PAPER */
     CONEATT_REAL referenceNutationRad;  /* δ2 used in tan δ2 of eq. (22) (rad). The correction rests
                                          * on the static cone of eq. (14): give the initial nutation
-                                         * here, not a live estimate (the live δ2 makes the loop drift) */
+                                         * here, not a live estimate (the live δ2 makes the loop drift);
+                                         * in (0, π) with sin δ2 >= sin(nutationLimitRad) */
     CONEATT_REAL nutationLimitRad;      /* sin δ2 must stay >= sin(limit): below it precession is
                                          * undefined. (0, π/4] */
     CONEATT_REAL minRadialRateRadps;    /* radial rate |(ωy, ωz)| below which the radial phase
@@ -71,7 +73,8 @@ typedef struct {
     uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
     uint32_t sampleIndex;                           /* index of the attitude (sample k) */
     CONEATT_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
-    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
+    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable
+                                                     * (stops at UINT32_MAX) */
 } CONEATT_NAME(ConeattState);
 
 /* Checks the settings and sets the state to the initial attitude. On error the state is not
@@ -81,7 +84,8 @@ ConeattStatus CONEATT_NAME(ConeattInitialise)(CONEATT_NAME(ConeattState) *state,
 
 /* Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of 2/fs and
  * moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the sample is
- * then not counted: the caller decides how to fill the gap). */
+ * then not counted: the caller decides how to fill the gap). After 2^32 - 2 samples the sample index
+ * would wrap: the step is refused with CONEATT_ERR_INPUT_RANGE (re-initialise to go on). */
 ConeattStatus CONEATT_NAME(ConeattUpdate)(CONEATT_NAME(ConeattState) *state,
                                           const CONEATT_NAME(ConeattVector3) *rates);
 
@@ -94,13 +98,16 @@ ConeattStatus CONEATT_NAME(ConeattGetRollCorrection)(const CONEATT_NAME(ConeattS
                                                      CONEATT_NAME(ConeattAngle) *correction,
                                                      uint32_t *skippedSteps);
 
-/* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
+/* Eq. (3): body rates from the cone attitude and its rates. Pure function. CONEATT_ERR_NON_FINITE_INPUT
+ * for a NaN/Inf input, CONEATT_ERR_INPUT_RANGE when finite inputs overflow; output untouched then. */
 ConeattStatus CONEATT_NAME(ConeattBodyRatesFromCone)(const CONEATT_NAME(ConeattCone) *angles,
                                                      const CONEATT_NAME(ConeattCone) *coneRates,
                                                      CONEATT_NAME(ConeattVector3) *bodyRates);
 
 /* Eq. (4): cone-attitude rates from body rates. Fails with CONEATT_ERR_SINGULAR_NUTATION when
- * |sin δ2| < sinNutationLimit (pass e.g. sin of the settings' limit); output untouched then. */
+ * sin δ2 < sinNutationLimit (the signed sine: δ2 in (0, π) gives a positive one; pass e.g. sin of
+ * the settings' limit), CONEATT_ERR_NON_FINITE_INPUT for a NaN/Inf input, CONEATT_ERR_INPUT_RANGE
+ * when finite inputs overflow; the output is untouched on every error. */
 ConeattStatus CONEATT_NAME(ConeattConeRatesFromBody)(const CONEATT_NAME(ConeattCone) *angles,
                                                      const CONEATT_NAME(ConeattVector3) *bodyRates,
                                                      CONEATT_REAL sinNutationLimit,

@@ -122,6 +122,10 @@ double CA_NAME(ConeattAngleToDouble)(const CA_NAME(ConeattAngle) *angle) {
 
 /* ---- the equations ------------------------------------------------------------------------- */
 
+static bool CA_NAME(IsFinite)(CA_REAL x);
+static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v);
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c);
+
 /* Eq. (3): body rates from the cone attitude (δ1, δ2, δ3) and its rates. */
 ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angles,
                                                 const CA_NAME(ConeattCone) *coneRates,
@@ -130,16 +134,24 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
     CA_REAL cosPhase;
     CA_REAL sinPhase;
     CA_REAL sinNutation;
+    CA_NAME(ConeattVector3) w;
     if (angles == NULL || coneRates == NULL || bodyRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(ConeFinite)(angles) || !CA_NAME(ConeFinite)(coneRates)) {
+        return CONEATT_ERR_NON_FINITE_INPUT;
     }
     phase = angles->precession - angles->spin;
     cosPhase = CA_COS(phase);
     sinPhase = CA_SIN(phase);
     sinNutation = CA_SIN(angles->nutation);
-    bodyRates->x = coneRates->precession * (CA_COS(angles->nutation) - CA_C(1.0)) + coneRates->spin;
-    bodyRates->y = -coneRates->precession * cosPhase * sinNutation - coneRates->nutation * sinPhase;
-    bodyRates->z = -coneRates->precession * sinPhase * sinNutation + coneRates->nutation * cosPhase;
+    w.x = coneRates->precession * (CA_COS(angles->nutation) - CA_C(1.0)) + coneRates->spin;
+    w.y = -coneRates->precession * cosPhase * sinNutation - coneRates->nutation * sinPhase;
+    w.z = -coneRates->precession * sinPhase * sinNutation + coneRates->nutation * cosPhase;
+    if (!CA_NAME(VectorFinite)(&w)) {
+        return CONEATT_ERR_INPUT_RANGE; /* finite inputs, overflowing result */
+    }
+    *bodyRates = w;
     return CONEATT_OK;
 }
 
@@ -176,12 +188,19 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
     if (angles == NULL || bodyRates == NULL || coneRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
+    if (!CA_NAME(ConeFinite)(angles) || !CA_NAME(VectorFinite)(bodyRates) ||
+        !CA_NAME(IsFinite)(sinNutationLimit)) {
+        return CONEATT_ERR_NON_FINITE_INPUT;
+    }
     status = CA_NAME(ConeRatesFromBodySplit)(angles->precession - angles->spin, angles->nutation,
                                              bodyRates, sinNutationLimit, &rates);
     if (status != CONEATT_OK) {
         return status;
     }
     rates.spin += bodyRates->x;
+    if (!CA_NAME(ConeFinite)(&rates)) {
+        return CONEATT_ERR_INPUT_RANGE; /* finite inputs, overflowing result */
+    }
     *coneRates = rates;
     return CONEATT_OK;
 }
@@ -384,11 +403,13 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         return false;
     }
     sinLimit = CA_SIN(c->nutationLimitRad);
-    if (!(CA_SIN(c->initial.nutation) >= sinLimit) || !(c->initial.nutation > CA_C(0.0))) {
+    /* δ2 in (0, π) itself, not only its sine (2π + 0.1 has a good sine and is no nutation) */
+    if (!(CA_SIN(c->initial.nutation) >= sinLimit) || !(c->initial.nutation > CA_C(0.0)) ||
+        !(c->initial.nutation < CA_PI_HI)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->referenceNutationRad) || !(CA_SIN(c->referenceNutationRad) >= sinLimit) ||
-        !(c->referenceNutationRad > CA_C(0.0))) {
+        !(c->referenceNutationRad > CA_C(0.0)) || !(c->referenceNutationRad < CA_PI_HI)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->minRadialRateRadps) || !(c->minRadialRateRadps >= CA_C(0.0))) {
@@ -455,6 +476,11 @@ static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v) {
     return CA_NAME(IsFinite)(v->x) && CA_NAME(IsFinite)(v->y) && CA_NAME(IsFinite)(v->z);
 }
 
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c) {
+    return CA_NAME(IsFinite)(c->precession) && CA_NAME(IsFinite)(c->nutation) &&
+           CA_NAME(IsFinite)(c->spin);
+}
+
 /* The guard word and the step phase, then every real an update computes with or a getter reports:
  * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
@@ -513,6 +539,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         state->samplesInStep = 2u;
         return CONEATT_OK;
     }
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
 
     samples.w[0] = &state->sampleK;
     samples.w[1] = &state->sampleMid;
@@ -553,8 +582,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->nutation = nutation;
     state->spin = spin;
     state->rollCorrection = correction;
-    if (skipped) {
-        state->correctionSkips++;
+    if (skipped && (state->correctionSkips < UINT32_MAX)) {
+        state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
     }
     state->sampleK = w;
     state->samplesInStep = 1u;
