@@ -102,9 +102,10 @@ static void PrintCounters(const App *app, const char *why)
            (unsigned)gyro.transportFrames, (unsigned)gyro.integrityErrors,
            (unsigned)gyro.lengthErrors, (unsigned)gyro.counterErrors, (unsigned)gyro.overruns);
     printf(PROG ": bus state=%u tec=%u rec=%u errorReports=%u rxOverflowDrops=%u busOff=%u "
-           "txFrames=%u txBusy=%u rxFrames=%u\n",
+           "busOffRecoveries=%u ignoredErrorFrames=%u txFrames=%u txBusy=%u rxFrames=%u\n",
            (unsigned)bus.state, (unsigned)bus.txErrorCounter, (unsigned)bus.rxErrorCounter,
            (unsigned)bus.errorReports, (unsigned)bus.rxOverflowDrops, (unsigned)bus.busOffEvents,
+           (unsigned)bus.busOffRecoveries, (unsigned)bus.ignoredErrorFrames,
            (unsigned)bus.txFrames, (unsigned)bus.txBusy, (unsigned)bus.rxFrames);
 }
 

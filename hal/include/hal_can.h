@@ -107,6 +107,11 @@ typedef struct {
                                           * open (Linux: SO_RXQ_OVFL; FDCAN: RF0L) */
     uint32_t errorReports;               /* error frames / controller error events seen */
     uint32_t busOffEvents;               /* transitions into bus-off */
+    uint32_t busOffRecoveries;           /* returns from bus-off to error-active (the port's own
+                                          * restart policy, or the controller's restart) */
+    uint32_t ignoredErrorFrames;         /* error reports not from this node's controller (Linux:
+                                          * error frames written by a process; any program on the
+                                          * host can send one), not taken as the bus state */
     uint32_t txFrames;                   /* frames accepted for transmission */
     uint32_t txBusy;                     /* sends that returned HAL_CAN_BUSY */
     uint32_t rxFrames;                   /* data frames delivered to the caller */

@@ -7,7 +7,14 @@
  *     mask, RTR frames excluded);
  *   - CAN_RAW_ERR_FILTER = CAN_ERR_MASK when settings.receiveErrorFrames: error frames update the
  *     bus state (CAN_ERR_CRTL warning/passive/active, CAN_ERR_BUSOFF, CAN_ERR_RESTARTED) and the
- *     error counters (CAN_ERR_CNT: data[6] = TEC, data[7] = REC) and are not returned;
+ *     error counters (CAN_ERR_CNT: data[6] = TEC, data[7] = REC) and are not returned. Only the
+ *     controller's own reports count: an error frame that a process wrote to the interface (any
+ *     program may; the kernel marks such looped-back frames MSG_DONTROUTE) is counted in
+ *     ignoredErrorFrames and changes nothing, so one spoofed CAN_ERR_BUSOFF cannot silence us;
+ *   - bus-off recovery (restart policy): in bus-off, sends are refused (HAL_CAN_ERR_BUS_OFF) for
+ *     HAL_CAN_LINUX_BUS_OFF_RESTART_MS; after that the next send is tried on the controller: if
+ *     it is taken the channel is error-active again (busOffRecoveries + 1), else the hold-off
+ *     starts over. A CAN_ERR_RESTARTED report (the kernel's restart-ms) also ends bus-off;
  *   - SO_RCVBUF(FORCE) when settings.rxQueueBytes > 0;
  *   - SO_RXQ_OVFL: every received frame carries the socket's cumulative drop count in a cmsg.
  * Sends: EAGAIN/ENOBUFS (socket buffer or qdisc full) -> HAL_CAN_BUSY; HalCanWaitTx polls POLLOUT.
@@ -38,6 +45,9 @@
 #endif
 
 #define RECEIVE_MAX_ITERATIONS 64u     /* frames (incl. error frames) examined per receive call */
+/* Bus-off hold-off before a send is tried again (ms). ISO 11898-1 recovery takes 128 x 11
+ * recessive bits (1.4 ms at 1 Mbit/s); the driver does it, this only spaces the attempts. */
+#define HAL_CAN_LINUX_BUS_OFF_RESTART_MS 100u
 
 const HalCanSettings halCanSettingsDefault = {
     "vcan0", true, 1000000u, 5000000u, true, 0u
@@ -50,9 +60,12 @@ typedef struct {
     HalCanBusStatus status;            /* rxOverflowDrops filled in by HalCanGetBusStatus */
     uint32_t socketDrops;              /* SO_RXQ_OVFL: cumulative drops of this socket */
     uint32_t controllerOverflows;      /* CAN_ERR_CRTL_RX_OVERFLOW reports */
+    uint64_t busOffAtMs;               /* when bus-off began or the last restart attempt failed */
 } Channel;
 
 static Channel channels[HAL_CAN_MAX_CHANNELS];
+
+static uint64_t MonotonicMs(void);
 
 static HalCanStatus MapErrno(int err)
 {
@@ -271,7 +284,11 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
         return HAL_CAN_ERR_PARAM;
     }
     if (ch->status.state == HAL_CAN_BUS_OFF) {
-        return HAL_CAN_ERR_BUS_OFF;
+        const uint64_t nowMs = MonotonicMs();
+        if ((nowMs - ch->busOffAtMs) < HAL_CAN_LINUX_BUS_OFF_RESTART_MS) {
+            return HAL_CAN_ERR_BUS_OFF;
+        }
+        ch->busOffAtMs = nowMs; /* this send is the restart attempt; a failure holds off again */
     }
     (void)memset(&out, 0, sizeof(out));
     out.can_id = (canid_t)frame->id;
@@ -289,6 +306,9 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
     written = write(ch->fd, &out, size);
     if (written < 0) {
         HalCanStatus status = MapErrno(errno);
+        if (ch->status.state == HAL_CAN_BUS_OFF) {
+            return HAL_CAN_ERR_BUS_OFF; /* restart attempt failed: still bus-off */
+        }
         if (status == HAL_CAN_BUSY) {
             ch->status.txBusy++;
         }
@@ -296,6 +316,10 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
     }
     if ((size_t)written != size) {
         return HAL_CAN_ERR_IO;
+    }
+    if (ch->status.state == HAL_CAN_BUS_OFF) {
+        ch->status.state = HAL_CAN_BUS_ERROR_ACTIVE; /* the controller took a frame again */
+        ch->status.busOffRecoveries++;
     }
     ch->status.txFrames++;
     return HAL_CAN_OK;
@@ -366,9 +390,13 @@ static void DecodeErrorFrame(Channel *ch, const struct canfd_frame *in)
         ch->status.state = HAL_CAN_BUS_OFF;
         if (previous != HAL_CAN_BUS_OFF) {
             ch->status.busOffEvents++;
+            ch->busOffAtMs = MonotonicMs();
         }
     }
     if ((cls & CAN_ERR_RESTARTED) != 0u) {
+        if (ch->status.state == HAL_CAN_BUS_OFF) {
+            ch->status.busOffRecoveries++;
+        }
         ch->status.state = HAL_CAN_BUS_ERROR_ACTIVE;
     }
     if ((cls & CAN_ERR_CNT) != 0u) {
@@ -443,7 +471,11 @@ HalCanStatus HalCanReceive(uint8_t channel, HalCanFrame *frame, uint32_t timeout
             return HAL_CAN_ERR_IO;
         }
         if ((in.can_id & CAN_ERR_FLAG) != 0u) {
-            DecodeErrorFrame(ch, &in);
+            if ((msg.msg_flags & MSG_DONTROUTE) != 0) {
+                ch->status.ignoredErrorFrames++; /* written by a process, not our controller */
+            } else {
+                DecodeErrorFrame(ch, &in);
+            }
             continue;
         }
         (void)memset(frame, 0, sizeof(*frame));

@@ -302,6 +302,9 @@ static void ServiceBus(void)
     if ((state == HAL_CAN_BUS_OFF) && (can.status.state != HAL_CAN_BUS_OFF)) {
         AddCounter(&can.status.busOffEvents, 1u);
     }
+    if ((state != HAL_CAN_BUS_OFF) && (can.status.state == HAL_CAN_BUS_OFF)) {
+        AddCounter(&can.status.busOffRecoveries, 1u); /* the FDCAN finished its recovery */
+    }
     can.status.state = state;
     can.status.txErrorCounter = (uint8_t)(ecr & STM32G4_FDCAN_ECR_TEC_MASK);
     can.status.rxErrorCounter = ((ecr & STM32G4_FDCAN_ECR_RP) != 0u) ? 128u : (uint8_t)rec;
@@ -412,6 +415,8 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     can.status.rxOverflowDrops = 0u;
     can.status.errorReports = 0u;
     can.status.busOffEvents = 0u;
+    can.status.busOffRecoveries = 0u;
+    can.status.ignoredErrorFrames = 0u; /* the FDCAN reports only its own errors */
     can.status.txFrames = 0u;
     can.status.txBusy = 0u;
     can.status.rxFrames = 0u;
