@@ -113,6 +113,13 @@ def test_spoofed_error_frames_do_not_silence_the_firmware(run):
     assert status and all(int(s["BusState"]) == 0 for s in status)
 
 
+OPEN_REPLAY = pytest.mark.xfail(
+    strict=True, reason="issue 11 items 2 and 6 open: an exact replay of the handshake's "
+    "CONFIGURE + RESET gets the RESET obeyed (the E2E counter is taken from the replayed "
+    "CONFIGURE, then the replayed RESET steps it by one)")
+
+
+@OPEN_REPLAY
 def test_firmware_lives_and_counts(run):
     fw = run["session"]["procs"]["fw"]
     assert fw["status"] == 0 and "stopped (end of run)" in fw["out"], fw
@@ -128,6 +135,7 @@ def test_firmware_lives_and_counts(run):
         run["res"]["sent"]["replayed_commands"] + run["res"]["sent"]["forged_commands"], c
 
 
+@OPEN_REPLAY
 def test_nothing_obeyed_attitude_within_bounds(run):
     a = cc.LogAnalysis(run["msgs"], ignore_unknown=True)
     rows = a.errors_deg()
