@@ -275,7 +275,11 @@ def test_firmware_survives_interface_down_up(e2e):
     assert int(st["SamplesProcessed"]) == N_TOTAL and int(st["LostSamples"]) == 0
     # its sends while the interface was down failed and were counted (heartbeat at 10 Hz)
     assert int(st["TxErrors"]) >= 1 and int(st["TxErrors"]) == fw["txErrors"]
-    down_s = checks["down_for_s"]
+    # the interface was down from the "down" mark until the `ip link set up` command had run
+    # (the "up" mark); down_for_s stops before that command, which alone takes seconds in a
+    # loaded emulated guest, so it is no bound
+    down_s = res["marks"]["up"] - res["marks"]["down"]
+    assert checks["down_for_s"] <= down_s
     assert fw["txErrors"] <= 10 * down_s + 5
     for x in l.attitude:
         truth = cone.truth_rad(int(x["SampleIndex"]))
