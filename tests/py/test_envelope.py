@@ -97,7 +97,7 @@ def test_score_attitude_and_roll_errors(tmp_path):
     # inertial x axis), 5 deg from body x: the attitude error is that angle
     errs = [(1e-3 * i, 0.0, 1e-3 * i) for i in range(n)]
     attitude_truth_log(path, errs)
-    r = run("score", path, "--json", out)
+    r = run("score", path, "--json", out, "--force")      # replaces the first result
     assert r.returncode == 0, r.stderr
     with open(str(out)) as f:
         res = json.load(f)
