@@ -21,6 +21,21 @@ $(CONEATT_M4F_LIB): $(CONEATT_M4F_OBJS)
 
 HOST_BINS += $(CONEATT_HOST_LIB)
 
+# The library calls no libm function whose errno it reads: without errno, sqrt is one instruction
+# (vsqrt.f32) with no error branch. Every build of the library objects uses CONEATT_CFLAGS.
+CONEATT_CFLAGS     := -fno-math-errno
+$(CONEATT_HOST_OBJS): HOST_ALL_CFLAGS += $(CONEATT_CFLAGS)
+$(CONEATT_M4F_OBJS): M4F_ALL_CFLAGS += $(CONEATT_CFLAGS)
+$(CONEATT_HOST_OBJS) $(CONEATT_M4F_OBJS): lib/coneatt/module.mk
+
 # Unity tests of the library
 UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+
+# Unity test of the own float32 math primitives (coneatt_math.inc, compiled into the test itself)
+UNIT_TESTS += test_coneatt_math
+test_coneatt_math_CPPFLAGS := -Ilib/coneatt/src
+
+.PHONY: math-exhaustive
+math-exhaustive: $(TESTBINDIR)/test_coneatt_math  ## the own math primitives' errors over every float (about a minute)
+	CONEATT_MATH_EXHAUSTIVE=1 $(TESTBINDIR)/test_coneatt_math

@@ -84,6 +84,8 @@ $(BENCH_DIR)/$(1)/obj/%.o: %.c tests/bench/module.mk mk/config.mk
 	$$(ARM_CC) $$(STD_FLAGS) $$(WARN_FLAGS) $(2) $$(M4F_CFLAGS) -MMD -MP $$(CONEATT_INC) \
 	    $$(BENCH_INC) -DBENCH_MACHINE=\"$(3)\" -c $$< -o $$@
 
+$$(BENCH_$(1)_LIB_OBJS): M4F_CFLAGS += $$(CONEATT_CFLAGS)
+
 # newlib-nano's libc and libm for the core; no syscalls are needed (no stdio, no heap).
 BENCH_$(1)_LINK = $$(ARM_CC) $(2) --specs=nano.specs -nostartfiles -Wl,--gc-sections \
     -T$$(BENCH_BOARD_LD) -Wl,-Map=$$(basename $$@).map -o $$@ $$(filter %.o,$$^) -lm -lc -lgcc

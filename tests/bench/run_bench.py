@@ -852,8 +852,12 @@ class Bench:
         except OSError:
             pass
         self.results["meta"] = meta
-        for step in (self.host_wallclock, self.host_callgrind, self.target, self.footprint,
-                     self.accuracy, self.e2e):
+        steps = (self.host_wallclock, self.host_callgrind, self.target, self.footprint,
+                 self.accuracy, self.e2e)
+        only = [w for w in self.args.only.split(",") if w]
+        for step in steps:
+            if only and step.__name__ not in only:
+                continue
             try:
                 step()
             except Exception as e:  # a bug or an unexpected output: report it, go on
@@ -882,6 +886,9 @@ def parse_args(argv):
     ap.add_argument("--arm-prefix", default="arm-none-eabi-")
     ap.add_argument("--m4f-lib-objs", default="", help="the M4F library objects (space separated)")
     ap.add_argument("--m4f-elfs", default="", help="the project's M4F images (M4F_ELFS)")
+    ap.add_argument("--only", default="",
+                    help="comma-separated sections to run (host_wallclock, host_callgrind, target, "
+                         "footprint, accuracy, e2e); default all")
     return ap.parse_args(argv)
 
 

@@ -163,8 +163,8 @@ static void RT(CorruptedFields)(void)
             fields[n++] = &s.sampleIntervalS;
             fields[n++] = &s.cotReferenceNutation;
             fields[n++] = &s.sinNutationLimit;
-            fields[n++] = &s.settings.maxRateRadps;
-            fields[n++] = &s.settings.minRadialRateRadps;
+            fields[n++] = &s.maxRateRadps;
+            fields[n++] = &s.minRadialRateSq;
             fields[n++] = &s.sampleK.x;
             fields[n++] = &s.sampleK.y;
             fields[n++] = &s.sampleK.z;

@@ -55,23 +55,29 @@ typedef struct {
     CONEATT_NAME(ConeattAngle) spin;      /* δ3: total roll (with revolutions) */
 } CONEATT_NAME(ConeattAttitude);
 
-/* The state. Caller-allocated; treat the fields as private. */
+/* The state. Caller-allocated; treat the fields as private. Only what an update or a getter reads
+ * lives here: the settings are checked and turned into the derived values below by Initialise
+ * (sampleRateHz → the step constants, the nutations → their sine/cotangent, the initial attitude
+ * → the angles) and not kept. Every real is checked for NaN/Inf on every call. */
 typedef struct {
     uint32_t guard;                                 /* set by Initialise; detects misuse */
-    CONEATT_NAME(ConeattSettings) settings;
+    uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
+    uint32_t sampleIndex;                           /* index of the attitude (sample k) */
+    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
+    ConeattCorrection correction;                   /* settings.correction */
     CONEATT_REAL stepSixthHi, stepSixthLo;          /* h/6 = 1/(3 fs) as an unevaluated sum (s) */
     CONEATT_REAL sampleIntervalS;                   /* 1/fs (s) */
-    CONEATT_REAL cotReferenceNutation;              /* 1/tan of referenceNutationRad (eq. 22) */
-    CONEATT_REAL sinNutationLimit;                  /* sin of nutationLimitRad */
+    CONEATT_REAL cotReferenceNutation;              /* 1/tan of settings.referenceNutationRad (eq. 22) */
+    CONEATT_REAL sinNutationLimit;                  /* sin of settings.nutationLimitRad */
+    CONEATT_REAL minRadialRateSq;                   /* settings.minRadialRateRadps² ((rad/s)²; capped
+                                                     * at 1e30, far above any accepted rate²) */
+    CONEATT_REAL maxRateRadps;                      /* settings.maxRateRadps (rad/s) */
     CONEATT_NAME(ConeattAngle) precession;          /* δ1 */
     CONEATT_REAL nutation;                          /* δ2 (rad) */
     CONEATT_NAME(ConeattAngle) spin;                /* δ3 */
+    CONEATT_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
     CONEATT_NAME(ConeattVector3) sampleK;           /* sample k: start of the current RK4 step */
     CONEATT_NAME(ConeattVector3) sampleMid;         /* sample k+1 */
-    uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
-    uint32_t sampleIndex;                           /* index of the attitude (sample k) */
-    CONEATT_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
-    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
 } CONEATT_NAME(ConeattState);
 
 /* Checks the settings and sets the state to the initial attitude. On error the state is not

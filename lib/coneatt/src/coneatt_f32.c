@@ -9,7 +9,6 @@
 #define CA_C(literal) literal##f
 #define CA_SIN sinf
 #define CA_COS cosf
-#define CA_ATAN2 atan2f
 #define CA_SQRT sqrtf
 #define CA_FMA fmaf
 #define CA_FABS fabsf
@@ -19,5 +18,13 @@
 #define CA_PI_HI 3.14159274101257324219f
 #define CA_INV_TWO_PI 0.159154943091895335769f
 #define CA_DEG 0.0174532925199432957692f
+/* the update's sin/cos/atan2 are the library's own (coneatt_math.inc); only the public helpers of
+ * eqs. (3)/(4), which take any angle, use the C library's */
+#define CA_OWN_MATH 1
+#if defined(__ARM_FEATURE_FMA) || defined(FP_FAST_FMAF)
+#define CA_FAST_FMA 1 /* fmaf is one instruction (Cortex-M4F/M7: vfma.f32) */
+#else
+#define CA_FAST_FMA 0
+#endif
 
 #include "coneatt_impl.inc"

@@ -23,5 +23,11 @@
 #define CA_PI_HI 3.141592653589793
 #define CA_INV_TWO_PI 0.15915494309189535
 #define CA_DEG 0.017453292519943295
+#define CA_OWN_MATH 0 /* the reference twin: the C library's sin, cos, atan2 */
+#if defined(FP_FAST_FMA)
+#define CA_FAST_FMA 1
+#else
+#define CA_FAST_FMA 0
+#endif
 
 #include "coneatt_impl.inc"

@@ -1,7 +1,9 @@
 /*
  * coneatt_impl.inc — the cone-attitude update and the radial-gyro roll correction, written once and
  * compiled per precision by coneatt_f32.c (float) and coneatt_f64.c (double). The including file
- * defines CA_REAL, CA_NAME, CA_C (literal suffix) and the math functions CA_SIN ... CA_FMA.
+ * defines CA_REAL, CA_NAME, CA_C (literal suffix) and the math functions CA_SIN ... CA_FMA; the
+ * float32 twin sets CA_OWN_MATH to 1: the update then uses only the primitives of coneatt_math.inc
+ * (own sin/cos/atan2, maximum errors measured in tests/unit/test_coneatt_math.c) and sqrt.
  *
  * Where each equation of the paper lives:
  *   eq. (3)          ConeattBodyRatesFromCone       body rates from the cone attitude
@@ -21,6 +23,8 @@
  */
 
 #define CA_GUARD UINT32_C(0x434F4E45) /* "CONE" */
+
+#include "coneatt_math.inc"
 
 /* ---- error-free transformations ------------------------------------------------------------- */
 
@@ -143,27 +147,23 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
     return CONEATT_OK;
 }
 
-/* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 − δ3 and the nutation δ2.
- * The spin rate is returned WITHOUT its ωx term (spinRateLessX = δ3' − ωx) so the caller can
+/* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 − δ3 and the nutation δ2
+ * given by their cosines and sines. The spin rate is returned WITHOUT its ωx term (spinRateLessX = δ3' − ωx) so the caller can
  * integrate the large ωx term in extended precision. Fails when sin δ2 < sinNutationLimit. */
-static ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL phase, CA_REAL nutation,
+static ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
+                                                     CA_REAL cosNutation, CA_REAL sinNutation,
                                                      const CA_NAME(ConeattVector3) *w,
                                                      CA_REAL sinNutationLimit,
                                                      CA_NAME(ConeattCone) *rates) {
-    const CA_REAL sinNutation = CA_SIN(nutation);
-    CA_REAL cosPhase;
-    CA_REAL sinPhase;
     CA_REAL inPlane; /* cos φ·ωy + sin φ·ωz */
     if (!(sinNutation >= sinNutationLimit)) {
         return CONEATT_ERR_SINGULAR_NUTATION;
     }
-    cosPhase = CA_COS(phase);
-    sinPhase = CA_SIN(phase);
     inPlane = cosPhase * w->y + sinPhase * w->z;
     rates->precession = -inPlane / sinNutation;
     rates->nutation = -sinPhase * w->y + cosPhase * w->z;
     /* tan(δ2/2) = sin δ2/(1 + cos δ2): no cancellation at small nutation */
-    rates->spin = -inPlane * (sinNutation / (CA_C(1.0) + CA_COS(nutation)));
+    rates->spin = -inPlane * (sinNutation / (CA_C(1.0) + cosNutation));
     return CONEATT_OK;
 }
 
@@ -176,8 +176,13 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
     if (angles == NULL || bodyRates == NULL || coneRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
-    status = CA_NAME(ConeRatesFromBodySplit)(angles->precession - angles->spin, angles->nutation,
-                                             bodyRates, sinNutationLimit, &rates);
+    /* the public helper takes any angle: the C library's sin/cos, not the update's own ones */
+    {
+        const CA_REAL phase = angles->precession - angles->spin;
+        status = CA_NAME(ConeRatesFromBodySplit)(CA_COS(phase), CA_SIN(phase),
+                                                 CA_COS(angles->nutation), CA_SIN(angles->nutation),
+                                                 bodyRates, sinNutationLimit, &rates);
+    }
     if (status != CONEATT_OK) {
         return status;
     }
@@ -190,7 +195,7 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
  * the quadrant is kept. The true phase is this plus π when δ1' > 0 (eq. 14: (ωy, ωz) =
  * −δ1' sin δ2 (cos φ, sin φ)); the constant offset cancels in the increments eq. (16) sums. */
 static CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
-    return CA_ATAN2(w->z, w->y);
+    return CA_NAME(Atan2)(w->z, w->y);
 }
 
 /* Eqs. (20)–(22): the integrand of Sum 2, δ3' − δ1' = ωx − δ1'cos δ2, with
@@ -264,19 +269,38 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
     const CA_REAL h = CA_C(2.0) * st->sampleIntervalS;
     const CA_REAL phase0 = (st->precession.angle - st->spin.angle) +
                            (st->precession.angleLow - st->spin.angleLow);
+    CA_REAL cosPhase0;
+    CA_REAL sinPhase0;
+    CA_REAL cosNutation0;
+    CA_REAL sinNutation0;
     CA_REAL phaseRate = CA_C(0.0);  /* φ' of the previous stage */
     CA_REAL nutationRate = CA_C(0.0);
     CA_REAL sumPrecession = CA_C(0.0);
     CA_REAL sumNutation = CA_C(0.0);
     CA_REAL sumSpin = CA_C(0.0);
     uint32_t i;
+    /* the stage angles are the step start's turned by a small offset: one SinCos each, then a
+     * rotation (Rotate) per stage instead of a fresh sin/cos */
+    if (!CA_NAME(SinCos)(phase0, &sinPhase0, &cosPhase0) ||
+        !CA_NAME(SinCos)(st->nutation, &sinNutation0, &cosNutation0)) {
+        return CONEATT_ERR_INPUT_RANGE; /* a nutation beyond any sensible value */
+    }
     for (i = 0u; i < 4u; i++) {
         const CA_NAME(ConeattVector3) *w = s->w[stageSample[i]];
-        const CA_REAL phase = phase0 + stageOffset[i] * h * phaseRate;
-        const CA_REAL nutation = st->nutation + stageOffset[i] * h * nutationRate;
         CA_NAME(ConeattCone) k;
-        const ConeattStatus status =
-            CA_NAME(ConeRatesFromBodySplit)(phase, nutation, w, st->sinNutationLimit, &k);
+        CA_REAL cosPhase = cosPhase0;
+        CA_REAL sinPhase = sinPhase0;
+        CA_REAL cosNutation = cosNutation0;
+        CA_REAL sinNutation = sinNutation0;
+        ConeattStatus status;
+        if (i != 0u) {
+            if (!CA_NAME(Rotate)(stageOffset[i] * h * phaseRate, &cosPhase, &sinPhase) ||
+                !CA_NAME(Rotate)(stageOffset[i] * h * nutationRate, &cosNutation, &sinNutation)) {
+                return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
+            }
+        }
+        status = CA_NAME(ConeRatesFromBodySplit)(cosPhase, sinPhase, cosNutation, sinNutation, w,
+                                                 st->sinNutationLimit, &k);
         if (status != CONEATT_OK) {
             return status;
         }
@@ -286,9 +310,10 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
         sumNutation += stageWeight[i] * k.nutation;
         sumSpin += stageWeight[i] * k.spin;
     }
-    inc->precessionInc = st->stepSixthHi * sumPrecession;
-    inc->nutationInc = st->stepSixthHi * sumNutation;
-    inc->spinIncLessX = st->stepSixthHi * sumSpin;
+    /* h/6 with its low part: the head alone is a constant relative bias (1e-8 at 1 kHz) */
+    inc->precessionInc = CA_FMA(st->stepSixthLo, sumPrecession, st->stepSixthHi * sumPrecession);
+    inc->nutationInc = CA_FMA(st->stepSixthLo, sumNutation, st->stepSixthHi * sumNutation);
+    inc->spinIncLessX = CA_FMA(st->stepSixthLo, sumSpin, st->stepSixthHi * sumSpin);
     return CONEATT_OK;
 }
 
@@ -311,7 +336,7 @@ static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(Ste
  * unwrapped (RadialPhaseIncrement). */
 static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAME(StepSamples) *s,
                                    CA_REAL *hi, CA_REAL *lo) {
-    const CA_REAL minSq = st->settings.minRadialRateRadps * st->settings.minRadialRateRadps;
+    const CA_REAL minSq = st->minRadialRateSq;
     CA_REAL lessX[3];
     CA_REAL phase[3];
     CA_REAL sum2Hi;
@@ -367,6 +392,8 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
 static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
+    CA_REAL sinX;
+    CA_REAL cosX;
     if (!CA_NAME(IsFinite)(c->sampleRateHz) || !(c->sampleRateHz >= CA_C(1.0)) ||
         !(c->sampleRateHz <= CA_C(1.0e6))) {
         return false;
@@ -383,11 +410,13 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         !(c->nutationLimitRad <= quarterPi)) {
         return false;
     }
-    sinLimit = CA_SIN(c->nutationLimitRad);
-    if (!(CA_SIN(c->initial.nutation) >= sinLimit) || !(c->initial.nutation > CA_C(0.0))) {
+    /* the nutations: beyond SinCos's domain (1e5 rad) they are refused like a non-finite one */
+    (void)CA_NAME(SinCos)(c->nutationLimitRad, &sinLimit, &cosX);
+    if (!CA_NAME(SinCos)(c->initial.nutation, &sinX, &cosX) || !(sinX >= sinLimit) ||
+        !(c->initial.nutation > CA_C(0.0))) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->referenceNutationRad) || !(CA_SIN(c->referenceNutationRad) >= sinLimit) ||
+    if (!CA_NAME(SinCos)(c->referenceNutationRad, &sinX, &cosX) || !(sinX >= sinLimit) ||
         !(c->referenceNutationRad > CA_C(0.0))) {
         return false;
     }
@@ -409,6 +438,8 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     CA_NAME(ConeattState) st;
     CA_REAL threeFs;
     CA_REAL residual;
+    CA_REAL sinX;
+    CA_REAL cosX;
     if (state == NULL || settings == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -416,7 +447,13 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
         return CONEATT_ERR_INVALID_SETTINGS;
     }
     st.guard = CA_GUARD;
-    st.settings = *settings;
+    st.correction = settings->correction;
+    st.maxRateRadps = settings->maxRateRadps;
+    /* rates are at most 1e5 rad/s (SettingsValid), rate² at most 2e10: a larger square changes
+     * nothing, and the cap keeps it finite */
+    st.minRadialRateSq = (settings->minRadialRateRadps < CA_C(1.0e15))
+                             ? settings->minRadialRateRadps * settings->minRadialRateRadps
+                             : CA_C(1.0e30);
     /* h/6 = 1/(3 fs) as hi + lo: the residual of the head is exact with fma */
     threeFs = CA_C(3.0) * settings->sampleRateHz;
     st.stepSixthHi = CA_C(1.0) / threeFs;
@@ -424,9 +461,10 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.stepSixthLo = residual / threeFs;
     st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     /* stored as cot: eq. (22) divides by tan δ2 */
-    st.cotReferenceNutation =
-        CA_COS(settings->referenceNutationRad) / CA_SIN(settings->referenceNutationRad);
-    st.sinNutationLimit = CA_SIN(settings->nutationLimitRad);
+    (void)CA_NAME(SinCos)(settings->referenceNutationRad, &sinX, &cosX); /* in domain: SettingsValid */
+    st.cotReferenceNutation = cosX / sinX;
+    (void)CA_NAME(SinCos)(settings->nutationLimitRad, &sinX, &cosX);
+    st.sinNutationLimit = sinX;
     CA_NAME(AngleSet)(&st.precession, settings->initial.precession);
     st.nutation = settings->initial.nutation;
     CA_NAME(AngleSet)(&st.spin, settings->initial.spin);
@@ -447,30 +485,42 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-static bool CA_NAME(AngleFinite)(const CA_NAME(ConeattAngle) *angle) {
-    return CA_NAME(IsFinite)(angle->angle) && CA_NAME(IsFinite)(angle->angleLow);
-}
-
-static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v) {
-    return CA_NAME(IsFinite)(v->x) && CA_NAME(IsFinite)(v->y) && CA_NAME(IsFinite)(v->z);
-}
+/* Adds x·0 to acc: ±0 for a finite x, NaN for NaN or ±Inf, so acc stays 0 exactly when every x
+ * added is finite (one vfma per value where the FPU has fma; a multiply and an add elsewhere). */
+#if CA_FAST_FMA
+#define CA_FINITE_ACC(acc, x) ((acc) = CA_FMA((x), CA_C(0.0), (acc)))
+#else
+#define CA_FINITE_ACC(acc, x) ((acc) = (acc) + (x) * CA_C(0.0))
+#endif
 
 /* The guard word and the step phase, then every real an update computes with or a getter reports:
  * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
  * values cannot be told from right ones here; a step they drive out of range is refused by
- * ConeattUpdate's commit checks. */
+ * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
-    return state->guard == CA_GUARD && state->samplesInStep <= 2u &&
-           CA_NAME(IsFinite)(state->nutation) && CA_NAME(AngleFinite)(&state->precession) &&
-           CA_NAME(AngleFinite)(&state->spin) && CA_NAME(AngleFinite)(&state->rollCorrection) &&
-           CA_NAME(IsFinite)(state->stepSixthHi) && CA_NAME(IsFinite)(state->stepSixthLo) &&
-           CA_NAME(IsFinite)(state->sampleIntervalS) &&
-           CA_NAME(IsFinite)(state->cotReferenceNutation) &&
-           CA_NAME(IsFinite)(state->sinNutationLimit) &&
-           CA_NAME(IsFinite)(state->settings.maxRateRadps) &&
-           CA_NAME(IsFinite)(state->settings.minRadialRateRadps) &&
-           CA_NAME(VectorFinite)(&state->sampleK) && CA_NAME(VectorFinite)(&state->sampleMid);
+    CA_REAL acc = CA_C(0.0);
+    CA_FINITE_ACC(acc, state->stepSixthHi);
+    CA_FINITE_ACC(acc, state->stepSixthLo);
+    CA_FINITE_ACC(acc, state->sampleIntervalS);
+    CA_FINITE_ACC(acc, state->cotReferenceNutation);
+    CA_FINITE_ACC(acc, state->sinNutationLimit);
+    CA_FINITE_ACC(acc, state->minRadialRateSq);
+    CA_FINITE_ACC(acc, state->maxRateRadps);
+    CA_FINITE_ACC(acc, state->precession.angle);
+    CA_FINITE_ACC(acc, state->precession.angleLow);
+    CA_FINITE_ACC(acc, state->nutation);
+    CA_FINITE_ACC(acc, state->spin.angle);
+    CA_FINITE_ACC(acc, state->spin.angleLow);
+    CA_FINITE_ACC(acc, state->rollCorrection.angle);
+    CA_FINITE_ACC(acc, state->rollCorrection.angleLow);
+    CA_FINITE_ACC(acc, state->sampleK.x);
+    CA_FINITE_ACC(acc, state->sampleK.y);
+    CA_FINITE_ACC(acc, state->sampleK.z);
+    CA_FINITE_ACC(acc, state->sampleMid.x);
+    CA_FINITE_ACC(acc, state->sampleMid.y);
+    CA_FINITE_ACC(acc, state->sampleMid.z);
+    return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) && (acc == CA_C(0.0));
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
@@ -496,11 +546,12 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         return CONEATT_ERR_NOT_INITIALISED;
     }
     w = *rates;
-    if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
-        return CONEATT_ERR_NON_FINITE_INPUT;
-    }
-    if (CA_FABS(w.x) > state->settings.maxRateRadps || CA_FABS(w.y) > state->settings.maxRateRadps ||
-        CA_FABS(w.z) > state->settings.maxRateRadps) {
+    /* one test for the usual case (NaN fails every comparison, ±Inf is above any finite limit) */
+    if (!((CA_FABS(w.x) <= state->maxRateRadps) && (CA_FABS(w.y) <= state->maxRateRadps) &&
+          (CA_FABS(w.z) <= state->maxRateRadps))) {
+        if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
+            return CONEATT_ERR_NON_FINITE_INPUT;
+        }
         return CONEATT_ERR_INPUT_RANGE;
     }
     if (state->samplesInStep == 0u) {
@@ -520,7 +571,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     CA_NAME(SimpsonX)(state, &samples);
     errHi = CA_C(0.0);
     errLo = CA_C(0.0);
-    if (state->settings.correction == CONEATT_CORRECTION_PAPER &&
+    if (state->correction == CONEATT_CORRECTION_PAPER &&
         !CA_NAME(RollErrorStep)(state, &samples, &errHi, &errLo)) {
         skipped = true; /* radial phase not observable: no correction this step */
         errHi = CA_C(0.0);
