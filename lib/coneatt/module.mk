@@ -39,3 +39,5 @@ test_coneatt_math_CPPFLAGS := -Ilib/coneatt/src
 .PHONY: math-exhaustive
 math-exhaustive: $(TESTBINDIR)/test_coneatt_math  ## the own math primitives' errors over every float (about a minute)
 	CONEATT_MATH_EXHAUSTIVE=1 $(TESTBINDIR)/test_coneatt_math
+
+include lib/coneatt/dist.mk

@@ -13,3 +13,11 @@ const char *ConeattStatusName(ConeattStatus status) {
     default: return "unknown_status";
     }
 }
+
+uint32_t ConeattVersion(void) {
+    return CONEATT_VERSION;
+}
+
+const char *ConeattVersionString(void) {
+    return CONEATT_VERSION_STRING;
+}
