@@ -88,16 +88,17 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
     CA_REAL cm1;
     CA_REAL cr;
     uint32_t quadrant;
+    CA_REAL reduced = x;
     if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
         if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
             *s = CA_C(0.0);
             *c = CA_C(1.0);
             return false;
         }
-        x = CA_NAME(ReduceTurns)(x);
+        reduced = CA_NAME(ReduceTurns)(x);
     }
-    nReal = (x * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
-    r = CA_FMA(-nReal, CA_PIO2_HI, x);
+    nReal = (reduced * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
+    r = CA_FMA(-nReal, CA_PIO2_HI, reduced);
     r = CA_FMA(-nReal, CA_PIO2_LO, r);
     CA_NAME(SinCosKernel)(r, &sr, &cm1);
     cr = CA_C(1.0) + cm1;
