@@ -45,4 +45,13 @@ test_coneatt_math_CPPFLAGS := -Ilib/coneatt/src
 math-exhaustive: $(TESTBINDIR)/test_coneatt_math  ## the own math primitives' errors over every float (about a minute)
 	CONEATT_MATH_EXHAUSTIVE=1 $(TESTBINDIR)/test_coneatt_math
 
+# ---- the fixed-point twin _q31 (integer only) ---------------------------------------------------
+# coneatt_q31.c is the twin (host and every Cortex-M build); coneatt_q31_si.c, the SI conversions,
+# is host only (it uses double). Both are part of the host library and CONEATT_HOST_OBJS.
+CONEATT_SRCS_Q31    := lib/coneatt/src/coneatt_q31.c
+CONEATT_SRCS_Q31_SI := lib/coneatt/src/coneatt_q31_si.c
+CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI))
+CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
+$(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
+
 include lib/coneatt/dist.mk
