@@ -61,12 +61,12 @@
 
 /* ---- integer helpers --------------------------------------------------------------------------- */
 
-/* floor(v / 2^s), 0 <= s <= 63, without relying on how >> treats negative values. */
+/* floor(v / 2^s), 0 <= s <= 63: an arithmetic shift. C99 leaves >> of a negative value
+ * implementation-defined; gcc and clang (the project's compilers) shift arithmetically, and the
+ * bit-identical target test and the dense grids of the unit test would show anything else
+ * (docs/MISRA.md, MD-10.1). */
 static int64_t Asr64(int64_t v, uint32_t s) {
-    if (v >= 0) {
-        return (int64_t)((uint64_t)v >> s);
-    }
-    return -(int64_t)((uint64_t)(-(v + 1)) >> s) - 1;
+    return v >> s;
 }
 
 /* round(v / 2^s) (halves up), 1 <= s <= 62, |v| < 2^62. */
@@ -102,12 +102,21 @@ static uint32_t Clz64(uint64_t v) {
     return (hi != 0u) ? Clz32(hi) : (32u + Clz32((uint32_t)v));
 }
 
+/* 32x32 -> 64-bit products (one SMULL/UMULL on Armv7-M, a libgcc call on Armv6-M). */
+static uint64_t MulU32(uint32_t a, uint32_t b) {
+    return (uint64_t)a * (uint64_t)b;
+}
+
+static int64_t MulS32(int32_t a, int32_t b) {
+    return (int64_t)a * (int64_t)b;
+}
+
 /* *out = round(a·m / 2^sh) (magnitude rounded half up, sign applied after), 0 <= sh <= 90, exact
  * (the 96-bit product is formed from 32x32 partial products). False when |result| >= 2^62. */
 static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
     const uint64_t ua = AbsU64(a);
-    const uint64_t pLo = (ua & 0xFFFFFFFFu) * (uint64_t)m;
-    const uint64_t pHi = (ua >> 32) * (uint64_t)m;          /* < 2^63 */
+    const uint64_t pLo = MulU32((uint32_t)(ua & 0xFFFFFFFFu), m);
+    const uint64_t pHi = MulU32((uint32_t)(ua >> 32), m);    /* < 2^63 */
     const uint64_t hi = pHi + (pLo >> 32);                   /* bits 32..95 of the product */
     const uint32_t lo = (uint32_t)pLo;                       /* bits 0..31 */
     uint64_t r;
@@ -166,7 +175,7 @@ static bool ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out) {
 
 /* ---- the primitives ---------------------------------------------------------------------------- */
 
-#define Q31_PI_Q29 INT64_C(1686629713) /* round(π·2^29) */
+#define Q31_PI_Q29 1686629713 /* round(π·2^29) */
 
 /* Table + Taylor: a = a0 + d with a0 the nearest of 64 points per quadrant (|d| <= 0.0123 rad),
  * sin(a0 + d) = sin a0·cos d + cos a0·sin d, cos d = 1 - d²/2 + d⁴/24, sin d = d - d³/6
@@ -187,17 +196,19 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
     const uint32_t r = angle & 0x3FFFFFFFu;
     const uint32_t idx = (r + 0x800000u) >> 24;            /* 0..64 */
     const int32_t d = (int32_t)r - (int32_t)(idx << 24);             /* [-2^23, 2^23] BAM */
-    const int64_t dRad = RoundAsr64((int64_t)d * Q31_PI_Q29, 29);    /* Q31 rad = d·π */
-    const int64_t d2 = RoundAsr64(dRad * dRad, 31);                  /* Q31, < 3.3e5 */
-    const int64_t d4 = RoundAsr64(d2 * d2, 31);                      /* Q31, <= 51 */
-    const int64_t d4over24 = RoundAsr64(d4 * INT64_C(89478485), 31);  /* d⁴/24: 2^31/24 */
-    const int64_t oneMinusCosD = RoundAsr64(d2, 1u) - d4over24;         /* Q31, >= 0 */
-    const int64_t d2over6 = RoundAsr64(d2 * INT64_C(715827883), 32); /* d²/6: 2^32/6 */
-    const int64_t sinD = dRad - RoundAsr64(dRad * d2over6, 31);      /* Q31 */
-    const int64_t s0 = (int64_t)kSinQ30[idx];
-    const int64_t c0 = (int64_t)kSinQ30[64u - idx];
-    int64_t s = s0 - RoundAsr64(s0 * oneMinusCosD, 31) + RoundAsr64(c0 * sinD, 31);
-    int64_t c = c0 - RoundAsr64(c0 * oneMinusCosD, 31) - RoundAsr64(s0 * sinD, 31);
+    const int32_t dRad = (int32_t)RoundAsr64(MulS32(d, Q31_PI_Q29), 29);    /* Q31 rad = d·π, < 2^25 */
+    const int32_t d2 = (int32_t)RoundAsr64(MulS32(dRad, dRad), 31);         /* Q31, < 3.3e5 */
+    const int32_t d4 = (int32_t)RoundAsr64(MulS32(d2, d2), 31);             /* Q31, <= 51 */
+    const int32_t d4over24 = (int32_t)RoundAsr64(MulS32(d4, 89478485), 31); /* d⁴/24: 2^31/24 */
+    const int32_t oneMinusCosD = (int32_t)RoundAsr64((int64_t)d2, 1u) - d4over24; /* Q31, >= 0 */
+    const int32_t d2over6 = (int32_t)RoundAsr64(MulS32(d2, 715827883), 32); /* d²/6: 2^32/6 */
+    const int32_t sinD = dRad - (int32_t)RoundAsr64(MulS32(dRad, d2over6), 31); /* Q31 */
+    const int32_t s0 = kSinQ30[idx];
+    const int32_t c0 = kSinQ30[64u - idx];
+    int64_t s = (int64_t)s0 - RoundAsr64(MulS32(s0, oneMinusCosD), 31) +
+                RoundAsr64(MulS32(c0, sinD), 31);
+    int64_t c = (int64_t)c0 - RoundAsr64(MulS32(c0, oneMinusCosD), 31) -
+                RoundAsr64(MulS32(s0, sinD), 31);
     int64_t t;
     if (s > (INT64_C(1) << 30)) { s = INT64_C(1) << 30; }
     if (c > (INT64_C(1) << 30)) { c = INT64_C(1) << 30; }
@@ -471,7 +482,7 @@ static ConeattStatus ConeRatesFromBodySplit(uint32_t phase, uint32_t nutation,
         return CONEATT_ERR_SINGULAR_NUTATION;
     }
     ConeattSinCos_q31(phase, &sinPhase, &cosPhase);
-    inPlane = (int64_t)cosPhase * w->y + (int64_t)sinPhase * w->z;
+    inPlane = MulS32(cosPhase, w->y) + MulS32(sinPhase, w->z);
     lz = Clz32((uint32_t)sinNutation);                         /* 1..31 */
     recip = ConeattReciprocal_q31((uint32_t)sinNutation << lz); /* 1/sin δ2 = recip·2^(lz-33) */
     /* δ1' = -inPlane·2^-30·recip·2^(lz-33) in Q20 */
@@ -483,7 +494,7 @@ static ConeattStatus ConeRatesFromBodySplit(uint32_t phase, uint32_t nutation,
         return CONEATT_ERR_INPUT_RANGE;
     }
     rates->precession = precession;
-    rates->nutation = RoundAsr64((int64_t)cosPhase * w->z - (int64_t)sinPhase * w->y, 30);
+    rates->nutation = RoundAsr64(MulS32(cosPhase, w->z) - MulS32(sinPhase, w->y), 30);
     rates->spinLessX = spinLessX;
     return CONEATT_OK;
 }
@@ -524,7 +535,7 @@ static bool PhaseRateIntegrandLessX(const ConeattState_q31 *st, const ConeattVec
                                     uint64_t radialSq, int64_t *lessX) {
     const uint32_t shift = Clz64(radialSq) & ~1u;                /* even */
     const uint32_t root = ConeattSqrt_q31(radialSq << shift);    /* |ω_r|·2^(shift/2), Q20 */
-    const uint64_t product = (uint64_t)root * (uint64_t)st->cotMant;
+    const uint64_t product = MulU32(root, st->cotMant);
     uint64_t magnitude;
     bool negative;
     /* Q24 = root·2^(-shift/2)·cotMant·2^-cotShift·2^4 */
@@ -571,7 +582,7 @@ typedef struct {
 
 static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31 *w, uint64_t minSq,
                             Q31Radial *out) {
-    const uint64_t radialSq = (uint64_t)((int64_t)w->y * w->y) + (uint64_t)((int64_t)w->z * w->z);
+    const uint64_t radialSq = (uint64_t)MulS32(w->y, w->y) + (uint64_t)MulS32(w->z, w->z);
     if (!(radialSq > minSq)) {
         return 0;
     }
