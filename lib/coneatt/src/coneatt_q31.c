@@ -115,6 +115,25 @@ static int64_t MulS32(int32_t a, int32_t b) {
  * (the 96-bit product is formed from 32x32 partial products). False when |result| >= 2^62. */
 static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
     const uint64_t ua = AbsU64(a);
+    if ((ua >> 32) == 0u) {
+        /* |a| < 2^32: the product fits 64 bits (the common case, same result as below) */
+        const uint64_t p = MulU32((uint32_t)ua, m);
+        uint64_t q;
+        if (sh == 0u) {
+            q = p;
+        } else if (sh < 64u) {
+            const uint32_t down = sh - 1u;
+            const uint64_t roundBit = (p >> down) & UINT64_C(1);
+            q = (p >> sh) + roundBit;
+        } else {
+            q = (sh == 64u) ? (p >> 63) : 0u;
+        }
+        if (q >= (UINT64_C(1) << 62)) {
+            return false;
+        }
+        *out = (a < 0) ? -(int64_t)q : (int64_t)q;
+        return true;
+    }
     const uint64_t pLo = MulU32((uint32_t)(ua & 0xFFFFFFFFu), m);
     const uint64_t pHi = MulU32((uint32_t)(ua >> 32), m);    /* < 2^63 */
     const uint64_t hi = pHi + (pLo >> 32);                   /* bits 32..95 of the product */
