@@ -11,5 +11,11 @@
 
 #define CA_TWIN 64
 #include "coneatt_twin.h"
+#define CA_OWN_MATH 0 /* the reference twin: the C library's sin, cos, atan2 */
+#if defined(FP_FAST_FMA)
+#define CA_FAST_FMA 1
+#else
+#define CA_FAST_FMA 0
+#endif
 
 #include "coneatt_impl.inc"
