@@ -77,6 +77,8 @@ void test_StatusNames_EveryValue(void)
     TEST_ASSERT_EQUAL_STRING("non_finite_input", ConeattStatusName(CONEATT_ERR_NON_FINITE_INPUT));
     TEST_ASSERT_EQUAL_STRING("singular_nutation", ConeattStatusName(CONEATT_ERR_SINGULAR_NUTATION));
     TEST_ASSERT_EQUAL_STRING("input_range", ConeattStatusName(CONEATT_ERR_INPUT_RANGE));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)7));
+    TEST_ASSERT_EQUAL_STRING("too_few_samples", ConeattStatusName(CONEATT_ERR_TOO_FEW_SAMPLES));
+    TEST_ASSERT_EQUAL_STRING("not_at_rest", ConeattStatusName(CONEATT_ERR_NOT_AT_REST));
+    TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)9));
     TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)-1));
 }

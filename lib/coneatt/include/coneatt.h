@@ -45,9 +45,11 @@ typedef enum {
     CONEATT_ERR_NON_FINITE_INPUT = 4,   /* a rate was NaN or ±Inf: sample dropped */
     CONEATT_ERR_SINGULAR_NUTATION = 5,  /* sin δ2 fell below the limit during the step: precession
                                          * undefined (eq. 4 divides by sin δ2); step dropped */
-    CONEATT_ERR_INPUT_RANGE = 6         /* |rate| above settings.maxRateRadps, or the step would take
+    CONEATT_ERR_INPUT_RANGE = 6,        /* |rate| above settings.maxRateRadps, or the step would take
                                          * an angle beyond what the state can hold (non-finite, or
                                          * more revolutions than int32): sample dropped */
+    CONEATT_ERR_TOO_FEW_SAMPLES = 7,    /* rest-bias window shorter than its settings' minimum */
+    CONEATT_ERR_NOT_AT_REST = 8         /* rest-bias window holds a rate above its settings' limit */
 } ConeattStatus;
 
 /* Roll-correction mode. */
@@ -56,11 +58,18 @@ typedef enum {
     CONEATT_CORRECTION_PAPER = 1        /* radial-gyro roll correction, paper eqs. (15)–(26) */
 } ConeattCorrection;
 
+/* Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
+typedef enum {
+    CONEATT_GYRO_FILTER_NONE = 0,       /* no filter to compensate */
+    CONEATT_GYRO_FILTER_BUTTERWORTH2 = 1 /* 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
+} ConeattGyroFilterType;
+
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);
 
 #define CONEATT_REAL float
 #define CONEATT_NAME(name) name##_f32
+#include "coneatt_prefilter_types.inc"
 #include "coneatt_api.inc"
 #undef CONEATT_REAL
 #undef CONEATT_NAME
@@ -68,9 +77,13 @@ const char *ConeattStatusName(ConeattStatus status);
 #if defined(CONEATT_ENABLE_F64)
 #define CONEATT_REAL double
 #define CONEATT_NAME(name) name##_f64
+#include "coneatt_prefilter_types.inc"
 #include "coneatt_api.inc"
 #undef CONEATT_REAL
 #undef CONEATT_NAME
 #endif
+
+/* The measurement pre-processing (radial offsets, sensor filter, rest biases): its prototypes. */
+#include "coneatt_prefilter.h"
 
 #endif /* CONEATT_H */

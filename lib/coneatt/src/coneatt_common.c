@@ -10,6 +10,8 @@ const char *ConeattStatusName(ConeattStatus status) {
     case CONEATT_ERR_NON_FINITE_INPUT: return "non_finite_input";
     case CONEATT_ERR_SINGULAR_NUTATION: return "singular_nutation";
     case CONEATT_ERR_INPUT_RANGE: return "input_range";
+    case CONEATT_ERR_TOO_FEW_SAMPLES: return "too_few_samples";
+    case CONEATT_ERR_NOT_AT_REST: return "not_at_rest";
     default: return "unknown_status";
     }
 }

@@ -21,3 +21,5 @@
 #define CA_DEG 0.0174532925199432957692f
 
 #include "coneatt_impl.inc"
+
+#include "coneatt_prefilter.inc"

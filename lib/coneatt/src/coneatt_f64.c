@@ -25,3 +25,5 @@
 #define CA_DEG 0.017453292519943295
 
 #include "coneatt_impl.inc"
+
+#include "coneatt_prefilter.inc"

@@ -1,0 +1,101 @@
+/*
+ * coneatt_prefilter.h — measurement pre-processing in front of the cone-attitude update: what a
+ * real MEMS gyro adds and the flight computer can remove before integrating. Usable on its own,
+ * in front of any correction mode:
+ *
+ *     ConeattPrefilterState_f32 pf;
+ *     ConeattPrefilterSettings_f32 pcfg = coneattPrefilterSettingsDefault_f32;
+ *     pcfg.sampleRateHz = 20000.0f;
+ *     pcfg.filter[1].type = pcfg.filter[2].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+ *     pcfg.filter[1].cutoffHz = pcfg.filter[2].cutoffHz = 500.0f;
+ *     if (ConeattPrefilterInitialise_f32(&pf, &pcfg) != CONEATT_OK) { ... }
+ *     per sample: ConeattPrefilterUpdate_f32(&pf, &raw, &clean); ConeattUpdate_f32(&st, &clean);
+ *
+ * Per sample, in this order:
+ * 1. Rest biases (settings.restBiasRadps, measured before launch, see ConeattRestBias*) subtracted.
+ * 2. Spin-synchronous offset removal on the radial axes. The coning part of r = ωy + iωz rotates in
+ *    the body frame at ν = Ω cos α − ωx (r = −δ1' sin δ2 e^{i(δ1−δ3)}, eq. 14), while a radial bias
+ *    and the misalignment coupling ωx·sin(tilt) are body-fixed. The model r_k = o + a·p_k with
+ *    p_k = e^{iθ_k}, θ' = ν̂, is fitted by exponentially weighted least squares,
+ *        minimise Σ λ^(n−k) |r_k − o − a·p_k|²,
+ *    whose normal equations need only five running sums (S0 = Σλ^k, S1 = Σλ^k p, R0 = Σλ^k r,
+ *    R1 = Σλ^k r·p̄):  o = (R0·S0 − S1·R1) / (S0² − |S1|²).  A phasor rotating exactly at ν̂ is fitted
+ *    exactly: it does not leak into o at all (|H(iν)| = 0), and o is right as soon as the window
+ *    spans about half a turn (no buffer, no warm-up of whole windows). Near ν the leak is
+ *    |H(i(ν+δ))| ≈ |δ|/|ν|; ν̂ is the measured −ωx plus νc, a running mean (time constant τν) of the
+ *    offset-free radial phase rate plus ωx (≈ Ω cos α), so δ is only the noise of that mean
+ *    (≈ 1e-4·|ν| at 20 kHz with 7e-4 °/√s). The window is N turns of p (1/(1−λ) = 2πN/|ν̂Δt|),
+ *    capped by maxOffsetWindowS. The sums are kept relative to the current o (re-centred every
+ *    sample) so float32 rounds at the size of the coning signal, not of the offset.
+ * 3. Known-filter compensation (settings.filter, per axis, type NONE or BUTTERWORTH2 with its
+ *    cutoff ωc = 2π·fc): H(s) = ωc²/(s² + √2ωc·s + ωc²). With u = ν̂/ωc, 1/H(iν) = (1 − u²) + i√2·u.
+ *    Equal radial filters: r ← r·(1/H(iν̂)). Different y and z filters: a circular input X gives
+ *    r = S·X + conj(D)·conj(X) with S = (Hy+Hz)/2, D = (Hy−Hz)/2, inverted exactly as
+ *    X = (conj(S)·r − conj(D)·conj(r)) / (|S|² − |D|²). The longitudinal rate gets the filter's
+ *    low-frequency delay back: ωx + τg·dωx/dt, τg = √2/ωc (backward difference).
+ *
+ * Every function returns a ConeattStatus; every error leaves the state exactly as it was. Types:
+ * coneatt_prefilter_types.inc (generated per twin by coneatt.h). Definitions:
+ * lib/coneatt/src/coneatt_prefilter.inc.
+ */
+#ifndef CONEATT_PREFILTER_H
+#define CONEATT_PREFILTER_H
+
+#include "coneatt.h"
+
+/* ---- float32 twin ---------------------------------------------------------------------------- */
+
+/* Defaults: fs 1000 Hz; rest biases 0; no sensor filter on any axis; offset removal on, window
+ * 4 turns, capped at 2 s; frequency time constant 0.05 s; min radial rate 1e-3 rad/s; max rate
+ * 2000 rad/s. */
+extern const ConeattPrefilterSettings_f32 coneattPrefilterSettingsDefault_f32;
+
+/* Checks the settings (CONEATT_ERR_INVALID_SETTINGS) and starts the state. */
+ConeattStatus ConeattPrefilterInitialise_f32(ConeattPrefilterState_f32 *state,
+                                             const ConeattPrefilterSettings_f32 *settings);
+
+/* One raw gyro sample (rad/s) in, the pre-processed sample out. NaN/Inf input:
+ * CONEATT_ERR_NON_FINITE_INPUT; |rate| above maxRateRadps: CONEATT_ERR_INPUT_RANGE; a state never
+ * initialised or corrupted: CONEATT_ERR_NOT_INITIALISED. On error nothing is written. */
+ConeattStatus ConeattPrefilterUpdate_f32(ConeattPrefilterState_f32 *state,
+                                         const ConeattVector3_f32 *raw, ConeattVector3_f32 *out);
+
+/* The offsets being removed, the radial frequency ν̂, the coning amplitude, readiness. */
+ConeattStatus ConeattPrefilterGetEstimates_f32(const ConeattPrefilterState_f32 *state,
+                                               ConeattPrefilterEstimates_f32 *estimates);
+
+/* Defaults: at least 1000 samples; at rest means |ω| <= 0.175 rad/s (10 °/s) on every axis. */
+extern const ConeattRestBiasSettings_f32 coneattRestBiasSettingsDefault_f32;
+
+/* Starts an empty accumulator (CONEATT_ERR_INVALID_SETTINGS for bad settings). */
+ConeattStatus ConeattRestBiasInitialise_f32(ConeattRestBiasState_f32 *state,
+                                            const ConeattRestBiasSettings_f32 *settings);
+
+/* Adds one stationary sample (rad/s). A sample above maxRestRateRadps is counted as moving (the
+ * window will be refused); NaN/Inf: CONEATT_ERR_NON_FINITE_INPUT, sample not added. */
+ConeattStatus ConeattRestBiasAdd_f32(ConeattRestBiasState_f32 *state, const ConeattVector3_f32 *rates);
+
+/* Mean, its standard error and the sample standard deviation per axis. Refused with
+ * CONEATT_ERR_TOO_FEW_SAMPLES (fewer than minSamples) or CONEATT_ERR_NOT_AT_REST (a sample above
+ * maxRestRateRadps); the result is then not written. */
+ConeattStatus ConeattRestBiasFinish_f32(const ConeattRestBiasState_f32 *state,
+                                        ConeattRestBiasResult_f32 *result);
+
+/* ---- float64 twin (host builds, CONEATT_ENABLE_F64) ----------------------------------------- */
+#if defined(CONEATT_ENABLE_F64)
+extern const ConeattPrefilterSettings_f64 coneattPrefilterSettingsDefault_f64;
+ConeattStatus ConeattPrefilterInitialise_f64(ConeattPrefilterState_f64 *state,
+                                             const ConeattPrefilterSettings_f64 *settings);
+ConeattStatus ConeattPrefilterUpdate_f64(ConeattPrefilterState_f64 *state,
+                                         const ConeattVector3_f64 *raw, ConeattVector3_f64 *out);
+ConeattStatus ConeattPrefilterGetEstimates_f64(const ConeattPrefilterState_f64 *state,
+                                               ConeattPrefilterEstimates_f64 *estimates);
+extern const ConeattRestBiasSettings_f64 coneattRestBiasSettingsDefault_f64;
+ConeattStatus ConeattRestBiasInitialise_f64(ConeattRestBiasState_f64 *state,
+                                            const ConeattRestBiasSettings_f64 *settings);
+ConeattStatus ConeattRestBiasAdd_f64(ConeattRestBiasState_f64 *state, const ConeattVector3_f64 *rates);
+ConeattStatus ConeattRestBiasFinish_f64(const ConeattRestBiasState_f64 *state,
+                                        ConeattRestBiasResult_f64 *result);
+#endif
+
+#endif /* CONEATT_PREFILTER_H */
