@@ -24,3 +24,5 @@ HOST_BINS += $(CONEATT_HOST_LIB)
 # Unity tests of the library
 UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+UNIT_TESTS += test_coneatt_prefilter
+test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)

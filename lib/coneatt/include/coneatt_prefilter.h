@@ -46,8 +46,8 @@
 /* ---- float32 twin ---------------------------------------------------------------------------- */
 
 /* Defaults: fs 1000 Hz; rest biases 0; no sensor filter on any axis; offset removal on, window
- * 4 turns, capped at 2 s; frequency time constant 0.05 s; min radial rate 1e-3 rad/s; max rate
- * 2000 rad/s. */
+ * 2 turns, capped at 2 s; radial-frequency window 2 turns but at least 0.05 s; restart fraction
+ * 1e-3; min radial rate 1e-3 rad/s; max rate 2000 rad/s. */
 extern const ConeattPrefilterSettings_f32 coneattPrefilterSettingsDefault_f32;
 
 /* Checks the settings (CONEATT_ERR_INVALID_SETTINGS) and starts the state. */

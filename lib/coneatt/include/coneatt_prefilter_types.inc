@@ -63,6 +63,7 @@ typedef struct {
     CONEATT_REAL prevRadial[2];             /* previous offset-free (ωy, ωz) (rad/s) */
     CONEATT_REAL coningRate;                /* νc = ν + ωx: the slow part of the radial frequency,
                                              * ≈ Ω cos α (rad/s) */
+    CONEATT_REAL coningRateFast;            /* first stage of the two cascaded EMAs of νc */
     CONEATT_REAL radialFrequency;           /* ν̂ of the last sample (rad/s) */
     CONEATT_REAL restartConingRate;         /* νc when the offset fit last started (rad/s) */
     CONEATT_REAL refStepNu;                 /* ν at which stepRe/stepIm were computed (rad/s) */

@@ -35,9 +35,9 @@ const CA_NAME(ConeattPrefilterSettings) CA_NAME(coneattPrefilterSettingsDefault)
      {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)},
      {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)}},                /* filter x, y, z */
     true,                                                   /* removeRadialOffsets */
-    CA_C(4.0),                                              /* offsetWindowRevolutions */
+    CA_C(2.0),                                              /* offsetWindowRevolutions */
     CA_C(2.0),                                              /* maxOffsetWindowS */
-    CA_C(4.0),                                              /* frequencyWindowRevolutions */
+    CA_C(2.0),                                              /* frequencyWindowRevolutions */
     CA_C(0.05),                                             /* frequencyMinWindowS */
     CA_C(1.0e-3),                                           /* restartFraction */
     CA_C(1.0e-3),                                           /* minRadialRateRadps */
@@ -114,7 +114,7 @@ static bool CA_NAME(PrefilterStateValid)(const CA_NAME(ConeattPrefilterState) *s
     sum = c->sampleRateHz + c->restBiasRadps[0] + c->restBiasRadps[1] + c->restBiasRadps[2] +
           c->minRadialRateRadps + c->maxRateRadps + s->sampleIntervalS + s->lambdaPerRadian +
           s->minOneMinusLambda + s->frequencyPerRadian + s->maxFrequencyGain + s->groupDelayX + s->inverseCutoff[0] +
-          s->inverseCutoff[1] + s->prevX + s->prevRadial[0] + s->prevRadial[1] + s->coningRate + s->restartConingRate +
+          s->inverseCutoff[1] + s->prevX + s->prevRadial[0] + s->prevRadial[1] + s->coningRate + s->coningRateFast + s->restartConingRate +
           s->radialFrequency + s->refStepNu + s->stepRe + s->stepIm + s->phasorRe + s->phasorIm +
           s->offsetRe + s->offsetIm + s->offsetLagRe + s->offsetLagIm + s->s0 + s->s1Re + s->s1Im + s->r0Re + s->r0Im + s->r1Re +
           s->r1Im;
@@ -165,6 +165,7 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
     st.prevRadial[0] = CA_C(0.0);
     st.prevRadial[1] = CA_C(0.0);
     st.coningRate = CA_C(0.0);
+    st.coningRateFast = CA_C(0.0);
     st.restartConingRate = CA_C(0.0);
     st.restarts = 0u;
     st.frequencyUpdates = 0u;
@@ -316,6 +317,14 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     }
     s->blockCount++;
 
+    /* 3 (y, z). the known radial filters, BEFORE the offset fit: a constant offset stays a
+     * constant through the (linear, instantaneous) inverse, while the inverse turns the filtered
+     * phasor back into a circular one; fitted after it, the elliptical part that different y and
+     * z filters leave (rotating at −ν) would leak into the offset (|D/S| ≈ 0.12 at 450/560 Hz) */
+    if ((s->flags & CA_PF_RADIAL_FILTER) != 0u) {
+        CA_NAME(CompensateRadial)(s, nu, &y, &z);
+    }
+
     /* 2. spin-synchronous offset removal: the exponentially weighted fit r = o + a·p */
     if (s->settings.removeRadialOffsets) {
         CA_REAL pRe = s->phasorRe;
@@ -431,7 +440,12 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
                 if (meanGain > gain) {
                     gain = meanGain;
                 }
-                s->coningRate += (z2Im / z2Re) * (gain * s->settings.sampleRateHz);
+                /* two cascaded stages: a single EMA passes the phase wobble of an elliptical
+                 * phasor (different y/z filters) or of a residual offset, at ν and 2ν, as a rate
+                 * ripple of about wobble/window; the second stage divides it by ~|ν|·window */
+                s->coningRateFast += gain * ((s->coningRate - s->coningRateFast) +
+                                             (z2Im / z2Re) * s->settings.sampleRateHz);
+                s->coningRate += gain * (s->coningRateFast - s->coningRate);
             }
         }
     }
@@ -439,11 +453,6 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     s->prevRadial[1] = rcIm;
     nu = s->coningRate - wx;
     s->radialFrequency = nu;
-
-    /* 3 (y, z). the known radial filters */
-    if ((s->flags & CA_PF_RADIAL_FILTER) != 0u) {
-        CA_NAME(CompensateRadial)(s, nu, &rcRe, &rcIm);
-    }
     s->prevX = x;
     s->flags |= CA_PF_HAVE_PREV;
     if (s->samples != UINT32_MAX) {
