@@ -26,3 +26,4 @@ UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
 UNIT_TESTS += test_coneatt_prefilter
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
+include lib/coneatt/dist.mk
