@@ -48,6 +48,7 @@ typedef struct {
     double restBias[3];
     double cutoffHz[3]; /* 0: no filter on that axis */
     bool removeOffsets;
+    uint32_t fitDecimation; /* 0: the default */
 } Config;
 
 typedef struct {
@@ -73,6 +74,9 @@ static void PfInit(Pf *p, bool f64, const Config *c) {
     s32.sampleRateHz = (float)c->fs;
     s64.sampleRateHz = c->fs;
     s32.removeRadialOffsets = s64.removeRadialOffsets = c->removeOffsets;
+    if (c->fitDecimation != 0u) {
+        s32.fitDecimation = s64.fitDecimation = c->fitDecimation;
+    }
     for (i = 0; i < 3; i++) {
         s32.restBiasRadps[i] = (float)c->restBias[i];
         s64.restBiasRadps[i] = c->restBias[i];
@@ -256,15 +260,16 @@ static Cone F1Cone(void) {
  * signal. Residual bound from 0.6 s on: 1e-7 °/s in f64 (the tail of the convergence), 5e-5 °/s
  * in f32 (float32 resolves the 5.5 rad/s input to 4.8e-7 rad/s = 2.7e-5 °/s). The estimated
  * offsets are b + sin(tilt)·ωx, the estimated ν is Ω cos α − ωx. */
-static void CheckBiasAndMisalignment(bool f64) {
+static void CheckBiasAndMisalignment(bool f64, uint32_t fitDecimation) {
     Cone k = F1Cone();
-    const Config c = DefaultConfig(k.fs);
+    Config c = DefaultConfig(k.fs);
     Result r;
     double wx;
     k.biasDps[0] = 0.5;
     k.biasDps[1] = -0.3;
     k.tiltDeg[0] = 0.1;
     k.tiltDeg[1] = -0.15;
+    c.fitDecimation = fitDecimation;
     r = RunCone(f64, &k, &c);
     wx = k.spinDps * PT_DEG;
     TEST_ASSERT_TRUE(r.inRms > 300.0);
@@ -277,8 +282,11 @@ static void CheckBiasAndMisalignment(bool f64) {
     TEST_ASSERT_DOUBLE_WITHIN(1e-3 * r.est.amplitude, 180.0 * PT_DEG * sin(5.0 * PT_DEG),
                               r.est.amplitude);
 }
-void test_Offsets_BiasAndMisalignment_f64(void) { CheckBiasAndMisalignment(true); }
-void test_Offsets_BiasAndMisalignment_f32(void) { CheckBiasAndMisalignment(false); }
+void test_Offsets_BiasAndMisalignment_f64(void) { CheckBiasAndMisalignment(true, 0u); }
+void test_Offsets_BiasAndMisalignment_f32(void) { CheckBiasAndMisalignment(false, 0u); }
+/* the same with the fit on every sample (K = 1) and on every 3rd (K prime to the default) */
+void test_Offsets_BiasAndMisalignment_EverySample_f64(void) { CheckBiasAndMisalignment(true, 1u); }
+void test_Offsets_BiasAndMisalignment_EveryThird_f32(void) { CheckBiasAndMisalignment(false, 3u); }
 
 /* The slow end of the envelope: 1,440 °/s at 1 kHz, where ν = Ω cos α − ωx is 14 % away from −ωx
  * (the radial-frequency estimate must find Ω cos α). From 10 s on: rms below 3e-4 °/s (f32 at 1.4e-4;
@@ -325,8 +333,11 @@ static void CheckSpinDecay(bool f64) {
 void test_Offsets_SpinDecay_f64(void) { CheckSpinDecay(true); }
 void test_Offsets_SpinDecay_f32(void) { CheckSpinDecay(false); }
 
-/* With white noise (7e-4 °/√s, σ = 0.1 °/s per sample at 20 kHz) the offset estimate averages
- * about one window: its error stays below σ/√(window/8) ≈ 0.02 °/s rms, far below the noise. */
+/* With white noise (7e-4 °/√s, σ = 0.1 °/s per sample at 20 kHz) the offset estimate averages its
+ * window: 2 turns = 36 fit samples (K = 4), an effective 72 for the exponential weights, so each
+ * axis is off by σ/√72 = 0.012 °/s, |error| by √2 of that, and the ramp-lag term 2o − ō raises it
+ * ~1.6×: 0.027 °/s rms, bound 0.05 °/s — the low-frequency part of the noise itself, far below σ
+ * and not at ν, where the coning signal is. */
 static void CheckNoise(bool f64) {
     Cone k = F1Cone();
     const Config c = DefaultConfig(k.fs);
@@ -335,7 +346,7 @@ static void CheckNoise(bool f64) {
     k.biasDps[0] = 0.5;
     k.tiltDeg[0] = 0.1;
     r = RunCone(f64, &k, &c);
-    TEST_ASSERT_TRUE_MESSAGE(r.outRms < 0.02, "offset error under noise");
+    TEST_ASSERT_TRUE_MESSAGE(r.outRms < 0.05, "offset error under noise");
     TEST_ASSERT_DOUBLE_WITHIN(5e-4 * k.spinDps * PT_DEG, 180.0 * PT_DEG * cos(5.0 * PT_DEG) - k.spinDps * PT_DEG,
                               r.est.nu);
 }
@@ -475,6 +486,12 @@ static void CheckButterworthDifferent(bool f64) {
     }
     TEST_ASSERT_TRUE(sqrt(e2raw / (double)cnt) / PT_DEG > 5.0); /* the filters do matter */
     TEST_ASSERT_TRUE_MESSAGE(sqrt(e2 / (double)cnt) / PT_DEG < 6e-5, "compensated radial rms");
+    {
+        /* the getter reports the offsets on the sensor axes, before the compensation */
+        const Est e = PfEstimates(&pf);
+        TEST_ASSERT_DOUBLE_WITHIN(1e-6, offset[0], e.offset[0]);
+        TEST_ASSERT_DOUBLE_WITHIN(1e-6, offset[1], e.offset[1]);
+    }
 }
 void test_Filter_ButterworthDifferentAxes_OdeSimulated_f64(void) { CheckButterworthDifferent(true); }
 void test_Filter_ButterworthDifferentAxes_OdeSimulated_f32(void) { CheckButterworthDifferent(false); }
@@ -606,7 +623,7 @@ void test_Settings_EveryBadFieldRefused_StateUnchanged(void) {
     int caseNo;
     memset(&st, 0xC3, sizeof st);
     copy = st;
-    for (caseNo = 0; caseNo < 26; caseNo++) {
+    for (caseNo = 0; caseNo < 28; caseNo++) {
         c = coneattPrefilterSettingsDefault_f32;
         switch (caseNo) {
         case 0: c.sampleRateHz = 0.5f; break;
@@ -634,6 +651,8 @@ void test_Settings_EveryBadFieldRefused_StateUnchanged(void) {
         case 22: c.maxRateRadps = 0.0f; break;
         case 23: c.maxRateRadps = 2e5f; break;
         case 24: c.restartFraction = NAN; break;
+        case 25: c.fitDecimation = 0u; break;
+        case 26: c.fitDecimation = 65u; break;
         default: c.frequencyMinWindowS = NAN; break;
         }
         TEST_ASSERT_EQUAL_INT_MESSAGE(CONEATT_ERR_INVALID_SETTINGS, ConeattPrefilterInitialise_f32(&st, &c),
@@ -714,6 +733,37 @@ static void CheckBadInput(bool f64) {
         TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattPrefilterGetEstimates_f32(&pf.s32, &e));
     }
 }
+/* A corruption met on a sample between fit samples (which checks its outputs, not every field):
+ * refused, nothing written. */
+void test_CorruptionBetweenFitSamples_Refused_StateUnchanged(void) {
+    Config c = DefaultConfig(20000.0);
+    Pf pf;
+    Pf copy;
+    int i;
+    const ConeattVector3_f32 v = {1745.0f, 5.3f, 0.1f};
+    ConeattVector3_f32 o = {7.0f, 7.0f, 7.0f};
+    PfInit(&pf, false, &c);
+    for (i = 0; i < 2001; i++) {
+        const double in[3] = {1745.0, 0.3 * cos(-1745.0 * i / 20000.0) + 5.0, 0.3 * sin(-1745.0 * i / 20000.0)};
+        double out[3];
+        PfStep(&pf, in, out);
+    }
+    TEST_ASSERT_NOT_EQUAL(0u, pf.s32.fitPhase);
+    pf.s32.offsetLagIm = NAN;
+    copy = pf;
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattPrefilterUpdate_f32(&pf.s32, &v, &o));
+    TEST_ASSERT_EQUAL_MEMORY(&copy, &pf, sizeof pf);
+    TEST_ASSERT_EQUAL_FLOAT(7.0f, o.y);
+    pf.s32.offsetLagIm = 0.0f;
+    pf.s32.settings.restBiasRadps[0] = INFINITY;
+    copy = pf;
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattPrefilterUpdate_f32(&pf.s32, &v, &o));
+    TEST_ASSERT_EQUAL_MEMORY(&copy, &pf, sizeof pf);
+    pf.s32.settings.restBiasRadps[0] = 0.0f;
+    pf.s32.fitPhase = pf.s32.settings.fitDecimation; /* impossible phase */
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattPrefilterUpdate_f32(&pf.s32, &v, &o));
+}
+
 void test_BadInput_StateUnchanged_f64(void) { CheckBadInput(true); }
 void test_BadInput_StateUnchanged_f32(void) { CheckBadInput(false); }
 

@@ -13,26 +13,38 @@
  *
  * Per sample, in this order:
  * 1. Rest biases (settings.restBiasRadps, measured before launch, see ConeattRestBias*) subtracted.
- * 2. Spin-synchronous offset removal on the radial axes. The coning part of r = ωy + iωz rotates in
- *    the body frame at ν = Ω cos α − ωx (r = −δ1' sin δ2 e^{i(δ1−δ3)}, eq. 14), while a radial bias
- *    and the misalignment coupling ωx·sin(tilt) are body-fixed. The model r_k = o + a·p_k with
- *    p_k = e^{iθ_k}, θ' = ν̂, is fitted by exponentially weighted least squares,
- *        minimise Σ λ^(n−k) |r_k − o − a·p_k|²,
- *    whose normal equations need only five running sums (S0 = Σλ^k, S1 = Σλ^k p, R0 = Σλ^k r,
- *    R1 = Σλ^k r·p̄):  o = (R0·S0 − S1·R1) / (S0² − |S1|²).  A phasor rotating exactly at ν̂ is fitted
- *    exactly: it does not leak into o at all (|H(iν)| = 0), and o is right as soon as the window
- *    spans about half a turn (no buffer, no warm-up of whole windows). Near ν the leak is
- *    |H(i(ν+δ))| ≈ |δ|/|ν|; ν̂ is the measured −ωx plus νc, a running mean (time constant τν) of the
- *    offset-free radial phase rate plus ωx (≈ Ω cos α), so δ is only the noise of that mean
- *    (≈ 1e-4·|ν| at 20 kHz with 7e-4 °/√s). The window is N turns of p (1/(1−λ) = 2πN/|ν̂Δt|),
- *    capped by maxOffsetWindowS. The sums are kept relative to the current o (re-centred every
- *    sample) so float32 rounds at the size of the coning signal, not of the offset.
- * 3. Known-filter compensation (settings.filter, per axis, type NONE or BUTTERWORTH2 with its
- *    cutoff ωc = 2π·fc): H(s) = ωc²/(s² + √2ωc·s + ωc²). With u = ν̂/ωc, 1/H(iν) = (1 − u²) + i√2·u.
- *    Equal radial filters: r ← r·(1/H(iν̂)). Different y and z filters: a circular input X gives
- *    r = S·X + conj(D)·conj(X) with S = (Hy+Hz)/2, D = (Hy−Hz)/2, inverted exactly as
+ * 2. Known-filter compensation (settings.filter, per axis, NONE or BUTTERWORTH2 with its cutoff
+ *    ωc = 2π·fc): H(s) = ωc²/(s² + √2ωc·s + ωc²). With u = ν̂/ωc, 1/H(iν) = (1 − u²) + i√2·u.
+ *    Equal radial filters: r ← r·(1/H(iν̂)), r = ωy + iωz. Different y and z filters: a circular
+ *    input X gives r = S·X + conj(D)·conj(X), S = (Hy+Hz)/2, D = (Hy−Hz)/2, inverted exactly as
  *    X = (conj(S)·r − conj(D)·conj(r)) / (|S|² − |D|²). The longitudinal rate gets the filter's
- *    low-frequency delay back: ωx + τg·dωx/dt, τg = √2/ωc (backward difference).
+ *    low-frequency delay back: ωx + τg·dωx/dt, τg = √2/ωc (backward difference). This runs BEFORE
+ *    the offset removal: a body-fixed offset stays a constant through the inverse (the getter
+ *    maps the fitted offset back to the sensor axes), while the
+ *    elliptical part that different y/z filters leave (rotating at −ν) would leak into the fit.
+ * 3. Spin-synchronous offset removal on the radial axes. The coning part of r rotates in the body
+ *    frame at ν = Ω cos α − ωx (r = −δ1' sin δ2 e^{i(δ1−δ3)}, eq. 14), while a radial bias and the
+ *    misalignment coupling ωx·sin(tilt) are body-fixed. The model r_k = o + a·p_k, p_k = e^{iθ_k},
+ *    θ' = ν̂, is fitted by exponentially weighted least squares,
+ *        minimise Σ λ^(n−k) |r_k − o − a·p_k|²,
+ *    whose normal equations need five running sums (S0 = Σλ^k, S1 = Σλ^k p, R0 = Σλ^k r,
+ *    R1 = Σλ^k r·p̄):  o = (R0·S0 − S1·R1) / (S0² − |S1|²).  A phasor rotating exactly at ν̂ is fitted
+ *    exactly: it does not leak into o at all (|H(iν)| = 0), and o is usable once the window spans
+ *    half a turn (no buffer). Near ν the leak is |H(i(ν+δ))| ≈ |δ|/|ν|: ν̂ = νc − ωx, νc a mean of
+ *    the offset-free radial phase rate plus ωx (≈ Ω cos α; two cascaded EMAs over
+ *    frequencyWindowRevolutions turns, at least frequencyMinWindowS), so δ is the noise of that
+ *    mean (≈ 1e-4·|ν| at 20 kHz with 7e-4 °/√s). The window is N turns (1/(1−λ) = 2πN/|ν̂KΔt| fit
+ *    samples), capped by maxOffsetWindowS; the sums are re-centred on o every fit sample so float32
+ *    rounds at the size of the coning signal, not of the offset. The fit restarts (keeping o) when
+ *    νc has moved by restartFraction since it started (its old data were fitted at a wrong ν).
+ *    A ramping offset (misalignment coupling under spin decay) is followed without lag by Brown's
+ *    double smoothing: the offset removed is 2o − ō (ō the EMA of o over the same window) plus
+ *    Brown's trend between fit samples. The fit, the frequency and the different-filter
+ *    coefficients run on every settings.fitDecimation-th sample (K = 8 by default): a least-squares
+ *    fit is exact on any subset of samples, and the cost per sample falls to ~1/K.
+ * Measured (f32, clean, test_coneatt_prefilter): a 315 °/s radial offset (0.5 °/s bias + 0.1° tilt
+ * at 100,000 °/s) leaves 1.6e-5 °/s rms; M4F cost 143 instructions per sample (168 with equal
+ * Butterworth filters, 180 with different ones); state 256 bytes (f32).
  *
  * Every function returns a ConeattStatus; every error leaves the state exactly as it was. Types:
  * coneatt_prefilter_types.inc (generated per twin by coneatt.h). Definitions:
@@ -45,9 +57,9 @@
 
 /* ---- float32 twin ---------------------------------------------------------------------------- */
 
-/* Defaults: fs 1000 Hz; rest biases 0; no sensor filter on any axis; offset removal on, window
- * 2 turns, capped at 2 s; radial-frequency window 2 turns but at least 0.05 s; restart fraction
- * 1e-3; min radial rate 1e-3 rad/s; max rate 2000 rad/s. */
+/* Defaults: fs 1000 Hz; rest biases 0; no sensor filter on any axis; offset removal on, fit on
+ * every 8th sample, window 2 turns, capped at 2 s; radial-frequency window 2 turns but at least
+ * 0.05 s; restart fraction 1e-3; min radial rate 1e-3 rad/s; max rate 2000 rad/s. */
 extern const ConeattPrefilterSettings_f32 coneattPrefilterSettingsDefault_f32;
 
 /* Checks the settings (CONEATT_ERR_INVALID_SETTINGS) and starts the state. */

@@ -20,6 +20,10 @@ typedef struct {
                                              * subtracted first (rad/s), finite, |b| <= 1 */
     CONEATT_NAME(ConeattGyroFilter) filter[3]; /* x, y, z sensor filters, compensated */
     bool removeRadialOffsets;               /* spin-synchronous offset removal on y and z */
+    uint32_t fitDecimation;                 /* K: the offset fit, the radial frequency and the
+                                             * compensation coefficients are updated on every K-th
+                                             * sample (the fit is exact on any subset of samples;
+                                             * the cost per sample falls ~1/K), [1, 64] */
     CONEATT_REAL offsetWindowRevolutions;   /* exponential window of the offset fit, in turns of
                                              * the radial phasor (1/(1−λ) = N·2π/|ν·Δt| samples),
                                              * [0.5, 1000] */
@@ -44,15 +48,19 @@ typedef struct {
 typedef struct {
     uint32_t guard;                         /* set by ConeattPrefilterInitialise */
     uint32_t samples;                       /* samples processed (saturates at UINT32_MAX) */
-    uint32_t blockCount;                    /* samples since the reference step was recomputed */
+    uint32_t blockCount;                    /* fit steps since the reference step was recomputed */
     uint32_t restarts;                      /* restarts of the offset fit */
     uint32_t frequencyUpdates;              /* phase-rate updates so far (saturates) */
+    uint32_t fitPhase;                      /* samples since the last fit sample, [0, K) */
     uint32_t flags;                         /* bit 0: fit ready; bit 1: previous sample held;
                                              * bit 2: radial filters differ (widely-linear inverse);
                                              * bit 3: a radial filter is compensated;
                                              * bit 4: the x filter is compensated */
     CONEATT_NAME(ConeattPrefilterSettings) settings;
     CONEATT_REAL sampleIntervalS;           /* Δt = 1/fs (s) */
+    CONEATT_REAL fitIntervalS;              /* K·Δt (s) */
+    CONEATT_REAL compARe, compAIm;          /* radial compensation X = A·r + B·conj(r), at ν̂ of */
+    CONEATT_REAL compBRe, compBIm;          /* the last fit sample */
     CONEATT_REAL lambdaPerRadian;           /* 1 − λ per radian of phasor turn: 1/(2π N) */
     CONEATT_REAL minOneMinusLambda;         /* Δt / maxOffsetWindowS */
     CONEATT_REAL frequencyPerRadian;        /* EMA gain per radian of turn: 1/(2π Nν) */
@@ -60,18 +68,20 @@ typedef struct {
     CONEATT_REAL groupDelayX;               /* τg = √2/ωc of the x filter (s), 0 without one */
     CONEATT_REAL inverseCutoff[2];          /* 1/ωc of the y, z filters (s), 0 without one */
     CONEATT_REAL prevX;                     /* previous ωx after the rest bias (rad/s) */
-    CONEATT_REAL prevRadial[2];             /* previous offset-free (ωy, ωz) (rad/s) */
+    CONEATT_REAL prevRadial[2];             /* offset-free (ωy, ωz) of the last fit sample (rad/s) */
     CONEATT_REAL coningRate;                /* νc = ν + ωx: the slow part of the radial frequency,
                                              * ≈ Ω cos α (rad/s) */
     CONEATT_REAL coningRateFast;            /* first stage of the two cascaded EMAs of νc */
     CONEATT_REAL radialFrequency;           /* ν̂ of the last sample (rad/s) */
     CONEATT_REAL restartConingRate;         /* νc when the offset fit last started (rad/s) */
     CONEATT_REAL refStepNu;                 /* ν at which stepRe/stepIm were computed (rad/s) */
-    CONEATT_REAL stepRe, stepIm;            /* e^{i·refStepNu·Δt} */
+    CONEATT_REAL stepRe, stepIm;            /* e^{i·refStepNu·K·Δt} */
     CONEATT_REAL phasorRe, phasorIm;        /* p = e^{iθ}: the regressor of the rotating part */
     CONEATT_REAL offsetRe, offsetIm;        /* o = (y, z) offsets of the fit (rad/s) */
     CONEATT_REAL offsetLagRe, offsetLagIm;  /* o − ō, ō the EMA of o over the same window
                                              * (rad/s); the offset removed is o + (o − ō) */
+    CONEATT_REAL offsetSlopeRe, offsetSlopeIm; /* Brown's trend of the offset per sample (rad/s),
+                                             * carried between fit samples */
     CONEATT_REAL s0;                        /* Σ λ^k */
     CONEATT_REAL s1Re, s1Im;                /* Σ λ^k p_k */
     CONEATT_REAL r0Re, r0Im;                /* Σ λ^k (r_k − o) */
@@ -80,7 +90,8 @@ typedef struct {
 
 /* What the pre-processing currently estimates (ConeattPrefilterGetEstimates). */
 typedef struct {
-    CONEATT_REAL offsetRadps[2];            /* y, z offsets being removed (rad/s) */
+    CONEATT_REAL offsetRadps[2];            /* y, z offsets being removed, as the sensor axes see
+                                             * them (before the filter compensation) (rad/s) */
     CONEATT_REAL radialFrequencyRadps;      /* ν̂ = −ωx + νc: rate of the radial phasor (rad/s) */
     CONEATT_REAL coningRateRadps;           /* νc ≈ Ω cos α (rad/s) */
     CONEATT_REAL coningAmplitudeRadps;      /* |a|: amplitude of the rotating part (rad/s), before

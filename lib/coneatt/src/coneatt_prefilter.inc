@@ -17,10 +17,11 @@
 #define CA_PF_FREQUENCY_ON UINT32_C(32) /* the radial frequency is being tracked */
 #define CA_PF_FLAGS_MASK UINT32_C(63)
 
-/* The reference step e^{iν̂Δt} is recomputed with sin/cos every CA_PF_BLOCK samples, or sooner when
- * ν̂ has moved by more than CA_PF_MAX_STEP_DELTA rad per sample; in between it is corrected to
- * second order, e^{iν̂Δt} = e^{iν̂0Δt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)Δt, error |Δ|³/6 < 2e-7 rad. */
-#define CA_PF_BLOCK 16u
+/* The reference step e^{iν̂KΔt} is recomputed with sin/cos every CA_PF_BLOCK fit steps, or sooner
+ * when ν̂ has moved by more than CA_PF_MAX_STEP_DELTA rad per fit step; in between it is corrected
+ * to second order, e^{iν̂KΔt} = e^{iν̂0KΔt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)KΔt, error |Δ|³/6 < 2e-7 rad. */
+#define CA_PF_BLOCK 8u
+#define CA_PF_MAX_DECIMATION 64u
 #define CA_PF_MAX_STEP_DELTA CA_C(0.01)
 /* The fit is used once S0² − |S1|² >= CA_PF_READY_RATIO·S0² (about half a turn in the window). */
 #define CA_PF_READY_RATIO CA_C(0.5)
@@ -35,6 +36,7 @@ const CA_NAME(ConeattPrefilterSettings) CA_NAME(coneattPrefilterSettingsDefault)
      {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)},
      {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)}},                /* filter x, y, z */
     true,                                                   /* removeRadialOffsets */
+    8u,                                                     /* fitDecimation */
     CA_C(2.0),                                              /* offsetWindowRevolutions */
     CA_C(2.0),                                              /* maxOffsetWindowS */
     CA_C(2.0),                                              /* frequencyWindowRevolutions */
@@ -70,11 +72,14 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
             return false;
         }
     }
+    if (c->fitDecimation < 1u || c->fitDecimation > CA_PF_MAX_DECIMATION) {
+        return false;
+    }
     if (!CA_NAME(IsFinite)(c->offsetWindowRevolutions) || !(c->offsetWindowRevolutions >= CA_C(0.5)) ||
         !(c->offsetWindowRevolutions <= CA_C(1000.0))) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->maxOffsetWindowS) || !(c->maxOffsetWindowS >= dt) ||
+    if (!CA_NAME(IsFinite)(c->maxOffsetWindowS) || !(c->maxOffsetWindowS >= CA_C(4.0) * (CA_REAL)c->fitDecimation * dt) ||
         !(c->maxOffsetWindowS <= CA_C(1000.0))) {
         return false;
     }
@@ -82,7 +87,7 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
         !(c->frequencyWindowRevolutions >= CA_C(0.5)) || !(c->frequencyWindowRevolutions <= CA_C(1000.0))) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->frequencyMinWindowS) || !(c->frequencyMinWindowS >= dt) ||
+    if (!CA_NAME(IsFinite)(c->frequencyMinWindowS) || !(c->frequencyMinWindowS >= CA_C(2.0) * (CA_REAL)c->fitDecimation * dt) ||
         !(c->frequencyMinWindowS <= c->maxOffsetWindowS)) {
         return false;
     }
@@ -108,7 +113,8 @@ static bool CA_NAME(PrefilterStateValid)(const CA_NAME(ConeattPrefilterState) *s
     const CA_NAME(ConeattPrefilterSettings) *c = &s->settings;
     CA_REAL sum;
     if (s->guard != CA_PREFILTER_GUARD || (s->flags & ~CA_PF_FLAGS_MASK) != 0u ||
-        s->blockCount > CA_PF_BLOCK) {
+        s->blockCount > CA_PF_BLOCK || s->settings.fitDecimation == 0u ||
+        s->settings.fitDecimation > CA_PF_MAX_DECIMATION || s->fitPhase >= s->settings.fitDecimation) {
         return false;
     }
     sum = c->sampleRateHz + c->restBiasRadps[0] + c->restBiasRadps[1] + c->restBiasRadps[2] +
@@ -116,7 +122,9 @@ static bool CA_NAME(PrefilterStateValid)(const CA_NAME(ConeattPrefilterState) *s
           s->minOneMinusLambda + s->frequencyPerRadian + s->maxFrequencyGain + s->groupDelayX + s->inverseCutoff[0] +
           s->inverseCutoff[1] + s->prevX + s->prevRadial[0] + s->prevRadial[1] + s->coningRate + s->coningRateFast + s->restartConingRate +
           s->radialFrequency + s->refStepNu + s->stepRe + s->stepIm + s->phasorRe + s->phasorIm +
-          s->offsetRe + s->offsetIm + s->offsetLagRe + s->offsetLagIm + s->s0 + s->s1Re + s->s1Im + s->r0Re + s->r0Im + s->r1Re +
+          s->offsetRe + s->offsetIm + s->offsetLagRe + s->offsetLagIm + s->offsetSlopeRe +
+          s->offsetSlopeIm + s->fitIntervalS +
+          s->compARe + s->compAIm + s->compBRe + s->compBIm + s->s0 + s->s1Re + s->s1Im + s->r0Re + s->r0Im + s->r1Re +
           s->r1Im;
     return CA_NAME(IsFinite)(sum) && CA_FABS(c->maxRateRadps) <= CA_C(1.0e5) &&
            CA_FABS(s->s0) <= CA_C(1.0e12);
@@ -140,9 +148,9 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
     st.settings = *settings;
     st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     st.lambdaPerRadian = CA_C(1.0) / (twoPi * settings->offsetWindowRevolutions);
-    st.minOneMinusLambda = st.sampleIntervalS / settings->maxOffsetWindowS;
+    st.minOneMinusLambda = (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->maxOffsetWindowS;
     st.frequencyPerRadian = CA_C(1.0) / (twoPi * settings->frequencyWindowRevolutions);
-    st.maxFrequencyGain = st.sampleIntervalS / settings->frequencyMinWindowS;
+    st.maxFrequencyGain = (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->frequencyMinWindowS;
     st.groupDelayX = CA_C(0.0);
     if (settings->filter[0].type == CONEATT_GYRO_FILTER_BUTTERWORTH2) {
         st.groupDelayX = CA_SQRT2 / (twoPi * settings->filter[0].cutoffHz);
@@ -169,6 +177,12 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
     st.restartConingRate = CA_C(0.0);
     st.restarts = 0u;
     st.frequencyUpdates = 0u;
+    st.fitPhase = 0u;
+    st.fitIntervalS = (CA_REAL)settings->fitDecimation * st.sampleIntervalS;
+    st.compARe = CA_C(1.0);
+    st.compAIm = CA_C(0.0);
+    st.compBRe = CA_C(0.0);
+    st.compBIm = CA_C(0.0);
     st.radialFrequency = CA_C(0.0);
     st.refStepNu = CA_C(0.0);
     st.stepRe = CA_C(1.0);
@@ -179,6 +193,8 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
     st.offsetIm = CA_C(0.0);
     st.offsetLagRe = CA_C(0.0);
     st.offsetLagIm = CA_C(0.0);
+    st.offsetSlopeRe = CA_C(0.0);
+    st.offsetSlopeIm = CA_C(0.0);
     st.s0 = CA_C(0.0);
     st.s1Re = CA_C(0.0);
     st.s1Im = CA_C(0.0);
@@ -201,20 +217,19 @@ static void CA_NAME(ButterworthInverse)(CA_REAL nu, CA_REAL inverseCutoff, CA_RE
     *im = CA_SQRT2 * u;
 }
 
-/* Step 3 on the radial phasor r = (re, im): the compensated phasor X. */
-static void CA_NAME(CompensateRadial)(const CA_NAME(ConeattPrefilterState) *s, CA_REAL nu,
-                                      CA_REAL *re, CA_REAL *im) {
+/* Step 3's coefficients at ν: the compensated phasor is X = A·r + B·conj(r). Equal radial filters:
+ * A = 1/H(iν), B = 0. Different ones: A = conj(S)/(|S|² − |D|²), B = −conj(D)/(|S|² − |D|²),
+ * S = (Hy + Hz)/2, D = (Hy − Hz)/2. */
+static void CA_NAME(CompensationCoefficients)(CA_NAME(ConeattPrefilterState) *s, CA_REAL nu) {
     CA_REAL gyRe;
     CA_REAL gyIm;
-    CA_REAL rRe = *re;
-    CA_REAL rIm = *im;
     CA_NAME(ButterworthInverse)(nu, s->inverseCutoff[0], &gyRe, &gyIm);
+    s->compBRe = CA_C(0.0);
+    s->compBIm = CA_C(0.0);
     if ((s->flags & CA_PF_RADIAL_DIFFER) == 0u) {
-        /* equal filters: X = r / H(iν) */
-        *re = rRe * gyRe - rIm * gyIm;
-        *im = rRe * gyIm + rIm * gyRe;
+        s->compARe = gyRe;
+        s->compAIm = gyIm;
     } else {
-        /* X = (conj(S)·r − conj(D)·conj(r)) / (|S|² − |D|²), S = (Hy + Hz)/2, D = (Hy − Hz)/2 */
         CA_REAL gzRe;
         CA_REAL gzIm;
         CA_REAL m;
@@ -222,10 +237,6 @@ static void CA_NAME(CompensateRadial)(const CA_NAME(ConeattPrefilterState) *s, C
         CA_REAL hyIm;
         CA_REAL hzRe;
         CA_REAL hzIm;
-        CA_REAL sRe;
-        CA_REAL sIm;
-        CA_REAL dRe;
-        CA_REAL dIm;
         CA_REAL den;
         CA_NAME(ButterworthInverse)(nu, s->inverseCutoff[1], &gzRe, &gzIm);
         m = CA_C(1.0) / (gyRe * gyRe + gyIm * gyIm);
@@ -234,76 +245,40 @@ static void CA_NAME(CompensateRadial)(const CA_NAME(ConeattPrefilterState) *s, C
         m = CA_C(1.0) / (gzRe * gzRe + gzIm * gzIm);
         hzRe = gzRe * m;
         hzIm = -gzIm * m;
-        sRe = CA_C(0.5) * (hyRe + hzRe);
-        sIm = CA_C(0.5) * (hyIm + hzIm);
-        dRe = CA_C(0.5) * (hyRe - hzRe);
-        dIm = CA_C(0.5) * (hyIm - hzIm);
         den = hyRe * hzRe + hyIm * hzIm; /* |S|² − |D|² = Re(Hy·conj(Hz)) */
         if (!(den > CA_C(1.0e-6))) {
-            /* the two filters' phases differ by ~90° or more at ν: no stable inverse; use the
-             * mean inverse (documented fallback, never reached with cutoffs within a factor ~2) */
-            const CA_REAL aRe = CA_C(0.5) * (gyRe + gzRe);
-            const CA_REAL aIm = CA_C(0.5) * (gyIm + gzIm);
-            *re = rRe * aRe - rIm * aIm;
-            *im = rRe * aIm + rIm * aRe;
+            /* the two filters' phases differ by ~90° or more at ν: no stable inverse; the mean
+             * inverse instead (documented fallback, never reached with cutoffs within ~2×) */
+            s->compARe = CA_C(0.5) * (gyRe + gzRe);
+            s->compAIm = CA_C(0.5) * (gyIm + gzIm);
             return;
         }
-        den = CA_C(1.0) / den;
-        /* conj(S)·r = (sRe rRe + sIm rIm) + i(sRe rIm − sIm rRe);
-         * conj(D)·conj(r) = (dRe rRe − dIm rIm) − i(dRe rIm + dIm rRe) */
-        *re = ((sRe * rRe + sIm * rIm) - (dRe * rRe - dIm * rIm)) * den;
-        *im = ((sRe * rIm - sIm * rRe) + (dRe * rIm + dIm * rRe)) * den;
+        den = CA_C(0.5) / den;
+        s->compARe = (hyRe + hzRe) * den;   /* conj(S)/den */
+        s->compAIm = -(hyIm + hzIm) * den;
+        s->compBRe = -(hyRe - hzRe) * den;  /* −conj(D)/den */
+        s->compBIm = (hyIm - hzIm) * den;
     }
 }
 
-ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *state,
-                                              const CA_NAME(ConeattVector3) *raw,
-                                              CA_NAME(ConeattVector3) *out) {
-    CA_NAME(ConeattPrefilterState) *s = state;
-    CA_REAL x;
-    CA_REAL y;
-    CA_REAL z;
-    CA_REAL wx;
-    CA_REAL nu;
-    CA_REAL delta;
+/* The work of a fit sample (every settings.fitDecimation-th sample, K): the reference step
+ * q^K = e^{iν̂KΔt}, the radial compensation coefficients at ν̂, the offset fit, the radial
+ * frequency. (y, z) are the compensated radial rates of this sample; returns nothing, cannot fail. */
+static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL wx, CA_REAL y,
+                                      CA_REAL z) {
+    const CA_REAL kdt = s->fitIntervalS; /* K·Δt */
+    const bool havePrevFit = (s->flags & CA_PF_HAVE_PREV) != 0u;
+    CA_REAL nu = s->coningRate - wx;
+    CA_REAL delta = (nu - s->refStepNu) * kdt;
     CA_REAL qRe;
     CA_REAL qIm;
     CA_REAL rcRe;
     CA_REAL rcIm;
-    CA_REAL maxRate;
-    bool havePrev;
-    if (state == NULL || raw == NULL || out == NULL) {
-        return CONEATT_ERR_NULL_POINTER;
-    }
-    if (!CA_NAME(PrefilterStateValid)(state)) {
-        return CONEATT_ERR_NOT_INITIALISED;
-    }
-    if (!CA_NAME(IsFinite)(raw->x) || !CA_NAME(IsFinite)(raw->y) || !CA_NAME(IsFinite)(raw->z)) {
-        return CONEATT_ERR_NON_FINITE_INPUT;
-    }
-    maxRate = s->settings.maxRateRadps;
-    if (CA_FABS(raw->x) > maxRate || CA_FABS(raw->y) > maxRate || CA_FABS(raw->z) > maxRate) {
-        return CONEATT_ERR_INPUT_RANGE;
-    }
-    /* nothing below can fail: the state is updated in place */
-    havePrev = (s->flags & CA_PF_HAVE_PREV) != 0u;
 
-    /* 1. rest biases */
-    x = raw->x - s->settings.restBiasRadps[0];
-    y = raw->y - s->settings.restBiasRadps[1];
-    z = raw->z - s->settings.restBiasRadps[2];
-
-    /* 3 (x). the x filter's low-frequency delay back: ωx + τg·dωx/dt */
-    wx = x;
-    if ((s->flags & CA_PF_X_FILTER) != 0u && havePrev) {
-        wx = x + s->groupDelayX * ((x - s->prevX) * s->settings.sampleRateHz);
-    }
-
-    /* the reference rotation of this sample, q = e^{iν̂Δt}, ν̂ = νc − ωx */
-    nu = s->coningRate - wx;
-    delta = (nu - s->refStepNu) * s->sampleIntervalS;
+    /* q^K: sin/cos every CA_PF_BLOCK fit steps (or when ν̂ has moved), else corrected to second
+     * order: e^{iν̂KΔt} = e^{iν̂0KΔt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)KΔt, error |Δ|³/6 */
     if (s->blockCount == 0u || s->blockCount >= CA_PF_BLOCK || CA_FABS(delta) > CA_PF_MAX_STEP_DELTA) {
-        const CA_REAL angle = nu * s->sampleIntervalS;
+        const CA_REAL angle = nu * kdt;
         s->stepRe = CA_COS(angle);
         s->stepIm = CA_SIN(angle);
         s->refStepNu = nu;
@@ -317,14 +292,6 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     }
     s->blockCount++;
 
-    /* 3 (y, z). the known radial filters, BEFORE the offset fit: a constant offset stays a
-     * constant through the (linear, instantaneous) inverse, while the inverse turns the filtered
-     * phasor back into a circular one; fitted after it, the elliptical part that different y and
-     * z filters leave (rotating at −ν) would leak into the offset (|D/S| ≈ 0.12 at 450/560 Hz) */
-    if ((s->flags & CA_PF_RADIAL_FILTER) != 0u) {
-        CA_NAME(CompensateRadial)(s, nu, &y, &z);
-    }
-
     /* 2. spin-synchronous offset removal: the exponentially weighted fit r = o + a·p */
     if (s->settings.removeRadialOffsets) {
         CA_REAL pRe = s->phasorRe;
@@ -335,7 +302,7 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
         CA_REAL dRe;
         CA_REAL dIm;
         CA_REAL det;
-        if (havePrev) {
+        if (havePrevFit) {
             const CA_REAL t = pRe * qRe - pIm * qIm;
             pIm = pRe * qIm + pIm * qRe;
             pRe = t;
@@ -343,7 +310,7 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
             pRe *= g;
             pIm *= g;
         }
-        oneMinusLambda = CA_FABS(nu) * s->sampleIntervalS * s->lambdaPerRadian;
+        oneMinusLambda = CA_FABS(nu) * kdt * s->lambdaPerRadian;
         if (oneMinusLambda < s->minOneMinusLambda) {
             oneMinusLambda = s->minOneMinusLambda;
         }
@@ -353,10 +320,10 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
         lambda = CA_C(1.0) - oneMinusLambda;
         /* the window's data were fitted with the ν̂ of their time: when νc has moved by more than
          * restartFraction·|ν̂| since the fit started, they no longer match the model (a leak of
-         * ≈ |a|·Δν/|ν|): forget them and start again from the current offset */
+         * ≈ |a|·Δν/|ν|): forget them (at most once per half window) and start again from the
+         * current offset */
         if (s->s0 * oneMinusLambda >= CA_C(0.5) &&
             CA_FABS(s->coningRate - s->restartConingRate) > s->settings.restartFraction * CA_FABS(nu)) {
-            /* (at most once per half window) */
             s->s0 = CA_C(0.0);
             s->s1Re = CA_C(0.0);
             s->s1Im = CA_C(0.0);
@@ -394,9 +361,13 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
             s->r1Re -= doRe * s->s1Re + doIm * s->s1Im;
             s->r1Im -= doIm * s->s1Re - doRe * s->s1Im;
             if ((s->flags & CA_PF_READY) != 0u) {
-                /* ō += (1 − λ)(o − ō), kept as the small lag o − ō: lag ← λ·(lag + δo) */
+                /* ō += (1 − λ)(o − ō), kept as the small lag o − ō: lag ← λ·(lag + δo); Brown's
+                 * trend per fit step is (1 − λ)/λ·lag, per sample that over K */
+                const CA_REAL trend = oneMinusLambda / (lambda * (CA_REAL)s->settings.fitDecimation);
                 s->offsetLagRe = lambda * (s->offsetLagRe + doRe);
                 s->offsetLagIm = lambda * (s->offsetLagIm + doIm);
+                s->offsetSlopeRe = trend * s->offsetLagRe;
+                s->offsetSlopeIm = trend * s->offsetLagIm;
             }
             s->flags |= CA_PF_READY;
             if (s->s0 * oneMinusLambda >= CA_C(0.5)) {
@@ -404,15 +375,12 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
             }
         }
     }
-    /* the fit's offset lags a ramp (misalignment coupling under spin decay) by the window's
-     * centroid; its own EMA ō over the same window lags by as much again: 2·o − ō = o + (o − ō)
-     * removes the lag of a ramp (Brown's double smoothing) and keeps the zero at ν */
     rcRe = y - (s->offsetRe + s->offsetLagRe);
     rcIm = z - (s->offsetIm + s->offsetLagIm);
 
-    /* the radial frequency: νc += ε/τν, ε = arg(r_n·conj(r_n−1)·conj(q)) ≈ Im/Re of it, the
-     * measured phase increment less the predicted one */
-    if (havePrev && ((s->flags & CA_PF_FREQUENCY_ON) != 0u || !s->settings.removeRadialOffsets)) {
+    /* the radial frequency: ε = arg(r_n·conj(r_n−K)·conj(q^K)) ≈ Im/Re of it, the measured
+     * phase increment over the K samples less the predicted one; νc follows (ν̂ + ε/(KΔt)) + ωx */
+    if (havePrevFit && ((s->flags & CA_PF_FREQUENCY_ON) != 0u || !s->settings.removeRadialOffsets)) {
         const CA_REAL minSq = s->settings.minRadialRateRadps * s->settings.minRadialRateRadps;
         const CA_REAL prRe = s->prevRadial[0];
         const CA_REAL prIm = s->prevRadial[1];
@@ -423,12 +391,12 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
             const CA_REAL z2Im = z1Im * qRe - z1Re * qIm;
             if (z2Re > CA_C(0.0)) {
                 /* an EMA over Nν turns of the phasor, but at least frequencyMinWindowS and at
-                 * most maxOffsetWindowS: gain per sample |ν̂Δt|/(2π·Nν) within those bounds; a
-                 * running mean while fewer samples have been seen */
-                CA_REAL gain = CA_FABS(nu) * s->sampleIntervalS * s->frequencyPerRadian;
+                 * most maxOffsetWindowS: gain per fit step |ν̂KΔt|/(2π·Nν) within those bounds;
+                 * a running mean while fewer fit steps have been seen */
+                CA_REAL gain = CA_FABS(nu) * kdt * s->frequencyPerRadian;
                 CA_REAL meanGain;
                 if (gain > s->maxFrequencyGain) {
-                    gain = s->maxFrequencyGain; /* window at least frequencyMinWindowS */
+                    gain = s->maxFrequencyGain;
                 }
                 if (gain < s->minOneMinusLambda) {
                     gain = s->minOneMinusLambda;
@@ -441,10 +409,10 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
                     gain = meanGain;
                 }
                 /* two cascaded stages: a single EMA passes the phase wobble of an elliptical
-                 * phasor (different y/z filters) or of a residual offset, at ν and 2ν, as a rate
-                 * ripple of about wobble/window; the second stage divides it by ~|ν|·window */
+                 * phasor or of a residual offset, at ν and 2ν, as a rate ripple of about
+                 * wobble/window; the second stage divides it by ~|ν|·window */
                 s->coningRateFast += gain * ((s->coningRate - s->coningRateFast) +
-                                             (z2Im / z2Re) * s->settings.sampleRateHz);
+                                             (z2Im / z2Re) / kdt);
                 s->coningRate += gain * (s->coningRateFast - s->coningRate);
             }
         }
@@ -453,14 +421,107 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     s->prevRadial[1] = rcIm;
     nu = s->coningRate - wx;
     s->radialFrequency = nu;
+
+    /* 3 (y, z): the compensation coefficients for the next K samples, at this ν̂ */
+    if ((s->flags & CA_PF_RADIAL_DIFFER) != 0u) {
+        CA_NAME(CompensationCoefficients)(s, nu);
+    }
+}
+
+ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *state,
+                                              const CA_NAME(ConeattVector3) *raw,
+                                              CA_NAME(ConeattVector3) *out) {
+    CA_NAME(ConeattPrefilterState) *s = state;
+    CA_REAL x;
+    CA_REAL y;
+    CA_REAL z;
+    CA_REAL wx;
+    CA_REAL maxRate;
+    CA_REAL m;
+    CA_REAL oy;
+    CA_REAL oz;
+    uint32_t phase;
+    if (state == NULL || raw == NULL || out == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    phase = s->fitPhase;
+    if (s->guard != CA_PREFILTER_GUARD || (s->flags & ~CA_PF_FLAGS_MASK) != 0u ||
+        s->settings.fitDecimation > CA_PF_MAX_DECIMATION || phase >= s->settings.fitDecimation) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    /* a fit sample reads (and writes) the whole state: every real is checked first. The other
+     * K − 1 samples read a few fields and write only counters: their outputs are checked instead
+     * (finite input, finite state ⇒ finite output), before anything is written */
+    if (phase == 0u && !CA_NAME(PrefilterStateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    maxRate = s->settings.maxRateRadps;
+    /* one comparison per axis catches NaN as well (it compares false) */
+    if (!(CA_FABS(raw->x) <= maxRate) || !(CA_FABS(raw->y) <= maxRate) ||
+        !(CA_FABS(raw->z) <= maxRate)) {
+        if (!CA_NAME(IsFinite)(raw->x) || !CA_NAME(IsFinite)(raw->y) || !CA_NAME(IsFinite)(raw->z)) {
+            return CONEATT_ERR_NON_FINITE_INPUT;
+        }
+        return CA_NAME(IsFinite)(maxRate) ? CONEATT_ERR_INPUT_RANGE : CONEATT_ERR_NOT_INITIALISED;
+    }
+
+    /* 1. rest biases */
+    x = raw->x - s->settings.restBiasRadps[0];
+    y = raw->y - s->settings.restBiasRadps[1];
+    z = raw->z - s->settings.restBiasRadps[2];
+
+    /* 3 (x). the x filter's low-frequency delay back: ωx + τg·dωx/dt */
+    wx = x;
+    if ((s->flags & CA_PF_X_FILTER) != 0u && s->samples != 0u) {
+        wx = x + s->groupDelayX * ((x - s->prevX) * s->settings.sampleRateHz);
+    }
+
+    /* 3 (y, z). the known radial filters, BEFORE the offset fit: a constant offset stays a
+     * constant through the (linear, instantaneous) inverse X = A·r + B·conj(r), while the inverse
+     * turns the filtered phasor back into a circular one; fitted after it, the elliptical part
+     * that different y and z filters leave (rotating at −ν) would leak into the offset
+     * (|D/S| ≈ 0.12 at 450/560 Hz). Equal filters: A = 1/H(iν̂) at this sample's ν̂; different
+     * ones: A, B of ν̂ at the last fit sample (on the first sample: ν̂ = −ωx). */
+    if ((s->flags & CA_PF_RADIAL_FILTER) != 0u) {
+        CA_REAL t;
+        if ((s->flags & CA_PF_RADIAL_DIFFER) == 0u) {
+            CA_REAL aRe;
+            CA_REAL aIm;
+            CA_NAME(ButterworthInverse)(s->coningRate - wx, s->inverseCutoff[0], &aRe, &aIm);
+            t = aRe * y - aIm * z;
+            z = aRe * z + aIm * y;
+        } else {
+            if (s->samples == 0u) {
+                CA_NAME(CompensationCoefficients)(s, s->coningRate - wx); /* a fit sample */
+            }
+            t = s->compARe * y - s->compAIm * z + (s->compBRe * y + s->compBIm * z);
+            z = s->compARe * z + s->compAIm * y + (s->compBIm * y - s->compBRe * z);
+        }
+        y = t;
+    }
+
+    if (phase == 0u) {
+        CA_NAME(PrefilterFitStep)(s, wx, y, z);
+        s->flags |= CA_PF_HAVE_PREV;
+    }
+    /* 2 (output). the fit's offset lags a ramp (misalignment coupling under spin decay) by the
+     * window's centroid; its own EMA ō over the same window lags by as much again: 2·o − ō =
+     * o + (o − ō) removes the lag of a ramp (Brown's double smoothing) and keeps the zero at ν;
+     * between fit samples the offset moves on with Brown's trend (m samples on: + m·slope) */
+    m = (CA_REAL)phase;
+    oy = y - ((s->offsetRe + s->offsetLagRe) + m * s->offsetSlopeRe);
+    oz = z - ((s->offsetIm + s->offsetLagIm) + m * s->offsetSlopeIm);
+    if (phase != 0u && !CA_NAME(IsFinite)(wx + oy + oz)) {
+        return CONEATT_ERR_NOT_INITIALISED; /* a corrupted field of the light path: nothing written */
+    }
+    s->fitPhase = (phase + 1u < s->settings.fitDecimation) ? phase + 1u : 0u;
     s->prevX = x;
-    s->flags |= CA_PF_HAVE_PREV;
     if (s->samples != UINT32_MAX) {
         s->samples++;
     }
     out->x = wx;
-    out->y = rcRe;
-    out->z = rcIm;
+    out->y = oy;
+    out->z = oz;
     return CONEATT_OK;
 }
 
@@ -477,6 +538,43 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
     e.ready = (state->flags & CA_PF_READY) != 0u;
     e.offsetRadps[0] = state->offsetRe + state->offsetLagRe;
     e.offsetRadps[1] = state->offsetIm + state->offsetLagIm;
+    if (state->fitPhase != 0u) {
+        /* the offset removed from the last sample */
+        const CA_REAL m = (CA_REAL)(state->fitPhase - 1u);
+        e.offsetRadps[0] += m * state->offsetSlopeRe;
+        e.offsetRadps[1] += m * state->offsetSlopeIm;
+    } else {
+        const CA_REAL m = (CA_REAL)(state->settings.fitDecimation - 1u);
+        e.offsetRadps[0] += m * state->offsetSlopeRe;
+        e.offsetRadps[1] += m * state->offsetSlopeIm;
+    }
+    if ((state->flags & CA_PF_RADIAL_FILTER) != 0u) {
+        /* the fit sees the compensated axes: back to the sensor's own axes, r = S·X + conj(D)·conj(X)
+         * with S = (Hy + Hz)/2, D = (Hy − Hz)/2 at ν̂ (a constant passes the filters with H(0) = 1) */
+        CA_REAL g[2][2];
+        CA_REAL h[2][2];
+        CA_REAL sRe;
+        CA_REAL sIm;
+        CA_REAL dRe;
+        CA_REAL dIm;
+        const CA_REAL oRe = e.offsetRadps[0];
+        const CA_REAL oIm = e.offsetRadps[1];
+        uint32_t i;
+        for (i = 0u; i < 2u; i++) {
+            CA_REAL m;
+            CA_NAME(ButterworthInverse)(state->radialFrequency, state->inverseCutoff[i], &g[i][0], &g[i][1]);
+            m = CA_C(1.0) / (g[i][0] * g[i][0] + g[i][1] * g[i][1]);
+            h[i][0] = g[i][0] * m;
+            h[i][1] = -g[i][1] * m;
+        }
+        sRe = CA_C(0.5) * (h[0][0] + h[1][0]);
+        sIm = CA_C(0.5) * (h[0][1] + h[1][1]);
+        dRe = CA_C(0.5) * (h[0][0] - h[1][0]);
+        dIm = CA_C(0.5) * (h[0][1] - h[1][1]);
+        /* S·o + conj(D)·conj(o) */
+        e.offsetRadps[0] = (sRe * oRe - sIm * oIm) + (dRe * oRe - dIm * oIm);
+        e.offsetRadps[1] = (sRe * oIm + sIm * oRe) - (dRe * oIm + dIm * oRe);
+    }
     e.radialFrequencyRadps = state->radialFrequency;
     e.coningRateRadps = state->coningRate;
     e.windowSamples = state->s0;
