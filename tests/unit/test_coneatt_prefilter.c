@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 #include "unity.h"
 
 #define PT_PI 3.14159265358979323846

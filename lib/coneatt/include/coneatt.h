@@ -27,6 +27,8 @@
  *     ConeattAttitude_fXX, coneattSettingsDefault_fXX,
  *     ConeattInitialise_fXX, ConeattUpdate_fXX, ConeattGetAttitude_fXX, ConeattGetRollCorrection_fXX,
  *     ConeattBodyRatesFromCone_fXX (eq. 3), ConeattConeRatesFromBody_fXX (eq. 4).
+ * The measurement pre-processing (radial offsets, known sensor filter, rest biases): its types
+ * come with this header (coneatt_prefilter_types.inc), its functions with coneatt_prefilter.h.
  */
 #ifndef CONEATT_H
 #define CONEATT_H
@@ -78,7 +80,6 @@ const char *ConeattVersionString(void);
 
 #define CONEATT_REAL float
 #define CONEATT_NAME(name) name##_f32
-#include "coneatt_prefilter_types.inc"
 #include "coneatt_api.inc"
 #undef CONEATT_REAL
 #undef CONEATT_NAME
@@ -86,13 +87,9 @@ const char *ConeattVersionString(void);
 #if defined(CONEATT_ENABLE_F64)
 #define CONEATT_REAL double
 #define CONEATT_NAME(name) name##_f64
-#include "coneatt_prefilter_types.inc"
 #include "coneatt_api.inc"
 #undef CONEATT_REAL
 #undef CONEATT_NAME
 #endif
-
-/* The measurement pre-processing (radial offsets, sensor filter, rest biases): its prototypes. */
-#include "coneatt_prefilter.h"
 
 #endif /* CONEATT_H */

@@ -4,6 +4,9 @@
  * No include guard on purpose: it is included once per precision.
  */
 
+/* The measurement pre-processing's types (its functions: coneatt_prefilter.h). */
+#include "coneatt_prefilter_types.inc"
+
 /* A body-frame vector, e.g. gyro rates (rad/s). x = longitudinal axis, y and z radial. */
 typedef struct {
     CONEATT_REAL x;

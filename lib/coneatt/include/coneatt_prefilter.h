@@ -47,7 +47,8 @@
  * Butterworth filters, 180 with different ones); state 256 bytes (f32).
  *
  * Every function returns a ConeattStatus; every error leaves the state exactly as it was. Types:
- * coneatt_prefilter_types.inc (generated per twin by coneatt.h). Definitions:
+ * coneatt_prefilter_types.inc (generated per twin by coneatt.h, so a correction mode's state can
+ * embed a prefilter state); this header adds the functions. Definitions:
  * lib/coneatt/src/coneatt_prefilter.inc.
  */
 #ifndef CONEATT_PREFILTER_H

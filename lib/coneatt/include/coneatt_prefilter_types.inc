@@ -1,7 +1,7 @@
 /*
  * coneatt_prefilter_types.inc — the types of the measurement pre-processing (coneatt_prefilter.h)
- * for one precision twin. Included by coneatt.h once per twin, before coneatt_api.inc, with
- * CONEATT_REAL and CONEATT_NAME(name) defined, so the state of a correction mode can embed a
+ * for one precision twin. Included at the top of coneatt_api.inc (once per twin, with
+ * CONEATT_REAL and CONEATT_NAME(name) defined), so the state of a correction mode can embed a
  * prefilter state. No include guard on purpose. Units: rad/s, s, Hz.
  */
 
@@ -59,8 +59,11 @@ typedef struct {
     CONEATT_NAME(ConeattPrefilterSettings) settings;
     CONEATT_REAL sampleIntervalS;           /* Δt = 1/fs (s) */
     CONEATT_REAL fitIntervalS;              /* K·Δt (s) */
-    CONEATT_REAL compARe, compAIm;          /* radial compensation X = A·r + B·conj(r), at ν̂ of */
-    CONEATT_REAL compBRe, compBIm;          /* the last fit sample */
+    CONEATT_REAL compARe;                   /* radial compensation X = A·r + B·conj(r), at ν̂ of
+                                             * the last fit sample (different y/z filters) */
+    CONEATT_REAL compAIm;
+    CONEATT_REAL compBRe;
+    CONEATT_REAL compBIm;
     CONEATT_REAL lambdaPerRadian;           /* 1 − λ per radian of phasor turn: 1/(2π N) */
     CONEATT_REAL minOneMinusLambda;         /* Δt / maxOffsetWindowS */
     CONEATT_REAL frequencyPerRadian;        /* EMA gain per radian of turn: 1/(2π Nν) */
@@ -75,17 +78,25 @@ typedef struct {
     CONEATT_REAL radialFrequency;           /* ν̂ of the last sample (rad/s) */
     CONEATT_REAL restartConingRate;         /* νc when the offset fit last started (rad/s) */
     CONEATT_REAL refStepNu;                 /* ν at which stepRe/stepIm were computed (rad/s) */
-    CONEATT_REAL stepRe, stepIm;            /* e^{i·refStepNu·K·Δt} */
-    CONEATT_REAL phasorRe, phasorIm;        /* p = e^{iθ}: the regressor of the rotating part */
-    CONEATT_REAL offsetRe, offsetIm;        /* o = (y, z) offsets of the fit (rad/s) */
-    CONEATT_REAL offsetLagRe, offsetLagIm;  /* o − ō, ō the EMA of o over the same window
+    CONEATT_REAL stepRe;                    /* e^{i·refStepNu·K·Δt} */
+    CONEATT_REAL stepIm;
+    CONEATT_REAL phasorRe;                  /* p = e^{iθ}: the regressor of the rotating part */
+    CONEATT_REAL phasorIm;
+    CONEATT_REAL offsetRe;                  /* o = (y, z) offsets of the fit (rad/s) */
+    CONEATT_REAL offsetIm;
+    CONEATT_REAL offsetLagRe;               /* o − ō, ō the EMA of o over the same window
                                              * (rad/s); the offset removed is o + (o − ō) */
-    CONEATT_REAL offsetSlopeRe, offsetSlopeIm; /* Brown's trend of the offset per sample (rad/s),
+    CONEATT_REAL offsetLagIm;
+    CONEATT_REAL offsetSlopeRe;             /* Brown's trend of the offset per sample (rad/s),
                                              * carried between fit samples */
+    CONEATT_REAL offsetSlopeIm;
     CONEATT_REAL s0;                        /* Σ λ^k */
-    CONEATT_REAL s1Re, s1Im;                /* Σ λ^k p_k */
-    CONEATT_REAL r0Re, r0Im;                /* Σ λ^k (r_k − o) */
-    CONEATT_REAL r1Re, r1Im;                /* Σ λ^k (r_k − o)·conj(p_k) */
+    CONEATT_REAL s1Re;                      /* Σ λ^k p_k */
+    CONEATT_REAL s1Im;
+    CONEATT_REAL r0Re;                      /* Σ λ^k (r_k − o) */
+    CONEATT_REAL r0Im;
+    CONEATT_REAL r1Re;                      /* Σ λ^k (r_k − o)·conj(p_k) */
+    CONEATT_REAL r1Im;
 } CONEATT_NAME(ConeattPrefilterState);
 
 /* What the pre-processing currently estimates (ConeattPrefilterGetEstimates). */
@@ -115,8 +126,10 @@ typedef struct {
     uint32_t movingSamples;                 /* samples above maxRestRateRadps */
     CONEATT_NAME(ConeattRestBiasSettings) settings;
     CONEATT_REAL shift[3];                  /* first sample: sums are of (ω − shift) */
-    CONEATT_REAL sum[3], sumLow[3];         /* Σ(ω − shift), compensated (Neumaier) */
-    CONEATT_REAL sumSq[3], sumSqLow[3];     /* Σ(ω − shift)², compensated */
+    CONEATT_REAL sum[3];                    /* Σ(ω − shift), compensated (Neumaier) */
+    CONEATT_REAL sumLow[3];
+    CONEATT_REAL sumSq[3];                  /* Σ(ω − shift)², compensated */
+    CONEATT_REAL sumSqLow[3];
 } CONEATT_NAME(ConeattRestBiasState);
 
 typedef struct {

@@ -3,6 +3,7 @@
 #include <stddef.h> /* NULL */
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 
 #define CA_REAL float
 #define CA_NAME(name) name##_f32

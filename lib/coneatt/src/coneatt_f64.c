@@ -4,6 +4,7 @@
 #include <stddef.h> /* NULL */
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 
 #if !defined(CONEATT_ENABLE_F64)
 #error "coneatt_f64.c needs CONEATT_ENABLE_F64 (host builds only)"

@@ -70,6 +70,8 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
             }
         } else if (c->filter[i].type != CONEATT_GYRO_FILTER_NONE) {
             return false;
+        } else {
+            /* NONE: the cutoff is not used */
         }
     }
     if (c->fitDecimation < 1u || c->fitDecimation > CA_PF_MAX_DECIMATION) {
@@ -296,19 +298,17 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
     if (s->settings.removeRadialOffsets) {
         CA_REAL pRe = s->phasorRe;
         CA_REAL pIm = s->phasorIm;
-        CA_REAL g;
         CA_REAL oneMinusLambda;
         CA_REAL lambda;
         CA_REAL dRe;
         CA_REAL dIm;
         CA_REAL det;
         if (havePrevFit) {
-            const CA_REAL t = pRe * qRe - pIm * qIm;
-            pIm = pRe * qIm + pIm * qRe;
-            pRe = t;
-            g = CA_C(1.5) - CA_C(0.5) * (pRe * pRe + pIm * pIm); /* keep |p| = 1 (Newton) */
-            pRe *= g;
-            pIm *= g;
+            const CA_REAL re = pRe * qRe - pIm * qIm;
+            const CA_REAL im = pRe * qIm + pIm * qRe;
+            const CA_REAL g = CA_C(1.5) - CA_C(0.5) * (re * re + im * im); /* |p| = 1 (Newton) */
+            pRe = re * g;
+            pIm = im * g;
         }
         oneMinusLambda = CA_FABS(nu) * kdt * s->lambdaPerRadian;
         if (oneMinusLambda < s->minOneMinusLambda) {
@@ -538,13 +538,11 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
     e.ready = (state->flags & CA_PF_READY) != 0u;
     e.offsetRadps[0] = state->offsetRe + state->offsetLagRe;
     e.offsetRadps[1] = state->offsetIm + state->offsetLagIm;
-    if (state->fitPhase != 0u) {
-        /* the offset removed from the last sample */
-        const CA_REAL m = (CA_REAL)(state->fitPhase - 1u);
-        e.offsetRadps[0] += m * state->offsetSlopeRe;
-        e.offsetRadps[1] += m * state->offsetSlopeIm;
-    } else {
-        const CA_REAL m = (CA_REAL)(state->settings.fitDecimation - 1u);
+    {
+        /* the offset removed from the last sample, m samples after its fit sample */
+        const uint32_t last = (state->fitPhase != 0u) ? state->fitPhase - 1u
+                                                      : state->settings.fitDecimation - 1u;
+        const CA_REAL m = (CA_REAL)last;
         e.offsetRadps[0] += m * state->offsetSlopeRe;
         e.offsetRadps[1] += m * state->offsetSlopeIm;
     }
