@@ -14,6 +14,7 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "coneatt.h"
@@ -240,6 +241,13 @@ static Result RunCone(bool f64, const Cone *k, const Config *c) {
     r.outRms = sqrt(e2out / (double)cnt) / PT_DEG;
     r.outMax = emax / PT_DEG;
     r.est = PfEstimates(&pf);
+    {
+        /* the figures, for the record: `build/host/tests/test_coneatt_prefilter` prints them */
+        char msg[160];
+        (void)snprintf(msg, sizeof msg, "%s: radial error rms %.4g -> %.3g deg/s (max %.3g) from %.2f s",
+                       f64 ? "f64" : "f32", r.inRms, r.outRms, r.outMax, k->settleS);
+        TEST_MESSAGE(msg);
+    }
     return r;
 }
 
@@ -283,6 +291,25 @@ static void CheckBiasAndMisalignment(bool f64, uint32_t fitDecimation) {
     TEST_ASSERT_DOUBLE_WITHIN(1e-3 * r.est.amplitude, 180.0 * PT_DEG * sin(5.0 * PT_DEG),
                               r.est.amplitude);
 }
+/* Each error alone (f32): a bias of 0.5/−0.3 °/s, and the tilts alone (314 °/s). */
+void test_Offsets_BiasOnly_And_MisalignmentOnly_f32(void) {
+    Cone k = F1Cone();
+    const Config c = DefaultConfig(k.fs);
+    Result r;
+    k.biasDps[0] = 0.5;
+    k.biasDps[1] = -0.3;
+    r = RunCone(false, &k, &c);
+    TEST_ASSERT_TRUE(r.inRms > 0.5);
+    TEST_ASSERT_TRUE_MESSAGE(r.outRms < 5e-5, "bias only");
+    k.biasDps[0] = 0.0;
+    k.biasDps[1] = 0.0;
+    k.tiltDeg[0] = 0.1;
+    k.tiltDeg[1] = -0.15;
+    r = RunCone(false, &k, &c);
+    TEST_ASSERT_TRUE(r.inRms > 300.0);
+    TEST_ASSERT_TRUE_MESSAGE(r.outRms < 5e-5, "misalignment only");
+}
+
 void test_Offsets_BiasAndMisalignment_f64(void) { CheckBiasAndMisalignment(true, 0u); }
 void test_Offsets_BiasAndMisalignment_f32(void) { CheckBiasAndMisalignment(false, 0u); }
 /* the same with the fit on every sample (K = 1) and on every 3rd (K prime to the default) */
@@ -335,10 +362,10 @@ void test_Offsets_SpinDecay_f64(void) { CheckSpinDecay(true); }
 void test_Offsets_SpinDecay_f32(void) { CheckSpinDecay(false); }
 
 /* With white noise (7e-4 °/√s, σ = 0.1 °/s per sample at 20 kHz) the offset estimate averages its
- * window: 2 turns = 36 fit samples (K = 4), an effective 72 for the exponential weights, so each
- * axis is off by σ/√72 = 0.012 °/s, |error| by √2 of that, and the ramp-lag term 2o − ō raises it
- * ~1.6×: 0.027 °/s rms, bound 0.05 °/s — the low-frequency part of the noise itself, far below σ
- * and not at ν, where the coning signal is. */
+ * window: 2 turns = 18 fit samples (K = 8), an effective 36 for the exponential weights, so each
+ * axis is off by σ/√36 = 0.017 °/s, |error| by √2 of that, and the ramp-lag term 2o − ō raises it
+ * ~1.6×: 0.037 °/s rms, bound 0.05 °/s — low-frequency noise, far below σ and away from ν, where
+ * the coning signal is. */
 static void CheckNoise(bool f64) {
     Cone k = F1Cone();
     const Config c = DefaultConfig(k.fs);
