@@ -512,6 +512,13 @@ static void CheckButterworthDifferent(bool f64) {
             OdeStep(2.0 * PT_PI * fc[1], 1, ts, h, amp, nu, phi0, offset[1], &ode[1]);
         }
     }
+    {
+        char msg[160];
+        (void)snprintf(msg, sizeof msg, "%s: radial error rms %.4g -> %.3g deg/s from 0.60 s",
+                       f64 ? "f64" : "f32", sqrt(e2raw / (double)cnt) / PT_DEG,
+                       sqrt(e2 / (double)cnt) / PT_DEG);
+        TEST_MESSAGE(msg);
+    }
     TEST_ASSERT_TRUE(sqrt(e2raw / (double)cnt) / PT_DEG > 5.0); /* the filters do matter */
     TEST_ASSERT_TRUE_MESSAGE(sqrt(e2 / (double)cnt) / PT_DEG < 6e-5, "compensated radial rms");
     {
