@@ -29,6 +29,16 @@ test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_CPPFLAGS := -Itests/reliability
 test_coneatt_robust_CPPFLAGS   := -Itests/reliability
+
+# ---- the fixed-point twin _q31 (integer only) ---------------------------------------------------
+# coneatt_q31.c is the twin (host and every Cortex-M build); coneatt_q31_si.c, the SI conversions,
+# is host only (it uses double). Both are part of the host library and CONEATT_HOST_OBJS.
+CONEATT_SRCS_Q31    := lib/coneatt/src/coneatt_q31.c
+CONEATT_SRCS_Q31_SI := lib/coneatt/src/coneatt_q31_si.c
+CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI))
+CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
+$(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
+
 UNIT_TESTS += test_coneatt_prefilter
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk

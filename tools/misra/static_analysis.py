@@ -69,10 +69,12 @@ def units():
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
-                   "lib/coneatt/src/coneatt_common.c"],
+                   "lib/coneatt/src/coneatt_common.c", "lib/coneatt/src/coneatt_q31.c",
+                   "lib/coneatt/src/coneatt_q31_si.c"],
          "inc": ["lib/coneatt/include"], "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "lib-m4f", "target": "m4f",
-         "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c"],
+         "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c",
+                   "lib/coneatt/src/coneatt_q31.c"],
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
          "files": ["host_sim/programs/main_linux.c", "host_sim/programs/status_text.c"] +

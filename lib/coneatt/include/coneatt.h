@@ -156,4 +156,6 @@ ConeattStatus ConeattConeRatesFromBody_f64(const ConeattCone_f64 *angles,
 double ConeattAngleToDouble_f64(const ConeattAngle_f64 *angle);
 #endif
 
+#include "coneatt_q31.h" /* the fixed-point twin _q31 (integer only) */
+
 #endif /* CONEATT_H */
