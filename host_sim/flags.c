@@ -22,7 +22,7 @@ typedef enum {
     F_CONING_ACCEL, F_SPIN_ACCEL, F_RIPPLE, F_RIPPLE_HZ, F_RIPPLE_PHASE, F_PRECESSION0, F_SPIN0,
     F_SATURATION, F_QUANT, F_BIAS_X, F_BIAS_Y, F_BIAS_Z, F_RRW, F_MISALIGN_X, F_MISALIGN_Y,
     F_MISALIGN_Z, F_BANDWIDTH, F_SATURATION_X, F_SATURATION_R, F_AXIS_RATE, F_DYNAMIC_START,
-    F_COUNT
+    F_PREFILTER, F_ASSUMED_BANDWIDTH, F_REST_BIAS_ERROR, F_PREFILTER_WARMUP, F_COUNT
 } FlagId;
 
 typedef enum { K_NUMBER, K_WORD, K_U64 } FlagKind;
@@ -82,6 +82,22 @@ static const FlagDef FLAGS[] = {
      "sampled. Gain 1/sqrt(1+u^4), phase lag atan2(sqrt(2) u, 1-u^2) at u = f/F; the radial "
      "signal is at f = |spin - coning cos(alpha)|/360 Hz: F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
      "and lags 48.5 deg; the x rate is delayed by sqrt(2)/(2 pi F) = 0.45 ms"},
+    {"--prefilter", F_PREFILTER, K_WORD, 0, 0, 0, "off|on",
+     "the library's measurement pre-processing (coneatt_prefilter.h) in front of the update, for "
+     "any --correction: the rest biases (the model's constant biases, as a pre-launch rest "
+     "estimate would give them) subtracted, the known gyro filter (--assumed-bandwidth-hz) "
+     "compensated, the radial offsets (bias, misalignment coupling) removed spin-synchronously"},
+    {"--assumed-bandwidth-hz", F_ASSUMED_BANDWIDTH, K_NUMBER, -1.0, 5.0e5, 0, "F",
+     "the gyro filter cutoff the pre-processing is told: -1 = the model's own (--bandwidth-hz), "
+     "0 = none; mis-state it to see the sensitivity (1 % of fc moves the amplitude at 277 Hz of a "
+     "500 Hz filter by 0.17 %)"},
+    {"--rest-bias-error-dps", F_REST_BIAS_ERROR, K_NUMBER, -1000.0, 1000.0, 0, "E",
+     "error of the pre-launch rest-bias estimate given to the pre-processing, on every axis (deg/s)"},
+    {"--prefilter-warmup-s", F_PREFILTER_WARMUP, K_NUMBER, 0.0, 60.0, 0, "W",
+     "the pre-processing runs over W s of the (static) motion before t = 0, before the attitude "
+     "starts, as a flight computer powered up before it initialises the attitude (own noise draws); "
+     "it settles in ~0.3 s at 100,000 deg/s, ~5 s at 1,440 deg/s (F9 paper: 1 s gives 5.8 deg, "
+     "5 s 0.30 deg, off 0.30 deg)"},
     {"--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)"},
     {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
      "roll correction mode of the library: none, paper (the paper's radial-gyro correction, eqs. "
@@ -155,6 +171,10 @@ static double flagNumber(const SimConfig *cfg, FlagId id)
     case F_SATURATION_R: return cfg->saturationRDps;
     case F_AXIS_RATE: return cfg->motion.axisRateDps;
     case F_DYNAMIC_START: return cfg->motion.dynamicStartS;
+    case F_ASSUMED_BANDWIDTH: return cfg->assumedBandwidthHz;
+    case F_REST_BIAS_ERROR: return cfg->restBiasErrorDps;
+    case F_PREFILTER_WARMUP: return cfg->prefilterWarmupS;
+    case F_PREFILTER:
     case F_SCENARIO:
     case F_READING:
     case F_SEED:
@@ -193,6 +213,10 @@ static void setNumber(SimConfig *cfg, FlagId id, double v)
     case F_SATURATION_R: cfg->saturationRDps = v; break;
     case F_AXIS_RATE: cfg->motion.axisRateDps = v; break;
     case F_DYNAMIC_START: cfg->motion.dynamicStartS = v; break;
+    case F_ASSUMED_BANDWIDTH: cfg->assumedBandwidthHz = v; break;
+    case F_REST_BIAS_ERROR: cfg->restBiasErrorDps = v; break;
+    case F_PREFILTER_WARMUP: cfg->prefilterWarmupS = v; break;
+    case F_PREFILTER:
     case F_BIAS:
     case F_BIAS_X:
     case F_BIAS_Y:
@@ -245,6 +269,8 @@ void SimPrintFlagsHelp(FILE *out)
             (void)fprintf(out, ", default %s (presets set their own)", SimCorrectionName(d.correction));
         } else if (f->id == F_PRECISION) {
             (void)fprintf(out, ", default %s", SimPrecisionName(d.precision));
+        } else if (f->id == F_PREFILTER) {
+            (void)fprintf(out, ", default %s", (d.prefilter != 0u) ? "on" : "off");
         } else {
             /* no default to show */
         }
@@ -474,6 +500,15 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
         } else if (f->id == F_CORRECTION) {
             if (SimCorrectionFromName(v, &cfg->correction) != 0) {
                 (void)snprintf(err, errLen, "--correction: '%s' is not a mode (see --help)", v);
+                return SIM_ARGS_ERROR;
+            }
+        } else if (f->id == F_PREFILTER) {
+            if (strcmp(v, "on") == 0) {
+                cfg->prefilter = 1u;
+            } else if (strcmp(v, "off") == 0) {
+                cfg->prefilter = 0u;
+            } else {
+                (void)snprintf(err, errLen, "--prefilter: '%s' is not off or on", v);
                 return SIM_ARGS_ERROR;
             }
         } else if (f->id == F_PRECISION) {

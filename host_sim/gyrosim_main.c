@@ -631,6 +631,11 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": %s\n", err);
         return 2;
     }
+    if (cfg.prefilter != 0u) {
+        /* the pre-processing runs in the library on the receiving side; the frames carry raw rates */
+        fprintf(stderr, PROG ": --prefilter on: the firmware has no switch for it (coneatt-sim only)\n");
+        return 2;
+    }
     if ((cfg.rateHz != floor(cfg.rateHz)) || (cfg.rateHz < 1.0) ||
         (cfg.rateHz > (double)PROTOCOL_SAMPLE_RATE_MAX_HZ)) {
         fprintf(stderr, PROG ": the firmware takes whole sample rates 1..%u Hz (got %g)\n",

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "coneatt_prefilter.h"
 #include "sim_internal.h"
 
 /* ---------------------------------------------------------------------------------------------
@@ -13,9 +14,44 @@
 /* The library, either twin, behind one face. */
 typedef struct {
     SimPrecision precision;
+    uint32_t prefilter; /* 1: the measurement pre-processing runs in front of the update */
     ConeattState_f32 s32;
     ConeattState_f64 s64;
+    ConeattPrefilterState_f32 p32;
+    ConeattPrefilterState_f64 p64;
 } LibBox;
+
+/* The pre-processing is told what the flight computer would know about its gyro: the constant
+ * biases as a pre-launch rest estimate gives them (plus --rest-bias-error-dps), and the gyro
+ * filter (--assumed-bandwidth-hz, by default the model's own), as a Butterworth on every axis. */
+static ConeattStatus prefilterInit(LibBox *box, const SimConfig *cfg)
+{
+    const double fc = (cfg->assumedBandwidthHz < 0.0) ? cfg->bandwidthHz : cfg->assumedBandwidthHz;
+    uint32_t i;
+    if (cfg->precision == SIM_PRECISION_F64) {
+        ConeattPrefilterSettings_f64 p = coneattPrefilterSettingsDefault_f64;
+        p.sampleRateHz = cfg->rateHz;
+        for (i = 0u; i < 3u; ++i) {
+            p.restBiasRadps[i] = (cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0);
+            if (fc > 0.0) {
+                p.filter[i].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+                p.filter[i].cutoffHz = fc;
+            }
+        }
+        return ConeattPrefilterInitialise_f64(&box->p64, &p);
+    } else {
+        ConeattPrefilterSettings_f32 p = coneattPrefilterSettingsDefault_f32;
+        p.sampleRateHz = (float)cfg->rateHz;
+        for (i = 0u; i < 3u; ++i) {
+            p.restBiasRadps[i] = (float)((cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0));
+            if (fc > 0.0) {
+                p.filter[i].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+                p.filter[i].cutoffHz = (float)fc;
+            }
+        }
+        return ConeattPrefilterInitialise_f32(&box->p32, &p);
+    }
+}
 
 typedef struct {
     uint32_t sampleIndex;
@@ -24,12 +60,96 @@ typedef struct {
     double nutationRad;
 } LibAttitude;
 
+static ConeattStatus prefilterStep(LibBox *box, const GyroSample *g)
+{
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattVector3_f64 clean;
+        return ConeattPrefilterUpdate_f64(&box->p64, &g->rates64, &clean);
+    }
+    {
+        ConeattVector3_f32 clean;
+        return ConeattPrefilterUpdate_f32(&box->p32, &g->rates32, &clean);
+    }
+}
+
+/* The pre-processing runs before the attitude starts, as on a flight computer that powers up
+ * before it initialises the attitude: over --prefilter-warmup-s of the motion before t = 0 (the
+ * truth is the static initial cone there: ramps start at t >= 0), measured by a gyro model of the
+ * same settings on its own noise draws (so the run's own samples are those of --prefilter off).
+ * With a gyro filter it is settled at the first warm-up input and fed the oversampled rates. */
+static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
+{
+    TruthModel tm;
+    GyroModelConfig gc;
+    GyroModel gyro;
+    ConeattVector3_f64 w;
+    GyroSample g;
+    uint64_t n;
+    uint64_t k;
+    uint32_t m;
+    uint32_t i;
+    double fo;
+    if (!(cfg->prefilterWarmupS > 0.0)) {
+        return SIM_OK;
+    }
+    if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
+        return SIM_ERR_SETUP;
+    }
+    for (i = 0u; i < 3u; ++i) {
+        gc.scale[i] = cfg->scale[i];
+        gc.biasDps[i] = cfg->biasDps[i];
+        gc.saturationDps[i] = SimSaturationAxisDps(cfg, i);
+        gc.misalignDeg[i] = cfg->misalignDeg[i];
+    }
+    gc.arwDpsRtHz = cfg->arwDpsRtHz;
+    gc.sampleRateHz = cfg->rateHz;
+    gc.quantDps = cfg->quantDps;
+    gc.rrwDpsRtS = 0.0; /* the run's bias walk starts at t = 0 */
+    gc.bandwidthHz = cfg->bandwidthHz;
+    if (GyroModelInit(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
+        return SIM_ERR_SETUP;
+    }
+    m = gyro.oversample;
+    fo = cfg->rateHz * (double)m;
+    n = (uint64_t)llround(cfg->prefilterWarmupS * cfg->rateHz) * (uint64_t)m;
+    for (k = n; k >= 1u; --k) {
+        const double kd = (double)k;
+        const double tHi = -kd / fo;
+        const double tLo = fma(tHi, -fo, -kd) / fo; /* −k/fo − tHi */
+        if (TruthBodyRatesAt(&tm, tHi, tLo, &w) != TRUTH_OK) {
+            return SIM_ERR_TRUTH;
+        }
+        if (gyro.filtered != 0u) {
+            const GyroStatus gs = (k == n) ? GyroModelFilterSettle(&gyro, &w) : GyroModelFilterPush(&gyro, &w);
+            if (gs != GYRO_OK) {
+                return SIM_ERR_GYRO;
+            }
+        }
+        if ((k % m) == 0u) {
+            if (GyroModelMeasure(&gyro, &w, &g) != GYRO_OK) {
+                return SIM_ERR_GYRO;
+            }
+            if (prefilterStep(box, &g) != CONEATT_OK) {
+                return SIM_ERR_LIBRARY;
+            }
+        }
+    }
+    return SIM_OK;
+}
+
 static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState *t0)
 {
     const double p0 = SimTurnsToRad(&t0->precession);
     const double s0 = SimTurnsToRad(&t0->spin);
     const double refNut = t0->nutationRad;
     box->precision = cfg->precision;
+    box->prefilter = cfg->prefilter;
+    if (cfg->prefilter != 0u) {
+        const ConeattStatus ps = prefilterInit(box, cfg);
+        if (ps != CONEATT_OK) {
+            return ps;
+        }
+    }
     if (cfg->precision == SIM_PRECISION_F64) {
         ConeattSettings_f64 s = coneattSettingsDefault_f64;
         s.sampleRateHz = cfg->rateHz;
@@ -54,7 +174,17 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
 static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
 {
     if (box->precision == SIM_PRECISION_F64) {
+        if (box->prefilter != 0u) {
+            ConeattVector3_f64 clean;
+            const ConeattStatus ps = ConeattPrefilterUpdate_f64(&box->p64, &g->rates64, &clean);
+            return (ps != CONEATT_OK) ? ps : ConeattUpdate_f64(&box->s64, &clean);
+        }
         return ConeattUpdate_f64(&box->s64, &g->rates64);
+    }
+    if (box->prefilter != 0u) {
+        ConeattVector3_f32 clean;
+        const ConeattStatus ps = ConeattPrefilterUpdate_f32(&box->p32, &g->rates32, &clean);
+        return (ps != CONEATT_OK) ? ps : ConeattUpdate_f32(&box->s32, &clean);
     }
     return ConeattUpdate_f32(&box->s32, &g->rates32);
 }
@@ -205,6 +335,12 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     }
     if (libInit(&box, cfg, &truth) != CONEATT_OK) {
         return SIM_ERR_LIBRARY;
+    }
+    if (cfg->prefilter != 0u) {
+        sst = prefilterWarmup(&box, cfg);
+        if (sst != SIM_OK) {
+            return sst;
+        }
     }
     if (libAttitude(&box, &att) != CONEATT_OK) {
         return SIM_ERR_LIBRARY;

@@ -57,6 +57,13 @@ typedef struct {
     double rrwDpsRtS;                /* rate random walk (°/s/√s), 0: none */
     double misalignDeg[3];           /* sense-axis tilts x→+y, y→+x, z→+x (deg) */
     double bandwidthHz;              /* gyro filter cutoff (Hz), 0: none */
+    uint32_t prefilter;              /* 1: the library's measurement pre-processing
+                                      * (coneatt_prefilter.h) runs in front of the update */
+    double assumedBandwidthHz;       /* the gyro filter cutoff the pre-processing is told (Hz);
+                                      * < 0: the model's own (bandwidthHz), 0: none */
+    double restBiasErrorDps;         /* error of the pre-launch rest-bias estimate given to the
+                                      * pre-processing, added on every axis (°/s) */
+    double prefilterWarmupS;         /* the pre-processing runs this long before t = 0 (s) */
     uint64_t seed;
     ConeattCorrection correction;
     SimPrecision precision;

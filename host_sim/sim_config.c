@@ -48,6 +48,10 @@ void SimConfigDefault(SimConfig *cfg)
     cfg->misalignDeg[1] = 0.0;
     cfg->misalignDeg[2] = 0.0;
     cfg->bandwidthHz = 0.0;
+    cfg->prefilter = 0u;
+    cfg->assumedBandwidthHz = -1.0;
+    cfg->restBiasErrorDps = 0.0;
+    cfg->prefilterWarmupS = 5.0;
     cfg->seed = SIM_DEFAULT_SEED;
     cfg->correction = CONEATT_CORRECTION_NONE;
     cfg->precision = SIM_PRECISION_F32;
@@ -190,6 +194,25 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
         (void)snprintf(err, errLen,
                        "--bandwidth-hz %g: must be 0 (no filter) or in [1, fs/2) = [1, %g) Hz",
                        cfg->bandwidthHz, cfg->rateHz / 2.0);
+        return -1;
+    }
+    if ((cfg->assumedBandwidthHz > 0.0) &&
+        (!(cfg->assumedBandwidthHz >= 1.0) || !(cfg->assumedBandwidthHz < cfg->rateHz / 2.0))) {
+        (void)snprintf(err, errLen,
+                       "--assumed-bandwidth-hz %g: must be -1 (the model's), 0 (none) or in [1, "
+                       "fs/2) = [1, %g) Hz",
+                       cfg->assumedBandwidthHz, cfg->rateHz / 2.0);
+        return -1;
+    }
+    if (!isfinite(cfg->prefilterWarmupS) || (cfg->prefilterWarmupS < 0.0) ||
+        (cfg->prefilterWarmupS > 60.0)) {
+        (void)snprintf(err, errLen, "--prefilter-warmup-s must be in [0, 60] s");
+        return -1;
+    }
+    if ((cfg->prefilter == 0u) && ((cfg->assumedBandwidthHz != -1.0) || (cfg->restBiasErrorDps != 0.0) ||
+                                   (cfg->prefilterWarmupS != 5.0))) {
+        (void)snprintf(err, errLen, "--assumed-bandwidth-hz, --rest-bias-error-dps and "
+                                    "--prefilter-warmup-s need --prefilter on");
         return -1;
     }
     for (i = 0u; i < 3u; ++i) {

@@ -281,6 +281,13 @@ static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r,
     jnum(f, cfg->motion.dynamicStartS);
     (void)fprintf(f, ",\n    \"seed\": %llu", (unsigned long long)cfg->seed);
     (void)fprintf(f, ",\n    \"correction\": \"%s\"", SimCorrectionName(cfg->correction));
+    (void)fprintf(f, ",\n    \"prefilter\": \"%s\"", (cfg->prefilter != 0u) ? "on" : "off");
+    (void)fprintf(f, ",\n    \"assumed_bandwidth_hz\": ");
+    jnum(f, (cfg->assumedBandwidthHz < 0.0) ? cfg->bandwidthHz : cfg->assumedBandwidthHz);
+    (void)fprintf(f, ",\n    \"rest_bias_error_dps\": ");
+    jnum(f, cfg->restBiasErrorDps);
+    (void)fprintf(f, ",\n    \"prefilter_warmup_s\": ");
+    jnum(f, cfg->prefilterWarmupS);
     (void)fprintf(f, ",\n    \"precision\": \"%s\"", SimPrecisionName(cfg->precision));
     (void)fprintf(f, ",\n    \"truth_model\": \"%s\"", truthModel);
     (void)fprintf(f,
