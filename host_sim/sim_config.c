@@ -60,6 +60,9 @@ void SimConfigDefault(SimConfig *cfg)
 
 const char *SimPrecisionName(SimPrecision p)
 {
+    if (p == SIM_PRECISION_Q31) {
+        return "q31";
+    }
     return (p == SIM_PRECISION_F64) ? "f64" : "f32";
 }
 
@@ -202,6 +205,11 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
                        "--assumed-bandwidth-hz %g: must be -1 (the model's), 0 (none) or in [1, "
                        "fs/2) = [1, %g) Hz",
                        cfg->assumedBandwidthHz, cfg->rateHz / 2.0);
+        return -1;
+    }
+    if ((cfg->prefilter != 0u) && (cfg->precision == SIM_PRECISION_Q31)) {
+        (void)snprintf(err, errLen, "--prefilter on needs --precision f32 or f64 (the "
+                                    "pre-processing has no q31 twin)");
         return -1;
     }
     if (!isfinite(cfg->prefilterWarmupS) || (cfg->prefilterWarmupS < 0.0) ||

@@ -7,6 +7,14 @@
 
 #define CA_TWIN 32
 #include "coneatt_twin.h"
+/* the update's sin/cos/atan2 are the library's own (coneatt_math.inc); only the public helpers of
+ * eqs. (3)/(4), which take any angle, use the C library's */
+#define CA_OWN_MATH 1
+#if defined(__ARM_FEATURE_FMA) || defined(FP_FAST_FMAF)
+#define CA_FAST_FMA 1 /* fmaf is one instruction (Cortex-M4F/M7: vfma.f32) */
+#else
+#define CA_FAST_FMA 0
+#endif
 
 #include "coneatt_impl.inc"
 

@@ -12,5 +12,5 @@ if(CONFIG_CONEATT)
     endif()
     zephyr_include_directories(${CONEATT_DIR}/include)
     # float32 reproducibility: no multiply-adds fused behind the source's back
-    zephyr_library_compile_options(-ffp-contract=off)
+    zephyr_library_compile_options(-ffp-contract=off -fno-math-errno)
 endif()
