@@ -2,7 +2,7 @@
  * coneatt_prefilter.inc — the measurement pre-processing of coneatt_prefilter.h (rest biases,
  * spin-synchronous radial offset removal, known-filter compensation, pre-launch rest-bias
  * estimate), written once and compiled per precision after coneatt_impl.inc by coneatt_f32.c and
- * coneatt_f64.c (same macro vocabulary: CA_REAL, CA_NAME, CA_C, CA_SIN ...). The method and its
+ * coneatt_f64.c (same macro vocabulary: CA_REAL, CA_NAME, CA_C ...; SinCos of coneatt_math.inc). The method and its
  * equations are in coneatt_prefilter.h.
  */
 
@@ -281,8 +281,9 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
      * order: e^{iν̂KΔt} = e^{iν̂0KΔt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)KΔt, error |Δ|³/6 */
     if (s->blockCount == 0u || s->blockCount >= CA_PF_BLOCK || CA_FABS(delta) > CA_PF_MAX_STEP_DELTA) {
         const CA_REAL angle = nu * kdt;
-        s->stepRe = CA_COS(angle);
-        s->stepIm = CA_SIN(angle);
+        /* the library's own SinCos (coneatt_math.inc); |angle| <= (|ωx| + |νc|)·KΔt stays far
+         * inside its domain, and outside it the step would be 1 (no rotation), not NaN */
+        (void)CA_NAME(SinCos)(angle, &s->stepIm, &s->stepRe);
         s->refStepNu = nu;
         s->blockCount = 0u;
         delta = CA_C(0.0);
