@@ -2,11 +2,13 @@
 # venv under .venv/). `make help` lists the targets.
 #
 # Conventions for module fragments (lib/*/module.mk, hal/module.mk, hal/*/module.mk,
-# firmware/module.mk, host_sim/module.mk, tests/module.mk, tests/*/module.mk, included in that order):
+# firmware/module.mk, host_sim/module.mk, tests/module.mk, tests/*/module.mk, tools/*/module.mk,
+# included in that order):
 #   HOST_BINS  += <host outputs>           built by `make all`
 #   M4F_ELFS   += <build/m4f/....elf>      built by `make firmware`, sized by `make size`;
 #                                          link with $(eval $(call M4F_ELF_template,<elf>,<objs>))
 #   UNIT_TESTS += test_x (+ test_x_OBJS/_MOCKS/_CPPFLAGS, see mk/rules.mk): run by `make test`
+#   TEST_DEPS  += <target>                 also built before `make test` runs (e.g. the Python package)
 #   SIM_DEPS   += <target>  /  PAPER_DEPS += <target>  /  BENCH_DEPS += <target>
 #       `make sim`, `make paper` and `make bench` first run the fast dependency check
 #       (tools/deps.sh --quick), then build every target listed in their variable. A fragment gives
@@ -34,11 +36,12 @@ UNIT_TESTS    :=
 SIM_DEPS      :=
 PAPER_DEPS    :=
 BENCH_DEPS    :=
+TEST_DEPS     :=
 
 include $(sort $(wildcard lib/*/module.mk)) $(wildcard hal/module.mk) \
         $(sort $(wildcard hal/*/module.mk)) $(wildcard firmware/module.mk) \
         $(wildcard host_sim/module.mk) $(wildcard tests/module.mk) \
-        $(sort $(wildcard tests/*/module.mk))
+        $(sort $(wildcard tests/*/module.mk)) $(sort $(wildcard tools/*/module.mk))
 
 $(foreach t,$(UNIT_TESTS),$(eval $(call UNIT_TEST_template,$(t))))
 UNIT_TEST_BINS := $(addprefix $(TESTBINDIR)/,$(UNIT_TESTS))
@@ -63,7 +66,8 @@ $(M4F_FLAGS_FILE):
 
 # What the runner gets from the fragments (tests/module.mk defines the target-test and self-check).
 TEST_BUILD_PREREQS := $(HOST_BINS) $(UNIT_TEST_BINS) $(CONEATT_M4F_LIB) $(M4F_ELFS) \
-                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF)
+                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF) \
+                      $(TEST_DEPS)
 RUN_TESTS_ENV := PYTHON=$(PYTHON) QEMU_M4F_CMD="$(QEMU_ARM) $(QEMU_M4F_FLAGS)" \
                  QEMU_TIMEOUT_S=$(QEMU_TIMEOUT_S) TEST_WORKDIR=$(BUILD)/test
 RUN_TESTS_ARGS := --pytest tests/py \

@@ -1,0 +1,136 @@
+"""host_sim's sample stream from Python, and coneatt-sim's scoring.
+
+`stream(args)` runs host_sim's truth + gyro error model (the same C code as `coneatt-sim`, flags
+parsed by its own SimParseArgs) and returns every measured sample with the truth at its time;
+`coneatt_for(s)` makes a Coneatt configured exactly as coneatt-sim configures the library;
+`score(att, s)` computes coneatt-sim's error keys (max_abs_err_deg, max_signed_err_deg,
+max_abs_err_time_s, final_err_deg, final_wrapped_err_deg) from the binding's attitudes, with the
+same arithmetic, so a run through the binding can be compared with `coneatt-sim --json` bit for
+bit.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import Coneatt, ffi, lib
+
+TWO_PI = 6.28318530717958647692          # host_sim/scenario.c
+RAD_TO_DEG = 180.0 / 3.14159265358979323846
+AXES = ("precession", "nutation", "spin")
+
+
+class SimArgsError(ValueError):
+    """coneatt-sim's parser refused the flags."""
+
+
+@dataclass
+class Stream:
+    rate_hz: float
+    correction: int
+    precision: str
+    initial: tuple              # library initial (precession, nutation, spin), rad
+    reference_nutation: float   # rad
+    rates64: np.ndarray         # (N, 3) rad/s
+    rates32: np.ndarray         # the same rounded to float32
+    t: np.ndarray               # s
+    precession_turns: np.ndarray
+    precession_frac: np.ndarray
+    nutation: np.ndarray        # rad
+    spin_turns: np.ndarray
+    spin_frac: np.ndarray
+
+    def rates(self):
+        """The samples the chosen precision's library sees."""
+        return self.rates32 if self.precision == "f32" else self.rates64
+
+
+def _argv(args):
+    keep = [ffi.new("char[]", a.encode()) for a in ["coneatt-sim"] + [str(x) for x in args]]
+    return keep, ffi.new("char *[]", keep)
+
+
+def stream(args):
+    """The run coneatt-sim would make with these flags (a list like ["--scenario", "S9"]):
+    samples and truth, as a Stream. SimArgsError for flags coneatt-sim refuses."""
+    keep, argv = _argv(args)
+    info = ffi.new("CpySimInfo *")
+    err = ffi.new("char[256]")
+    if lib.CpySimInfoFromArgs(len(keep), argv, info, err, 256) != 0:
+        raise SimArgsError(ffi.string(err).decode())
+    n = int(info.count)
+    a = {"rates64": np.empty((n, 3)), "rates32": np.empty((n, 3), np.float32),
+         "t": np.empty(n), "precession_turns": np.empty(n, np.int64),
+         "precession_frac": np.empty(n), "nutation": np.empty(n),
+         "spin_turns": np.empty(n, np.int64), "spin_frac": np.empty(n)}
+
+    def p(key, ctype):
+        return ffi.cast(ctype, ffi.from_buffer(a[key]))
+    if lib.CpySimSamples(len(keep), argv, n, p("rates64", "double *"), p("rates32", "float *"),
+                         p("t", "double *"), p("precession_turns", "int64_t *"),
+                         p("precession_frac", "double *"), p("nutation", "double *"),
+                         p("spin_turns", "int64_t *"), p("spin_frac", "double *"),
+                         err, 256) != 0:
+        raise SimArgsError(ffi.string(err).decode())
+    return Stream(rate_hz=float(info.rateHz), correction=int(info.correction),
+                  precision="f32" if info.precision == 0 else "f64",
+                  initial=tuple(float(v) for v in info.initial),
+                  reference_nutation=float(info.referenceNutation), **a)
+
+
+def coneatt_for(s):
+    """A Coneatt set up as coneatt-sim sets up the library for Stream s."""
+    return Coneatt(s.precision, sample_rate_hz=s.rate_hz, initial_precession=s.initial[0],
+                   initial_nutation=s.initial[1], initial_spin=s.initial[2],
+                   correction=int(s.correction), reference_nutation_rad=s.reference_nutation)
+
+
+def errors_deg(att, s):
+    """(rows scored, errors (M, 3) deg) as coneatt-sim scores them: at every row where the
+    attitude's sample index changes (the initial attitude excluded), estimate minus truth at
+    that index, precession and spin as total-angle differences (whole turns apart)."""
+    idx = att.index.astype(np.int64)
+    prev = np.concatenate(([0], idx[:-1]))
+    rows = np.nonzero(idx != prev)[0]
+    k = idx[rows]
+    e = np.empty((len(rows), 3))
+    e[:, 0] = (TWO_PI * (att.precession_rev[rows].astype(np.float64) -
+                         s.precession_turns[k].astype(np.float64)) +
+               (att.precession_rad[rows] - TWO_PI * s.precession_frac[k])) * RAD_TO_DEG
+    e[:, 1] = (att.nutation[rows] - s.nutation[k]) * RAD_TO_DEG
+    e[:, 2] = (TWO_PI * (att.spin_rev[rows].astype(np.float64) -
+                         s.spin_turns[k].astype(np.float64)) +
+               (att.spin_rad[rows] - TWO_PI * s.spin_frac[k])) * RAD_TO_DEG
+    return rows, k, e
+
+
+def wrap_deg180(d):
+    """host_sim's wrap to (-180, 180]."""
+    return d - 360.0 * np.ceil((d - 180.0) / 360.0)
+
+
+def summarise(e, times):
+    """coneatt-sim's error keys from errors e (M, 3) in deg at times (M,) s."""
+    out = {"max_abs_err_deg": {}, "max_signed_err_deg": {}, "max_abs_err_time_s": {},
+           "final_err_deg": {}, "final_wrapped_err_deg": {}}
+    for i, ax in enumerate(AXES):
+        col = e[:, i]
+        if len(col) == 0 or not np.any(np.abs(col) > 0.0):
+            mx, sg, tm = 0.0, 0.0, 0.0
+        else:
+            j = int(np.argmax(np.abs(col)))   # the first of equal maxima, as the C loop
+            mx, sg, tm = float(abs(col[j])), float(col[j]), float(times[j])
+        fin = float(col[-1]) if len(col) else 0.0
+        out["max_abs_err_deg"][ax] = mx
+        out["max_signed_err_deg"][ax] = sg
+        out["max_abs_err_time_s"][ax] = tm
+        out["final_err_deg"][ax] = fin
+        out["final_wrapped_err_deg"][ax] = fin if ax == "nutation" else float(wrap_deg180(fin))
+    return out
+
+
+def score(att, s):
+    """coneatt-sim's error keys for Attitudes att of Stream s."""
+    _, k, e = errors_deg(att, s)
+    res = summarise(e, s.t[k])
+    res["updates"] = int(len(k))
+    return res

@@ -1,0 +1,30 @@
+# tools/python: the coneatt Python package (cffi API-mode binding of lib/coneatt, host_sim's
+# sample stream, replay and Monte Carlo helpers), installed into the project venv by `make python`.
+# The package tree is copied to build/python/pkg and pip-installed from there (no build
+# isolation, no index: cffi and setuptools come pinned from tools/requirements.txt), so every
+# build output stays under build/. The C sources come from the make fragments:
+PY_PKG_DIR      := tools/python
+PY_BUILD_DIR    := $(BUILD)/python
+PY_STAMP        := $(PY_BUILD_DIR)/installed.stamp
+PY_C_SOURCES    := $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) $(SIM_LIB_SRCS)
+PY_C_INCLUDES   := lib/coneatt/include host_sim
+PY_PKG_FILES    := $(shell find $(PY_PKG_DIR) -type f \( -name '*.py' -o -name '*.c' -o -name '*.h' \
+                     -o -name '*.inc' -o -name '*.toml' \) -not -path '*/__pycache__/*')
+PY_C_DEPS       := $(PY_C_SOURCES) $(wildcard lib/coneatt/include/* lib/coneatt/src/* host_sim/*.h)
+
+TEST_DEPS += $(PY_STAMP)
+
+.PHONY: python
+python: $(PY_STAMP)                                 ## build + install the coneatt Python package (cffi binding) into .venv
+
+$(PY_STAMP): $(PY_PKG_FILES) $(PY_C_DEPS) $(PY_PKG_DIR)/module.mk
+	@$(DEPS_QUICK)
+	@rm -rf $(PY_BUILD_DIR)/pkg && mkdir -p $(PY_BUILD_DIR)
+	@cp -r $(PY_PKG_DIR) $(PY_BUILD_DIR)/pkg && rm -f $(PY_BUILD_DIR)/pkg/module.mk
+	@mkdir -p $(PY_BUILD_DIR)/pkg/cdeps && \
+	    cp -r --parents $(sort $(patsubst %/,%,$(dir $(PY_C_SOURCES))) $(PY_C_INCLUDES)) $(PY_BUILD_DIR)/pkg/cdeps/
+	CONEATT_PY_SOURCES="$(PY_C_SOURCES)" CONEATT_PY_INCLUDES="$(PY_C_INCLUDES)" \
+	    $(PYTHON) -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps \
+	    --no-index --force-reinstall $(PY_BUILD_DIR)/pkg
+	@$(PYTHON) -c 'import coneatt, sys; sys.stdout.write("coneatt %s from %s\n" % (coneatt.__version__, coneatt.__file__))'
+	@touch $@
