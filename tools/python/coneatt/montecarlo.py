@@ -538,7 +538,8 @@ def _quiet_dask():
         logging.getLogger(name).setLevel(logging.CRITICAL)
 
 
-def connect(scheduler=None, scheduler_file=None, workers=None, threads_per_worker=1):
+def connect(scheduler=None, scheduler_file=None, workers=None, threads_per_worker=1,
+            timeout_s=30.0):
     """(Client, LocalCluster or None). An existing cluster by address or scheduler file, else a
     LocalCluster on this machine's cores (one single-threaded worker process per core)."""
     _quiet_dask()
@@ -549,9 +550,9 @@ def connect(scheduler=None, scheduler_file=None, workers=None, threads_per_worke
             raise SpecError("scheduler file %s does not exist" % scheduler_file)
         try:
             if scheduler:
-                client = Client(scheduler, timeout="30s")
+                client = Client(scheduler, timeout="%gs" % timeout_s)
             else:
-                client = Client(scheduler_file=scheduler_file, timeout="30s")
+                client = Client(scheduler_file=scheduler_file, timeout="%gs" % timeout_s)
         except (OSError, TimeoutError, ValueError) as e:
             raise SpecError("cannot reach the Dask scheduler %s: %s" % (
                 what, str(e).splitlines()[0] if str(e) else type(e).__name__))
@@ -641,7 +642,11 @@ command line, unreachable scheduler, existing output without --force.
 
 def parse_args(argv):
     import argparse
-    p = argparse.ArgumentParser(
+
+    class Parser(argparse.ArgumentParser):
+        def error(self, message):          # one line, exit 2 (not argparse's usage block)
+            raise SpecError("%s (try --help)" % message)
+    p = Parser(
         prog="tools/montecarlo",
         description="Monte Carlo dispersion campaign of coneatt-sim on Dask distributed: draws "
                     "every parameter of run i from (master seed, i), runs each correction mode "
@@ -655,6 +660,8 @@ def parse_args(argv):
     g = p.add_mutually_exclusive_group()
     g.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
     g.add_argument("--scheduler-file", metavar="FILE", help="its scheduler file")
+    p.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
+                   help="give up reaching the scheduler after S seconds (default 30)")
     p.add_argument("--workers", type=int, metavar="N",
                    help="LocalCluster worker processes (default: the number of cores)")
     p.add_argument("--sim", metavar="PATH", default=None,
@@ -701,19 +708,21 @@ def main(argv=None):
     if not fresh:
         sys.stderr.write("montecarlo: resuming %s: %d of %d runs already done\n" % (
             outs["journal"], len(done), spec["runs"]))
-    journal = Journal(outs["journal"], h, fresh)
     n_todo = spec["runs"] - len(done)
     t0 = time.time()
-    client = cluster = None
+    client = cluster = journal = None
     try:
-        client, cluster = connect(a.scheduler, a.scheduler_file, a.workers)
+        client, cluster = connect(a.scheduler, a.scheduler_file, a.workers,
+                                  timeout_s=a.connect_timeout)
+        journal = Journal(outs["journal"], h, fresh)
         nworkers = len(client.scheduler_info().get("workers", {}))
         sys.stderr.write("montecarlo: %d runs to do on %s (%d workers)\n" % (
             spec["runs"] - len(done), "scheduler " + (a.scheduler or a.scheduler_file)
             if (a.scheduler or a.scheduler_file) else "a LocalCluster", nworkers))
         run_campaign(spec, done, journal, client, progress=not a.no_progress)
     finally:
-        journal.close()
+        if journal is not None:
+            journal.close()
         if client is not None:
             client.close()
         if cluster is not None:
