@@ -75,12 +75,15 @@ def test_reference_nutation_follows_initial_unless_given():
 def test_update_rows_attitude_and_roll_correction(precision):
     n = 101
     with make(precision) as c:
-        att = c.update(spin_rates(n))
+        att = c.update(spin_rates(n), raw=True)
         assert len(att) == n
         # the attitude moves every second sample: after sample i it belongs to sample 2*(i//2)
         assert np.array_equal(att.index, 2 * (np.arange(n) // 2))
         assert np.all(att.status == 0) and np.all(att.flags == 0)
         assert np.array_equal(att.fed, np.arange(1, n + 1))
+        assert att.fed.dtype == np.uint64
+        plain = make(precision).update(spin_rates(n))
+        assert plain.spin_rev is None and np.array_equal(plain.spin, att.spin)
         assert att.counters["rows"] == n and att.counters["fed"] == n
         # totals = 2 pi rev + wrapped part
         assert np.array_equal(att.spin, 2 * math.pi * att.spin_rev + att.spin_rad)
@@ -109,7 +112,7 @@ def test_update_one_equals_update():
     r = spin_rates(20)
     a = make()
     b = make()
-    att = a.update(r)
+    att = a.update(r, raw=True)
     for row in r:
         b.update_one(*row)
     assert b.attitude()["spin_raw"] == (int(att.spin_rev[-1]), *b.attitude()["spin_raw"][1:])
@@ -118,6 +121,23 @@ def test_update_one_equals_update():
     with pytest.raises(coneatt.ConeattError) as e:
         b.update_one(float("nan"), 0.0, 0.0)
     assert e.value.name == "CONEATT_ERR_NON_FINITE_INPUT"
+
+
+def test_out_reuses_the_arrays():
+    r = spin_rates(50)
+    ref = make().update(r)
+    c = make()
+    buf = c.update(spin_rates(60))
+    c.reset()
+    got = c.update(r, out=buf)
+    assert np.array_equal(got.spin, ref.spin) and np.array_equal(got.index, ref.index)
+    assert np.shares_memory(got.spin, buf.spin)
+    with pytest.raises(ValueError, match="at least"):
+        c.update(spin_rates(61), out=buf)
+    with pytest.raises(ValueError, match="raw=True"):
+        c.update(r, out=buf, raw=True)
+    with pytest.raises(TypeError):
+        c.update(r, out={"spin": np.empty(50)})
 
 
 def test_reset_returns_to_the_initial_attitude():
@@ -337,7 +357,7 @@ def test_bit_equal_to_coneatt_sim(tmp_path, precision, case):
     s = csim.stream(args)
     assert s.precision == precision
     c = csim.coneatt_for(s)
-    att = c.update(s.rates())
+    att = c.update(s.rates(), raw=True)
     got = csim.score(att, s)
     out = tmp_path / "sim.json"
     subprocess.run([str(sim)] + args + ["--json", str(out)], check=True,
@@ -360,3 +380,23 @@ def test_sim_stream_refuses_bad_flags():
         csim.stream(["--spin-dps", "1e9"])
     with pytest.raises(csim.SimArgsError):
         csim.stream(["--no-such-flag", "1"])
+
+
+def test_rows_equal_one_row_calls_with_errors_and_gaps():
+    """Each row's attitude equals the attitude read after feeding the rows one call at a time
+    (each call reads the attitude afresh), with rejected rows, fills, a duplicate and a large
+    gap in the stream."""
+    r = spin_rates(600)
+    r[[7, 8, 300]] = np.nan
+    seq = np.arange(600)
+    seq[100:] += 4                 # a gap of 4 (filled)
+    seq[400:] += 300               # a gap of 300 (not filled)
+    seq[500] = seq[499]            # a duplicate
+    whole = make().update(r, sequence=seq, errors="return")
+    one = make()
+    parts = [one.update(r[i:i + 1], sequence=seq[i:i + 1], errors="return") for i in range(600)]
+    for key in ("index", "precession", "nutation", "spin", "status", "flags", "fed"):
+        joined = np.concatenate([getattr(p, key) for p in parts])
+        assert np.array_equal(getattr(whole, key), joined), key
+    # fills: the gap of 4, the two NaN rows, the NaN row 300, the number the duplicate took
+    assert whole.counters["filled"] == 4 + 2 + 1 + 1 and whole.counters["large_gaps"] == 1

@@ -28,3 +28,22 @@ $(PY_STAMP): $(PY_PKG_FILES) $(PY_C_DEPS) $(PY_PKG_DIR)/module.mk
 	    --no-index --force-reinstall $(PY_BUILD_DIR)/pkg
 	@$(PYTHON) -c 'import coneatt, sys; sys.stdout.write("coneatt %s from %s\n" % (coneatt.__version__, coneatt.__file__))'
 	@touch $@
+
+# ---- benchmarks (make bench): binding overhead, campaign throughput 1 vs 2 workers ---------------
+.PHONY: bench-python _bench-python-after
+bench-python: $(PY_STAMP) $(CONEATT_SIM)            ## Python rows of make bench: binding overhead, Dask campaign scaling
+	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+# in `make bench`: after the other benchmarks, so the timings do not overlap
+BENCH_DEPS += _bench-python-after
+_bench-python-after: $(PY_STAMP) $(CONEATT_SIM) $(filter-out _bench-python-after,$(BENCH_DEPS))
+	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+
+# ---- make montecarlo: the default campaign -------------------------------------------------------
+MC_SPEC ?= tools/campaigns/default.toml
+MC_RUNS ?=
+MC_OUT  ?= $(BUILD)/montecarlo/$(basename $(notdir $(MC_SPEC))).csv
+.PHONY: montecarlo
+montecarlo: $(PY_STAMP) $(CONEATT_SIM)              ## Monte Carlo campaign on Dask (MC_SPEC=, MC_RUNS=, MC_OUT=; resumes if interrupted)
+	@mkdir -p $(dir $(MC_OUT))
+	$(PYTHON) tools/montecarlo $(MC_SPEC) --output $(MC_OUT) --sim $(CONEATT_SIM) --force \
+	    $(if $(MC_RUNS),--runs $(MC_RUNS)) $(MC_ARGS)

@@ -129,8 +129,9 @@ class Attitudes:
     """One row per input sample: the attitude after it (angles in rad; precession and spin are
     totals, revolutions included = 2π·rev + rad), the library status of the row's own sample
     (STATUS_DROPPED if it never reached the library), sequencer flags (FLAGS) and the count of
-    samples the library had accepted after it (fills included). counters: this call's sequencer
-    and library counts."""
+    samples the library had accepted after it (fills included, since construction/reset). The
+    raw fields (whole revolutions, wrapped part) are None unless update(..., raw=True).
+    counters: this call's sequencer and library counts."""
     index: np.ndarray
     precession: np.ndarray
     nutation: np.ndarray
@@ -146,10 +147,6 @@ class Attitudes:
 
     def __len__(self):
         return len(self.index)
-
-    def _take(self, n):
-        return Attitudes(**{k: (v[:n] if isinstance(v, np.ndarray) else v)
-                            for k, v in self.__dict__.items()})
 
 
 _COUNTER_FIELDS = ("rows", "fed", "filled", "lost", "rejected", "duplicates", "outOfOrder",
@@ -299,6 +296,7 @@ class Coneatt:
         self._alive()
         v = ffi.new("ConeattVector3%s *" % self._sfx, (float(wx), float(wy), float(wz)))
         _check(self._fn["ConeattUpdate"](self._state, v), "ConeattUpdate")
+        self._seq.accepted += 1        # the C loop reads the attitude by this count
 
     # -- the loop
     def _rates(self, rates):
@@ -328,50 +326,68 @@ class Coneatt:
             raise ValueError("sequence numbers must be in [0, 2**32 - 1]")
         return np.ascontiguousarray(s, dtype=np.uint32)
 
-    def update(self, rates, sequence=None, errors="raise"):
+    _OUTPUTS = (("index", "index", np.uint32, "uint32_t *"),
+                ("precession", "precession", np.float64, "double *"),
+                ("nutation", "nutation", np.float64, "double *"),
+                ("spin", "spin", np.float64, "double *"),
+                ("status", "status", np.int8, "int8_t *"),
+                ("flags", "flags", np.uint8, "uint8_t *"),
+                ("fed", "fedAfter", np.uint64, "uint64_t *"))
+    _RAW_OUTPUTS = (("precession_rev", "precessionRev", np.int32, "int32_t *"),
+                    ("precession_rad", "precessionRad", np.float64, "double *"),
+                    ("spin_rev", "spinRev", np.int32, "int32_t *"),
+                    ("spin_rad", "spinRad", np.float64, "double *"))
+
+    def update(self, rates, sequence=None, errors="raise", raw=False, out=None):
         """Feeds N samples (rates: (N, 3) float32/float64, rad/s, x longitudinal) in one C call
         and returns Attitudes (one row per input sample). sequence: N sample numbers (uint32
         range, wrapping) for gap handling; default: consecutive, continuing the last call.
         errors="raise": a non-OK library status raises ConeattError after that row (the
         sequencer has handled the row as the firmware would); errors="return": statuses only
-        in Attitudes.status."""
+        in Attitudes.status. raw=True also fills precession_rev/_rad and spin_rev/_rad (the
+        library's whole revolutions and wrapped part; None otherwise). out: an Attitudes of
+        at least N rows (from an earlier call, with the same raw) whose arrays are written
+        instead of new ones (the result's arrays are views of them)."""
         self._alive()
         if errors not in ("raise", "return"):
             raise ValueError("errors must be 'raise' or 'return', not %r" % (errors,))
         a = self._rates(rates)
         n = a.shape[0]
         seq = self._sequence(sequence, n)
-        arr = {
-            "index": np.empty(n, np.uint32), "precession": np.empty(n), "nutation": np.empty(n),
-            "spin": np.empty(n), "status": np.empty(n, np.int8), "flags": np.empty(n, np.uint8),
-            "fed": np.empty(n, np.uint32), "precession_rev": np.empty(n, np.int32),
-            "precession_rad": np.empty(n), "spin_rev": np.empty(n, np.int32),
-            "spin_rad": np.empty(n)}
-        out = ffi.new("CpyOutputs *")
-        for key, fname, ctype in (
-                ("index", "index", "uint32_t *"), ("precession", "precession", "double *"),
-                ("nutation", "nutation", "double *"), ("spin", "spin", "double *"),
-                ("status", "status", "int8_t *"), ("flags", "flags", "uint8_t *"),
-                ("fed", "fedAfter", "uint32_t *"),
-                ("precession_rev", "precessionRev", "int32_t *"),
-                ("precession_rad", "precessionRad", "double *"),
-                ("spin_rev", "spinRev", "int32_t *"), ("spin_rad", "spinRad", "double *")):
-            setattr(out, fname, ffi.cast(ctype, ffi.from_buffer(arr[key])))
+        if out is not None and not isinstance(out, Attitudes):
+            raise TypeError("out must be an Attitudes from an earlier update()")
+        cout = ffi.new("CpyOutputs *")
+        arr = {}
+        for key, fname, dtype, ctype in self._OUTPUTS + (self._RAW_OUTPUTS if raw else ()):
+            if out is None:
+                arr[key] = np.empty(n, dtype)
+            else:
+                given = getattr(out, key)
+                if not (isinstance(given, np.ndarray) and given.dtype == dtype and
+                        given.ndim == 1 and given.shape[0] >= n and
+                        given.flags.c_contiguous and given.flags.writeable):
+                    raise ValueError("out.%s must be a writable %s array of at least %d rows%s"
+                                     % (key, np.dtype(dtype).name, n,
+                                        " (out from update(..., raw=True))" if given is None
+                                        else ""))
+                arr[key] = given[:n]
+            setattr(cout, fname, ffi.cast(ctype, ffi.from_buffer(arr[key])))
         cnt = ffi.new("CpyCounters *")
         status = self._fn["CpyRun"](
             self._state, self._seq,
             ffi.cast("float *" if self.precision == "f32" else "double *", ffi.from_buffer(a)),
             ffi.NULL if seq is None else ffi.cast("uint32_t *", ffi.from_buffer(seq)),
-            self._next_implicit & UINT32_MAX, n, 1 if errors == "raise" else 0, out, cnt)
+            self._next_implicit & UINT32_MAX, n, 1 if errors == "raise" else 0, cout, cnt)
         counters = {k: int(getattr(cnt, f)) for k, f in zip(_COUNTER_KEYS, _COUNTER_FIELDS)}
         for k, v in counters.items():
             self._totals[k] += v
         done = counters["rows"]
         self._next_implicit += done
-        # the fed counts are cumulative over the object's life
-        base = self._totals["fed"] - counters["fed"]
-        arr["fed"] = arr["fed"][:done].astype(np.uint64) + base
-        res = Attitudes(**{k: v[:done] for k, v in arr.items()}, counters=counters)
+        if done < n:
+            arr = {k: v[:done] for k, v in arr.items()}
+        for key, _, _, _ in self._RAW_OUTPUTS:
+            arr.setdefault(key, None)
+        res = Attitudes(**arr, counters=counters)
         if status == lib.CONEATT_ERR_NULL_POINTER:
             raise ConeattError(status, "internal: CpyRun refused its arguments")
         if status != lib.CONEATT_OK:

@@ -78,12 +78,12 @@ typedef struct {
 } CpyCounters;
 typedef struct {
     uint32_t maxGapFill; uint32_t resyncAfter; uint32_t haveLast; uint32_t lastSequence;
-    uint32_t accountedAhead; uint32_t backwardRun; double lastRates[3];
+    uint32_t accountedAhead; uint32_t backwardRun; double lastRates[3]; uint64_t accepted;
 } CpySequencer;
 typedef struct {
     uint32_t *index; double *precession; double *nutation; double *spin;
     int32_t *precessionRev; double *precessionRad; int32_t *spinRev; double *spinRad;
-    int8_t *status; uint8_t *flags; uint32_t *fedAfter;
+    int8_t *status; uint8_t *flags; uint64_t *fedAfter;
 } CpyOutputs;
 void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
 """

@@ -85,7 +85,8 @@ def coneatt_for(s):
 
 
 def errors_deg(att, s):
-    """(rows scored, errors (M, 3) deg) as coneatt-sim scores them: at every row where the
+    """att: Attitudes from update(..., raw=True). (rows scored, sample indices, errors (M, 3)
+    deg) as coneatt-sim scores them: at every row where the
     attitude's sample index changes (the initial attitude excluded), estimate minus truth at
     that index, precession and spin as total-angle differences (whole turns apart)."""
     idx = att.index.astype(np.int64)

@@ -53,7 +53,7 @@ uint64_t CpyBareLoop_f32(ConeattState_f32 *st, const float *rates, uint64_t n,
         if (s == CONEATT_OK) {
             accepted += 1u;
         }
-        Record_f32(st, out, i, (int8_t)s, 0u, accepted);
+        Record_f32(st, out, i, (int8_t)s, 0u, accepted, 1u);
     }
     return accepted;
 }

@@ -6,6 +6,10 @@
  * Host code of the Python package (tools/python/coneatt); it uses only the public API of
  * lib/coneatt (coneatt.h). Compiled by cffi (API mode) together with the library sources.
  *
+ * The attitude is read (ConeattGetAttitude) only after a row that may have moved it: the
+ * library moves it when it completes an RK4 step, at its 3rd, 5th, 7th ... accepted sample
+ * (coneatt.h); other rows repeat the previous row's values.
+ *
  * Sequencer (the policy of firmware/app.c ProcessSample, gyro faults aside):
  *   * rows carry sequence numbers (uint32, wrapping); without them row i has number i + offset;
  *   * a gap of 1..maxGapFill missing numbers is filled by linear interpolation (in the working
@@ -56,6 +60,8 @@ typedef struct {
     uint32_t accountedAhead; /* numbers after lastSequence already counted lost */
     uint32_t backwardRun;
     double lastRates[3];     /* the last accepted sample (in the working precision) */
+    uint64_t accepted;       /* samples the library accepted since its initialisation (through
+                              * CpyRun, or counted by the caller): tells when the attitude moves */
 } CpySequencer;
 
 /* Output arrays, each NULL or n long. */
@@ -70,7 +76,8 @@ typedef struct {
     double *spinRad;
     int8_t *status;           /* the library's status for this row's sample, or CPY_STATUS_DROPPED */
     uint8_t *flags;           /* CPY_FLAG_* */
-    uint32_t *fedAfter;       /* samples fed to the library so far, after this row */
+    uint64_t *fedAfter;       /* samples the library accepted since initialisation, after this
+                               * row (CpySequencer.accepted) */
 } CpyOutputs;
 
 void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);

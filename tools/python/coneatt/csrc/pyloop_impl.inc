@@ -3,8 +3,52 @@
  * pyloop.c twice, with CPY_REAL (float or double) and CPY_NAME(name) (appends _f32 or _f64).
  */
 
+/* Copies row i-1's attitude into row i (the attitude did not move). */
+static void CPY_NAME(RepeatRow)(const CpyOutputs *out, uint64_t i)
+{
+    if (out->index != NULL) {
+        out->index[i] = out->index[i - 1u];
+    }
+    if (out->precession != NULL) {
+        out->precession[i] = out->precession[i - 1u];
+    }
+    if (out->nutation != NULL) {
+        out->nutation[i] = out->nutation[i - 1u];
+    }
+    if (out->spin != NULL) {
+        out->spin[i] = out->spin[i - 1u];
+    }
+    if (out->precessionRev != NULL) {
+        out->precessionRev[i] = out->precessionRev[i - 1u];
+    }
+    if (out->precessionRad != NULL) {
+        out->precessionRad[i] = out->precessionRad[i - 1u];
+    }
+    if (out->spinRev != NULL) {
+        out->spinRev[i] = out->spinRev[i - 1u];
+    }
+    if (out->spinRad != NULL) {
+        out->spinRad[i] = out->spinRad[i - 1u];
+    }
+}
+
+/* The attitude moves only when the library completes an RK4 step: when its count of accepted
+ * samples reaches 3, 5, 7, ... (coneatt.h: every second sample after the first). fedBefore and
+ * fed are the counts before and after this row (this call's counters; base = accepted before
+ * the call). Returns 1 if the attitude may have moved, so it must be read again. */
+static uint32_t CPY_NAME(MayHaveMoved)(uint64_t base, uint64_t fedBefore, uint64_t fed)
+{
+    const uint64_t before = base + fedBefore;
+    const uint64_t after = base + fed;
+    if (after == before) {
+        return 0u;
+    }
+    return ((after - before >= 2u) || ((after & 1u) == 1u)) ? 1u : 0u;
+}
+
 static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) *st, const CpyOutputs *out,
-                             uint64_t i, int8_t status, uint8_t flags, uint64_t fed)
+                             uint64_t i, int8_t status, uint8_t flags, uint64_t fed,
+                             uint32_t mustRead)
 {
     CONEATT_NAME_OF(ConeattAttitude) a;
     if (out == NULL) {
@@ -17,7 +61,11 @@ static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) *st, const CpyO
         out->flags[i] = flags;
     }
     if (out->fedAfter != NULL) {
-        out->fedAfter[i] = (uint32_t)fed;
+        out->fedAfter[i] = fed;
+    }
+    if ((mustRead == 0u) && (i > 0u)) {
+        CPY_NAME(RepeatRow)(out, i);
+        return;
     }
     if (CONEATT_NAME_OF(ConeattGetAttitude)(st, &a) != CONEATT_OK) {
         /* cannot happen on a state that accepted its settings; leave NaN so it shows */
@@ -101,12 +149,15 @@ ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *
                                const CpyOutputs *out, CpyCounters *c)
 {
     uint64_t i;
+    uint64_t acceptedBefore;
     if ((st == NULL) || (sq == NULL) || ((rates == NULL) && (n > 0u)) || (c == NULL)) {
         return CONEATT_ERR_NULL_POINTER;
     }
+    acceptedBefore = sq->accepted - c->fed;
     for (i = 0u; i < n; ++i) {
         const CPY_REAL *r = &rates[3u * i];
         const uint32_t seq = (sequence != NULL) ? sequence[i] : (firstImplicit + (uint32_t)i);
+        const uint64_t fedBefore = c->fed;
         uint8_t flags = 0u;
         int8_t rowStatus = CPY_STATUS_DROPPED;
         ConeattStatus fail = CONEATT_OK;
@@ -199,7 +250,9 @@ ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *
                 }
             }
         }
-        CPY_NAME(Record)(st, out, i, rowStatus, flags, c->fed);
+        sq->accepted = acceptedBefore + c->fed;
+        CPY_NAME(Record)(st, out, i, rowStatus, flags, sq->accepted,
+                         CPY_NAME(MayHaveMoved)(acceptedBefore, fedBefore, c->fed));
         if ((fail != CONEATT_OK) && (stopOnError != 0)) {
             return fail;
         }
