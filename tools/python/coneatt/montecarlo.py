@@ -391,6 +391,9 @@ def sorted_rows(spec, done):
 def atomic_write(path, text_or_fn, binary=False):
     d = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=d)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)          # mkstemp makes 0600; a user's file gets the usual mode
     try:
         with os.fdopen(fd, "wb" if binary else "w") as f:
             if callable(text_or_fn):
