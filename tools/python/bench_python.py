@@ -10,9 +10,11 @@
      binding out=  the same writing into the arrays of an earlier result (no allocation)
    overhead = binding / C loop - 1 (the Python layer), and binding / C bare - 1 (everything the
    binding adds to the bare update loop, outputs included).
-2. Campaign throughput: the same campaign (CAMPAIGN_RUNS runs x 2 modes of 20 kHz x 4 s) on a
+2. Campaign throughput: the same campaign (CAMPAIGN_RUNS runs x 2 modes of 20 kHz x 30 s) on a
    LocalCluster of 1 and of 2 single-threaded worker processes, runs/s measured from the first
-   submit to the last result (cluster start-up excluded); ratio and scaling per worker.
+   submit to the last result (cluster start-up excluded); ratio and scaling per worker. Beside
+   it the CPU time the workers and their simulator processes got (psutil, on each worker) over
+   the wall time: the CPUs the machine actually gave the campaign.
 Prints the rows and writes build/bench/python.json. Never fails on a figure: only on a build or
 run error. The machine is shared: the 1-minute load average is printed beside the figures.
 """
@@ -36,7 +38,7 @@ import coneatt.montecarlo as mc  # noqa: E402
 import coneatt.sim as csim  # noqa: E402
 
 REPEAT = 5
-CAMPAIGN_RUNS = 24
+CAMPAIGN_RUNS = 16
 SIM_ARGS = ["--rate-hz", "20000", "--duration-s", "60", "--spin-dps", "36000", "--scale",
             "0.01", "--correction", "paper", "--precision", "f32"]
 
@@ -123,12 +125,19 @@ modes = ["none", "paper"]
 precisions = ["f32"]
 [params]
 rate_hz = 20000
-duration_s = 4
+duration_s = 30
 spin_dps = { dist = "uniform", low = 3600, high = 36000 }
 coning_dps = { dist = "uniform", low = 90, high = 360 }
 alpha_deg = { dist = "uniform", low = 3, high = 8 }
 scale_x = { dist = "normal", mean = 0.0, sd = 1e-3, clip = [-0.01, 0.01] }
 """
+
+
+def _cpu_seconds():
+    """CPU time of this worker process and its finished children (the simulator runs)."""
+    import psutil
+    t = psutil.Process().cpu_times()
+    return t.user + t.system + t.children_user + t.children_system
 
 
 def bench_campaign(sim):
@@ -149,15 +158,18 @@ def bench_campaign(sim):
                                for _ in range(workers)])
                 done = {}
                 j = mc.Journal(os.path.join(work, "j%d" % workers), mc.spec_hash(spec), True)
+                cpu0 = sum(client.run(_cpu_seconds).values())
                 t = time.perf_counter()
                 mc.run_campaign(spec, done, j, client, progress=False)
                 dt = time.perf_counter() - t
+                cpu = sum(client.run(_cpu_seconds).values()) - cpu0
                 j.close()
             finally:
                 client.close()
                 cluster.close()
             tables[workers] = mc.table_csv(spec, mc.sorted_rows(spec, done))
-            res["per_workers"][workers] = {"seconds": dt, "runs_per_s": CAMPAIGN_RUNS / dt}
+            res["per_workers"][workers] = {"seconds": dt, "runs_per_s": CAMPAIGN_RUNS / dt,
+                                           "cpu_seconds": cpu, "cpus_used": cpu / dt}
         assert tables[1] == tables[2]               # the same table whatever the cluster
         r1 = res["per_workers"][1]["runs_per_s"]
         r2 = res["per_workers"][2]["runs_per_s"]
@@ -202,9 +214,12 @@ def main():
               100 * b["overhead_vs_c_loop"], 100 * b["overhead_out_vs_c_loop"],
               100 * b["overhead_vs_c_bare"]))
     w = c["per_workers"]
-    print("== Monte Carlo campaign on a LocalCluster, %d runs x 2 modes (20 kHz x 4 s)" % c["runs"])
-    print("  1 worker  %6.2f runs/s (%.1f s)    2 workers %6.2f runs/s (%.1f s)" % (
-        w[1]["runs_per_s"], w[1]["seconds"], w[2]["runs_per_s"], w[2]["seconds"]))
+    print("== Monte Carlo campaign on a LocalCluster, %d runs x 2 modes (20 kHz x 30 s)"
+          % c["runs"])
+    for k in (1, 2):
+        print("  %d worker%s %6.3f runs/s (%.1f s wall, %.1f CPU-s: %.2f CPUs used)" % (
+            k, " " if k == 1 else "s", w[k]["runs_per_s"], w[k]["seconds"], w[k]["cpu_seconds"],
+            w[k]["cpus_used"]))
     print("  2 workers / 1 worker: %.2fx (goal >= 1.8x), scaling per worker %.0f %%" % (
         c["speedup_2_vs_1"], 100 * c["scaling_per_worker"]))
     print("  load average (1 min) before/between/after: %.2f / %.2f / %.2f on %d CPUs" % (
