@@ -668,7 +668,8 @@ def parse_args(argv):
     p.add_argument("--workers", type=int, metavar="N",
                    help="LocalCluster worker processes (default: the number of cores)")
     p.add_argument("--sim", metavar="PATH", default=None,
-                   help="the simulator (default: %s under the repository)" % DEFAULT_SIM)
+                   help="the simulator (default: %s in the repository of tools/montecarlo, "
+                        "else in the current directory)" % DEFAULT_SIM)
     p.add_argument("--force", action="store_true",
                    help="replace existing outputs; discard a journal of another spec")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -684,7 +685,7 @@ def outputs_of(output):
 
 def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
-    sim = a.sim or os.path.join(os.getcwd(), DEFAULT_SIM)
+    sim = a.sim or os.path.join(os.environ.get("CONEATT_REPO") or os.getcwd(), DEFAULT_SIM)
     if not (os.path.isfile(sim) and os.access(sim, os.X_OK)):
         raise SpecError("no simulator at %s (build it with `make all`, or give --sim)" % sim)
     if a.workers is not None and a.workers < 1:
