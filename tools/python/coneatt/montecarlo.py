@@ -427,8 +427,9 @@ def summary_keys(spec, rows):
         keys = [k for k in spec["summary_keys"] if k in have]
         return keys, missing
     first = ROLL_KEY if ROLL_KEY in have else ROLL_FALLBACK
-    keys = [first] + [k for k in ("max_abs_err_deg_spin", "max_abs_err_deg_precession",
-                                  "max_abs_err_deg_nutation") if k in have and k != first]
+    keys = [first] + [k for k in ("max_attitude_err_deg", "max_abs_err_deg_spin",
+                                  "max_abs_err_deg_precession", "max_abs_err_deg_nutation")
+                      if k in have and k != first]
     return keys, []
 
 
