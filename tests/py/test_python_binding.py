@@ -369,6 +369,10 @@ def test_bit_equal_to_coneatt_sim(tmp_path, precision, case):
                 "final_wrapped_err_deg"):
         for ax in csim.AXES:
             assert got[key][ax] == ref[key][ax], (key, ax, got[key][ax], ref[key][ax])
+    for key in ("max_attitude_err_deg", "max_roll_err_deg", "final_attitude_err_deg",
+                "final_roll_err_deg"):
+        # the simulator's frame-independent errors (host_sim/attitude.h)
+        assert got[key] == ref[key], (key, got[key], ref[key])
     corr, skips = c.roll_correction()
     assert corr * csim.RAD_TO_DEG == ref["roll_correction_deg"]
     assert skips == ref["correction_skips"]

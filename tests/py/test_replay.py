@@ -89,6 +89,10 @@ def test_csv_with_truth_gives_coneatt_sims_errors(tmp_path, stream):
             # the same samples and library; only the error's last rounding differs
             assert got[key][ax] == pytest.approx(ref[key][ax], rel=1e-9, abs=1e-9), (key, ax)
     assert got["max_abs_err_time_s"] == ref["max_abs_err_time_s"]
+    for key in ("max_attitude_err_deg", "max_roll_err_deg", "final_attitude_err_deg",
+                "final_roll_err_deg"):
+        assert got[key] == pytest.approx(ref[key], rel=1e-9, abs=1e-9), key
+    assert got["max_roll_err_deg"] > 1.0
     assert got["roll_correction_deg"] == ref["roll_correction_deg"]
     assert got["gaps"]["lost_samples"] == 0 and got["gaps"]["gaps"] == 0
     assert (tmp_path / "a.png").stat().st_size > 10000

@@ -101,6 +101,11 @@ int32_t CpySimSamples(int32_t argc, char **argv, uint64_t n, double *rates64, fl
                       double *tS, int64_t *precessionTurns, double *precessionFrac,
                       double *nutationRad, int64_t *spinTurns, double *spinFrac, char *err,
                       size_t errLen);
+int32_t CpyAttitudeErrors(uint64_t m, const double *estPrecessionRad, const double *estNutationRad,
+                          const double *estSpinRad, const int64_t *truePrecessionTurns,
+                          const double *truePrecessionFrac, const double *trueNutationRad,
+                          const int64_t *trueSpinTurns, const double *trueSpinFrac,
+                          double *attitudeErrDeg, double *rollErrDeg);
 """
 
 

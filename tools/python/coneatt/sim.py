@@ -4,9 +4,9 @@
 parsed by its own SimParseArgs) and returns every measured sample with the truth at its time;
 `coneatt_for(s)` makes a Coneatt configured exactly as coneatt-sim configures the library;
 `score(att, s)` computes coneatt-sim's error keys (max_abs_err_deg, max_signed_err_deg,
-max_abs_err_time_s, final_err_deg, final_wrapped_err_deg) from the binding's attitudes, with the
-same arithmetic, so a run through the binding can be compared with `coneatt-sim --json` bit for
-bit.
+max_abs_err_time_s, final_err_deg, final_wrapped_err_deg with the same arithmetic in numpy;
+max/final attitude and roll errors by host_sim's own C code) from the binding's attitudes, so a
+run through the binding can be compared with `coneatt-sim --json` bit for bit.
 """
 from dataclasses import dataclass
 
@@ -129,9 +129,51 @@ def summarise(e, times):
     return out
 
 
+def attitude_errors(est_precession_rad, est_nutation_rad, est_spin_rad, precession_turns,
+                    precession_frac, nutation_rad, spin_turns, spin_frac):
+    """coneatt-sim's frame-independent errors (host_sim/attitude.h, computed by its C code) of M
+    attitudes: estimate as wrapped parts (rad), truth as turns + fraction; the roll continued from
+    row 0 (give the initial attitude first). Returns (attitude error deg (M,), roll error deg
+    (M,))."""
+    arrs = [np.ascontiguousarray(a, dtype=d) for a, d in (
+        (est_precession_rad, np.float64), (est_nutation_rad, np.float64),
+        (est_spin_rad, np.float64), (precession_turns, np.int64), (precession_frac, np.float64),
+        (nutation_rad, np.float64), (spin_turns, np.int64), (spin_frac, np.float64))]
+    m = len(arrs[0])
+    if any(a.shape != (m,) for a in arrs):
+        raise ValueError("attitude_errors: every array must have shape (%d,)" % m)
+    ang = np.empty(m)
+    roll = np.empty(m)
+    types = ["double *"] * 3 + ["int64_t *", "double *", "double *", "int64_t *", "double *"]
+    ptrs = [ffi.cast(t, ffi.from_buffer(a)) for t, a in zip(types, arrs)]
+    if lib.CpyAttitudeErrors(m, *ptrs, ffi.cast("double *", ffi.from_buffer(ang)),
+                             ffi.cast("double *", ffi.from_buffer(roll))) != 0:
+        raise ValueError("attitude_errors: refused")
+    return ang, roll
+
+
+def summarise_attitude(ang, roll):
+    """coneatt-sim's max/final attitude and roll error keys from the errors of the updates."""
+    out = {"max_attitude_err_deg": 0.0, "max_roll_err_deg": 0.0,
+           "final_attitude_err_deg": 0.0, "final_roll_err_deg": 0.0}
+    if len(ang):
+        out["max_attitude_err_deg"] = max(0.0, float(np.max(ang)))
+        out["max_roll_err_deg"] = max(0.0, float(np.max(np.abs(roll))))
+        out["final_attitude_err_deg"] = float(ang[-1])
+        out["final_roll_err_deg"] = float(roll[-1])
+    return out
+
+
 def score(att, s):
-    """coneatt-sim's error keys for Attitudes att of Stream s."""
-    _, k, e = errors_deg(att, s)
+    """coneatt-sim's error keys for Attitudes att (from update(..., raw=True)) of Stream s."""
+    rows, k, e = errors_deg(att, s)
     res = summarise(e, s.t[k])
     res["updates"] = int(len(k))
+    # the frame-independent errors: the initial attitude (row 0) first, as coneatt-sim scores it
+    r = np.concatenate(([0], rows))
+    kk = np.concatenate(([int(att.index[0])], k))
+    ang, roll = attitude_errors(att.precession_rad[r], att.nutation[r], att.spin_rad[r],
+                                s.precession_turns[kk], s.precession_frac[kk], s.nutation[kk],
+                                s.spin_turns[kk], s.spin_frac[kk])
+    res.update(summarise_attitude(ang[1:], roll[1:]))
     return res

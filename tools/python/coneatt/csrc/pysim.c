@@ -6,8 +6,20 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <math.h>
+
+#include "attitude.h"
 #include "scenario.h"
 #include "truth.h"
+
+#define CPY_TWO_PI 6.28318530717958647692
+#define CPY_RAD_TO_DEG (180.0 / 3.14159265358979323846)
+
+/* x − 2π·round(x / 2π), as host_sim/run.c wraps */
+static double WrapRad(double x)
+{
+    return x - CPY_TWO_PI * floor(x / CPY_TWO_PI + 0.5);
+}
 
 static int32_t Parse(int32_t argc, char **argv, SimConfig *cfg, char *err, size_t errLen)
 {
@@ -112,6 +124,43 @@ int32_t CpySimSamples(int32_t argc, char **argv, uint64_t n, double *rates64, fl
         if (spinFrac != NULL) {
             spinFrac[k] = truth.spin.frac;
         }
+    }
+    return 0;
+}
+
+int32_t CpyAttitudeErrors(uint64_t m, const double *estPrecessionRad, const double *estNutationRad,
+                          const double *estSpinRad, const int64_t *truePrecessionTurns,
+                          const double *truePrecessionFrac, const double *trueNutationRad,
+                          const int64_t *trueSpinTurns, const double *trueSpinFrac,
+                          double *attitudeErrDeg, double *rollErrDeg)
+{
+    uint64_t k;
+    double rollTotal = 0.0;
+    if ((estPrecessionRad == NULL) || (estNutationRad == NULL) || (estSpinRad == NULL) ||
+        (truePrecessionTurns == NULL) || (truePrecessionFrac == NULL) ||
+        (trueNutationRad == NULL) || (trueSpinTurns == NULL) || (trueSpinFrac == NULL) ||
+        (attitudeErrDeg == NULL) || (rollErrDeg == NULL)) {
+        return -1;
+    }
+    for (k = 0u; k < m; ++k) {
+        TruthState t;
+        SimDcm est;
+        SimDcm tru;
+        double angle = 0.0;
+        double roll = 0.0;
+        (void)memset(&t, 0, sizeof t);
+        t.precession.turns = truePrecessionTurns[k];
+        t.precession.frac = truePrecessionFrac[k];
+        t.nutationRad = trueNutationRad[k];
+        t.spin.turns = trueSpinTurns[k];
+        t.spin.frac = trueSpinFrac[k];
+        SimDcmFromCone(estPrecessionRad[k], estNutationRad[k],
+                       WrapRad(estSpinRad[k] - estPrecessionRad[k]), &est);
+        TruthDcm(&t, &tru);
+        SimAttitudeError(&est, &tru, &angle, &roll);
+        rollTotal += WrapRad(roll - rollTotal);
+        attitudeErrDeg[k] = angle * CPY_RAD_TO_DEG;
+        rollErrDeg[k] = rollTotal * CPY_RAD_TO_DEG;
     }
     return 0;
 }

@@ -29,4 +29,17 @@ int32_t CpySimSamples(int32_t argc, char **argv, uint64_t n, double *rates64, fl
                       double *nutationRad, int64_t *spinTurns, double *spinFrac, char *err,
                       size_t errLen);
 
+/* coneatt-sim's frame-independent errors (host_sim/attitude.h) of m attitudes against the truth
+ * at their sample times: estimate as the library's wrapped parts (precession, spin: angle +
+ * angleLow, rad) and nutation; truth as turns + fraction (precession, spin) and nutation (rad).
+ * The estimate's DCM is built from its wrapped angles and the truth's by TruthDcm, as host_sim/run.c
+ * does; the roll (twist) is continued from row to row starting at 0 for row 0 (pass the initial
+ * attitude first, as coneatt-sim scores it). Writes the attitude error angle (deg, [0, 180]) and
+ * the continued roll error (deg). Returns 0, or -1 for a NULL pointer. */
+int32_t CpyAttitudeErrors(uint64_t m, const double *estPrecessionRad, const double *estNutationRad,
+                          const double *estSpinRad, const int64_t *truePrecessionTurns,
+                          const double *truePrecessionFrac, const double *trueNutationRad,
+                          const int64_t *trueSpinTurns, const double *trueSpinFrac,
+                          double *attitudeErrDeg, double *rollErrDeg);
+
 #endif /* CONEATT_PYSIM_H */
