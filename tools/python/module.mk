@@ -6,7 +6,11 @@
 PY_PKG_DIR      := tools/python
 PY_BUILD_DIR    := $(BUILD)/python
 PY_STAMP        := $(PY_BUILD_DIR)/installed.stamp
-PY_C_SOURCES    := $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) $(SIM_LIB_SRCS)
+# every source of the host library (f32, f64, q31 and whatever joins them) and of host_sim's
+# simulation library, named by their fragments
+PY_C_SOURCES    := $(sort $(patsubst $(HOSTDIR)/obj/%.o,%.c,$(CONEATT_HOST_OBJS))) $(SIM_LIB_SRCS)
+# the library's own extra flags (e.g. -fno-math-errno), on every source of the extension
+PY_C_FLAGS      := $(CONEATT_CFLAGS)
 PY_C_INCLUDES   := lib/coneatt/include host_sim
 PY_PKG_FILES    := $(shell find $(PY_PKG_DIR) -type f \( -name '*.py' -o -name '*.c' -o -name '*.h' \
                      -o -name '*.inc' -o -name '*.toml' \) -not -path '*/__pycache__/*')
@@ -24,6 +28,7 @@ $(PY_STAMP): $(PY_PKG_FILES) $(PY_C_DEPS) $(PY_PKG_DIR)/module.mk
 	@mkdir -p $(PY_BUILD_DIR)/pkg/cdeps && \
 	    cp -r --parents $(sort $(patsubst %/,%,$(dir $(PY_C_SOURCES))) $(PY_C_INCLUDES)) $(PY_BUILD_DIR)/pkg/cdeps/
 	CONEATT_PY_SOURCES="$(PY_C_SOURCES)" CONEATT_PY_INCLUDES="$(PY_C_INCLUDES)" \
+	    CONEATT_PY_CFLAGS="$(PY_C_FLAGS)" \
 	    $(PYTHON) -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps \
 	    --no-index --force-reinstall $(PY_BUILD_DIR)/pkg
 	@$(PYTHON) -c 'import coneatt, sys; sys.stdout.write("coneatt %s from %s\n" % (coneatt.__version__, coneatt.__file__))'

@@ -50,21 +50,28 @@ typedef struct {
     CA_NAME(ConeattAngle) spin;      /* δ3: total roll (with revolutions) */
 } CA_NAME(ConeattAttitude);
 
-/* The state. Caller-allocated; treat the fields as private. */
+/* The state. Caller-allocated; treat the fields as private. Only what an update or a getter reads
+ * lives here: the settings are checked and turned into the derived values below by Initialise
+ * (sampleRateHz → the step constants, the nutations → their sine/cotangent, the initial attitude
+ * → the angles) and not kept. Every real is checked for NaN/Inf on every call. */
 typedef struct {
     uint32_t guard;                                 /* set by Initialise; detects misuse */
-    CA_NAME(ConeattSettings) settings;
+    uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
+    uint32_t sampleIndex;                           /* index of the attitude (sample k) */
+    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
+    ConeattCorrection correction;                   /* settings.correction */
     CA_REAL stepSixthHi, stepSixthLo;          /* h/6 = 1/(3 fs) as an unevaluated sum (s) */
     CA_REAL sampleIntervalS;                   /* 1/fs (s) */
-    CA_REAL cotReferenceNutation;              /* 1/tan of referenceNutationRad (eq. 22) */
-    CA_REAL sinNutationLimit;                  /* sin of nutationLimitRad */
+    CA_REAL cotReferenceNutation;              /* 1/tan of settings.referenceNutationRad (eq. 22) */
+    CA_REAL sinNutationLimit;                  /* sin of settings.nutationLimitRad */
+    CA_REAL minRadialRateSq;                   /* settings.minRadialRateRadps² ((rad/s)²; capped
+                                                     * at 1e30, far above any accepted rate²) */
+    CA_REAL maxRateRadps;                      /* settings.maxRateRadps (rad/s) */
     CA_NAME(ConeattAngle) precession;          /* δ1 */
     CA_REAL nutation;                          /* δ2 (rad) */
     CA_NAME(ConeattAngle) spin;                /* δ3 */
+    CA_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
     CA_NAME(ConeattVector3) sampleK;           /* sample k: start of the current RK4 step */
     CA_NAME(ConeattVector3) sampleMid;         /* sample k+1 */
-    uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
-    uint32_t sampleIndex;                           /* index of the attitude (sample k) */
-    CA_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
-    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
 } CA_NAME(ConeattState);
+

@@ -9,6 +9,7 @@ python` copies the package to build/python/pkg and the folders of the C sources 
 make fragments, so the list follows the tree):
     CONEATT_PY_SOURCES   library + host_sim C sources, space separated, relative to cdeps/
     CONEATT_PY_INCLUDES  include directories, space separated, relative to cdeps/
+    CONEATT_PY_CFLAGS    the library's own extra compile flags (lib/coneatt's CONEATT_CFLAGS)
 The -std=gnu99 instead of the project's c99 is for cffi's generated wrapper; it changes no
 floating-point semantics (the bit-equality test with coneatt-sim checks it).
 """
@@ -137,7 +138,8 @@ def make_builder():
         include_dirs=includes + ["coneatt/csrc"],
         define_macros=[("CONEATT_ENABLE_F64", None)],
         # the project's floating-point flags: no contraction, so no fused multiply-adds
-        extra_compile_args=["-std=gnu99", "-O2", "-ffp-contract=off"],
+        extra_compile_args=["-std=gnu99", "-O2", "-ffp-contract=off"] +
+        os.environ.get("CONEATT_PY_CFLAGS", "").split(),
         libraries=["m"])
     return ffi
 
