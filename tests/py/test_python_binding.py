@@ -63,6 +63,24 @@ def test_settings_default_are_the_librarys(precision):
     assert {k: s[k] for k in d} == d
 
 
+def test_q31_twin_settings_and_update_one():
+    c = coneatt.Coneatt("q31", sample_rate_hz=1000.0, initial_nutation=5.0 * DEG)
+    assert c.settings["sample_rate_hz"] == 1000.0
+    r = spin_rates(21)
+    att = c.update(r)
+    d = coneatt.Coneatt("q31", sample_rate_hz=1000.0, initial_nutation=5.0 * DEG)
+    for row in r:
+        d.update_one(*row)
+    assert d.attitude()["spin"] == c.attitude()["spin"] == pytest.approx(att.spin[-1], abs=1e-12)
+    assert isinstance(d.attitude()["spin_raw"][1], int)          # binary angle
+    with pytest.raises(coneatt.ConeattError) as e:
+        d.update_one(float("nan"), 0.0, 0.0)
+    assert e.value.name == "CONEATT_ERR_NON_FINITE_INPUT"
+    with pytest.raises(coneatt.ConeattError) as e:
+        coneatt.Coneatt("q31", sample_rate_hz=0.0)
+    assert e.value.name == "CONEATT_ERR_INVALID_SETTINGS"
+
+
 def test_reference_nutation_follows_initial_unless_given():
     assert make(initial_nutation=0.1).settings["reference_nutation_rad"] == \
         pytest.approx(0.1, rel=1e-7)
@@ -71,7 +89,7 @@ def test_reference_nutation_follows_initial_unless_given():
     assert c.settings["correction"] == "none"
 
 
-@pytest.mark.parametrize("precision", ["f32", "f64"])
+@pytest.mark.parametrize("precision", ["f32", "f64", "q31"])
 def test_update_rows_attitude_and_roll_correction(precision):
     n = 101
     with make(precision) as c:
@@ -93,9 +111,14 @@ def test_update_rows_attitude_and_roll_correction(precision):
         assert a["precession"] == pytest.approx(att.precession[-1], abs=1e-12)
         assert a["nutation"] == att.nutation[-1]
         rev, ang, low = a["spin_raw"]
-        assert rev == att.spin_rev[-1] and ang + low == att.spin_rad[-1]
+        assert rev == att.spin_rev[-1]
+        if precision != "q31":                      # q31: binary angle + 2^-48-turn low part
+            assert ang + low == att.spin_rad[-1]
+        else:
+            assert (ang + low / 65536.0) / 2**32 * 2 * math.pi == \
+                pytest.approx(att.spin_rad[-1], abs=1e-12)
         # the static cone's truth at 0.1 s: spin 2.5 rad, precession 0.3 rad, nutation 5 deg
-        tol = 2e-6 if precision == "f32" else 1e-9
+        tol = {"f32": 2e-6, "f64": 1e-9, "q31": 1e-6}[precision]
         assert att.spin[-1] == pytest.approx(2.5, abs=tol)
         assert att.precession[-1] == pytest.approx(0.3, abs=tol)
         assert att.nutation[-1] == pytest.approx(5.0 * DEG, abs=tol)
@@ -200,7 +223,7 @@ def test_wrong_dtype(bad):
         make().update(bad)
 
 
-@pytest.mark.parametrize("precision", ["f32", "f64"])
+@pytest.mark.parametrize("precision", ["f32", "f64", "q31"])
 @pytest.mark.parametrize("value,name", [(float("nan"), "CONEATT_ERR_NON_FINITE_INPUT"),
                                         (float("inf"), "CONEATT_ERR_NON_FINITE_INPUT"),
                                         (5000.0, "CONEATT_ERR_INPUT_RANGE")])
@@ -252,6 +275,8 @@ def test_invalid_settings(kw):
 def test_bad_arguments():
     with pytest.raises(ValueError, match="precision"):
         coneatt.Coneatt("f16")
+    with pytest.raises(ValueError, match="precision"):
+        coneatt.body_rates_from_cone([0, 0.1, 0], [1, 0, 1], precision="q31")
     with pytest.raises(TypeError, match="unknown setting"):
         coneatt.Coneatt("f32", sample_rate=100.0)
     with pytest.raises(ValueError, match="correction"):
@@ -349,7 +374,7 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize("precision", ["f32", "f64"])
+@pytest.mark.parametrize("precision", ["f32", "f64", "q31"])
 @pytest.mark.parametrize("case", range(len(CASES)))
 def test_bit_equal_to_coneatt_sim(tmp_path, precision, case):
     sim = require_binary(HOST_BUILD / "coneatt-sim")

@@ -32,7 +32,8 @@ __all__ = ["Coneatt", "Attitudes", "ConeattError", "ClosedError", "status_name",
 ffi = _coneatt.ffi
 lib = _coneatt.lib
 
-PRECISIONS = ("f32", "f64")
+PRECISIONS = ("f32", "f64", "q31")
+FLOAT_PRECISIONS = ("f32", "f64")
 
 
 def _enum_names(ctype, prefix):
@@ -55,6 +56,10 @@ STATUS_DROPPED = lib.CPY_STATUS_DROPPED
 FIRMWARE_MAX_GAP_FILL = 256     # firmware/app.c appSettingsDefault.maxGapFillSamples
 FIRMWARE_RESYNC_AFTER = 16      # appSettingsDefault.resyncAfterOutOfOrder
 UINT32_MAX = 0xFFFFFFFF
+
+
+def _num(v):
+    return float(v) if isinstance(v, float) else int(v)
 
 
 def status_name(code):
@@ -95,6 +100,13 @@ def _precision(p):
     return p
 
 
+def _float_precision(p):
+    if p not in FLOAT_PRECISIONS:
+        raise ValueError("precision must be one of %s here, not %r" % (
+            ", ".join(FLOAT_PRECISIONS), p))
+    return p
+
+
 def _check(status, what):
     if status != lib.CONEATT_OK:
         raise ConeattError(status, what)
@@ -116,7 +128,8 @@ _INITIAL_FIELDS = {"initial_precession": "precession", "initial_nutation": "nuta
 def settings_default(precision="f32"):
     """The library's default settings (coneattSettingsDefault_fXX) as a dict of the keyword
     names Coneatt takes (angles in rad, rates in rad/s, Hz)."""
-    d = getattr(lib, "coneattSettingsDefault_" + _precision(precision))
+    p = _precision(precision)
+    d = getattr(lib, "coneattSettingsDefault_" + ("f64" if p == "q31" else p))
     out = {k: (float(getattr(d, f)) if k != "correction" else
                _enum_names("ConeattCorrection", "CONEATT_CORRECTION_")[int(d.correction)])
            for k, f in _SETTINGS_FIELDS.items()}
@@ -158,19 +171,24 @@ _COUNTER_KEYS = ("rows", "fed", "filled", "lost", "rejected", "duplicates", "out
 class Coneatt:
     """One library state (caller-allocated in C, owned by this object).
 
-    Coneatt(precision="f32"|"f64", *, sample_rate_hz, initial_precession, initial_nutation,
+    Coneatt(precision="f32"|"f64"|"q31", *, sample_rate_hz, initial_precession, initial_nutation,
             initial_spin, correction ("none"|"paper"...), reference_nutation_rad,
             nutation_limit_rad, min_radial_rate_radps, max_rate_radps, max_gap_fill=256,
             resync_after=16)
 
     Unset settings take the library defaults (settings_default); reference_nutation_rad
     defaults to initial_nutation when that is given (the README's advice). Invalid settings
-    raise ConeattError(CONEATT_ERR_INVALID_SETTINGS)."""
+    raise ConeattError(CONEATT_ERR_INVALID_SETTINGS). "q31" is the fixed-point twin: settings in
+    SI as for the others (converted by ConeattQ31SettingsFromF64), rates in rad/s (rounded to
+    Q20 by ConeattQ31RateFromRadps in the C loop), results in rad."""
 
     def __init__(self, precision="f32", **settings):
         self.precision = _precision(precision)
         self._sfx = "_" + self.precision
         self._real = np.float32 if self.precision == "f32" else np.float64
+        # q31: the settings are given in SI (the f64 struct) and converted by the library's own
+        # ConeattQ31SettingsFromF64, as coneatt-sim does; rates in rad/s become Q20 in the C loop
+        self._si = "_f64" if self.precision == "q31" else self._sfx
         self._closed = False
         max_gap_fill = settings.pop("max_gap_fill", FIRMWARE_MAX_GAP_FILL)
         resync_after = settings.pop("resync_after", FIRMWARE_RESYNC_AFTER)
@@ -186,8 +204,8 @@ class Coneatt:
                 ", ".join(sorted(set(_SETTINGS_FIELDS) | set(_INITIAL_FIELDS)))))
         if "initial_nutation" in settings and "reference_nutation_rad" not in settings:
             settings["reference_nutation_rad"] = settings["initial_nutation"]
-        cs = ffi.new("ConeattSettings%s *" % self._sfx)
-        cs[0] = getattr(lib, "coneattSettingsDefault" + self._sfx)
+        cs = ffi.new("ConeattSettings%s *" % self._si)
+        cs[0] = getattr(lib, "coneattSettingsDefault" + self._si)
         for k, v in settings.items():
             if k == "correction":
                 if isinstance(v, str):
@@ -206,6 +224,11 @@ class Coneatt:
             else:
                 setattr(cs, _SETTINGS_FIELDS[k], float(v))
         self._settings = cs
+        self._lib_settings = cs
+        if self.precision == "q31":
+            self._lib_settings = ffi.new("ConeattSettings_q31 *")
+            _check(lib.ConeattQ31SettingsFromF64(cs, self._lib_settings),
+                   "settings not representable in the q31 formats")
         self._state = ffi.new("ConeattState%s *" % self._sfx)
         self._seq = ffi.new("CpySequencer *")
         self._max_gap_fill = int(max_gap_fill)
@@ -220,7 +243,7 @@ class Coneatt:
         """Back to the initial attitude with the same settings; the sequencer and the counters
         start again."""
         self._alive()
-        _check(self._fn["ConeattInitialise"](self._state, self._settings), "settings refused")
+        _check(self._fn["ConeattInitialise"](self._state, self._lib_settings), "settings refused")
         lib.CpySequencerInit(self._seq, self._max_gap_fill, self._resync_after)
         self._next_implicit = 0
         self._totals = dict.fromkeys(_COUNTER_KEYS, 0)
@@ -270,15 +293,20 @@ class Coneatt:
         self._alive()
         a = ffi.new("ConeattAttitude%s *" % self._sfx)
         _check(self._fn["ConeattGetAttitude"](self._state, a), "ConeattGetAttitude")
-        dbl = getattr(lib, "ConeattAngleToDouble" + self._sfx)
+        if self.precision == "q31":
+            dbl = lib.ConeattQ31AngleTotalRad
+            nutation = float(lib.ConeattQ31AngleToRad(a.nutation))
+        else:
+            dbl = getattr(lib, "ConeattAngleToDouble" + self._sfx)
+            nutation = float(a.nutation)
         return {"sample_index": int(a.sampleIndex),
                 "precession": float(dbl(ffi.addressof(a, "precession"))),
-                "nutation": float(a.nutation),
+                "nutation": nutation,
                 "spin": float(dbl(ffi.addressof(a, "spin"))),
-                "precession_raw": (int(a.precession.revolutions), float(a.precession.angle),
-                                   float(a.precession.angleLow)),
-                "spin_raw": (int(a.spin.revolutions), float(a.spin.angle),
-                             float(a.spin.angleLow))}
+                "precession_raw": (int(a.precession.revolutions), _num(a.precession.angle),
+                                   _num(a.precession.angleLow)),
+                "spin_raw": (int(a.spin.revolutions), _num(a.spin.angle),
+                             _num(a.spin.angleLow))}
 
     def roll_correction(self):
         """(total roll correction Σ Δε applied so far in rad (eq. 25), skipped correction
@@ -288,13 +316,20 @@ class Coneatt:
         skips = ffi.new("uint32_t *")
         _check(self._fn["ConeattGetRollCorrection"](self._state, c, skips),
                "ConeattGetRollCorrection")
-        return float(getattr(lib, "ConeattAngleToDouble" + self._sfx)(c)), int(skips[0])
+        dbl = lib.ConeattQ31AngleTotalRad if self.precision == "q31" else \
+            getattr(lib, "ConeattAngleToDouble" + self._sfx)
+        return float(dbl(c)), int(skips[0])
 
     def update_one(self, wx, wy, wz):
         """Feeds one sample straight to ConeattUpdate (no sequencer); raises ConeattError on a
         non-OK status. For single samples; use update() for arrays."""
         self._alive()
-        v = ffi.new("ConeattVector3%s *" % self._sfx, (float(wx), float(wy), float(wz)))
+        w = (float(wx), float(wy), float(wz))
+        if self.precision == "q31":
+            if not all(np.isfinite(w)):
+                raise ConeattError(lib.CONEATT_ERR_NON_FINITE_INPUT, "ConeattUpdate_q31")
+            w = tuple(int(lib.ConeattQ31RateFromRadps(x)) for x in w)
+        v = ffi.new("ConeattVector3%s *" % self._sfx, w)
         _check(self._fn["ConeattUpdate"](self._state, v), "ConeattUpdate")
         self._seq.accepted += 1        # the C loop reads the attitude by this count
 
@@ -406,7 +441,7 @@ def _vec(x, n, what):
 def body_rates_from_cone(angles, cone_rates, precision="f64"):
     """Eq. (3): body rates (wx, wy, wz) in rad/s from the cone attitude (δ1, δ2, δ3) in rad and
     its rates (rad/s), through ConeattBodyRatesFromCone_fXX. Returns a numpy array (3,)."""
-    sfx = "_" + _precision(precision)
+    sfx = "_" + _float_precision(precision)
     ang = ffi.new("ConeattCone%s *" % sfx, _vec(angles, 3, "angles"))
     rat = ffi.new("ConeattCone%s *" % sfx, _vec(cone_rates, 3, "cone_rates"))
     out = ffi.new("ConeattVector3%s *" % sfx)
@@ -420,7 +455,7 @@ def cone_rates_from_body(angles, body_rates, sin_nutation_limit=None, precision=
     body rates (rad/s), through ConeattConeRatesFromBody_fXX. sin_nutation_limit: default sin of
     the library's default nutation limit; raises ConeattError(CONEATT_ERR_SINGULAR_NUTATION)
     when |sin δ2| is below it."""
-    sfx = "_" + _precision(precision)
+    sfx = "_" + _float_precision(precision)
     if sin_nutation_limit is None:
         sin_nutation_limit = float(np.sin(settings_default(precision)["nutation_limit_rad"]))
     lim = _vec([sin_nutation_limit], 1, "sin_nutation_limit")[0]

@@ -89,6 +89,31 @@ typedef struct {
 void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
 """
 
+CDEF_Q31 = """
+typedef struct { int32_t x; int32_t y; int32_t z; } ConeattVector3_q31;
+typedef struct { ...; } ConeattSettings_q31;
+typedef struct { int32_t revolutions; uint32_t angle; uint16_t angleLow; } ConeattAngle_q31;
+typedef struct {
+    uint32_t sampleIndex;
+    ConeattAngle_q31 precession;
+    uint32_t nutation;
+    ConeattAngle_q31 spin;
+} ConeattAttitude_q31;
+typedef struct { ...; } ConeattState_q31;
+ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettings_q31 *settings);
+ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates);
+ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttitude_q31 *attitude);
+ConeattStatus ConeattGetRollCorrection_q31(const ConeattState_q31 *state,
+                                           ConeattAngle_q31 *correction, uint32_t *skippedSteps);
+int32_t ConeattQ31RateFromRadps(double radps);
+double ConeattQ31AngleToRad(uint32_t angle);
+double ConeattQ31AngleTotalRad(const ConeattAngle_q31 *angle);
+ConeattStatus ConeattQ31SettingsFromF64(const ConeattSettings_f64 *in, ConeattSettings_q31 *out);
+ConeattStatus CpyRun_q31(ConeattState_q31 *st, CpySequencer *sq, const double *rates,
+                         const uint32_t *sequence, uint32_t firstImplicit, uint64_t n,
+                         int32_t stopOnError, const CpyOutputs *out, CpyCounters *counters);
+"""
+
 CDEF_AFTER = """
 uint64_t CpyBareLoop_f32(ConeattState_f32 *st, const float *rates, uint64_t n,
                          const CpyOutputs *out);
@@ -130,7 +155,7 @@ def make_builder():
             raise SystemExit("coneatt/_build.py: %s missing: build with `make python`" % path)
     ffi = FFI()
     # enums and the loop's structs, then both twins (types, library API, loop), then the rest
-    ffi.cdef(CDEF + _twin("float", "f32") + _twin("double", "f64") + CDEF_AFTER)
+    ffi.cdef(CDEF + _twin("float", "f32") + _twin("double", "f64") + CDEF_Q31 + CDEF_AFTER)
     ffi.set_source(
         "coneatt._coneatt",
         '#include "coneatt.h"\n#include "pyloop.h"\n#include "pysim.h"\n',

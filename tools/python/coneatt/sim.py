@@ -40,7 +40,8 @@ class Stream:
     spin_frac: np.ndarray
 
     def rates(self):
-        """The samples the chosen precision's library sees."""
+        """The samples the chosen precision's library sees (q31: the double ones, rounded to Q20
+        in the C loop as coneatt-sim rounds them)."""
         return self.rates32 if self.precision == "f32" else self.rates64
 
 
@@ -72,7 +73,7 @@ def stream(args):
                          err, 256) != 0:
         raise SimArgsError(ffi.string(err).decode())
     return Stream(rate_hz=float(info.rateHz), correction=int(info.correction),
-                  precision="f32" if info.precision == 0 else "f64",
+                  precision={0: "f32", 1: "f64", 2: "q31"}[int(info.precision)],
                   initial=tuple(float(v) for v in info.initial),
                   reference_nutation=float(info.referenceNutation), **a)
 

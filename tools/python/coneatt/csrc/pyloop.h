@@ -95,6 +95,12 @@ ConeattStatus CpyRun_f64(ConeattState_f64 *st, CpySequencer *sq, const double *r
                          const uint32_t *sequence, uint32_t firstImplicit, uint64_t n,
                          int32_t stopOnError, const CpyOutputs *out, CpyCounters *counters);
 
+/* The fixed-point twin: rates as double rad/s, converted to Q20 (ConeattQ31RateFromRadps) at the
+ * library's boundary; fills interpolated in double; the attitude written in rad (SI helpers). */
+ConeattStatus CpyRun_q31(ConeattState_q31 *st, CpySequencer *sq, const double *rates,
+                         const uint32_t *sequence, uint32_t firstImplicit, uint64_t n,
+                         int32_t stopOnError, const CpyOutputs *out, CpyCounters *counters);
+
 /* The bare C loop the binding is measured against (make bench): ConeattUpdate on every sample,
  * the attitude read after each one into the same outputs as CpyRun (index, totals, status).
  * Returns the number of samples the library accepted. */

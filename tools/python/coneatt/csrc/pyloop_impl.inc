@@ -1,6 +1,9 @@
 /*
  * pyloop_impl.inc — one precision twin of the binding's loop (see pyloop.h). Included by
- * pyloop.c twice, with CPY_REAL (float or double) and CPY_NAME(name) (appends _f32 or _f64).
+ * pyloop.c once per twin, with CPY_REAL (the type of the input rates: float or double),
+ * CPY_NAME(name) (appends _f32, _f64 or _q31) and CONEATT_NAME_OF(name) (the library twin's
+ * names). With CPY_OWN_FEED defined the includer supplies Record and Feed (the q31 twin, whose
+ * rates and angles are integers, converts at that boundary).
  */
 
 /* Copies row i-1's attitude into row i (the attitude did not move). */
@@ -46,6 +49,7 @@ static uint32_t CPY_NAME(MayHaveMoved)(uint64_t base, uint64_t fedBefore, uint64
     return ((after - before >= 2u) || ((after & 1u) == 1u)) ? 1u : 0u;
 }
 
+#if !defined(CPY_OWN_FEED) /* the q31 twin brings its own Record and Feed (pyloop.c) */
 static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) *st, const CpyOutputs *out,
                              uint64_t i, int8_t status, uint8_t flags, uint64_t fed,
                              uint32_t mustRead)
@@ -120,6 +124,8 @@ static ConeattStatus CPY_NAME(Feed)(CONEATT_NAME_OF(ConeattState) *st, const CPY
     }
     return s;
 }
+
+#endif
 
 static void CPY_NAME(Accept)(CpySequencer *sq, uint32_t sequence, const CPY_REAL r[3])
 {
