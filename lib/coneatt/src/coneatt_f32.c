@@ -3,6 +3,7 @@
 #include <stddef.h> /* NULL */
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 
 #define CA_TWIN 32
 #include "coneatt_twin.h"
@@ -16,3 +17,5 @@
 #endif
 
 #include "coneatt_impl.inc"
+
+#include "coneatt_prefilter.inc"
