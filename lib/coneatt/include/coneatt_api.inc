@@ -4,6 +4,9 @@
  * functions are declared in coneatt.h, written out per twin. No include guard on purpose.
  */
 
+/* The measurement pre-processing's types (its functions: coneatt_prefilter.h). */
+#include "coneatt_prefilter_types.inc"
+
 /* A body-frame vector, e.g. gyro rates (rad/s). x = longitudinal axis, y and z radial. */
 typedef struct {
     CA_REAL x;
