@@ -21,6 +21,13 @@ $(CONEATT_M4F_LIB): $(CONEATT_M4F_OBJS)
 
 HOST_BINS += $(CONEATT_HOST_LIB)
 
+# The library calls no libm function whose errno it reads: without errno, sqrt is one instruction
+# (vsqrt.f32) with no error branch. Every build of the library objects uses CONEATT_CFLAGS.
+CONEATT_CFLAGS     := -fno-math-errno
+$(CONEATT_HOST_OBJS): HOST_ALL_CFLAGS += $(CONEATT_CFLAGS)
+$(CONEATT_M4F_OBJS): M4F_ALL_CFLAGS += $(CONEATT_CFLAGS)
+$(CONEATT_HOST_OBJS) $(CONEATT_M4F_OBJS): lib/coneatt/module.mk
+
 # Unity tests of the library (sources in tests/unit; the bodies of the bad-input and branch-coverage
 # tests are written once for both twins in tests/reliability/coneatt_*_twin.inc)
 UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust
@@ -29,6 +36,14 @@ test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_CPPFLAGS := -Itests/reliability
 test_coneatt_robust_CPPFLAGS   := -Itests/reliability
+
+# Unity test of the own float32 math primitives (coneatt_math.inc, compiled into the test itself)
+UNIT_TESTS += test_coneatt_math
+test_coneatt_math_CPPFLAGS := -Ilib/coneatt/src
+
+.PHONY: math-exhaustive
+math-exhaustive: $(TESTBINDIR)/test_coneatt_math  ## the own math primitives' errors over every float (about a minute)
+	CONEATT_MATH_EXHAUSTIVE=1 $(TESTBINDIR)/test_coneatt_math
 
 # ---- the fixed-point twin _q31 (integer only) ---------------------------------------------------
 # coneatt_q31.c is the twin (host and every Cortex-M build); coneatt_q31_si.c, the SI conversions,
@@ -39,4 +54,6 @@ CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $
 CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
 $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 
+UNIT_TESTS += test_coneatt_prefilter
+test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk

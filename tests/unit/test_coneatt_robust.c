@@ -28,10 +28,22 @@ void tearDown(void) {}
 #define CA_TWIN 32
 #include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
 #undef CA_TWIN
 #define CA_TWIN 64
 #include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
+
+/* issue 11, item 12 (tests/unit/coneatt_edges_twin.inc) */
+void test_NutationOutsideZeroPi_Refused_f32(void) { EdgeNutationOutsideZeroPi_f32(); }
+void test_NutationOutsideZeroPi_Refused_f64(void) { EdgeNutationOutsideZeroPi_f64(); }
+void test_SampleIndex_RefusesToWrap_f32(void) { EdgeSampleIndexDoesNotWrap_f32(); }
+void test_SampleIndex_RefusesToWrap_f64(void) { EdgeSampleIndexDoesNotWrap_f64(); }
+void test_CorrectionSkips_Saturate_f32(void) { EdgeCorrectionSkipsSaturate_f32(); }
+void test_CorrectionSkips_Saturate_f64(void) { EdgeCorrectionSkipsSaturate_f64(); }
+void test_PureFunctions_RefuseNonFinite_f32(void) { EdgePureFunctionsRefuseNonFinite_f32(); }
+void test_PureFunctions_RefuseNonFinite_f64(void) { EdgePureFunctionsRefuseNonFinite_f64(); }
 
 void test_NullPointers_f32(void) { NullPointers_f32(); }
 void test_NullPointers_f64(void) { NullPointers_f64(); }
@@ -61,6 +73,8 @@ void test_StatusNames_EveryValue(void)
     TEST_ASSERT_EQUAL_STRING("non_finite_input", ConeattStatusName(CONEATT_ERR_NON_FINITE_INPUT));
     TEST_ASSERT_EQUAL_STRING("singular_nutation", ConeattStatusName(CONEATT_ERR_SINGULAR_NUTATION));
     TEST_ASSERT_EQUAL_STRING("input_range", ConeattStatusName(CONEATT_ERR_INPUT_RANGE));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)7));
+    TEST_ASSERT_EQUAL_STRING("too_few_samples", ConeattStatusName(CONEATT_ERR_TOO_FEW_SAMPLES));
+    TEST_ASSERT_EQUAL_STRING("not_at_rest", ConeattStatusName(CONEATT_ERR_NOT_AT_REST));
+    TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)9));
     TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)-1));
 }

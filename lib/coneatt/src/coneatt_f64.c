@@ -4,6 +4,7 @@
 #include <stddef.h> /* NULL */
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 
 #if !defined(CONEATT_ENABLE_F64)
 #error "coneatt_f64.c needs CONEATT_ENABLE_F64 (host builds only)"
@@ -11,5 +12,13 @@
 
 #define CA_TWIN 64
 #include "coneatt_twin.h"
+#define CA_OWN_MATH 0 /* the reference twin: the C library's sin, cos, atan2 */
+#if defined(FP_FAST_FMA)
+#define CA_FAST_FMA 1
+#else
+#define CA_FAST_FMA 0
+#endif
 
 #include "coneatt_impl.inc"
+
+#include "coneatt_prefilter.inc"
