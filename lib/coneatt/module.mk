@@ -57,3 +57,8 @@ $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 UNIT_TESTS += test_coneatt_prefilter
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk
+
+# Unity test of the edges of the settings' ranges (written for mutants tools/mutate found
+# surviving; docs/MUTATION.md)
+UNIT_TESTS += test_coneatt_limits
+test_coneatt_limits_OBJS := $(CONEATT_HOST_OBJS)
