@@ -147,7 +147,7 @@ static void CA_NAME(CorruptedFields)(void)
         TEST_ASSERT_TRUE(CA_NAME(AttitudeFinite)(&good));
         for (b = 0u; b < 3u; ++b) {
             CA_NAME(ConeattState) s;
-            CA_REAL *fields[20];
+            CA_REAL *fields[24];
             size_t n = 0u;
             size_t f;
             (void)memcpy(&s, &good, sizeof(s));
@@ -171,6 +171,7 @@ static void CA_NAME(CorruptedFields)(void)
             fields[n++] = &s.sampleMid.x;
             fields[n++] = &s.sampleMid.y;
             fields[n++] = &s.sampleMid.z;
+            fields[n++] = &s.radialPhaseK;
             for (f = 0u; f < n; ++f) {
                 const CA_REAL keep = *fields[f];
                 *fields[f] = bad[b];

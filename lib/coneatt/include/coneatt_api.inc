@@ -60,6 +60,7 @@ typedef struct {
     uint32_t sampleIndex;                           /* index of the attitude (sample k) */
     uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
     ConeattCorrection correction;                   /* settings.correction */
+    uint32_t radialPhaseKSet;                       /* 1: radialPhaseK belongs to sampleK */
     CA_REAL stepSixthHi, stepSixthLo;          /* h/6 = 1/(3 fs) as an unevaluated sum (s) */
     CA_REAL sampleIntervalS;                   /* 1/fs (s) */
     CA_REAL cotReferenceNutation;              /* 1/tan of settings.referenceNutationRad (eq. 22) */
@@ -73,5 +74,6 @@ typedef struct {
     CA_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
     CA_NAME(ConeattVector3) sampleK;           /* sample k: start of the current RK4 step */
     CA_NAME(ConeattVector3) sampleMid;         /* sample k+1 */
+    CA_REAL radialPhaseK;                      /* eq. (15) at sample k, from the previous step */
 } CA_NAME(ConeattState);
 

@@ -87,6 +87,12 @@ static bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_RE
     CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
     lo = angle->angleLow + e + incLo;
     CA_NAME(TwoSum)(s, lo, &s, &lo);
+    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
+        /* no wrap (the usual case): NearestTurns would find 0 turns */
+        angle->angle = s;
+        angle->angleLow = lo;
+        return true;
+    }
     for (pass = 0u; pass < 2u; ++pass) {
         int32_t turns;
         if (!CA_NAME(NearestTurns)(s, &turns)) {
@@ -199,19 +205,20 @@ static CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
 }
 
 /* Eqs. (20)–(22): the integrand of Sum 2, δ3' − δ1' = ωx − δ1'cos δ2, with
- * δ1'cos δ2 = ±sqrt(ωy² + ωz²)/tan δ2 and the sign of ωx (eq. 20), δ2 the reference nutation. */
-static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(const CA_NAME(ConeattVector3) *w,
+ * δ1'cos δ2 = ±sqrt(ωy² + ωz²)/tan δ2 and the sign of ωx (eq. 20), δ2 the reference nutation;
+ * radialSq = ωy² + ωz². */
+static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(CA_REAL radialSq, CA_REAL wx,
                                                 CA_REAL cotReferenceNutation) {
-    const CA_REAL radial = CA_SQRT(w->y * w->y + w->z * w->z);
-    const CA_REAL precessionCosNutation = radial * cotReferenceNutation;
-    return w->x >= CA_C(0.0) ? -precessionCosNutation : precessionCosNutation;
+    const CA_REAL precessionCosNutation = CA_SQRT(radialSq) * cotReferenceNutation;
+    return wx >= CA_C(0.0) ? -precessionCosNutation : precessionCosNutation;
 }
 
 /* Eq. (16): increment of the radial phase from phase a to phase b (eq. 15 values), as hi + lo.
  * The raw difference is exact (TwoSum), so summed increments telescope and never accumulate
  * round-off; the 2π ambiguity is resolved with the increment predicted from the gyro integral of
- * eq. (22), predicted = −(Sum 2 integrand)·Δt, so the unwrap holds even past π per sample.
- * False when the predicted increment is beyond the turn arithmetic (NearestTurns): no unwrap. */
+ * eq. (22), predicted = −(Sum 2 integrand) integrated over the interval, so the unwrap holds even
+ * past π per sample. False when the predicted increment is beyond the turn arithmetic
+ * (NearestTurns): no unwrap. */
 static bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
                                           CA_REAL *hi, CA_REAL *lo) {
     CA_REAL d;
@@ -232,7 +239,9 @@ static bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REA
 /* The three samples of one RK4 step and the Simpson sum of their ωx, h/6·(ωx_k + 4ωx_k+1 + ωx_k+2),
  * as hi + lo: RK4 weights the middle sample 4/6 (K2 and K3) and the ends 1/6. */
 typedef struct {
-    const CA_NAME(ConeattVector3) *w[3];
+    const CA_NAME(ConeattVector3) *w0; /* sample k */
+    const CA_NAME(ConeattVector3) *w1; /* sample k+1 */
+    const CA_NAME(ConeattVector3) *w2; /* sample k+2 */
     CA_REAL spinFromXHi;
     CA_REAL spinFromXLo;
 } CA_NAME(StepSamples);
@@ -242,8 +251,8 @@ static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) *st, CA_NAME(StepSampl
     CA_REAL ea;
     CA_REAL sumHi;
     CA_REAL eb;
-    CA_NAME(TwoSum)(s->w[0]->x, s->w[2]->x, &a, &ea);
-    CA_NAME(TwoSum)(a, CA_C(4.0) * s->w[1]->x, &sumHi, &eb);
+    CA_NAME(TwoSum)(s->w0->x, s->w2->x, &a, &ea);
+    CA_NAME(TwoSum)(a, CA_C(4.0) * s->w1->x, &sumHi, &eb);
     CA_NAME(TwoProd)(st->stepSixthHi, st->stepSixthLo, sumHi, ea + eb, &s->spinFromXHi,
                      &s->spinFromXLo);
 }
@@ -253,67 +262,92 @@ static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) *st, CA_NAME(StepSampl
  * δ1 and δ3 get their increments at the end. The ωx part of δ3' is the Simpson sum above.
  * spinCorrectionRate is the roll correction of this step spread over it (Δε/h, eq. 26): the stages
  * then see the corrected phase, so the correction does not kick the precession (without it δ1
- * would oscillate with an amplitude of one step's roll error, k·ωx·h). */
+ * would oscillate with an amplitude of one step's roll error, k·ωx·h).
+ * The stage angles are the step start's plus a small offset (h/2 or h times the previous stage's
+ * rate): sin and cos are taken once at the step start (SinCos) and turned by each offset
+ * (Rotate: a short polynomial and a complex multiply), which is the same value to float32
+ * rounding, so RK4 stays RK4. */
 typedef struct {
     CA_REAL precessionInc; /* Δδ1 (rad) */
     CA_REAL nutationInc;   /* Δδ2 (rad) */
     CA_REAL spinIncLessX;  /* Δδ3 without the ωx part (rad) */
 } CA_NAME(Rk4Increment);
 
+/* One RK4 stage: the step start's (cos, sin) of φ and δ2 turned by the offsets dPhase, dNutation,
+ * then eq. (4) on sample w; *phaseRate = φ' = δ1' − δ3' at the stage, the correction included. */
+static ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL start[4], CA_REAL dPhase, CA_REAL dNutation,
+                                       const CA_NAME(ConeattVector3) *w, CA_REAL sinNutationLimit,
+                                       CA_REAL spinCorrectionRate, CA_NAME(ConeattCone) *k,
+                                       CA_REAL *phaseRate) {
+    CA_REAL cosPhase = start[0];
+    CA_REAL sinPhase = start[1];
+    CA_REAL cosNutation = start[2];
+    CA_REAL sinNutation = start[3];
+    ConeattStatus status;
+    if (!CA_NAME(Rotate)(dPhase, &cosPhase, &sinPhase) ||
+        !CA_NAME(Rotate)(dNutation, &cosNutation, &sinNutation)) {
+        return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
+    }
+    status = CA_NAME(ConeRatesFromBodySplit)(cosPhase, sinPhase, cosNutation, sinNutation, w,
+                                             sinNutationLimit, k);
+    *phaseRate = k->precession - (k->spin + (w->x - spinCorrectionRate));
+    return status;
+}
+
 static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
                                       const CA_NAME(StepSamples) *s, CA_REAL spinCorrectionRate,
                                       CA_NAME(Rk4Increment) *inc) {
-    static const CA_REAL stageOffset[4] = {CA_C(0.0), CA_C(0.5), CA_C(0.5), CA_C(1.0)};
-    static const CA_REAL stageWeight[4] = {CA_C(1.0), CA_C(2.0), CA_C(2.0), CA_C(1.0)};
-    static const uint32_t stageSample[4] = {0u, 1u, 1u, 2u};
-    const CA_REAL h = CA_C(2.0) * st->sampleIntervalS;
+    const CA_REAL halfStep = st->sampleIntervalS; /* h/2 */
+    const CA_REAL step = CA_C(2.0) * halfStep;
     const CA_REAL phase0 = (st->precession.angle - st->spin.angle) +
                            (st->precession.angleLow - st->spin.angleLow);
-    CA_REAL cosPhase0;
-    CA_REAL sinPhase0;
-    CA_REAL cosNutation0;
-    CA_REAL sinNutation0;
-    CA_REAL phaseRate = CA_C(0.0);  /* φ' of the previous stage */
-    CA_REAL nutationRate = CA_C(0.0);
-    CA_REAL sumPrecession = CA_C(0.0);
-    CA_REAL sumNutation = CA_C(0.0);
-    CA_REAL sumSpin = CA_C(0.0);
-    uint32_t i;
-    /* the stage angles are the step start's turned by a small offset: one SinCos each, then a
-     * rotation (Rotate) per stage instead of a fresh sin/cos */
-    if (!CA_NAME(SinCos)(phase0, &sinPhase0, &cosPhase0) ||
-        !CA_NAME(SinCos)(st->nutation, &sinNutation0, &cosNutation0)) {
+    CA_REAL start[4]; /* cos φ, sin φ, cos δ2, sin δ2 at the step start */
+    CA_NAME(ConeattCone) k1;
+    CA_NAME(ConeattCone) k2;
+    CA_NAME(ConeattCone) k3;
+    CA_NAME(ConeattCone) k4;
+    CA_REAL rate1;
+    CA_REAL rate2;
+    CA_REAL rate3;
+    CA_REAL rate4;
+    CA_REAL sum;
+    ConeattStatus status;
+    if (!CA_NAME(SinCos)(phase0, &start[1], &start[0]) ||
+        !CA_NAME(SinCos)(st->nutation, &start[3], &start[2])) {
         return CONEATT_ERR_INPUT_RANGE; /* a nutation beyond any sensible value */
     }
-    for (i = 0u; i < 4u; i++) {
-        const CA_NAME(ConeattVector3) *w = s->w[stageSample[i]];
-        CA_NAME(ConeattCone) k;
-        CA_REAL cosPhase = cosPhase0;
-        CA_REAL sinPhase = sinPhase0;
-        CA_REAL cosNutation = cosNutation0;
-        CA_REAL sinNutation = sinNutation0;
-        ConeattStatus status;
-        if (i != 0u) {
-            if (!CA_NAME(Rotate)(stageOffset[i] * h * phaseRate, &cosPhase, &sinPhase) ||
-                !CA_NAME(Rotate)(stageOffset[i] * h * nutationRate, &cosNutation, &sinNutation)) {
-                return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
-            }
-        }
-        status = CA_NAME(ConeRatesFromBodySplit)(cosPhase, sinPhase, cosNutation, sinNutation, w,
-                                                 st->sinNutationLimit, &k);
-        if (status != CONEATT_OK) {
-            return status;
-        }
-        phaseRate = k.precession - (k.spin + (w->x - spinCorrectionRate));
-        nutationRate = k.nutation;
-        sumPrecession += stageWeight[i] * k.precession;
-        sumNutation += stageWeight[i] * k.nutation;
-        sumSpin += stageWeight[i] * k.spin;
+    /* K1 at sample k (no offset: Rotate by 0 is the identity) */
+    status = CA_NAME(ConeRatesFromBodySplit)(start[0], start[1], start[2], start[3], s->w0,
+                                             st->sinNutationLimit, &k1);
+    if (status != CONEATT_OK) {
+        return status;
     }
-    /* h/6 with its low part: the head alone is a constant relative bias (1e-8 at 1 kHz) */
-    inc->precessionInc = CA_FMA(st->stepSixthLo, sumPrecession, st->stepSixthHi * sumPrecession);
-    inc->nutationInc = CA_FMA(st->stepSixthLo, sumNutation, st->stepSixthHi * sumNutation);
-    inc->spinIncLessX = CA_FMA(st->stepSixthLo, sumSpin, st->stepSixthHi * sumSpin);
+    rate1 = k1.precession - (k1.spin + (s->w0->x - spinCorrectionRate));
+    /* K2, K3 at sample k+1 (h/2 along K1, then K2); K4 at sample k+2 (h along K3) */
+    status = CA_NAME(Rk4Stage)(start, halfStep * rate1, halfStep * k1.nutation, s->w1,
+                               st->sinNutationLimit, spinCorrectionRate, &k2, &rate2);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    status = CA_NAME(Rk4Stage)(start, halfStep * rate2, halfStep * k2.nutation, s->w1,
+                               st->sinNutationLimit, spinCorrectionRate, &k3, &rate3);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2,
+                               st->sinNutationLimit, spinCorrectionRate, &k4, &rate4);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    (void)rate4;
+    /* h/6·(K1 + 2 K2 + 2 K3 + K4), h/6 with its low part (the head alone is a constant relative
+     * bias, 1e-8 at 1 kHz) */
+    sum = ((k1.precession + CA_C(2.0) * k2.precession) + CA_C(2.0) * k3.precession) + k4.precession;
+    inc->precessionInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
+    sum = ((k1.nutation + CA_C(2.0) * k2.nutation) + CA_C(2.0) * k3.nutation) + k4.nutation;
+    inc->nutationInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
+    sum = ((k1.spin + CA_C(2.0) * k2.spin) + CA_C(2.0) * k3.spin) + k4.spin;
+    inc->spinIncLessX = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
     return CONEATT_OK;
 }
 
@@ -323,52 +357,80 @@ static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(Ste
                               const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL radialSum = lessX[0] + CA_C(4.0) * lessX[1] + lessX[2];
     const CA_REAL radialHi = st->stepSixthHi * radialSum;
-    const CA_REAL radialLo = CA_FMA(st->stepSixthHi, radialSum, -radialHi);
+    const CA_REAL radialLo =
+        CA_FMA(st->stepSixthLo, radialSum, CA_FMA(st->stepSixthHi, radialSum, -radialHi));
     CA_REAL e;
     CA_NAME(TwoSum)(s->spinFromXHi, radialHi, hi, &e);
     *lo = s->spinFromXLo + radialLo + e;
 }
 
+/* What RollErrorStep found about the radial phase of sample k+2 (kept for the next step, whose
+ * sample k it is). */
+typedef struct {
+    CA_REAL phaseEnd;  /* eq. (15) at sample k+2 */
+    bool phaseEndSet;  /* false: not computed (correction off, or |ω_r| too small) */
+} CA_NAME(RadialEnd);
+
 /* Eqs. (25)–(26): the roll error of this step, Δε = ΔSum1 + ΔSum2, with ΔSum1 the unwrapped radial
  * phase increment over the step (eq. 16) and ΔSum2 the gyro-integrated δ3 − δ1 (eq. 22). Without
  * gyro error ΔSum1 = −ΔSum2 (eq. 24); what remains is attributed to δ3 (eq. 26). Returns false
- * when the radial phase is not observable (|ω_r| below the settings' minimum) or cannot be
- * unwrapped (RadialPhaseIncrement). */
+ * when the radial phase is not observable (|ω_r| below the settings' minimum at any of the three
+ * samples) or cannot be unwrapped (RadialPhaseIncrement).
+ * ΔSum1 telescopes over the step's samples, so it is the phase at k+2 minus the phase at k,
+ * unwrapped once with the gyro-predicted increment over both intervals (trapezoids): the same
+ * sum as two unwrapped increments whenever each is within π of its prediction. The phase at k is
+ * the previous step's phase at k+2, kept in the state: one atan2 per step. */
 static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAME(StepSamples) *s,
-                                   CA_REAL *hi, CA_REAL *lo) {
+                                   CA_NAME(RadialEnd) *end, CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL minSq = st->minRadialRateSq;
+    const CA_REAL r0 = s->w0->y * s->w0->y + s->w0->z * s->w0->z;
+    const CA_REAL r1 = s->w1->y * s->w1->y + s->w1->z * s->w1->z;
+    const CA_REAL r2 = s->w2->y * s->w2->y + s->w2->z * s->w2->z;
     CA_REAL lessX[3];
-    CA_REAL phase[3];
+    CA_REAL phaseK;
+    CA_REAL predictedA;
+    CA_REAL predictedB;
     CA_REAL sum2Hi;
     CA_REAL sum2Lo;
-    CA_REAL dHi[2];
-    CA_REAL dLo[2];
+    CA_REAL dHi;
+    CA_REAL dLo;
     CA_REAL accHi;
     CA_REAL accLo;
-    CA_REAL e;
-    uint32_t i;
-    for (i = 0u; i < 3u; i++) {
-        const CA_NAME(ConeattVector3) *w = s->w[i];
-        if (!(w->y * w->y + w->z * w->z > minSq)) {
-            return false;
-        }
-        lessX[i] = CA_NAME(PhaseRateIntegrandLessX)(w, st->cotReferenceNutation);
-        phase[i] = CA_NAME(RadialPhase)(w);
+    end->phaseEnd = CA_C(0.0);
+    end->phaseEndSet = false;
+    if (!(r0 > minSq) || !(r1 > minSq) || !(r2 > minSq)) {
+        return false;
     }
-    for (i = 0u; i < 2u; i++) {
-        /* predicted phase increment over one sample interval: −(g_i + g_i+1)/2·Δt (trapezoid) */
-        const CA_REAL gSum = (s->w[i]->x + lessX[i]) + (s->w[i + 1u]->x + lessX[i + 1u]);
-        const CA_REAL predicted = -CA_C(0.5) * gSum * st->sampleIntervalS;
-        if (!CA_NAME(RadialPhaseIncrement)(phase[i], phase[i + 1u], predicted, &dHi[i], &dLo[i])) {
+    lessX[0] = CA_NAME(PhaseRateIntegrandLessX)(r0, s->w0->x, st->cotReferenceNutation);
+    lessX[1] = CA_NAME(PhaseRateIntegrandLessX)(r1, s->w1->x, st->cotReferenceNutation);
+    lessX[2] = CA_NAME(PhaseRateIntegrandLessX)(r2, s->w2->x, st->cotReferenceNutation);
+    end->phaseEnd = CA_NAME(RadialPhase)(s->w2);
+    end->phaseEndSet = true;
+    phaseK = (st->radialPhaseKSet != 0u) ? st->radialPhaseK : CA_NAME(RadialPhase)(s->w0);
+    /* predicted increments over the two intervals (trapezoids of the Sum 2 integrand g):
+     * −Δt/2·(g_k + g_k+1) and −Δt/2·(g_k+1 + g_k+2) */
+    predictedA = -CA_C(0.5) * st->sampleIntervalS * ((s->w0->x + lessX[0]) + (s->w1->x + lessX[1]));
+    predictedB = -CA_C(0.5) * st->sampleIntervalS * ((s->w1->x + lessX[1]) + (s->w2->x + lessX[2]));
+    if (!CA_NAME(RadialPhaseIncrement)(phaseK, end->phaseEnd, predictedA + predictedB, &dHi,
+                                       &dLo)) {
+        /* more than 2^30 turns over the step (only with extreme settings, e.g. a reference
+         * nutation of 1e-13 rad): each interval unwrapped on its own, with half the raw phase
+         * difference each, as far as each still fits the turn arithmetic */
+        CA_REAL bHi;
+        CA_REAL bLo;
+        if (!CA_NAME(RadialPhaseIncrement)(CA_C(0.5) * phaseK, CA_C(0.5) * end->phaseEnd,
+                                           predictedA, &dHi, &dLo) ||
+            !CA_NAME(RadialPhaseIncrement)(CA_C(0.5) * phaseK, CA_C(0.5) * end->phaseEnd,
+                                           predictedB, &bHi, &bLo)) {
             return false;
         }
+        CA_NAME(TwoSum)(dHi, bHi, &dHi, &accLo);
+        dLo += bLo + accLo;
     }
     CA_NAME(Sum2Step)(st, s, lessX, &sum2Hi, &sum2Lo);
     /* Sum1 and Sum2 are large and nearly opposite: add the heads exactly first. */
-    CA_NAME(TwoSum)(dHi[0], dHi[1], &accHi, &accLo);
-    accLo += dLo[0] + dLo[1];
-    CA_NAME(TwoSum)(accHi, sum2Hi, &accHi, &e);
-    accLo += e + sum2Lo;
+    CA_NAME(TwoSum)(dHi, sum2Hi, &accHi, &accLo);
+    accLo += dLo + sum2Lo;
     CA_NAME(TwoSum)(accHi, accLo, hi, lo);
     return true;
 }
@@ -472,6 +534,8 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleK.y = CA_C(0.0);
     st.sampleK.z = CA_C(0.0);
     st.sampleMid = st.sampleK;
+    st.radialPhaseK = CA_C(0.0);
+    st.radialPhaseKSet = 0u;
     st.samplesInStep = 0u;
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
@@ -520,13 +584,16 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     CA_FINITE_ACC(acc, state->sampleMid.x);
     CA_FINITE_ACC(acc, state->sampleMid.y);
     CA_FINITE_ACC(acc, state->sampleMid.z);
-    return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) && (acc == CA_C(0.0));
+    CA_FINITE_ACC(acc, state->radialPhaseK);
+    return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
+           (state->radialPhaseKSet <= 1u) && (acc == CA_C(0.0));
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
                                      const CA_NAME(ConeattVector3) *rates) {
     CA_NAME(ConeattVector3) w;
     CA_NAME(StepSamples) samples;
+    CA_NAME(RadialEnd) radialEnd;
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
     CA_NAME(ConeattAngle) precession;
@@ -565,14 +632,16 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         return CONEATT_OK;
     }
 
-    samples.w[0] = &state->sampleK;
-    samples.w[1] = &state->sampleMid;
-    samples.w[2] = &w;
+    samples.w0 = &state->sampleK;
+    samples.w1 = &state->sampleMid;
+    samples.w2 = &w;
     CA_NAME(SimpsonX)(state, &samples);
     errHi = CA_C(0.0);
     errLo = CA_C(0.0);
+    radialEnd.phaseEnd = CA_C(0.0);
+    radialEnd.phaseEndSet = false;
     if (state->correction == CONEATT_CORRECTION_PAPER &&
-        !CA_NAME(RollErrorStep)(state, &samples, &errHi, &errLo)) {
+        !CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo)) {
         skipped = true; /* radial phase not observable: no correction this step */
         errHi = CA_C(0.0);
         errLo = CA_C(0.0);
@@ -608,6 +677,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         state->correctionSkips++;
     }
     state->sampleK = w;
+    state->radialPhaseK = radialEnd.phaseEnd;
+    state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
     return CONEATT_OK;

@@ -182,7 +182,10 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
 
 #endif
 
-/* (c, s) = (cos, sin) of an angle a, turned to a + d: with d <= π/4 by the kernel (a rotation
+#define CA_ROTATE_SMALL CA_C(0.0078125) /* 2^-7 */
+
+/* (c, s) = (cos, sin) of an angle a, turned to a + d: for |d| <= 2^-7 by a two-term series, up to
+ * π/4 by the kernel (a rotation
  * that keeps the precision of (c, s) because it adds c·(cos d − 1) − s·sin d to c), else by a
  * full SinCos of d. False (c, s untouched) when d is beyond SinCos's domain. Used for the RK4
  * stages, whose angles move by a small d from the step start. */
@@ -191,7 +194,13 @@ static bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     CA_REAL cm1;
     CA_REAL c0 = *c;
     CA_REAL s0 = *s;
-    if (CA_FABS(d) <= CA_QUARTER_PI) {
+    if (CA_FABS(d) <= CA_ROTATE_SMALL) {
+        /* sin d = d − d³/6, cos d − 1 = −d²/2: the next terms, d⁵/120 and d⁴/24, are below
+         * 2e-10 of the result here */
+        const CA_REAL z = d * d;
+        sd = CA_FMA(d * z, CA_C(-0.166666666666666667), d);
+        cm1 = CA_C(-0.5) * z;
+    } else if (CA_FABS(d) <= CA_QUARTER_PI) {
         CA_NAME(SinCosKernel)(d, &sd, &cm1);
     } else {
         CA_REAL cd;
