@@ -202,6 +202,33 @@ void test_SinCos_WideArguments_RefusedBeyondDomain(void) {
     TEST_ASSERT_FALSE(SinCos_t32(NAN, &sv, &cv));
 }
 
+/* SinCosPair is SinCos twice, bit for bit, on both paths (fast, wide) and on refusal. */
+void test_SinCosPair_EqualsSinCosTwice(void) {
+    static const float xs[] = {0.0f, 1e-30f, 0.7f, -2.5f, 3.14159274f, -6.3f, 150000.0f, 3.0e5f,
+                               -4.0e9f, 7.0e9f};
+    size_t i;
+    size_t j;
+    for (i = 0u; i < sizeof xs / sizeof xs[0]; i++) {
+        for (j = 0u; j < sizeof xs / sizeof xs[0]; j++) {
+            float s1;
+            float c1;
+            float s2;
+            float c2;
+            float a1;
+            float b1;
+            float a2;
+            float b2;
+            const bool okPair = SinCosPair_t32(xs[i], &s1, &c1, xs[j], &s2, &c2);
+            const bool ok1 = SinCos_t32(xs[i], &a1, &b1);
+            const bool ok2 = ok1 && SinCos_t32(xs[j], &a2, &b2);
+            TEST_ASSERT_TRUE(okPair == (ok1 && ok2));
+            if (okPair) {
+                TEST_ASSERT_TRUE(s1 == a1 && c1 == b1 && s2 == a2 && c2 == b2);
+            }
+        }
+    }
+}
+
 void test_Rotate_SmallAndLargeTurns(void) {
     /* (cos a, sin a) turned by d against cos/sin of a + d in double, a and d on a grid */
     double worst = 0.0;

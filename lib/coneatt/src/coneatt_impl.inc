@@ -29,7 +29,7 @@
 /* ---- error-free transformations ------------------------------------------------------------- */
 
 /* s + e == a + b exactly (Knuth's TwoSum, valid for any magnitudes). */
-static void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e) {
+static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e) {
     const CA_REAL sum = a + b;
     const CA_REAL bVirtual = sum - a;
     const CA_REAL aVirtual = sum - bVirtual;
@@ -73,26 +73,12 @@ static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
     *lo = *lo + e - turnsErr - nReal * CA_TWO_PI_LO;
 }
 
-/* angle += incHi + incLo, keeping the wrapped part near [-π, π) and counting revolutions. False,
- * with *angle untouched, when the sum is not finite, too large to wrap (NearestTurns) or would
- * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
- * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
- * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
-static bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_REAL incLo) {
-    CA_REAL s;
-    CA_REAL e;
-    CA_REAL lo;
+/* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
+static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL sum, CA_REAL sumLow) {
     int64_t revolutions = (int64_t)angle->revolutions;
+    CA_REAL s = sum;
+    CA_REAL lo = sumLow;
     uint32_t pass;
-    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
-    lo = angle->angleLow + e + incLo;
-    CA_NAME(TwoSum)(s, lo, &s, &lo);
-    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
-        /* no wrap (the usual case): NearestTurns would find 0 turns */
-        angle->angle = s;
-        angle->angleLow = lo;
-        return true;
-    }
     for (pass = 0u; pass < 2u; ++pass) {
         int32_t turns;
         if (!CA_NAME(NearestTurns)(s, &turns)) {
@@ -112,6 +98,32 @@ static bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_RE
     angle->angle = s;
     angle->angleLow = lo;
     return true;
+}
+
+/* angle += incHi + incLo, keeping the wrapped part near [-π, π) and counting revolutions. False,
+ * with *angle untouched, when the sum is not finite, too large to wrap (NearestTurns) or would
+ * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
+ * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
+ * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
+static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_REAL incLo) {
+    CA_REAL s;
+    CA_REAL e;
+    CA_REAL lo;
+    CA_REAL t;
+    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
+    lo = angle->angleLow + e + incLo;
+    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
+     * is exact anyway): Fast2Sum */
+    t = s + lo;
+    lo = lo - (t - s);
+    s = t;
+    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
+        /* no wrap (the usual case): NearestTurns would find 0 turns */
+        angle->angle = s;
+        angle->angleLow = lo;
+        return true;
+    }
+    return CA_NAME(AngleAddWrap)(angle, s, lo);
 }
 
 static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
@@ -156,20 +168,20 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
 /* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 − δ3 and the nutation δ2
  * given by their cosines and sines. The spin rate is returned WITHOUT its ωx term (spinRateLessX = δ3' − ωx) so the caller can
  * integrate the large ωx term in extended precision. Fails when sin δ2 < sinNutationLimit. */
-static ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
+static inline ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
                                                      CA_REAL cosNutation, CA_REAL sinNutation,
                                                      const CA_NAME(ConeattVector3) *w,
                                                      CA_REAL sinNutationLimit,
                                                      CA_NAME(ConeattCone) *rates) {
-    CA_REAL inPlane; /* cos φ·ωy + sin φ·ωz */
+    CA_REAL minusInPlane; /* −(cos φ·ωy + sin φ·ωz) */
     if (!(sinNutation >= sinNutationLimit)) {
         return CONEATT_ERR_SINGULAR_NUTATION;
     }
-    inPlane = cosPhase * w->y + sinPhase * w->z;
-    rates->precession = -inPlane / sinNutation;
-    rates->nutation = -sinPhase * w->y + cosPhase * w->z;
+    minusInPlane = CA_FMA(-cosPhase, w->y, -(sinPhase * w->z));
+    rates->precession = minusInPlane / sinNutation;
+    rates->nutation = CA_FMA(cosPhase, w->z, -(sinPhase * w->y));
     /* tan(δ2/2) = sin δ2/(1 + cos δ2): no cancellation at small nutation */
-    rates->spin = -inPlane * (sinNutation / (CA_C(1.0) + cosNutation));
+    rates->spin = minusInPlane * (sinNutation / (CA_C(1.0) + cosNutation));
     return CONEATT_OK;
 }
 
@@ -273,23 +285,23 @@ typedef struct {
     CA_REAL spinIncLessX;  /* Δδ3 without the ωx part (rad) */
 } CA_NAME(Rk4Increment);
 
-/* One RK4 stage: the step start's (cos, sin) of φ and δ2 turned by the offsets dPhase, dNutation,
- * then eq. (4) on sample w; *phaseRate = φ' = δ1' − δ3' at the stage, the correction included. */
-static ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL start[4], CA_REAL dPhase, CA_REAL dNutation,
-                                       const CA_NAME(ConeattVector3) *w, CA_REAL sinNutationLimit,
-                                       CA_REAL spinCorrectionRate, CA_NAME(ConeattCone) *k,
-                                       CA_REAL *phaseRate) {
-    CA_REAL cosPhase = start[0];
-    CA_REAL sinPhase = start[1];
-    CA_REAL cosNutation = start[2];
-    CA_REAL sinNutation = start[3];
+/* One RK4 stage: (cos, sin) of φ and δ2 in from[] turned by the offsets dPhase, dNutation into
+ * at[], then eq. (4) on sample w; *phaseRate = φ' = δ1' − δ3' at the stage, the correction
+ * included. */
+static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL from[4], CA_REAL dPhase,
+                                                 CA_REAL dNutation, const CA_NAME(ConeattVector3) *w,
+                                                 CA_REAL sinNutationLimit,
+                                                 CA_REAL spinCorrectionRate, CA_REAL at[4],
+                                                 CA_NAME(ConeattCone) *k, CA_REAL *phaseRate) {
     ConeattStatus status;
-    if (!CA_NAME(Rotate)(dPhase, &cosPhase, &sinPhase) ||
-        !CA_NAME(Rotate)(dNutation, &cosNutation, &sinNutation)) {
+    at[0] = from[0];
+    at[1] = from[1];
+    at[2] = from[2];
+    at[3] = from[3];
+    if (!CA_NAME(Rotate)(dPhase, &at[0], &at[1]) || !CA_NAME(Rotate)(dNutation, &at[2], &at[3])) {
         return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
     }
-    status = CA_NAME(ConeRatesFromBodySplit)(cosPhase, sinPhase, cosNutation, sinNutation, w,
-                                             sinNutationLimit, k);
+    status = CA_NAME(ConeRatesFromBodySplit)(at[0], at[1], at[2], at[3], w, sinNutationLimit, k);
     *phaseRate = k->precession - (k->spin + (w->x - spinCorrectionRate));
     return status;
 }
@@ -302,6 +314,8 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
     const CA_REAL phase0 = (st->precession.angle - st->spin.angle) +
                            (st->precession.angleLow - st->spin.angleLow);
     CA_REAL start[4]; /* cos φ, sin φ, cos δ2, sin δ2 at the step start */
+    CA_REAL at2[4];   /* the same at stage 2 */
+    CA_REAL at[4];    /* at stages 3, 4 */
     CA_NAME(ConeattCone) k1;
     CA_NAME(ConeattCone) k2;
     CA_NAME(ConeattCone) k3;
@@ -312,8 +326,7 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
     CA_REAL rate4;
     CA_REAL sum;
     ConeattStatus status;
-    if (!CA_NAME(SinCos)(phase0, &start[1], &start[0]) ||
-        !CA_NAME(SinCos)(st->nutation, &start[3], &start[2])) {
+    if (!CA_NAME(SinCosPair)(phase0, &start[1], &start[0], st->nutation, &start[3], &start[2])) {
         return CONEATT_ERR_INPUT_RANGE; /* a nutation beyond any sensible value */
     }
     /* K1 at sample k (no offset: Rotate by 0 is the identity) */
@@ -323,30 +336,32 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
         return status;
     }
     rate1 = k1.precession - (k1.spin + (s->w0->x - spinCorrectionRate));
-    /* K2, K3 at sample k+1 (h/2 along K1, then K2); K4 at sample k+2 (h along K3) */
+    /* K2, K3 at sample k+1 (h/2 along K1, then K2); K4 at sample k+2 (h along K3). Stage 3's
+     * angles are stage 2's turned by the difference of the offsets, h/2·(K2 − K1), which is
+     * tiny (the series path of Rotate) */
     status = CA_NAME(Rk4Stage)(start, halfStep * rate1, halfStep * k1.nutation, s->w1,
-                               st->sinNutationLimit, spinCorrectionRate, &k2, &rate2);
+                               st->sinNutationLimit, spinCorrectionRate, at2, &k2, &rate2);
     if (status != CONEATT_OK) {
         return status;
     }
-    status = CA_NAME(Rk4Stage)(start, halfStep * rate2, halfStep * k2.nutation, s->w1,
-                               st->sinNutationLimit, spinCorrectionRate, &k3, &rate3);
+    status = CA_NAME(Rk4Stage)(at2, halfStep * (rate2 - rate1), halfStep * (k2.nutation - k1.nutation),
+                               s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3);
     if (status != CONEATT_OK) {
         return status;
     }
     status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2,
-                               st->sinNutationLimit, spinCorrectionRate, &k4, &rate4);
+                               st->sinNutationLimit, spinCorrectionRate, at, &k4, &rate4);
     if (status != CONEATT_OK) {
         return status;
     }
     (void)rate4;
     /* h/6·(K1 + 2 K2 + 2 K3 + K4), h/6 with its low part (the head alone is a constant relative
      * bias, 1e-8 at 1 kHz) */
-    sum = ((k1.precession + CA_C(2.0) * k2.precession) + CA_C(2.0) * k3.precession) + k4.precession;
+    sum = CA_FMA(CA_C(2.0), k2.precession + k3.precession, k1.precession + k4.precession);
     inc->precessionInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
-    sum = ((k1.nutation + CA_C(2.0) * k2.nutation) + CA_C(2.0) * k3.nutation) + k4.nutation;
+    sum = CA_FMA(CA_C(2.0), k2.nutation + k3.nutation, k1.nutation + k4.nutation);
     inc->nutationInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
-    sum = ((k1.spin + CA_C(2.0) * k2.spin) + CA_C(2.0) * k3.spin) + k4.spin;
+    sum = CA_FMA(CA_C(2.0), k2.spin + k3.spin, k1.spin + k4.spin);
     inc->spinIncLessX = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
     return CONEATT_OK;
 }
@@ -557,12 +572,65 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
 #define CA_FINITE_ACC(acc, x) ((acc) = (acc) + (x) * CA_C(0.0))
 #endif
 
-/* The guard word and the step phase, then every real an update computes with or a getter reports:
- * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
- * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
- * values cannot be told from right ones here; a step they drive out of range is refused by
- * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with four
+ * vldmia (one instruction each, the four runs of consecutive reals between the int32 revolution
+ * counters) instead of one vldr per field; 21 vfma then fold them as in the C version below.
+ * The run lengths are pinned by the layout of ConeattState_f32 (coneatt_api.inc): stepSixthHi ..
+ * maxRateRadps (7), precession.angle .. nutation (3), spin.angle .. angleLow (2),
+ * rollCorrection.angle .. radialPhaseK (10). tests/target/target_test.c corrupts each of them on
+ * the target and expects the state refused. */
+#if CA_OWN_MATH && CA_FAST_FMA && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_FP)
+#define CA_STATE_ASM 1
+#else
+#define CA_STATE_ASM 0
+#endif
+
+#if CA_STATE_ASM
+static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
+    uint32_t finite;
+    __asm__("vmov     s14, %[zero]\n\t"
+            "vmov     s15, %[zero]\n\t"
+            "vldmia   %[a], {s0-s6}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vfma.f32 s15, s3, s14\n\t"
+            "vfma.f32 s15, s4, s14\n\t"
+            "vfma.f32 s15, s5, s14\n\t"
+            "vfma.f32 s15, s6, s14\n\t"
+            "vldmia   %[b], {s0-s2}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vldmia   %[c], {s0-s1}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vldmia   %[d], {s0-s9}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vfma.f32 s15, s3, s14\n\t"
+            "vfma.f32 s15, s4, s14\n\t"
+            "vfma.f32 s15, s5, s14\n\t"
+            "vfma.f32 s15, s6, s14\n\t"
+            "vfma.f32 s15, s7, s14\n\t"
+            "vfma.f32 s15, s8, s14\n\t"
+            "vfma.f32 s15, s9, s14\n\t"
+            "vcmp.f32 s15, #0\n\t"
+            "vmrs     APSR_nzcv, fpscr\n\t"
+            "ite      eq\n\t"
+            "moveq    %[ok], #1\n\t"
+            "movne    %[ok], #0"
+            : [ok] "=r"(finite)
+            : [a] "r"(&state->stepSixthHi), [b] "r"(&state->precession.angle),
+              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle),
+              [zero] "r"(0u)
+            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s14", "s15", "cc",
+              "memory");
+    return finite != 0u;
+}
+#else
+static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
     CA_REAL acc = CA_C(0.0);
     CA_FINITE_ACC(acc, state->stepSixthHi);
     CA_FINITE_ACC(acc, state->stepSixthLo);
@@ -585,8 +653,18 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     CA_FINITE_ACC(acc, state->sampleMid.y);
     CA_FINITE_ACC(acc, state->sampleMid.z);
     CA_FINITE_ACC(acc, state->radialPhaseK);
+    return acc == CA_C(0.0);
+}
+#endif
+
+/* The guard word and the step phase, then every real an update computes with or a getter reports:
+ * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
+ * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
+ * values cannot be told from right ones here; a step they drive out of range is refused by
+ * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
-           (state->radialPhaseKSet <= 1u) && (acc == CA_C(0.0));
+           (state->radialPhaseKSet <= 1u) && CA_NAME(StateRealsFinite)(state);
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,

@@ -27,6 +27,14 @@
  * ever differenced between samples (eq. 16), so each sample's error cancels in the sum.
  */
 
+/* CA_INLINE (also used by coneatt_impl.inc): functions of the step's hot path that GCC would otherwise keep out of line (called three times
+ * each): inlined, they keep their values in FPU registers instead of passing them in memory. */
+#if defined(__GNUC__)
+#define CA_INLINE inline __attribute__((always_inline))
+#else
+#define CA_INLINE inline
+#endif
+
 /* SinCos's domain. Up to CA_SINCOS_FAST_ARG one reduction by π/2 (below: exact up to
  * n·|π/2 − (hi + lo)| < 1e-10 rad, and x·2/π rounds to within 0.004 of the nearest integer, so
  * |r| stays inside the kernel's fit interval). Above it, up to CA_SINCOS_MAX_ARG (2^30 turns, the
@@ -62,7 +70,7 @@
 
 /* sin r and cos r − 1 for |r| <= π/4 (a little beyond is fine: the fit interval is 2 % wider).
  * cos − 1 is returned rather than cos so a rotation by a small r keeps its precision. */
-static void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
     const CA_REAL z = r * r;
     const CA_REAL ps = CA_FMA(z, CA_FMA(z, CA_S3, CA_S2), CA_S1);
     const CA_REAL pc = CA_FMA(z, CA_FMA(z, CA_FMA(z, CA_C3, CA_C2), CA_C1), CA_C(-0.5));
@@ -78,30 +86,18 @@ static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
     return CA_FMA(-n, CA_MATH_TWO_PI_LO, CA_FMA(-n, CA_MATH_TWO_PI_HI, x));
 }
 
-/* sin x and cos x. x = n·π/2 + r with |r| <= π/4, n the nearest integer to x·2/π, r from the
- * two-part π/2 (the first fma is exact: |x − n·hi| < 1 is a multiple of ulp(x) ≥ 2^-24). False
- * (and 0, 1 out) when |x| > CA_SINCOS_MAX_ARG or x is NaN. */
-static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
-    CA_REAL nReal;
-    CA_REAL r;
+/* sin x and cos x for |x| <= CA_SINCOS_FAST_ARG (callers check): x = n·π/2 + r with |r| <= π/4,
+ * n the nearest integer to x·2/π, r from the two-part π/2 (the first fma is exact: |x − n·hi| < 1
+ * is a multiple of ulp(x) ≥ 2^-24). */
+static CA_INLINE void CA_NAME(SinCosReduced)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+    const CA_REAL nReal = (x * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
+    const CA_REAL r = CA_FMA(-nReal, CA_PIO2_LO, CA_FMA(-nReal, CA_PIO2_HI, x));
+    const uint32_t quadrant = (uint32_t)(int32_t)nReal; /* two's complement: low bits = n mod 4 */
     CA_REAL sr;
     CA_REAL cm1;
     CA_REAL cr;
-    uint32_t quadrant;
-    if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
-        if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
-            *s = CA_C(0.0);
-            *c = CA_C(1.0);
-            return false;
-        }
-        x = CA_NAME(ReduceTurns)(x);
-    }
-    nReal = (x * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
-    r = CA_FMA(-nReal, CA_PIO2_HI, x);
-    r = CA_FMA(-nReal, CA_PIO2_LO, r);
     CA_NAME(SinCosKernel)(r, &sr, &cm1);
     cr = CA_C(1.0) + cm1;
-    quadrant = (uint32_t)(int32_t)nReal; /* two's complement: the low bits are n mod 4 */
     if ((quadrant & 1u) != 0u) {
         const CA_REAL t = sr;
         sr = cr;
@@ -113,7 +109,34 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
     }
     *s = sr;
     *c = cr;
+}
+
+/* sin x and cos x; above CA_SINCOS_FAST_ARG whole turns are taken out first (ReduceTurns). False
+ * (and 0, 1 out) when |x| > CA_SINCOS_MAX_ARG or x is NaN. */
+static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+    CA_REAL reduced = x;
+    if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
+        if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
+            *s = CA_C(0.0);
+            *c = CA_C(1.0);
+            return false;
+        }
+        reduced = CA_NAME(ReduceTurns)(x);
+    }
+    CA_NAME(SinCosReduced)(reduced, s, c);
     return true;
+}
+
+/* SinCos of two angles (the RK4 step start's φ and δ2) in one call: both on the fast path share
+ * the polynomial's coefficients. */
+static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
+                                CA_REAL *c2) {
+    if ((CA_FABS(x1) <= CA_SINCOS_FAST_ARG) && (CA_FABS(x2) <= CA_SINCOS_FAST_ARG)) {
+        CA_NAME(SinCosReduced)(x1, s1, c1);
+        CA_NAME(SinCosReduced)(x2, s2, c2);
+        return true;
+    }
+    return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
 }
 
 /* atan a = a + a³(A1 + a²(A2 + a²(A3 + a² A4))) on [0, tan(π/8)], relative error 2.1e-8. */
@@ -159,7 +182,7 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
 
 #else /* the float64 twin: the C library, same domains */
 
-static void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static inline void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
     const CA_REAL h = CA_SIN(CA_C(0.5) * r);
     *s = CA_SIN(r);
     *cm1 = CA_C(-2.0) * h * h; /* cos r − 1 without cancellation */
@@ -176,38 +199,53 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
     return true;
 }
 
+static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
+                                CA_REAL *c2) {
+    return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
+}
+
 static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
     return CA_ATAN2(y, x);
 }
 
 #endif
 
-#define CA_ROTATE_SMALL CA_C(0.0078125) /* 2^-7 */
+#define CA_ROTATE_SMALL CA_C(0.0009765625) /* 2^-10 */
 
-/* (c, s) = (cos, sin) of an angle a, turned to a + d: for |d| <= 2^-7 by a two-term series, up to
- * π/4 by the kernel (a rotation
+/* (c, s) = (cos, sin) of an angle a, turned to a + d: for |d| <= 2^-10 by a second-order series,
+ * up to π/4 by the kernel (a rotation
  * that keeps the precision of (c, s) because it adds c·(cos d − 1) − s·sin d to c), else by a
  * full SinCos of d. False (c, s untouched) when d is beyond SinCos's domain. Used for the RK4
  * stages, whose angles move by a small d from the step start. */
-static bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+/* sin d and cos d − 1 for |d| > π/4 (Rotate's rare case, out of line) */
+static bool CA_NAME(RotateWide)(CA_REAL d, CA_REAL *sd, CA_REAL *cm1) {
+    CA_REAL cd;
+    if (!CA_NAME(SinCos)(d, sd, &cd)) {
+        return false;
+    }
+    *cm1 = cd - CA_C(1.0);
+    return true;
+}
+
+static CA_INLINE bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     CA_REAL sd;
     CA_REAL cm1;
-    CA_REAL c0 = *c;
-    CA_REAL s0 = *s;
-    if (CA_FABS(d) <= CA_ROTATE_SMALL) {
-        /* sin d = d − d³/6, cos d − 1 = −d²/2: the next terms, d⁵/120 and d⁴/24, are below
-         * 2e-10 of the result here */
-        const CA_REAL z = d * d;
-        sd = CA_FMA(d * z, CA_C(-0.166666666666666667), d);
-        cm1 = CA_C(-0.5) * z;
-    } else if (CA_FABS(d) <= CA_QUARTER_PI) {
+    const CA_REAL c0 = *c;
+    const CA_REAL s0 = *s;
+    const CA_REAL ad = CA_FABS(d);
+    if (ad <= CA_ROTATE_SMALL) {
+        /* a turn below 2^-10: second order, cos(a + d) = c − d·(s + d/2·c), sin(a + d) =
+         * s + d·(c − d/2·s); the first term left out, d³/6, is below 3e-11 */
+        const CA_REAL halfD = CA_C(0.5) * d;
+        *c = CA_FMA(-d, CA_FMA(halfD, c0, s0), c0);
+        *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
+        return true;
+    } else if (ad <= CA_QUARTER_PI) {
         CA_NAME(SinCosKernel)(d, &sd, &cm1);
+    } else if (!CA_NAME(RotateWide)(d, &sd, &cm1)) {
+        return false;
     } else {
-        CA_REAL cd;
-        if (!CA_NAME(SinCos)(d, &sd, &cd)) {
-            return false;
-        }
-        cm1 = cd - CA_C(1.0);
+        /* sd, cm1 set by RotateWide */
     }
     *c = c0 + CA_FMA(c0, cm1, -s0 * sd);
     *s = s0 + CA_FMA(s0, cm1, c0 * sd);
