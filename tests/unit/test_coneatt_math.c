@@ -243,10 +243,24 @@ void test_Rotate_SmallAndLargeTurns(void) {
             const double c0 = (double)c;
             const double s0 = (double)s;
             double e;
-            TEST_ASSERT_TRUE(Rotate_t32((float)d, &c, &s));
+            float c2 = c;
+            float s2 = s;
+            float c3 = c;
+            float s3 = s;
+            TEST_ASSERT_TRUE(RotateAny_t32((float)d, &c, &s));
             /* reference: the same float start (c0, s0) turned exactly by float(d) */
             e = fabs((double)c - (c0 * cos((double)(float)d) - s0 * sin((double)(float)d))) +
                 fabs((double)s - (s0 * cos((double)(float)d) + c0 * sin((double)(float)d)));
+            if (e > worst) {
+                worst = e;
+            }
+            /* the inline variants: RotateSmall is RotateAny; RotateMid takes the kernel also
+             * below 2^-10 (as accurate, not the same bits) */
+            TEST_ASSERT_TRUE(RotateSmall_t32((float)d, &c2, &s2));
+            TEST_ASSERT_TRUE(RotateMid_t32((float)d, &c3, &s3));
+            TEST_ASSERT_TRUE(c2 == c && s2 == s);
+            e = fabs((double)c3 - (c0 * cos((double)(float)d) - s0 * sin((double)(float)d))) +
+                fabs((double)s3 - (s0 * cos((double)(float)d) + c0 * sin((double)(float)d)));
             if (e > worst) {
                 worst = e;
             }
@@ -257,7 +271,7 @@ void test_Rotate_SmallAndLargeTurns(void) {
     {
         float c = 1.0f;
         float s = 0.0f;
-        TEST_ASSERT_FALSE(Rotate_t32(1.0e10f, &c, &s));
+        TEST_ASSERT_FALSE(RotateAny_t32(1.0e10f, &c, &s));
         TEST_ASSERT_TRUE(c == 1.0f && s == 0.0f);
     }
 }

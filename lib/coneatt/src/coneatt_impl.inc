@@ -292,13 +292,19 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL from[4], CA_REAL 
                                                  CA_REAL dNutation, const CA_NAME(ConeattVector3) *w,
                                                  CA_REAL sinNutationLimit,
                                                  CA_REAL spinCorrectionRate, CA_REAL at[4],
-                                                 CA_NAME(ConeattCone) *k, CA_REAL *phaseRate) {
+                                                 CA_NAME(ConeattCone) *k, CA_REAL *phaseRate,
+                                                 bool phaseTurnSmall) {
     ConeattStatus status;
+    bool turned;
     at[0] = from[0];
     at[1] = from[1];
     at[2] = from[2];
     at[3] = from[3];
-    if (!CA_NAME(Rotate)(dPhase, &at[0], &at[1]) || !CA_NAME(Rotate)(dNutation, &at[2], &at[3])) {
+    /* the inline case of the turn: the series for the nutation (its stage offsets are tiny) and
+     * for stage 3's phase, the kernel for stages 2 and 4's phase (h/2·φ', h·φ') */
+    turned = phaseTurnSmall ? CA_NAME(RotateSmall)(dPhase, &at[0], &at[1])
+                            : CA_NAME(RotateMid)(dPhase, &at[0], &at[1]);
+    if (!turned || !CA_NAME(RotateSmall)(dNutation, &at[2], &at[3])) {
         return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
     }
     status = CA_NAME(ConeRatesFromBodySplit)(at[0], at[1], at[2], at[3], w, sinNutationLimit, k);
@@ -340,17 +346,17 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
      * angles are stage 2's turned by the difference of the offsets, h/2·(K2 − K1), which is
      * tiny (the series path of Rotate) */
     status = CA_NAME(Rk4Stage)(start, halfStep * rate1, halfStep * k1.nutation, s->w1,
-                               st->sinNutationLimit, spinCorrectionRate, at2, &k2, &rate2);
+                               st->sinNutationLimit, spinCorrectionRate, at2, &k2, &rate2, false);
     if (status != CONEATT_OK) {
         return status;
     }
     status = CA_NAME(Rk4Stage)(at2, halfStep * (rate2 - rate1), halfStep * (k2.nutation - k1.nutation),
-                               s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3);
+                               s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3, true);
     if (status != CONEATT_OK) {
         return status;
     }
     status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2,
-                               st->sinNutationLimit, spinCorrectionRate, at, &k4, &rate4);
+                               st->sinNutationLimit, spinCorrectionRate, at, &k4, &rate4, false);
     if (status != CONEATT_OK) {
         return status;
     }

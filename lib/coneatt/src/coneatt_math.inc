@@ -212,42 +212,64 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
 
 #define CA_ROTATE_SMALL CA_C(0.0009765625) /* 2^-10 */
 
-/* (c, s) = (cos, sin) of an angle a, turned to a + d: for |d| <= 2^-10 by a second-order series,
- * up to π/4 by the kernel (a rotation
- * that keeps the precision of (c, s) because it adds c·(cos d − 1) − s·sin d to c), else by a
- * full SinCos of d. False (c, s untouched) when d is beyond SinCos's domain. Used for the RK4
- * stages, whose angles move by a small d from the step start. */
-/* sin d and cos d − 1 for |d| > π/4 (Rotate's rare case, out of line) */
-static bool CA_NAME(RotateWide)(CA_REAL d, CA_REAL *sd, CA_REAL *cm1) {
-    CA_REAL cd;
-    if (!CA_NAME(SinCos)(d, sd, &cd)) {
-        return false;
-    }
-    *cm1 = cd - CA_C(1.0);
-    return true;
-}
-
-static CA_INLINE bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+/* (c, s) = (cos, sin) of an angle a, turned to a + d, for any d up to SinCos's domain: below 2^-10
+ * by a second-order series, up to π/4 by the kernel (a rotation that keeps the precision of
+ * (c, s): it adds c·(cos d − 1) − s·sin d to c), beyond by a full SinCos of d. False (c, s
+ * untouched) when d is beyond SinCos's domain. Out of line; the RK4 stages call the inline
+ * RotateSmall / RotateMid, which take their own case inline and come here for the others. */
+static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     CA_REAL sd;
     CA_REAL cm1;
     const CA_REAL c0 = *c;
     const CA_REAL s0 = *s;
     const CA_REAL ad = CA_FABS(d);
     if (ad <= CA_ROTATE_SMALL) {
-        /* a turn below 2^-10: second order, cos(a + d) = c − d·(s + d/2·c), sin(a + d) =
-         * s + d·(c − d/2·s); the first term left out, d³/6, is below 3e-11 */
+        /* second order: cos(a + d) = c − d·(s + d/2·c), sin(a + d) = s + d·(c − d/2·s); the first
+         * term left out, d³/6, is below 3e-11 */
         const CA_REAL halfD = CA_C(0.5) * d;
         *c = CA_FMA(-d, CA_FMA(halfD, c0, s0), c0);
         *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
         return true;
-    } else if (ad <= CA_QUARTER_PI) {
+    }
+    if (ad <= CA_QUARTER_PI) {
         CA_NAME(SinCosKernel)(d, &sd, &cm1);
-    } else if (!CA_NAME(RotateWide)(d, &sd, &cm1)) {
-        return false;
     } else {
-        /* sd, cm1 set by RotateWide */
+        CA_REAL cd;
+        if (!CA_NAME(SinCos)(d, &sd, &cd)) {
+            return false;
+        }
+        cm1 = cd - CA_C(1.0);
     }
     *c = c0 + CA_FMA(c0, cm1, -s0 * sd);
     *s = s0 + CA_FMA(s0, cm1, c0 * sd);
     return true;
+}
+
+/* RotateAny with its |d| <= 2^-10 case inline (the nutation's stage offsets, stage 3's phase). */
+static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+    if (CA_FABS(d) <= CA_ROTATE_SMALL) {
+        const CA_REAL c0 = *c;
+        const CA_REAL s0 = *s;
+        const CA_REAL halfD = CA_C(0.5) * d;
+        *c = CA_FMA(-d, CA_FMA(halfD, c0, s0), c0);
+        *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
+        return true;
+    }
+    return CA_NAME(RotateAny)(d, c, s);
+}
+
+/* RotateAny with its |d| <= π/4 case inline, by the kernel (the phase's stage offsets at stages 2
+ * and 4, h/2·φ' and h·φ'). */
+static CA_INLINE bool CA_NAME(RotateMid)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+    if (CA_FABS(d) <= CA_QUARTER_PI) {
+        const CA_REAL c0 = *c;
+        const CA_REAL s0 = *s;
+        CA_REAL sd;
+        CA_REAL cm1;
+        CA_NAME(SinCosKernel)(d, &sd, &cm1);
+        *c = c0 + CA_FMA(c0, cm1, -s0 * sd);
+        *s = s0 + CA_FMA(s0, cm1, c0 * sd);
+        return true;
+    }
+    return CA_NAME(RotateAny)(d, c, s);
 }
