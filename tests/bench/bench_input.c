@@ -12,13 +12,14 @@ void BenchMotionDefault(BenchMotion *m) {
     m->alphaDeg = 5.0;
     m->rateHz = 1000.0;
     m->scale = 1.0e-3;
+    m->phaseDeg = 0.0;
 }
 
 /* φ = (Ω − ω0)·t wrapped to one turn before the trig: the difference frequency in turns per sample
  * times the index, with the whole turns taken out in double (exact for index < 2^53). */
 static double PhaseRad(const BenchMotion *m, uint64_t index) {
     const double turnsPerSample = (m->coningDps - m->spinDps) / 360.0 / m->rateHz;
-    const double turns = turnsPerSample * (double)index;
+    const double turns = turnsPerSample * (double)index + m->phaseDeg / 360.0;
     return (turns - floor(turns)) * 2.0 * BENCH_PI;
 }
 
@@ -35,7 +36,7 @@ void BenchRatesAt(const BenchMotion *m, uint64_t index, double w[3]) {
 
 void BenchTruthAt(const BenchMotion *m, uint64_t index, double cone[3]) {
     const double t = (double)index / m->rateHz;
-    cone[0] = m->coningDps * BENCH_DEG * t;
+    cone[0] = m->phaseDeg * BENCH_DEG + m->coningDps * BENCH_DEG * t;
     cone[1] = m->alphaDeg * BENCH_DEG;
     cone[2] = m->spinDps * BENCH_DEG * t;
 }

@@ -2,7 +2,7 @@
  * bench_input.h — the gyro stream the benchmarks time: the paper's static coning with spin, eq. (2),
  * sampled at fs, optionally with a scale-factor error k on every axis (measured = (1 + k)·true).
  *
- *   δ1 = Ω t, δ2 = α, δ3 = ω0 t, φ = δ1 − δ3 = (Ω − ω0) t
+ *   δ1 = φ0 + Ω t, δ2 = α, δ3 = ω0 t, φ = δ1 − δ3 = φ0 + (Ω − ω0) t   (φ0 = 0 by default)
  *   ωx = Ω(cos α − 1) + ω0,  ωy = −Ω cos φ sin α,  ωz = −Ω sin φ sin α
  *
  * Computed in double and rounded once to float for the float32 runs, on host and target alike, so
@@ -22,6 +22,7 @@ typedef struct {
     double alphaDeg;    /* α: half cone angle = nutation */
     double rateHz;      /* fs */
     double scale;       /* k on all three axes */
+    double phaseDeg;    /* φ at t = 0 (δ1(0) = φ(0), δ3(0) = 0); 0 in the default workload */
 } BenchMotion;
 
 /* The workload every timing figure uses: the paper's S7/S15 motion (ω0 = 1440 °/s, Ω = 180 °/s,

@@ -194,11 +194,137 @@ static ConeattSettings_f32 Settings(const BenchMotion *m, ConeattCorrection corr
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     const float alpha = (float)(m->alphaDeg * 0.017453292519943295);
     cfg.sampleRateHz = (float)m->rateHz;
+    cfg.initial.precession = (float)(m->phaseDeg * 0.017453292519943295);
     cfg.initial.nutation = alpha;
     cfg.referenceNutationRad = alpha;
     cfg.correction = correction;
     return cfg;
 }
+
+/* ---- per-call cost: the worst case -------------------------------------------------------- */
+/* One call measured on its own: BENCH_REP times {restore the state from a copy; call}, so the
+ * tick count (40 instructions each) divided by BENCH_REP resolves 40/BENCH_REP instructions; the
+ * same loop with the empty stand-in is subtracted (run_bench.py). After it the state is the one
+ * after the call, as in an ordinary run. */
+#define BENCH_REP 20u
+static ConeattState_f32 benchSaved;
+
+static uint64_t RepeatedCallTicks(BenchUpdateFn_f32 fn, const ConeattVector3_f32 *rate,
+                                  uint32_t *bad) {
+    uint64_t t0;
+    uint64_t t1 = 0u;
+    uint32_t r;
+    uint32_t attempt;
+    ConeattStatus status = CONEATT_OK;
+    benchSaved = benchState;
+    t0 = 0u;
+    /* a reading that straddles a SysTick reload was seen to count the reload twice on the M7
+     * model (2^24 ticks too many): such a measurement is taken again (icount is deterministic) */
+    for (attempt = 0u; attempt < 3u; attempt++) {
+        t0 = Ticks();
+        for (r = 0u; r < BENCH_REP; r++) {
+            benchState = benchSaved;
+            status = fn(&benchState, rate);
+        }
+        t1 = Ticks();
+        if (t1 - t0 < 0x400000u) {
+            break;
+        }
+    }
+    if (status != CONEATT_OK) {
+        (*bad)++;
+    }
+    return t1 - t0;
+}
+
+typedef struct {
+    uint64_t worstCall;     /* ticks for BENCH_REP calls, the largest over the calls */
+    uint64_t worstStep;     /* the same for a store call + its step call */
+    uint64_t sum;           /* over every call */
+    uint64_t calls;
+    uint64_t steps;
+} CallStats;
+
+/* Every call of a stream of n samples from a fresh Initialise, timed one by one. */
+static void PerCall(const ConeattSettings_f32 *cfg, const ConeattVector3_f32 *rates, uint32_t n,
+                    CallStats *st, uint32_t *bad) {
+    uint64_t previous = 0u;
+    uint32_t i;
+    (void)ConeattInitialise_f32(&benchState, cfg);
+    for (i = 0u; i < n; i++) {
+        const uint32_t phase = benchState.samplesInStep;
+        const uint64_t t = RepeatedCallTicks(benchUpdate, &rates[i], bad);
+        st->sum += t;
+        st->calls++;
+        if (t > st->worstCall) {
+            st->worstCall = t;
+        }
+        if (phase == 2u) { /* a step call: with the store call before it */
+            st->steps++;
+            if (previous + t > st->worstStep) {
+                st->worstStep = previous + t;
+            }
+        }
+        previous = t;
+    }
+}
+
+static void PutStats(const char *prefix, const CallStats *st) {
+    char key[48];
+    static const char *const names[5] = {"worst_call_ticks", "worst_step_ticks", "sum_ticks",
+                                         "calls", "steps"};
+    const uint64_t v[5] = {st->worstCall, st->worstStep, st->sum, st->calls, st->steps};
+    uint32_t f;
+    for (f = 0u; f < 5u; f++) {
+        uint32_t k = 0u;
+        const char *a = prefix;
+        const char *b = names[f];
+        while (*a != '\0' && k < 24u) {
+            key[k++] = *a++;
+        }
+        while (*b != '\0' && k < sizeof key - 1u) {
+            key[k++] = *b++;
+        }
+        key[k] = '\0';
+        PutU64(key, v[f]);
+    }
+}
+
+/* The sweep: nutation 1°..80° x spin phase 0°..315° (the bench motion otherwise), 600 samples
+ * each (300 steps: the spin wraps about twice, the radial phase about twice, so every wrap path
+ * of the angle arithmetic is met), both correction modes. */
+#define BENCH_SWEEP_N 600u
+#if defined(__ARM_FP)
+static void Sweep(const BenchMotion *base, uint32_t *bad) {
+    static const double nutationsDeg[8] = {1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 60.0, 80.0};
+    CallStats st[2];
+    uint32_t a;
+    uint32_t p;
+    uint32_t c;
+    for (c = 0u; c < 2u; c++) {
+        st[c].worstCall = 0u;
+        st[c].worstStep = 0u;
+        st[c].sum = 0u;
+        st[c].calls = 0u;
+        st[c].steps = 0u;
+    }
+    for (a = 0u; a < 8u; a++) {
+        for (p = 0u; p < 8u; p++) {
+            BenchMotion m = *base;
+            m.alphaDeg = nutationsDeg[a];
+            m.phaseDeg = 45.0 * (double)p;
+            BenchFillInput_f32(&m, 0u, BENCH_SWEEP_N, benchRates);
+            for (c = 0u; c < 2u; c++) {
+                const ConeattSettings_f32 cfg =
+                    Settings(&m, c == 0u ? CONEATT_CORRECTION_NONE : CONEATT_CORRECTION_PAPER);
+                PerCall(&cfg, benchRates, BENCH_SWEEP_N, &st[c], bad);
+            }
+        }
+    }
+    PutStats("sweep_none_", &st[0]);
+    PutStats("sweep_paper_", &st[1]);
+}
+#endif
 
 /* Stack high-water of ConeattUpdate_f32 (and everything it calls, libm included): paint the
  * words below the current stack pointer, run updates, find the deepest word that changed. */
@@ -269,6 +395,35 @@ int main(void) {
     PutI64("final_spin_revolutions", att.spin.revolutions);
     PutI64("final_spin_angle_urad", (int64_t)(att.spin.angle * 1.0e6f));
     PutU64("stack_update_bytes", StackHighWater(&paper));
+
+    /* per call: the bench run itself, then the sweep (it overwrites benchRates last) */
+    {
+        CallStats st;
+        ConeattState_f32 probe;
+        const ConeattVector3_f32 zero = {0.0f, 0.0f, 0.0f};
+        PutU64("rep", BENCH_REP);
+        (void)ConeattInitialise_f32(&benchState, &none);
+        probe = benchState;
+        PutU64("null_call_ticks", RepeatedCallTicks(benchNull, &zero, &bad));
+        benchState = probe;
+        st.worstCall = 0u;
+        st.worstStep = 0u;
+        st.sum = 0u;
+        st.calls = 0u;
+        st.steps = 0u;
+        PerCall(&none, benchRates, BENCH_N, &st, &bad);
+        PutStats("run_none_", &st);
+        st.worstCall = 0u;
+        st.worstStep = 0u;
+        st.sum = 0u;
+        st.calls = 0u;
+        st.steps = 0u;
+        PerCall(&paper, benchRates, BENCH_N, &st, &bad);
+        PutStats("run_paper_", &st);
+#if defined(__ARM_FP)
+        Sweep(&motion, &bad); /* not on the soft-float M3: 40 times slower, and no goal there */
+#endif
+    }
     PutU64("bad_status_count", bad);
     BenchBoardPuts("BENCH end 1\n");
     return bad == 0u ? 0 : 1;

@@ -327,6 +327,40 @@ class Bench:
                     "instr_store_call": round(store, 1),
                     "uncertainty_instr_per_sample": round(2 * scale / n, 2),
                 }
+            if "rep" in i:
+                rep_n = i["rep"]
+                null_t = i["null_call_ticks"]
+                worst = {}
+                for run in ("run", "sweep"):
+                    for corr in ("none", "paper"):
+                        pre = "%s_%s_" % (run, corr)
+                        if pre + "steps" not in i:
+                            continue
+                        pc_calls = i[pre + "calls"]
+                        pc_steps = i[pre + "steps"]
+                        wc = (i[pre + "worst_call_ticks"] - null_t) * scale / rep_n + null32
+                        ws = (i[pre + "worst_step_ticks"] - 2 * null_t) * scale / rep_n + 2 * null32
+                        tot = ((i[pre + "sum_ticks"] - pc_calls * null_t) * scale / rep_n
+                               + pc_calls * null32)
+                        # mean per step: every call of the stream over its completed steps
+                        mean_step = tot / pc_steps
+                        worst[pre[:-1]] = {
+                            "worst_call_instr": round(wc, 1),
+                            "worst_step_instr": round(ws, 1),
+                            "mean_step_instr": round(mean_step, 1),
+                            "worst_step_over_mean": round(ws / mean_step, 3),
+                            "calls": pc_calls, "steps": pc_steps,
+                        }
+                res_m["per_call"] = {
+                    "repetitions": rep_n,
+                    "resolution_instr": round(scale / rep_n, 1),
+                    "streams": worst,
+                    "method": ("every call timed alone: %d times {restore the state from a copy; "
+                               "call}, minus the same loop with the empty stand-in; a step = a "
+                               "store call + the step call after it; sweep = nutation 1, 2, 5, "
+                               "10, 20, 40, 60, 80 deg x spin phase 0..315 deg in 45 deg steps, "
+                               "600 samples each, the bench motion otherwise" % rep_n),
+                }
             perq = ((i["p0_quat_update_ticks"] - i["p0_quat_null_ticks"]) * scale / n + nullq)
             res_m["baseline_quat_f32"] = {
                 "instr_per_sample": round(perq, 1),
@@ -354,6 +388,18 @@ class Bench:
                         "%.1f" % e["instr_store_call"] if "instr_store_call" in e else "-",
                         "%.2f" % e.get("uncertainty_instr_per_sample", r["f32_none"][
                             "uncertainty_instr_per_sample"])))
+            for machine, core, r in table:
+                pc = r.get("per_call")
+                if not pc:
+                    continue
+                self.say("  %s per call (each timed alone, +-%.0f instr): worst RK4 step (store "
+                         "call + step call) and worst single call, against the mean per step:"
+                         % (machine, pc["resolution_instr"]))
+                for key, e in sorted(pc["streams"].items()):
+                    self.say("    %-12s mean/step %7.1f  worst step %7.1f (x%.3f)  worst call %7.1f"
+                             "  (%d steps)" % (key, e["mean_step_instr"], e["worst_step_instr"],
+                                               e["worst_step_over_mean"], e["worst_call_instr"],
+                                               e["steps"]))
             self.say("  stack high-water of one ConeattUpdate_f32 call (libm included): " + ", ".join(
                 "%s %d B" % (m, r["stack_high_water_update_bytes"]) for m, _, r in table))
         res["method"] = (

@@ -192,6 +192,72 @@ static void RunBadInput(void)
     PrintAttitude(name, &state);
 }
 
+/* A state corrupted after Initialise: NaN or +Inf in any one of its reals, at either phase of a
+ * step, is refused by the next update (CONEATT_ERR_NOT_INITIALISED) and left as it is. On the
+ * Cortex-M4F the library checks the reals with vldmia runs (coneatt_impl.inc, StateRealsFinite):
+ * this is where that code is tested field by field. */
+static void RunCorruptedState(void)
+{
+    static const char name[] = "corrupted_state";
+    const ConingScenario sc = { name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER };
+    const float bad[2] = { NAN, INFINITY };
+    long refused = 0;
+    long cases = 0;
+    for (uint32_t phase = 0u; phase < 2u; ++phase) {
+        ConeattState_f32 good;
+        ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
+        Expect(name, "ConeattInitialise_f32 == CONEATT_OK",
+               ConeattInitialise_f32(&good, &cfg) == CONEATT_OK);
+        for (uint32_t k = 0; k < 40u + phase; ++k) {
+            const ConeattVector3_f32 w = ConingRates(&sc, k);
+            Expect(name, "good sample accepted", ConeattUpdate_f32(&good, &w) == CONEATT_OK);
+        }
+        for (uint32_t b = 0u; b < 2u; ++b) {
+            ConeattState_f32 s;
+            ConeattState_f32 before;
+            float *fields[24];
+            uint32_t n = 0u;
+            memcpy(&s, &good, sizeof s);
+            fields[n++] = &s.stepSixthHi;
+            fields[n++] = &s.stepSixthLo;
+            fields[n++] = &s.sampleIntervalS;
+            fields[n++] = &s.cotReferenceNutation;
+            fields[n++] = &s.sinNutationLimit;
+            fields[n++] = &s.minRadialRateSq;
+            fields[n++] = &s.maxRateRadps;
+            fields[n++] = &s.precession.angle;
+            fields[n++] = &s.precession.angleLow;
+            fields[n++] = &s.nutation;
+            fields[n++] = &s.spin.angle;
+            fields[n++] = &s.spin.angleLow;
+            fields[n++] = &s.rollCorrection.angle;
+            fields[n++] = &s.rollCorrection.angleLow;
+            fields[n++] = &s.sampleK.x;
+            fields[n++] = &s.sampleK.y;
+            fields[n++] = &s.sampleK.z;
+            fields[n++] = &s.sampleMid.x;
+            fields[n++] = &s.sampleMid.y;
+            fields[n++] = &s.sampleMid.z;
+            fields[n++] = &s.radialPhaseK;
+            for (uint32_t f = 0u; f < n; ++f) {
+                const float keep = *fields[f];
+                const ConeattVector3_f32 w = ConingRates(&sc, 40u + phase);
+                *fields[f] = bad[b];
+                memcpy(&before, &s, sizeof before);
+                ++cases;
+                if (ConeattUpdate_f32(&s, &w) == CONEATT_ERR_NOT_INITIALISED &&
+                    memcmp(&before, &s, sizeof s) == 0) {
+                    ++refused;
+                }
+                *fields[f] = keep;
+            }
+        }
+    }
+    PrintInt(name, "cases", cases);
+    PrintInt(name, "refused_unchanged", refused);
+    Expect(name, "every corrupted real refused, state unchanged", refused == cases);
+}
+
 int main(void)
 {
     /* α, Ω, ω0 and fs of the brief: static coning, 2 s at 1 kHz, without and with correction;
@@ -207,6 +273,7 @@ int main(void)
         RunConing(&coning[i]);
     }
     RunBadInput();
+    RunCorruptedState();
     printf("target_test end %u\n", valueLines);
     fflush(stdout);
     return failedExpectations > 100u ? 100 : (int)failedExpectations;

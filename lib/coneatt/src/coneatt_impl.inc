@@ -62,7 +62,7 @@ static bool CA_NAME(NearestTurns)(CA_REAL x, int32_t *n) {
 }
 
 /* hi + lo − n·2π, exactly up to the last rounding of lo. */
-static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
+CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL nReal = (CA_REAL)n;
     const CA_REAL turnsHi = nReal * CA_TWO_PI_HI;
     const CA_REAL turnsErr = CA_FMA(nReal, CA_TWO_PI_HI, -turnsHi);
@@ -74,7 +74,7 @@ static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
 }
 
 /* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
-static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL sum, CA_REAL sumLow) {
+CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL sum, CA_REAL sumLow) {
     int64_t revolutions = (int64_t)angle->revolutions;
     CA_REAL s = sum;
     CA_REAL lo = sumLow;
@@ -126,7 +126,7 @@ static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL in
     return CA_NAME(AngleAddWrap)(angle, s, lo);
 }
 
-static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
+CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
     angle->revolutions = 0;
     angle->angle = CA_C(0.0);
     angle->angleLow = CA_C(0.0);
@@ -378,8 +378,7 @@ static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(Ste
                               const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL radialSum = lessX[0] + CA_C(4.0) * lessX[1] + lessX[2];
     const CA_REAL radialHi = st->stepSixthHi * radialSum;
-    const CA_REAL radialLo =
-        CA_FMA(st->stepSixthLo, radialSum, CA_FMA(st->stepSixthHi, radialSum, -radialHi));
+    const CA_REAL radialLo = CA_FMA(st->stepSixthHi, radialSum, -radialHi);
     CA_REAL e;
     CA_NAME(TwoSum)(s->spinFromXHi, radialHi, hi, &e);
     *lo = s->spinFromXLo + radialLo + e;
@@ -472,7 +471,7 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
     return isfinite(x) != 0;
 }
 
-static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
+CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
     CA_REAL sinX;
@@ -516,7 +515,7 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
 
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
 
-ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
+CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
                                          const CA_NAME(ConeattSettings) *settings) {
     CA_NAME(ConeattState) st;
     CA_REAL threeFs;
@@ -690,6 +689,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     CA_REAL nutation;
     ConeattStatus status;
     bool skipped = false;
+    bool corrected = false; /* the roll correction Δε of this step is applied */
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -724,29 +724,31 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     errLo = CA_C(0.0);
     radialEnd.phaseEnd = CA_C(0.0);
     radialEnd.phaseEndSet = false;
-    if (state->correction == CONEATT_CORRECTION_PAPER &&
-        !CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo)) {
-        skipped = true; /* radial phase not observable: no correction this step */
-        errHi = CA_C(0.0);
-        errLo = CA_C(0.0);
+    if (state->correction == CONEATT_CORRECTION_PAPER) {
+        corrected = CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo);
+        skipped = !corrected; /* radial phase not observable: no correction this step */
     }
-    status = CA_NAME(Rk4Step)(state, &samples, errHi / (CA_C(2.0) * state->sampleIntervalS), &inc);
+    status = CA_NAME(Rk4Step)(state, &samples,
+                              corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
+                              &inc);
     if (status != CONEATT_OK) {
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
     CA_NAME(TwoSum)(samples.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
     spinIncLo += samples.spinFromXLo;
-    CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
-    spinIncLo += e - errLo;
     correction = state->rollCorrection;
     precession = state->precession;
     spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
+    if (corrected) {
+        CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
+        spinIncLo += e - errLo;
+    }
     /* a step whose angles leave the representable range (non-finite, or more turns than the
      * counters hold: possible only with extreme settings, e.g. a nutation limit near 0) is
      * refused like an out-of-range sample, the state untouched */
-    if (!CA_NAME(AngleAdd)(&correction, errHi, errLo) ||
+    if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
         return CONEATT_ERR_INPUT_RANGE;
@@ -768,7 +770,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
+CA_COLD ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
                                           CA_NAME(ConeattAttitude) *attitude) {
     if (state == NULL || attitude == NULL) {
         return CONEATT_ERR_NULL_POINTER;
@@ -783,7 +785,7 @@ ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) *state,
+CA_COLD ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) *state,
                                                 CA_NAME(ConeattAngle) *correction,
                                                 uint32_t *skippedSteps) {
     if (state == NULL || correction == NULL || skippedSteps == NULL) {

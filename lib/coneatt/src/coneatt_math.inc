@@ -34,6 +34,13 @@
 #else
 #define CA_INLINE inline
 #endif
+/* CA_COLD: functions off the update's usual path (settings, getters, wraps, wide arguments):
+ * compiled for size (GCC's cold attribute), which keeps the library's flash down. */
+#if defined(__GNUC__)
+#define CA_COLD __attribute__((cold))
+#else
+#define CA_COLD
+#endif
 
 /* SinCos's domain. Up to CA_SINCOS_FAST_ARG one reduction by π/2 (below: exact up to
  * n·|π/2 − (hi + lo)| < 1e-10 rad, and x·2/π rounds to within 0.004 of the nearest integer, so
@@ -80,7 +87,7 @@ static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1)
 
 /* x − 2π·(nearest whole turn), for CA_SINCOS_FAST_ARG < |x| <= CA_SINCOS_MAX_ARG: the head
  * product is rounded once by the fma, the result is below 2π plus a few rad. */
-static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
+CA_COLD static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
     /* whole turns toward zero (|x/2π| < 1.07e9 fits int32): the rest is below one turn */
     const CA_REAL n = (CA_REAL)(int32_t)(x * CA_MATH_INV_TWO_PI);
     return CA_FMA(-n, CA_MATH_TWO_PI_LO, CA_FMA(-n, CA_MATH_TWO_PI_HI, x));
@@ -217,7 +224,7 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
  * (c, s): it adds c·(cos d − 1) − s·sin d to c), beyond by a full SinCos of d. False (c, s
  * untouched) when d is beyond SinCos's domain. Out of line; the RK4 stages call the inline
  * RotateSmall / RotateMid, which take their own case inline and come here for the others. */
-static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     CA_REAL sd;
     CA_REAL cm1;
     const CA_REAL c0 = *c;
