@@ -212,8 +212,14 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
 /* Eq. (15): the radial phase δ1 − δ3 seen by the radial gyros, atan(ωz/ωy), taken with atan2 so
  * the quadrant is kept. The true phase is this plus π when δ1' > 0 (eq. 14: (ωy, ωz) =
  * −δ1' sin δ2 (cos φ, sin φ)); the constant offset cancels in the increments eq. (16) sums. */
-static CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
+static CA_INLINE CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
     return CA_NAME(Atan2)(w->z, w->y);
+}
+
+/* RadialPhase out of line: sample k's phase when the previous step did not leave it (the first
+ * step, or after an uncorrected one). */
+CA_COLD static CA_REAL CA_NAME(RadialPhaseCold)(const CA_NAME(ConeattVector3) *w) {
+    return CA_NAME(RadialPhase)(w);
 }
 
 /* Eqs. (20)–(22): the integrand of Sum 2, δ3' − δ1' = ωx − δ1'cos δ2, with
@@ -231,14 +237,22 @@ static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(CA_REAL radialSq, CA_REAL wx,
  * eq. (22), predicted = −(Sum 2 integrand) integrated over the interval, so the unwrap holds even
  * past π per sample. False when the predicted increment is beyond the turn arithmetic
  * (NearestTurns): no unwrap. */
-static bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
+static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
                                           CA_REAL *hi, CA_REAL *lo) {
     CA_REAL d;
     CA_REAL e;
     int32_t turns;
     CA_NAME(TwoSum)(phaseB, -phaseA, &d, &e);
-    if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
-        return false;
+    {
+        /* the usual case, a few turns at most: rounded by the float magic number */
+        const CA_REAL t = (d - predicted) * CA_INV_TWO_PI;
+        if (CA_FABS(t) < CA_C(1048576.0)) {
+            turns = (int32_t)((t + CA_ROUND_TURNS) - CA_ROUND_TURNS);
+        } else if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
+            return false;
+        } else {
+            /* turns set by NearestTurns */
+        }
     }
     if (turns != 0) {
         CA_NAME(SubtractTurns)(turns, &d, &e);
@@ -426,7 +440,7 @@ static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAM
     lessX[2] = CA_NAME(PhaseRateIntegrandLessX)(r2, s->w2->x, st->cotReferenceNutation);
     end->phaseEnd = CA_NAME(RadialPhase)(s->w2);
     end->phaseEndSet = true;
-    phaseK = (st->radialPhaseKSet != 0u) ? st->radialPhaseK : CA_NAME(RadialPhase)(s->w0);
+    phaseK = (st->radialPhaseKSet != 0u) ? st->radialPhaseK : CA_NAME(RadialPhaseCold)(s->w0);
     /* predicted increments over the two intervals (trapezoids of the Sum 2 integrand g):
      * −Δt/2·(g_k + g_k+1) and −Δt/2·(g_k+1 + g_k+2) */
     predictedA = -CA_C(0.5) * st->sampleIntervalS * ((s->w0->x + lessX[0]) + (s->w1->x + lessX[1]));
@@ -591,7 +605,7 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
 #endif
 
 #if CA_STATE_ASM
-static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
+static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
     uint32_t finite;
     __asm__("vmov     s14, %[zero]\n\t"
             "vmov     s15, %[zero]\n\t"
@@ -667,9 +681,27 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
  * values cannot be told from right ones here; a step they drive out of range is refused by
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(StateRealsFinite)(state);
+}
+
+/* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+    return CA_NAME(StateValidInline)(state);
+}
+
+/* |x|, |y|, |z| <= max (max finite and positive), false for NaN or ±Inf. */
+static CA_INLINE bool CA_NAME(RatesInRange)(const CA_NAME(ConeattVector3) *w, CA_REAL max) {
+    CA_BITS bx;
+    CA_BITS by;
+    CA_BITS bz;
+    CA_BITS bm;
+    (void)memcpy(&bx, &w->x, sizeof bx);
+    (void)memcpy(&by, &w->y, sizeof by);
+    (void)memcpy(&bz, &w->z, sizeof bz);
+    (void)memcpy(&bm, &max, sizeof bm);
+    return ((bx & CA_ABS_MASK) <= bm) && ((by & CA_ABS_MASK) <= bm) && ((bz & CA_ABS_MASK) <= bm);
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
@@ -693,13 +725,13 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
-    if (!CA_NAME(StateValid)(state)) {
+    if (!CA_NAME(StateValidInline)(state)) {
         return CONEATT_ERR_NOT_INITIALISED;
     }
     w = *rates;
-    /* one test for the usual case (NaN fails every comparison, ±Inf is above any finite limit) */
-    if (!((CA_FABS(w.x) <= state->maxRateRadps) && (CA_FABS(w.y) <= state->maxRateRadps) &&
-          (CA_FABS(w.z) <= state->maxRateRadps))) {
+    /* one test for the usual case, on the bits: for IEEE values without their sign the integer
+     * order is the order of |x|, with +Inf and then every NaN above the (finite, positive) limit */
+    if (!CA_NAME(RatesInRange)(&w, state->maxRateRadps)) {
         if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
             return CONEATT_ERR_NON_FINITE_INPUT;
         }
@@ -737,13 +769,13 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
     CA_NAME(TwoSum)(samples.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
     spinIncLo += samples.spinFromXLo;
-    correction = state->rollCorrection;
     precession = state->precession;
     spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
     if (corrected) {
         CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
         spinIncLo += e - errLo;
+        correction = state->rollCorrection;
     }
     /* a step whose angles leave the representable range (non-finite, or more turns than the
      * counters hold: possible only with extreme settings, e.g. a nutation limit near 0) is
@@ -758,7 +790,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->precession = precession;
     state->nutation = nutation;
     state->spin = spin;
-    state->rollCorrection = correction;
+    if (corrected) {
+        state->rollCorrection = correction;
+    }
     if (skipped) {
         state->correctionSkips++;
     }

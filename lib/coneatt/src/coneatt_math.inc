@@ -156,7 +156,7 @@ static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2
 /* atan2(y, x) in [−π, π], one division: the ratio of the smaller to the larger magnitude is
  * brought below tan(π/8) with atan(n/d) = π/4 + atan((n − d)/(n + d)) before dividing.
  * atan2(0, 0) = 0; the sign of a zero y is not looked at (atan2(−0, −1) = +π). */
-static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
+static CA_INLINE CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
     const CA_REAL ax = CA_FABS(x);
     const CA_REAL ay = CA_FABS(y);
     const bool swap = ay > ax;
