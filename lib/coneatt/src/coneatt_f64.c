@@ -2,7 +2,6 @@
  * tests and benchmarks can measure the float32 round-off against the same algorithm in double. */
 #include <math.h>
 #include <stddef.h> /* NULL */
-#include <string.h> /* memcpy */
 
 #include "coneatt.h"
 
@@ -13,8 +12,6 @@
 #define CA_TWIN 64
 #include "coneatt_twin.h"
 #define CA_OWN_MATH 0 /* the reference twin: the C library's sin, cos, atan2 */
-#define CA_BITS uint64_t
-#define CA_ABS_MASK UINT64_C(0x7FFFFFFFFFFFFFFF)
 #define CA_ROUND_TURNS 6755399441055744.0 /* 1.5·2^52 */
 #if defined(FP_FAST_FMA)
 #define CA_FAST_FMA 1

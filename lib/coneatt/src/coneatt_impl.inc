@@ -247,7 +247,8 @@ static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phas
         /* the usual case, a few turns at most: rounded by the float magic number */
         const CA_REAL t = (d - predicted) * CA_INV_TWO_PI;
         if (CA_FABS(t) < CA_C(1048576.0)) {
-            turns = (int32_t)((t + CA_ROUND_TURNS) - CA_ROUND_TURNS);
+            const CA_REAL nearest = (t + CA_ROUND_TURNS) - CA_ROUND_TURNS;
+            turns = (int32_t)nearest;
         } else if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
             return false;
         } else {
@@ -691,19 +692,6 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     return CA_NAME(StateValidInline)(state);
 }
 
-/* |x|, |y|, |z| <= max (max finite and positive), false for NaN or ±Inf. */
-static CA_INLINE bool CA_NAME(RatesInRange)(const CA_NAME(ConeattVector3) *w, CA_REAL max) {
-    CA_BITS bx;
-    CA_BITS by;
-    CA_BITS bz;
-    CA_BITS bm;
-    (void)memcpy(&bx, &w->x, sizeof bx);
-    (void)memcpy(&by, &w->y, sizeof by);
-    (void)memcpy(&bz, &w->z, sizeof bz);
-    (void)memcpy(&bm, &max, sizeof bm);
-    return ((bx & CA_ABS_MASK) <= bm) && ((by & CA_ABS_MASK) <= bm) && ((bz & CA_ABS_MASK) <= bm);
-}
-
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
                                      const CA_NAME(ConeattVector3) *rates) {
     CA_NAME(ConeattVector3) w;
@@ -729,9 +717,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         return CONEATT_ERR_NOT_INITIALISED;
     }
     w = *rates;
-    /* one test for the usual case, on the bits: for IEEE values without their sign the integer
-     * order is the order of |x|, with +Inf and then every NaN above the (finite, positive) limit */
-    if (!CA_NAME(RatesInRange)(&w, state->maxRateRadps)) {
+    /* one test for the usual case (NaN fails every comparison, ±Inf is above any finite limit) */
+    if (!((CA_FABS(w.x) <= state->maxRateRadps) && (CA_FABS(w.y) <= state->maxRateRadps) &&
+          (CA_FABS(w.z) <= state->maxRateRadps))) {
         if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
             return CONEATT_ERR_NON_FINITE_INPUT;
         }
