@@ -4,6 +4,9 @@
  * functions are declared in coneatt.h, written out per twin. No include guard on purpose.
  */
 
+/* The measurement pre-processing's types (its functions: coneatt_prefilter.h). */
+#include "coneatt_prefilter_types.inc"
+
 /* A body-frame vector, e.g. gyro rates (rad/s). x = longitudinal axis, y and z radial. */
 typedef struct {
     CA_REAL x;
@@ -19,12 +22,14 @@ typedef struct {
 } CA_NAME(ConeattCone);
 
 typedef struct {
-    CA_REAL sampleRateHz;          /* gyro sample rate fs (Hz), finite, > 0 */
-    CA_NAME(ConeattCone) initial;  /* cone attitude at the first sample (rad) */
+    CA_REAL sampleRateHz;          /* gyro sample rate fs (Hz), in [1, 1e6] */
+    CA_NAME(ConeattCone) initial;  /* cone attitude at the first sample (rad): |δ1|, |δ3| <= 1e6,
+                                    * δ2 in (0, π) with sin δ2 >= sin(nutationLimitRad) */
     ConeattCorrection correction;       /* NONE or PAPER */
     CA_REAL referenceNutationRad;  /* δ2 used in tan δ2 of eq. (22) (rad). The correction rests
                                          * on the static cone of eq. (14): give the initial nutation
-                                         * here, not a live estimate (the live δ2 makes the loop drift) */
+                                         * here, not a live estimate (the live δ2 makes the loop drift);
+                                         * in (0, π) with sin δ2 >= sin(nutationLimitRad) */
     CA_REAL nutationLimitRad;      /* sin δ2 must stay >= sin(limit): below it precession is
                                          * undefined. (0, π/4] */
     CA_REAL minRadialRateRadps;    /* radial rate |(ωy, ωz)| below which the radial phase
@@ -58,7 +63,8 @@ typedef struct {
     uint32_t guard;                                 /* set by Initialise; detects misuse */
     uint32_t samplesInStep;                         /* 0: no sample yet; 1: have k; 2: have k, k+1 */
     uint32_t sampleIndex;                           /* index of the attitude (sample k) */
-    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
+    uint32_t correctionSkips;                       /* steps whose radial phase was unobservable
+                                                     * (stops at UINT32_MAX) */
     ConeattCorrection correction;                   /* settings.correction */
     uint32_t radialPhaseKSet;                       /* 1: radialPhaseK belongs to sampleK */
     CA_REAL stepSixthHi, stepSixthLo;          /* h/6 = 1/(3 fs) as an unevaluated sum (s) */

@@ -144,6 +144,10 @@ double CA_NAME(ConeattAngleToDouble)(const CA_NAME(ConeattAngle) *angle) {
 
 /* ---- the equations ------------------------------------------------------------------------- */
 
+static bool CA_NAME(IsFinite)(CA_REAL x);
+static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v);
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c);
+
 /* Eq. (3): body rates from the cone attitude (δ1, δ2, δ3) and its rates. */
 ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angles,
                                                 const CA_NAME(ConeattCone) *coneRates,
@@ -152,16 +156,24 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
     CA_REAL cosPhase;
     CA_REAL sinPhase;
     CA_REAL sinNutation;
+    CA_NAME(ConeattVector3) w;
     if (angles == NULL || coneRates == NULL || bodyRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(ConeFinite)(angles) || !CA_NAME(ConeFinite)(coneRates)) {
+        return CONEATT_ERR_NON_FINITE_INPUT;
     }
     phase = angles->precession - angles->spin;
     cosPhase = CA_COS(phase);
     sinPhase = CA_SIN(phase);
     sinNutation = CA_SIN(angles->nutation);
-    bodyRates->x = coneRates->precession * (CA_COS(angles->nutation) - CA_C(1.0)) + coneRates->spin;
-    bodyRates->y = -coneRates->precession * cosPhase * sinNutation - coneRates->nutation * sinPhase;
-    bodyRates->z = -coneRates->precession * sinPhase * sinNutation + coneRates->nutation * cosPhase;
+    w.x = coneRates->precession * (CA_COS(angles->nutation) - CA_C(1.0)) + coneRates->spin;
+    w.y = -coneRates->precession * cosPhase * sinNutation - coneRates->nutation * sinPhase;
+    w.z = -coneRates->precession * sinPhase * sinNutation + coneRates->nutation * cosPhase;
+    if (!CA_NAME(VectorFinite)(&w)) {
+        return CONEATT_ERR_INPUT_RANGE; /* finite inputs, overflowing result */
+    }
+    *bodyRates = w;
     return CONEATT_OK;
 }
 
@@ -194,6 +206,10 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
     if (angles == NULL || bodyRates == NULL || coneRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
+    if (!CA_NAME(ConeFinite)(angles) || !CA_NAME(VectorFinite)(bodyRates) ||
+        !CA_NAME(IsFinite)(sinNutationLimit)) {
+        return CONEATT_ERR_NON_FINITE_INPUT;
+    }
     /* the public helper takes any angle: the C library's sin/cos, not the update's own ones */
     {
         const CA_REAL phase = angles->precession - angles->spin;
@@ -205,6 +221,9 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
         return status;
     }
     rates.spin += bodyRates->x;
+    if (!CA_NAME(ConeFinite)(&rates)) {
+        return CONEATT_ERR_INPUT_RANGE; /* finite inputs, overflowing result */
+    }
     *coneRates = rates;
     return CONEATT_OK;
 }
@@ -509,12 +528,13 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     }
     /* the nutations: beyond SinCos's domain (1e5 rad) they are refused like a non-finite one */
     (void)CA_NAME(SinCos)(c->nutationLimitRad, &sinLimit, &cosX);
+    /* δ2 in (0, π) itself, not only its sine (2π + 0.1 has a good sine and is no nutation) */
     if (!CA_NAME(SinCos)(c->initial.nutation, &sinX, &cosX) || !(sinX >= sinLimit) ||
-        !(c->initial.nutation > CA_C(0.0))) {
+        !(c->initial.nutation > CA_C(0.0)) || !(c->initial.nutation < CA_PI_HI)) {
         return false;
     }
     if (!CA_NAME(SinCos)(c->referenceNutationRad, &sinX, &cosX) || !(sinX >= sinLimit) ||
-        !(c->referenceNutationRad > CA_C(0.0))) {
+        !(c->referenceNutationRad > CA_C(0.0)) || !(c->referenceNutationRad < CA_PI_HI)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->minRadialRateRadps) || !(c->minRadialRateRadps >= CA_C(0.0))) {
@@ -591,6 +611,16 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
 #else
 #define CA_FINITE_ACC(acc, x) ((acc) = (acc) + (x) * CA_C(0.0))
 #endif
+
+/* Finite checks of the pure functions' inputs and outputs (eqs. 3, 4; issue 11). */
+static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v) {
+    return CA_NAME(IsFinite)(v->x) && CA_NAME(IsFinite)(v->y) && CA_NAME(IsFinite)(v->z);
+}
+
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c) {
+    return CA_NAME(IsFinite)(c->precession) && CA_NAME(IsFinite)(c->nutation) &&
+           CA_NAME(IsFinite)(c->spin);
+}
 
 /* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with four
  * vldmia (one instruction each, the four runs of consecutive reals between the int32 revolution
@@ -735,6 +765,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         state->samplesInStep = 2u;
         return CONEATT_OK;
     }
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
 
     samples.w0 = &state->sampleK;
     samples.w1 = &state->sampleMid;
@@ -781,8 +814,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     if (corrected) {
         state->rollCorrection = correction;
     }
-    if (skipped) {
-        state->correctionSkips++;
+    if (skipped && (state->correctionSkips < UINT32_MAX)) {
+        state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
     }
     state->sampleK = w;
     state->radialPhaseK = radialEnd.phaseEnd;
