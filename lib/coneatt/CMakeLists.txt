@@ -27,6 +27,10 @@ if(CONEATT_ENABLE_Q31)
         message(FATAL_ERROR "CONEATT_ENABLE_Q31: this tree has no src/coneatt_q31.c")
     endif()
     list(APPEND CONEATT_SOURCES src/coneatt_q31.c)
+    # the SI conversions of the q31 twin use double: host builds with the f64 twin only
+    if(CONEATT_ENABLE_F64)
+        list(APPEND CONEATT_SOURCES src/coneatt_q31_si.c)
+    endif()
 endif()
 
 add_library(coneatt STATIC ${CONEATT_SOURCES})

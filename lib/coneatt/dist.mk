@@ -20,6 +20,7 @@ install: $(CONEATT_HOST_LIB) $(HOSTDIR)/lib/libconeatt_can.a                    
 coneatt-sources:
 	@echo "f32: $(CONEATT_SRCS_F32)"
 	@echo "f64: $(CONEATT_SRCS_F64)"
+	@echo "q31: $(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI)"
 	@echo "can: $(CONEATT_CAN_SRCS)"
 
 # `make docs`: the API reference with Doxygen (Debian's 1.9.4, pinned by tools/deps.sh); warnings

@@ -57,6 +57,29 @@ def parse_output(text):
     return lines[0].split()[2], values
 
 
+def parse_q31_output(text):
+    """consumer_q31 output -> {quantity: int}; checks the framing."""
+    lines = [l for l in text.splitlines() if l.strip()]
+    assert lines and lines[0] == "consumer_q31 begin" and lines[-1] == "consumer_q31 end", text
+    values = {}
+    for line in lines[1:-1]:
+        m = re.fullmatch(r"consumer_q31\.(\w+) int (-?\d+)", line)
+        assert m, "unexpected line %r" % line
+        values[m.group(1)] = int(m.group(2))
+    assert len(values) == 6, values
+    return values
+
+
+@pytest.fixture(scope="module")
+def reference_q31():
+    ref = require_binary(HOST_BUILD / "consumer" / "consumer_q31_ref")
+    values = parse_q31_output(run([ref]))
+    # half a precession turn and four spin turns in 1 s (the binary angle just below a full turn)
+    assert values["sample_index"] == 1000 and values["spin_revolutions"] == 3
+    assert values["spin_angle"] > 0xFFFF0000
+    return values
+
+
 def header_version():
     text = (LIB / "include" / "coneatt_version.h").read_text()
     parts = [re.search(r"^#define CONEATT_VERSION_%s (\d+)$" % p, text, re.M).group(1)
@@ -123,13 +146,32 @@ def cmake_build(src, build, *args):
     run(["cmake", "--build", build, "-j", "2"])
 
 
-def test_cmake_subdirectory_host(tmp_path, reference):
+def test_cmake_subdirectory_host(tmp_path, reference, reference_q31):
     if shutil.which("cmake") is None:
         pytest.skip("cmake not installed (make deps)")
-    cmake_build(CONSUMER_SRC, tmp_path / "b")
+    cmake_build(CONSUMER_SRC, tmp_path / "b", "-DCONEATT_ENABLE_Q31=ON", "-DCONEATT_ENABLE_F64=ON")
     version, values = parse_output(run([tmp_path / "b" / "consumer"]))
     assert version == header_version()
     assert_same(values, reference)
+    assert parse_q31_output(run([tmp_path / "b" / "consumer_q31"])) == reference_q31
+
+
+def test_cmake_toolchain_cortex_m0plus_q31_under_qemu(tmp_path, reference_q31):
+    """An FPU-less part: the q31 twin built with the toolchain file for Cortex-M0+, run on QEMU
+    microbit (a Cortex-M0: it executes the M0+'s ARMv6-M code), bit-identical to the host."""
+    for tool in ("cmake", "arm-none-eabi-gcc", "qemu-system-arm"):
+        if shutil.which(tool) is None:
+            pytest.skip("%s not installed (make deps)" % tool)
+    cmake_build(CONSUMER_SRC, tmp_path / "b", "-DCMAKE_TOOLCHAIN_FILE=%s" % TOOLCHAIN,
+                "-DCONEATT_ARM_CPU=cortex-m0plus", "-DCONEATT_ENABLE_Q31=ON")
+    elf = tmp_path / "b" / "consumer_q31.elf"
+    attrs = run(["arm-none-eabi-readelf", "-A", elf])
+    assert "Tag_CPU_arch: v6S-M" in attrs, attrs
+    assert "VFP" not in attrs, attrs
+    assert not (tmp_path / "b" / "consumer.elf").exists(), "no float consumer on the M0+"
+    out = run(["qemu-system-arm", "-M", "microbit", "-nographic",
+               "-semihosting-config", "enable=on,target=native", "-kernel", elf], timeout=120)
+    assert parse_q31_output(out) == reference_q31
 
 
 def test_cmake_toolchain_cortex_m4f_under_qemu(tmp_path, reference):
@@ -220,7 +262,7 @@ def test_cmake_names_the_makefile_sources():
     text = (LIB / "CMakeLists.txt").read_text()
     base = re.search(r"set\(CONEATT_SOURCES ([^)]*)\)", text).group(1).split()
     assert sorted(Path(s).name for s in base) == sorted(f32)
-    for name in f64:
+    for name in f64 + make_sources(part="q31"):
         assert "src/%s" % name in text
     text = (CAN / "CMakeLists.txt").read_text()
     listed = re.search(r"set\(CONEATT_CAN_SOURCES ([^)]*)\)", text).group(1).split()
