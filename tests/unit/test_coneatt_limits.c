@@ -8,12 +8,15 @@
  * fraction (0, 1], min radial rate >= 0, max rate (0, 1e5], cutoff (0, fs/2)) and checked exactly
  * on the limit (accepted when the range is closed there, refused when open) and one step outside.
  * The values are exact in float and double, so both twins see the same number.
+ * Also the q31 twin's settings conversion: fs a whole number in [1, 1e6] after rounding
+ * (coneatt_q31.h), so 0.5 Hz (rounds to 1) and 1e6 Hz are taken, 0.25 Hz and 1e6 + 1 Hz are not.
  */
 #include <float.h>
 #include <math.h>
 
 #include "coneatt.h"
 #include "coneatt_prefilter.h"
+#include "coneatt_q31.h"
 #include "unity.h"
 
 void setUp(void) {}
@@ -112,4 +115,27 @@ void test_cutoff_limits(void)
             TEST_ASSERT_EQUAL_INT(cases[i].expect, ConeattPrefilterInitialise_f64(&s64, &c64));
         }
     }
+}
+
+static ConeattStatus Q31Rate(double hz, uint32_t *rounded)
+{
+    ConeattSettings_f64 in = coneattSettingsDefault_f64;
+    ConeattSettings_q31 out;
+    ConeattStatus st;
+    in.sampleRateHz = hz;
+    out.sampleRateHz = 0u;
+    st = ConeattQ31SettingsFromF64(&in, &out);
+    *rounded = out.sampleRateHz;
+    return st;
+}
+
+void test_q31_settings_rate_limits(void)
+{
+    uint32_t hz = 0u;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, Q31Rate(1.0e6, &hz));
+    TEST_ASSERT_EQUAL_UINT32(1000000u, hz);
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, Q31Rate(1.0e6 + 1.0, &hz));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, Q31Rate(0.5, &hz));
+    TEST_ASSERT_EQUAL_UINT32(1u, hz);
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, Q31Rate(0.25, &hz));
 }
