@@ -40,8 +40,14 @@ def _enum_names(ctype, prefix):
     return {v: k[len(prefix):].lower() for v, k in ffi.typeof(ctype).elements.items()}
 
 
-#: status code -> enum name (CONEATT_OK, CONEATT_ERR_...)
+#: status code -> enum name (CONEATT_OK, CONEATT_ERR_...). The cdef names the codes the binding
+#: raises itself; codes added to the library later get a name from ConeattStatusName.
 STATUS = dict(sorted(ffi.typeof("ConeattStatus").elements.items()))
+for _code in range(len(STATUS), 32):
+    _text = ffi.string(lib.ConeattStatusName(_code)).decode()
+    if _text.startswith("unknown") or not _text.replace("_", "").isalnum():
+        break
+    STATUS[_code] = "CONEATT_ERR_" + _text.upper()
 #: correction name ("none", "paper", ...) -> enum value
 CORRECTIONS = {name: v for v, name in _enum_names("ConeattCorrection",
                                                  "CONEATT_CORRECTION_").items()}

@@ -255,8 +255,8 @@ def run_sim(spec, params, precision, mode):
     args = [spec["sim"]]
     for name in sorted(params):
         args += ["--" + name.replace("_", "-"), _flag_value(params[name])]
-    fd, path = tempfile.mkstemp(prefix="coneatt-mc-", suffix=".json")
-    os.close(fd)
+    tmpdir = tempfile.mkdtemp(prefix="coneatt-mc-")
+    path = os.path.join(tmpdir, "run.json")     # not created here: coneatt-sim refuses to replace
     try:
         args += ["--correction", mode, "--precision", precision, "--json", path]
         try:
@@ -276,10 +276,11 @@ def run_sim(spec, params, precision, mode):
         except (OSError, ValueError) as e:
             raise RunFailed("unreadable coneatt-sim JSON: %s" % e)
     finally:
-        try:
-            os.unlink(path)
-        except OSError:
-            pass
+        for f in (path, tmpdir):
+            try:
+                (os.rmdir if f == tmpdir else os.unlink)(f)
+            except OSError:
+                pass
 
 
 def run_task(spec, run_index, attempt):
