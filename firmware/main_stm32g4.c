@@ -35,22 +35,19 @@ static App app;
 static bool StartCan(const AppSettings *settings)
 {
     HalCanFilter filters[FILTER_COUNT];
+    uint8_t count = 0u;
     HalCanStatus status;
 
-    filters[0].id = PROTOCOL_ID_COMMAND;
-    filters[0].mask = HAL_CAN_STD_ID_MAX;
-    filters[0].extended = false;
-    filters[0].matchExtended = true;
-    filters[1].id = PROTOCOL_ID_END_OF_RUN;
-    filters[1].mask = HAL_CAN_STD_ID_MAX;
-    filters[1].extended = false;
-    filters[1].matchExtended = true;
-
+    if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                               PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                               filters, (uint8_t)FILTER_COUNT, &count) != PROTOCOL_OK) {
+        return false;
+    }
     status = HalCanOpen(settings->canChannel, &halCanSettingsDefault);
     if ((status != HAL_CAN_OK) && (status != HAL_CAN_ERR_ALREADY_OPEN)) {
         return false;
     }
-    return HalCanSetFilters(settings->canChannel, filters, (uint8_t)FILTER_COUNT) == HAL_CAN_OK;
+    return HalCanSetFilters(settings->canChannel, filters, count) == HAL_CAN_OK;
 }
 
 static bool StartGyro(uint32_t sampleRateHz)

@@ -28,6 +28,7 @@
 
 #include "hal_can.h"
 #include "hal_clock.h"
+#include "hal_linux.h"
 #include "protocol.h"
 #include "scenario.h"
 #include "status_text.h"
@@ -600,6 +601,7 @@ int main(int argc, char **argv)
     int r;
     HalCanSettings can = halCanSettingsDefault;
     HalCanFilter filter;
+    uint8_t filterCount = 0u;
     HalCanStatus cs;
     TruthState t0;
     int64_t precOffset;
@@ -641,7 +643,7 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": --output-rate must be 0 or at most fs/2\n");
         return 2;
     }
-    if ((strlen(flags.iface) == 0u) || (strlen(flags.iface) >= sizeof(can.interfaceName))) {
+    if (HalCanLinuxSetInterface(CHANNEL, flags.iface) != HAL_CAN_OK) {
         fprintf(stderr, PROG ": --can: interface name '%s' empty or too long\n", flags.iface);
         return 2;
     }
@@ -660,19 +662,18 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": cannot start the clock\n");
         return 1;
     }
-    (void)memset(can.interfaceName, 0, sizeof(can.interfaceName));
-    (void)memcpy(can.interfaceName, flags.iface, strlen(flags.iface));
     can.receiveErrorFrames = false;
     cs = HalCanOpen(CHANNEL, &can);
     if (cs != HAL_CAN_OK) {
         fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", flags.iface, StatusTextCan(cs));
         return 2;
     }
-    filter.id = PROTOCOL_ID_STATUS;
-    filter.mask = HAL_CAN_STD_ID_MAX;
-    filter.extended = false;
-    filter.matchExtended = true;
-    cs = HalCanSetFilters(CHANNEL, &filter, 1u);
+    if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_STATUS), &filter, 1u,
+                               &filterCount) != PROTOCOL_OK) {
+        fprintf(stderr, PROG ": internal error: CAN filter table\n");
+        return 1;
+    }
+    cs = HalCanSetFilters(CHANNEL, &filter, filterCount);
     if (cs != HAL_CAN_OK) {
         fprintf(stderr, PROG ": cannot set the CAN filter: %s\n", StatusTextCan(cs));
         return 1;

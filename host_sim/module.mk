@@ -19,7 +19,7 @@ $(CONEATT_SIM): $(SIM_MAIN_OBJ) $(SIM_LIB_OBJS) $(CONEATT_HOST_LIB)
 $(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(SIM_LIB_OBJS) $(CONEATT_CAN_OBJS) \
                     $(HOSTDIR)/obj/host_sim/programs/status_text.o \
                     $(HOSTDIR)/obj/hal/linux/hal_can_socketcan.o \
-                    $(HOSTDIR)/obj/hal/linux/hal_clock_linux.o $(CONEATT_HOST_LIB)
+                    $(HOSTDIR)/obj/hal/linux/hal_clock_linux.o $(HAL_COMMON_OBJS) $(CONEATT_HOST_LIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $(filter %.o %.a,$^) $(HOST_LDLIBS)
 

@@ -5,7 +5,8 @@
 # (tests/py/test_layers.py proves it on the real compile commands of build/compile_commands.json):
 #   lib/coneatt      the algorithm                         sees lib/coneatt/include
 #   lib/coneatt_can  frame codec, E2E Profile 5, the DBC   sees its include/ + hal/include
-#   hal/<port>       HAL ports (hal/include interfaces)    sees hal/include, lib/*, its own folder
+#   hal/<port>       HAL ports (hal/include interfaces),   sees hal/include, lib/*, its own folder
+#                    hal/common (the settings defaults)
 #   firmware         the loop (flight and host mains)      sees the above + firmware
 #   everything else  host programs (host_sim/, host_sim/programs/), tests, benches: all of it
 # LAYER_INC is set per object folder with pattern-specific variables (the most specific pattern
@@ -15,7 +16,7 @@ INC_LIB_CONEATT := -Ilib/coneatt/include
 INC_LIB_CAN     := -Ilib/coneatt_can/include -Ihal/include
 INC_PORTS       := -Ihal/include -Ilib/coneatt/include -Ilib/coneatt_can/include
 INC_FIRMWARE    := $(INC_PORTS) -Ifirmware
-INC_TOP         := $(INC_FIRMWARE) -Ihost_sim -Ihost_sim/programs
+INC_TOP         := $(INC_FIRMWARE) -Ihal/linux -Ihost_sim -Ihost_sim/programs
 # the Cortex-M4F test images (target test, benches, self-check) also see the QEMU board support
 INC_TOP_M4F     := $(INC_TOP) -Ihal/mps2_an386
 
@@ -25,6 +26,7 @@ $(1)/%.o: LAYER_INC = $(2)
 $(1)/lib/coneatt/%.o: LAYER_INC = $$(INC_LIB_CONEATT)
 $(1)/lib/coneatt_can/%.o: LAYER_INC = $$(INC_LIB_CAN)
 $(1)/hal/%.o: LAYER_INC = $$(INC_PORTS)
+$(1)/hal/linux/%.o: LAYER_INC = $$(INC_PORTS) -Ihal/linux
 $(1)/hal/stm32g4/%.o: LAYER_INC = $$(INC_PORTS) -Ihal/stm32g4
 $(1)/hal/mps2_an386/%.o: LAYER_INC = $$(INC_PORTS) -Ihal/mps2_an386
 $(1)/firmware/%.o: LAYER_INC = $$(INC_FIRMWARE)

@@ -7,10 +7,6 @@
 
 #include <stddef.h>
 
-const HalCanSettings halCanSettingsDefault = {
-    "vcan0", true, 1000000u, 5000000u, true, 0u
-};
-
 static bool channelOpen[HAL_CAN_MAX_CHANNELS];
 static HalCanBusStatus channelStatus[HAL_CAN_MAX_CHANNELS];
 

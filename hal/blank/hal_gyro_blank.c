@@ -8,10 +8,6 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-const HalGyroSettings halGyroSettingsDefault = {
-    1000.0f, 1745.3293f, "vcan0", 1u
-};
-
 static bool gyroInitialised;
 
 HalGyroStatus HalGyroInit(const HalGyroSettings *settings)

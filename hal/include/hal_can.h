@@ -23,7 +23,6 @@
 #define HAL_CAN_MAX_DATA          64u   /* bytes, CAN FD */
 #define HAL_CAN_CLASSIC_MAX_DATA  8u    /* bytes, classic CAN */
 #define HAL_CAN_MAX_FILTERS       16u   /* acceptance filters per channel */
-#define HAL_CAN_MAX_INTERFACE_NAME 16u  /* bytes incl. the terminating NUL (Linux IFNAMSIZ) */
 
 #define HAL_CAN_STD_ID_MAX        0x7FFu
 #define HAL_CAN_EXT_ID_MAX        0x1FFFFFFFu
@@ -63,10 +62,9 @@ typedef enum {
     HAL_CAN_BUS_OFF = 3                  /* TEC > 255: no transmission until recovery */
 } HalCanBusState;
 
+/* Portable settings only: what a port needs beyond them (the Linux port's interface name) is in
+ * that port's own header (hal/linux/hal_linux.h). */
 typedef struct {
-    /* Linux: interface name ("vcan0"); NUL-terminated, shorter than HAL_CAN_MAX_INTERFACE_NAME.
-     * Microcontroller ports ignore it (the channel index selects the controller). */
-    char interfaceName[HAL_CAN_MAX_INTERFACE_NAME];
     bool fdEnabled;                      /* accept and send CAN FD frames */
     uint32_t nominalBitrate;             /* bit/s, arbitration phase (ignored on Linux: set with
                                           * `ip link`) */
@@ -76,8 +74,8 @@ typedef struct {
                                           * microcontroller ports ignore it */
 } HalCanSettings;
 
-/* Defaults: interface "vcan0", FD on, 1 Mbit/s nominal, 5 Mbit/s data, error reports on,
- * OS default receive queue. */
+/* Defaults (hal/common/hal_settings.c, one definition for every port): FD on, 1 Mbit/s nominal,
+ * 5 Mbit/s data, error reports on, OS default receive queue. */
 extern const HalCanSettings halCanSettingsDefault;
 
 typedef struct {

@@ -24,7 +24,6 @@
 #define HAL_GYRO_AXIS_Y 0x02u
 #define HAL_GYRO_AXIS_Z 0x04u
 
-#define HAL_GYRO_MAX_DEVICE_NAME 16u
 
 typedef enum {
     HAL_GYRO_OK = 0,                     /* a new valid sample */
@@ -43,13 +42,11 @@ typedef enum {
 typedef struct {
     float sampleRateHz;                  /* nominal output data rate fs (Hz), > 0 */
     float fullScaleRadps;                /* measuring range ±fullScale (rad/s), > 0 */
-    /* Host bus gyro: CAN interface to listen on ("vcan0") and the HAL CAN channel it may use.
-     * Microcontroller ports ignore both. */
-    char deviceName[HAL_GYRO_MAX_DEVICE_NAME];
-    uint8_t canChannel;
-} HalGyroSettings;
+} HalGyroSettings;                       /* portable settings only: a port's own (the host bus
+                                          * gyro's interface and channel) are in its header */
 
-/* Defaults: fs = 1000 Hz, full scale 1745.33 rad/s (100,000 °/s), device "vcan0", channel 1. */
+/* Defaults (hal/common/hal_settings.c, one definition for every port): fs = 1000 Hz, full scale
+ * 1745.33 rad/s (100,000 °/s). */
 extern const HalGyroSettings halGyroSettingsDefault;
 
 typedef struct {

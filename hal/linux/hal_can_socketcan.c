@@ -17,6 +17,7 @@
 
 #include "hal_can.h"
 #include "hal_clock.h"
+#include "hal_linux.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -39,10 +40,6 @@
 
 #define RECEIVE_MAX_ITERATIONS 64u     /* frames (incl. error frames) examined per receive call */
 
-const HalCanSettings halCanSettingsDefault = {
-    "vcan0", true, 1000000u, 5000000u, true, 0u
-};
-
 typedef struct {
     bool open;
     int fd;
@@ -53,6 +50,26 @@ typedef struct {
 } Channel;
 
 static Channel channels[HAL_CAN_MAX_CHANNELS];
+
+/* The interface each channel opens (hal_linux.h); "" = HAL_LINUX_DEFAULT_INTERFACE. Kept apart from
+ * channels[], which HalCanClose clears. */
+static char interfaces[HAL_CAN_MAX_CHANNELS][HAL_LINUX_MAX_INTERFACE_NAME];
+
+HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name)
+{
+    size_t nameLen;
+    if (name == NULL) {
+        return HAL_CAN_ERR_NULL_POINTER;
+    }
+    nameLen = strnlen(name, HAL_LINUX_MAX_INTERFACE_NAME);
+    if ((channel >= HAL_CAN_MAX_CHANNELS) || (nameLen == 0u) ||
+        (nameLen >= HAL_LINUX_MAX_INTERFACE_NAME) || (nameLen >= IFNAMSIZ)) {
+        return HAL_CAN_ERR_PARAM;
+    }
+    (void)memset(interfaces[channel], 0, sizeof(interfaces[channel]));
+    (void)memcpy(interfaces[channel], name, nameLen);
+    return HAL_CAN_OK;
+}
 
 static HalCanStatus MapErrno(int err)
 {
@@ -123,17 +140,18 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     if (channels[channel].open) {
         return HAL_CAN_ERR_ALREADY_OPEN;
     }
-    nameLen = strnlen(settings->interfaceName, sizeof(settings->interfaceName));
-    if ((nameLen == 0u) || (nameLen >= sizeof(settings->interfaceName)) || (nameLen >= IFNAMSIZ)) {
-        return HAL_CAN_ERR_PARAM;
+    if (interfaces[channel][0] == '\0') {
+        (void)memcpy(interfaces[channel], HAL_LINUX_DEFAULT_INTERFACE,
+                     sizeof(HAL_LINUX_DEFAULT_INTERFACE));
     }
+    nameLen = strnlen(interfaces[channel], sizeof(interfaces[channel]));
 
     fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (fd < 0) {
         return MapErrno(errno);
     }
     (void)memset(&ifr, 0, sizeof(ifr));
-    (void)memcpy(ifr.ifr_name, settings->interfaceName, nameLen);
+    (void)memcpy(ifr.ifr_name, interfaces[channel], nameLen);
     if (ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
         return Fail(fd, errno);
     }

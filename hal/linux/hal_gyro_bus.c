@@ -3,7 +3,7 @@
  * samples per CAN FD frame) or GyroClassic (one axis per classic frame) frames, decoded by
  * lib/coneatt_can's frame codec (protocol.h; a host port may use that library, which sits below
  * the ports). Portable C: it talks to the bus through hal_can.h only (its own channel,
- * settings.canChannel, on settings.deviceName, filtered to the two gyro identifiers).
+ * HalGyroBusSetInterface's channel and interface, hal_linux.h, filtered to the two gyro identifiers).
  *
  * Frames with a bad CRC, wrong length/format or a reserved bit set are dropped and counted; E2E
  * counter jumps/repeats are counted and the frame's samples still delivered (the sample sequence
@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "hal_can.h"
+#include "hal_linux.h"
 #include "protocol.h"
 
 #define RING_CAPACITY          8u      /* > PROTOCOL_GYRO_FD_MAX_SAMPLES */
@@ -41,10 +42,6 @@ static uint8_t SaturatedMaskFromFlags(uint8_t flags)
     return mask;
 }
 
-const HalGyroSettings halGyroSettingsDefault = {
-    1000.0f, 1745.3293f, "vcan0", 1u
-};
-
 typedef struct {
     HalGyroSample sample;
     HalGyroStatus status;
@@ -53,6 +50,7 @@ typedef struct {
 static struct {
     bool initialised;
     HalGyroSettings settings;
+    uint8_t canChannel;                /* the channel opened by HalGyroInit */
     uint32_t periodUs;
     ProtocolRxState rx;
     ProtocolClassicAssembler assembler;
@@ -62,6 +60,13 @@ static struct {
     HalGyroDiagnostics diagnostics;
 } bus;
 
+/* Where the next HalGyroInit listens (hal_linux.h); survives HalGyroInit's reset of `bus`. */
+static struct {
+    bool set;
+    char name[HAL_LINUX_MAX_INTERFACE_NAME];
+    uint8_t canChannel;
+} where;
+
 /* Length of a NUL-terminated name within `capacity` bytes (capacity if unterminated). */
 static size_t BoundedLength(const char *name, size_t capacity)
 {
@@ -70,6 +75,24 @@ static size_t BoundedLength(const char *name, size_t capacity)
         ++n;
     }
     return n;
+}
+
+HalGyroStatus HalGyroBusSetInterface(const char *name, uint8_t canChannel)
+{
+    size_t nameLen;
+    if (name == NULL) {
+        return HAL_GYRO_ERR_NULL_POINTER;
+    }
+    nameLen = BoundedLength(name, HAL_LINUX_MAX_INTERFACE_NAME);
+    if ((nameLen == 0u) || (nameLen >= HAL_LINUX_MAX_INTERFACE_NAME) ||
+        (canChannel >= HAL_CAN_MAX_CHANNELS)) {
+        return HAL_GYRO_ERR_PARAM;
+    }
+    (void)memset(where.name, 0, sizeof(where.name));
+    (void)memcpy(where.name, name, nameLen);
+    where.canChannel = canChannel;
+    where.set = true;
+    return HAL_GYRO_OK;
 }
 
 static void Push(const HalGyroSample *sample, HalGyroStatus status)
@@ -179,7 +202,8 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
 {
     HalCanSettings can = halCanSettingsDefault;
     HalCanFilter filters[2];
-    size_t nameLen;
+    uint8_t filterCount = 0u;
+    uint8_t channel;
     float periodUs;
 
     if (settings == NULL) {
@@ -189,40 +213,38 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
         !(settings->fullScaleRadps > 0.0f)) {
         return HAL_GYRO_ERR_PARAM;
     }
-    nameLen = BoundedLength(settings->deviceName, sizeof(settings->deviceName));
-    if ((nameLen == 0u) || (nameLen >= sizeof(settings->deviceName)) ||
-        (nameLen >= sizeof(can.interfaceName)) || (settings->canChannel >= HAL_CAN_MAX_CHANNELS)) {
+    if (!where.set &&
+        (HalGyroBusSetInterface(HAL_LINUX_DEFAULT_INTERFACE, HAL_LINUX_DEFAULT_GYRO_CHANNEL) !=
+         HAL_GYRO_OK)) {
         return HAL_GYRO_ERR_PARAM;
     }
+    channel = where.canChannel;
     if (bus.initialised) {
-        if (HalCanClose(bus.settings.canChannel) != HAL_CAN_OK) {
+        if (HalCanClose(bus.canChannel) != HAL_CAN_OK) {
             return HAL_GYRO_ERR_TRANSPORT;
         }
     }
     (void)memset(&bus, 0, sizeof(bus));
-    (void)memset(can.interfaceName, 0, sizeof(can.interfaceName));
-    (void)memcpy(can.interfaceName, settings->deviceName, nameLen);
+    if (HalCanLinuxSetInterface(channel, where.name) != HAL_CAN_OK) {
+        return HAL_GYRO_ERR_PARAM;
+    }
     can.fdEnabled = true;
     can.receiveErrorFrames = false;    /* the firmware's own channel watches the bus state */
     can.rxQueueBytes = 4u * 1024u * 1024u;  /* bursts of a --fast simulator: ~4000 FD frames */
-    if (HalCanOpen(settings->canChannel, &can) != HAL_CAN_OK) {
+    if (HalCanOpen(channel, &can) != HAL_CAN_OK) {
         return HAL_GYRO_ERR_TRANSPORT;
     }
-    filters[0].id = PROTOCOL_ID_GYRO_FD;
-    filters[1].id = PROTOCOL_ID_GYRO_CLASSIC;
-    filters[0].mask = HAL_CAN_STD_ID_MAX;
-    filters[1].mask = HAL_CAN_STD_ID_MAX;
-    filters[0].extended = false;
-    filters[1].extended = false;
-    filters[0].matchExtended = true;
-    filters[1].matchExtended = true;
-    if ((HalCanSetFilters(settings->canChannel, filters, 2u) != HAL_CAN_OK) ||
+    if ((ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_FD) |
+                                PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC),
+                                filters, 2u, &filterCount) != PROTOCOL_OK) ||
+        (HalCanSetFilters(channel, filters, filterCount) != HAL_CAN_OK) ||
         (ProtocolRxInit(&bus.rx) != PROTOCOL_OK) ||
         (ProtocolClassicAssemblerInit(&bus.assembler) != PROTOCOL_OK)) {
-        (void)HalCanClose(settings->canChannel);   /* already failing: report the first error */
+        (void)HalCanClose(channel);   /* already failing: report the first error */
         return HAL_GYRO_ERR_TRANSPORT;
     }
     bus.settings = *settings;
+    bus.canChannel = channel;
     periodUs = 1.0e6f / settings->sampleRateHz;       /* 1 .. 1e6 µs (sampleRateHz checked) */
     bus.periodUs = (uint32_t)periodUs;
     bus.initialised = true;
@@ -242,7 +264,7 @@ HalGyroStatus HalGyroRead(HalGyroSample *sample, uint32_t timeoutMs)
     }
     for (frames = 0u; (bus.count == 0u) && (frames < FRAMES_PER_READ); ++frames) {
         HalCanFrame frame;
-        HalCanStatus status = HalCanReceive(bus.settings.canChannel, &frame, timeout);
+        HalCanStatus status = HalCanReceive(bus.canChannel, &frame, timeout);
         if (status == HAL_CAN_NO_DATA) {
             return HAL_GYRO_NO_DATA;
         }
@@ -267,7 +289,7 @@ HalGyroStatus HalGyroGetDiagnostics(HalGyroDiagnostics *diagnostics)
     if (!bus.initialised) {
         return HAL_GYRO_ERR_NOT_INITIALISED;
     }
-    if (HalCanGetBusStatus(bus.settings.canChannel, &can) != HAL_CAN_OK) {
+    if (HalCanGetBusStatus(bus.canChannel, &can) != HAL_CAN_OK) {
         return HAL_GYRO_ERR_TRANSPORT;
     }
     *diagnostics = bus.diagnostics;

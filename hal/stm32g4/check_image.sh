@@ -90,5 +90,17 @@ check "Reset_Handler: CPACR (0xE000ED88) store, DSB, ISB, then the branch to C" 
 ! "$nm" "$elf" | awk '{ print $NF }' | grep -Eqx '_?(malloc|free|_malloc_r|_sbrk|_sbrk_r|printf|_printf_float)'
 check "no malloc/free/_sbrk/printf linked (no heap)" $?
 
+# 6. no double-precision arithmetic on the flight path (the M4F FPU is single precision: every
+#    double operation would be a soft-float library call)
+dbl=$("$nm" "$elf" | awk '{ print $NF }' |
+      grep -Ex '__aeabi_(d[a-z0-9]*|[fiul]2d|l2d|ul2d)|__(add|sub|mul|div)df3|__(extendsf|truncdf)[a-z0-9]*|__fix[a-z]*df[a-z]*|__float[a-z]*df|_?l?l?round|_?lrint|_?llrint' |
+      tr '\n' ' ')
+[ -z "$dbl" ]
+check "no double-precision helper or llround/lround linked (nm)${dbl:+: $dbl}" $?
+
+# 7. host-port settings stay on the host: no SocketCAN interface name in the image
+! LC_ALL=C strings -a "$elf" | grep -q 'vcan'
+check "no \"vcan\" string in the image (Linux port settings belong to hal/linux)" $?
+
 echo "stm32g4-check: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -56,16 +56,6 @@
 
 #include <stddef.h>
 
-/* Designated: fields added to HalCanSettings later default to 0 (rxQueueBytes: ignored here). */
-const HalCanSettings halCanSettingsDefault = {
-    .interfaceName = "vcan0",
-    .fdEnabled = true,
-    .nominalBitrate = 1000000u,
-    .dataBitrate = 5000000u,
-    .receiveErrorFrames = true,
-    .rxQueueBytes = 0u,
-};
-
 #define CAN_BASE              STM32G4_FDCAN1_BASE
 #define RAM_BASE              STM32G4_SRAMCAN_BASE      /* FDCAN1: first 212 words */
 #define INIT_TIMEOUT_US       10000u

@@ -57,15 +57,6 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* Designated: fields added to HalGyroSettings later default to 0. deviceName and canChannel are
- * ignored by this port. */
-const HalGyroSettings halGyroSettingsDefault = {
-    .sampleRateHz = 1000.0f,
-    .fullScaleRadps = 1745.3293f,
-    .deviceName = "vcan0",
-    .canChannel = 1u,
-};
-
 /* ---- sensor and front-end constants (nominal, see the header comment) ----------------------- */
 #define DEG_TO_RAD_F          0.017453292f
 #define X_SENS_V_PER_DPS      0.0001f      /* ADXRS649: 0.1 mV/(°/s) at VRATIO = 5 V */

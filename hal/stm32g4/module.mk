@@ -7,7 +7,8 @@ STM32G4_DIR      := hal/stm32g4
 STM32G4_SRCS     := $(STM32G4_DIR)/stm32g4_startup.c $(STM32G4_DIR)/stm32g4_timeout.c \
                     $(STM32G4_DIR)/stm32g4_clock.c $(STM32G4_DIR)/stm32g4_spi.c \
                     $(STM32G4_DIR)/bmi088_gyro.c $(STM32G4_DIR)/hal_clock_stm32g4.c \
-                    $(STM32G4_DIR)/hal_can_stm32g4.c $(STM32G4_DIR)/hal_gyro_stm32g4.c
+                    $(STM32G4_DIR)/hal_can_stm32g4.c $(STM32G4_DIR)/hal_gyro_stm32g4.c \
+                    $(HAL_COMMON_SRCS)
 STM32G4_OBJS     := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(STM32G4_SRCS))
 STM32G4_LDSCRIPT := $(STM32G4_DIR)/stm32g474re.ld
 

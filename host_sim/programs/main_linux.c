@@ -18,6 +18,8 @@
 #include "hal_can.h"
 #include "hal_clock.h"
 #include "hal_gyro.h"
+#include "hal_linux.h"
+#include "protocol.h"
 #include "status_text.h"
 
 #define PROG "coneatt-fw"
@@ -130,6 +132,7 @@ int main(int argc, char **argv)
     HalCanSettings can = halCanSettingsDefault;
     HalGyroSettings gyro = halGyroSettingsDefault;
     HalCanFilter filters[2];
+    uint8_t filterCount = 0u;
     const char *iface = NULL;
     HalCanStatus canStatus;
     HalGyroStatus gyroStatus;
@@ -191,15 +194,11 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": --can IFACE is required (try --help)\n");
         return 2;
     }
-    if ((strlen(iface) == 0u) || (strlen(iface) >= sizeof(can.interfaceName))) {
+    if ((HalCanLinuxSetInterface(APP_CHANNEL, iface) != HAL_CAN_OK) ||
+        (HalGyroBusSetInterface(iface, GYRO_CHANNEL) != HAL_GYRO_OK)) {
         fprintf(stderr, PROG ": --can: interface name '%s' empty or too long\n", iface);
         return 2;
     }
-    (void)memset(can.interfaceName, 0, sizeof(can.interfaceName));
-    (void)memcpy(can.interfaceName, iface, strlen(iface));
-    (void)memset(gyro.deviceName, 0, sizeof(gyro.deviceName));
-    (void)memcpy(gyro.deviceName, iface, strlen(iface));
-    gyro.canChannel = GYRO_CHANNEL;
     gyro.sampleRateHz = (float)settings.sampleRateHz;
     settings.canChannel = APP_CHANNEL;
 
@@ -213,15 +212,13 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", iface, StatusTextCan(canStatus));
         return 2;
     }
-    filters[0].id = PROTOCOL_ID_COMMAND;
-    filters[1].id = PROTOCOL_ID_END_OF_RUN;
-    filters[0].mask = HAL_CAN_STD_ID_MAX;
-    filters[1].mask = HAL_CAN_STD_ID_MAX;
-    filters[0].extended = false;
-    filters[1].extended = false;
-    filters[0].matchExtended = true;
-    filters[1].matchExtended = true;
-    canStatus = HalCanSetFilters(APP_CHANNEL, filters, 2u);
+    if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                               PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                               filters, 2u, &filterCount) != PROTOCOL_OK) {
+        fprintf(stderr, PROG ": internal error: CAN filter table\n");
+        return 1;
+    }
+    canStatus = HalCanSetFilters(APP_CHANNEL, filters, filterCount);
     if (canStatus != HAL_CAN_OK) {
         fprintf(stderr, PROG ": cannot set CAN filters on %s: %s\n", iface, StatusTextCan(canStatus));
         return 1;

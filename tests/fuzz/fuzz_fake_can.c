@@ -3,12 +3,10 @@
  */
 #include "fuzz_fake_can.h"
 
+#include "hal_linux.h"
+
 #include <stddef.h>
 #include <string.h>
-
-const HalCanSettings halCanSettingsDefault = {
-    "vcan0", true, 1000000u, 5000000u, true, 0u
-};
 
 typedef struct {
     bool open;
@@ -88,6 +86,15 @@ static bool Passes(const FakeChannel *ch, const HalCanFrame *frame)
         }
     }
     return false;
+}
+
+/* hal_linux.h's binding of a channel to an interface: the fake bus has one, any name will do. */
+HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name)
+{
+    if (name == NULL) {
+        return HAL_CAN_ERR_NULL_POINTER;
+    }
+    return (channel < HAL_CAN_MAX_CHANNELS) ? HAL_CAN_OK : HAL_CAN_ERR_PARAM;
 }
 
 HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)

@@ -22,6 +22,7 @@
 #include "fuzz_fake_can.h"
 #include "fuzz_harnesses.h"
 #include "hal_gyro.h"
+#include "hal_linux.h"
 
 #define FW_CHANNEL   0u
 #define GYRO_CHANNEL 1u
@@ -81,7 +82,7 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
     FuzzCanSetHooks(NULL, OnSend, &oracle);
     FUZZ_CHECK(HalCanOpen(FW_CHANNEL, &halCanSettingsDefault) == HAL_CAN_OK);
     gs.sampleRateHz = (float)s.sampleRateHz;
-    gs.canChannel = GYRO_CHANNEL;
+    FUZZ_CHECK(HalGyroBusSetInterface("fuzz0", GYRO_CHANNEL) == HAL_GYRO_OK);
     FUZZ_CHECK(HalGyroInit(&gs) == HAL_GYRO_OK);
     FUZZ_CHECK(AppInit(&app, &s, now) == APP_RUNNING);
 

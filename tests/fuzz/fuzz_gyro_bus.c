@@ -15,6 +15,7 @@
 #include "fuzz_fake_can.h"
 #include "fuzz_harnesses.h"
 #include "hal_gyro.h"
+#include "hal_linux.h"
 
 #define GYRO_CHANNEL 1u
 #define MAX_READS    8192u
@@ -69,7 +70,7 @@ int FuzzOne_gyro_bus(const uint8_t *data, size_t size)
     FUZZ_CHECK(ProtocolRxInit(&oracle.rx) == PROTOCOL_OK);
     FUZZ_CHECK(ProtocolClassicAssemblerInit(&oracle.assembler) == PROTOCOL_OK);
     FuzzCanSetHooks(OnReceive, NULL, &oracle);
-    settings.canChannel = GYRO_CHANNEL;
+    FUZZ_CHECK(HalGyroBusSetInterface("fuzz0", GYRO_CHANNEL) == HAL_GYRO_OK);
     FUZZ_CHECK(HalGyroInit(&settings) == HAL_GYRO_OK);
 
     for (reads = 0u; reads < MAX_READS; ++reads) {

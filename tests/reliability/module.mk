@@ -44,7 +44,7 @@ FUZZ_HARNESS_SRCS  := $(addprefix $(FUZZ_SRC_DIR)/,fuzz_common.c fuzz_fake_can.c
 # What the harnesses exercise: the protocol, the firmware loop, the host gyro HAL's decode path,
 # the library (both twins) and host_sim's flag parser. No real CAN port: fuzz_fake_can.c is one.
 FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) firmware/app.c \
-                        hal/linux/hal_gyro_bus.c $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) \
+                        hal/linux/hal_gyro_bus.c $(HAL_COMMON_SRCS) $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) \
                         $(SIM_LIB_SRCS)
 FUZZ_HOST_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_HARNESS_SRCS))
 FUZZ_HOST_DEP_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_UNDER_TEST_SRCS))
@@ -75,7 +75,8 @@ fz_obj = $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(1))
 # the same include set per layer as the gcc trees (mk/layers.mk)
 $(eval $(call LAYER_INC_template,$(FUZZ_BUILD)/obj,$$(INC_TOP)))
 FUZZ_BASE_OBJS := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_common.c $(CONEATT_CAN_SRCS))
-FUZZ_BUS_OBJS  := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fake_can.c hal/linux/hal_gyro_bus.c)
+FUZZ_BUS_OBJS  := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fake_can.c hal/linux/hal_gyro_bus.c \
+                    $(HAL_COMMON_SRCS))
 FUZZ_LIB_F32   := $(call fz_obj,$(CONEATT_SRCS_F32))
 FUZZ_LIB_ALL   := $(call fz_obj,$(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64))
 gyro_fd_FUZZ_OBJS      := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_protocol.c)

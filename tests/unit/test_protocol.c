@@ -460,3 +460,77 @@ void test_frame_info_and_null_pointers(void)
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolTxInit(NULL));
     (void)v;
 }
+
+/* ---- the flight path's float-only conversions against exact rounding ---------------------------
+ * Expected values from x86 long double (64-bit mantissa): a float times 1e9 or 1e8 is exact there,
+ * so llroundl of it is the correctly rounded count; value / 1e8 rounded once to float is the
+ * nearest float (a double rounding would need the 64-bit quotient within 2^-40 of a tie). */
+static uint32_t lcgState = 12345u;
+static uint32_t Lcg(void)
+{
+    lcgState = lcgState * 1664525u + 1013904223u;
+    return lcgState;
+}
+static float UniformF(float lo, float hi)
+{
+    return lo + (hi - lo) * ((float)(Lcg() >> 8) / 16777216.0f);
+}
+
+void test_angle64_from_parts_is_exactly_rounded(void)
+{
+    uint32_t i;
+    for (i = 0u; i < 20000u; ++i) {
+        const float angle = UniformF(-3.1415926f, 3.1415926f);
+        const float low = (i % 3u == 0u) ? 0.0f : UniformF(-1e-7f, 1e-7f);
+        const int32_t revs = (int32_t)(Lcg() % 2000001u) - 1000000;
+        int64_t v = 0;
+        const long long expect = revs * 6283185307LL + (revs * 179586477LL) / 1000000000LL +
+                                 llroundl(((long double)angle + (long double)low) * 1e9L);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(revs, angle, low, &v));
+        TEST_ASSERT_EQUAL_INT64(expect, v);
+    }
+    {
+        int64_t v = 0;
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(0, 0.5f, 0.0f, &v));
+        TEST_ASSERT_EQUAL_INT64(500000000LL, v);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(0, -0.5f, 0.0f, &v));
+        TEST_ASSERT_EQUAL_INT64(-500000000LL, v);
+        TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(0, INFINITY, 0.0f, &v));
+        TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(0, 1001.0f, 0.0f, &v));
+    }
+}
+
+void test_angle32_from_rad_f_is_exactly_rounded(void)
+{
+    uint32_t i;
+    int32_t v = 0;
+    for (i = 0u; i < 20000u; ++i) {
+        const float rad = (i % 2u == 0u) ? UniformF(-21.47f, 21.47f) : UniformF(-0.01f, 0.01f);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle32FromRadF(rad, &v));
+        TEST_ASSERT_EQUAL_INT32((int32_t)llroundl((long double)rad * 1e8L), v);
+    }
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle32FromRadF(21.47f, &v));
+    TEST_ASSERT_EQUAL_INT32((int32_t)llroundl((long double)21.47f * 1e8L), v);
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRadF(nextafterf(21.47f, 30.0f), &v));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRadF(NAN, &v));
+    /* the double version agrees (the host tools use it) */
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRad((double)nextafterf(21.47f, 30.0f), &v));
+}
+
+void test_rad_f_from_angle32_is_the_nearest_float(void)
+{
+    static const int32_t edges[] = { 0, 1, -1, 2, 3, 5, 99999999, 100000000, 100000001,
+                                     INT32_MAX, INT32_MIN, INT32_MIN + 1, 314159265, -314159265 };
+    uint32_t i;
+    float f = 1.0f;
+    for (i = 0u; i < sizeof(edges) / sizeof(edges[0]); ++i) {
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRadFFromAngle32(edges[i], &f));
+        TEST_ASSERT_TRUE(f == (float)((long double)edges[i] / 1e8L));
+    }
+    for (i = 0u; i < 50000u; ++i) {
+        const int32_t v = (int32_t)Lcg() >> (Lcg() % 31u);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRadFFromAngle32(v, &f));
+        TEST_ASSERT_TRUE(f == (float)((long double)v / 1e8L));
+    }
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolRadFFromAngle32(1, NULL));
+}

@@ -76,16 +76,18 @@ def units():
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
          "files": ["host_sim/programs/main_linux.c", "host_sim/programs/status_text.c"] +
-                  fw_core + glob("hal/linux/*.c"),
-         "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
+                  fw_core + glob("hal/linux/*.c") + glob("hal/common/*.c"),
+         "inc": HOST_PROG_INC + ["hal/linux"], "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-blank", "target": "host",
-         "files": ["firmware/main_blank.c"] + fw_core + glob("hal/blank/*.c"),
+         "files": ["firmware/main_blank.c"] + fw_core + glob("hal/blank/*.c") +
+                  glob("hal/common/*.c"),
          "inc": COMMON_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "frametool", "target": "host",
          "files": ["host_sim/programs/frametool_main.c"] + can,
          "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-stm32g4", "target": "m4f",
-         "files": glob("hal/stm32g4/*.c") + ["firmware/main_stm32g4.c"] + fw_core,
+         "files": glob("hal/stm32g4/*.c") + glob("hal/common/*.c") + ["firmware/main_stm32g4.c"] +
+                  fw_core,
          "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},
         {"name": "mps2-an386", "target": "m4f",
          "files": glob("hal/mps2_an386/*.c"),

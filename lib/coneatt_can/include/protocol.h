@@ -259,6 +259,12 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind);
 /* Frame kind from the identifier (PROTOCOL_ERR_UNKNOWN_ID for anything else). */
 ProtocolStatus ProtocolIdentify(const HalCanFrame *frame, ProtocolFrameKind *kind);
 
+/* Exact-identifier receive filters (11-bit, standard frames only) for every frame kind in the set
+ * `kinds` (PROTOCOL_KIND_BIT(...) | ...), into filters[0 .. *count-1]. PROTOCOL_ERR_RANGE (nothing
+ * written) when they need more than `capacity` entries. */
+ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
+                                      uint8_t *count);
+
 /* Static description of a frame kind. */
 ProtocolStatus ProtocolFrameInfo(ProtocolFrameKind kind, uint32_t *id, uint8_t *length,
                                  uint16_t *dataId, bool *fd);

@@ -256,6 +256,36 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
     return PROTOCOL_OK;
 }
 
+ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
+                                      uint8_t *count)
+{
+    uint32_t k;
+    uint8_t n = 0u;
+    if ((filters == NULL) || (count == NULL)) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
+        if ((kinds & PROTOCOL_KIND_BIT(k)) != 0u) {
+            n++;
+        }
+    }
+    if (n > capacity) {
+        return PROTOCOL_ERR_RANGE;
+    }
+    n = 0u;
+    for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
+        if ((kinds & PROTOCOL_KIND_BIT(k)) != 0u) {
+            filters[n].id = frameDefs[k].id;
+            filters[n].mask = HAL_CAN_STD_ID_MAX;
+            filters[n].extended = false;
+            filters[n].matchExtended = true;
+            n++;
+        }
+    }
+    *count = n;
+    return PROTOCOL_OK;
+}
+
 ProtocolStatus ProtocolIdentify(const HalCanFrame *frame, ProtocolFrameKind *kind)
 {
     uint32_t k;
@@ -993,25 +1023,69 @@ ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps)
 #define TWO_PI_NRAD_FRAC  179586477LL    /* fractional part of 2π·1e9, times 1e9 */
 #define MAX_REVOLUTIONS   1400000000L    /* |revolutions| for which 2π·rev·1e9 fits an int64 */
 
+/* ---- float-only fixed-point conversions (the flight path: no double arithmetic) ------------- */
+
+/* x·scale·2^fracBits exactly up to the rounding of the last fractional bit (round half up on the
+ * magnitude), as a signed integer. x finite; the caller bounds |x| so the result fits an int64
+ * (|x|·scale·2^fracBits < 2^63). scale < 2^30. */
+static int64_t ScaledFixed(float x, uint32_t scale, uint32_t fracBits)
+{
+    uint32_t bits;
+    uint32_t biased;
+    uint32_t mant;
+    int32_t shift;
+    uint64_t p;
+    (void)memcpy(&bits, &x, sizeof(bits));
+    biased = (bits >> 23) & 0xFFu;
+    mant = bits & 0x7FFFFFu;
+    if (biased != 0u) {
+        mant |= 0x800000u;                        /* normal: implicit bit; value mant·2^(e-150) */
+    } else {
+        biased = 1u;                              /* subnormal: mant·2^-149 */
+    }
+    p = (uint64_t)mant * (uint64_t)scale;         /* < 2^24 · 2^30 */
+    shift = (int32_t)biased - 150 + (int32_t)fracBits;
+    if (shift >= 0) {
+        p <<= (uint32_t)shift;                    /* fits: bounded by the caller */
+    } else if (shift > -63) {
+        const uint32_t s = (uint32_t)(-shift);
+        p = (p + (UINT64_C(1) << (s - 1u))) >> s;
+    } else {
+        p = 0u;
+    }
+    return ((bits >> 31) != 0u) ? -(int64_t)p : (int64_t)p;
+}
+
+/* fixed / 2^fracBits rounded to nearest, halves away from zero (llround's rounding). */
+static int64_t RoundFixed(int64_t fixed, uint32_t fracBits)
+{
+    const uint64_t half = UINT64_C(1) << (fracBits - 1u);
+    if (fixed < 0) {
+        return -(int64_t)(((uint64_t)(-fixed) + half) >> fracBits);
+    }
+    return (int64_t)(((uint64_t)fixed + half) >> fracBits);
+}
+
+#define ANGLE64_FRAC_BITS 20u   /* |wrapped| <= 1000 rad: 1e12 · 2^20 < 2^63 */
+#define ANGLE32_FRAC_BITS 30u   /* |rad| <= 21.47: 2.2e9 · 2^30 < 2^63 */
+
 ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float angleLow,
                                         int64_t *value)
 {
     int64_t revs;
-    double wrapped;
+    int64_t fixed;
     if (value == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
     if ((revolutions > MAX_REVOLUTIONS) || (revolutions < -MAX_REVOLUTIONS) ||
-        !isfinite(angle) || !isfinite(angleLow)) {
-        return PROTOCOL_ERR_RANGE;
+        !(fabsf(angle) <= 1000.0f) || !(fabsf(angleLow) <= 1000.0f)) {
+        return PROTOCOL_ERR_RANGE;     /* non-finite, or not a wrapped angle */
     }
-    wrapped = ((double)angle + (double)angleLow) * 1e9;
-    if ((wrapped > 1e12) || (wrapped < -1e12)) {
-        return PROTOCOL_ERR_RANGE;     /* not a wrapped angle */
-    }
+    fixed = ScaledFixed(angle, 1000000000u, ANGLE64_FRAC_BITS) +
+            ScaledFixed(angleLow, 1000000000u, ANGLE64_FRAC_BITS);
     revs = (int64_t)revolutions;
     *value = revs * TWO_PI_NRAD_INT + (revs * TWO_PI_NRAD_FRAC) / 1000000000LL +
-             (int64_t)llround(wrapped);
+             RoundFixed(fixed, ANGLE64_FRAC_BITS);
     return PROTOCOL_OK;
 }
 
@@ -1047,14 +1121,70 @@ ProtocolStatus ProtocolAngle32FromRad(double rad, int32_t *value)
 
 ProtocolStatus ProtocolAngle32FromRadF(float rad, int32_t *value)
 {
-    return ProtocolAngle32FromRad((double)rad, value);
+    if (value == NULL) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    /* the same bounds as ProtocolAngle32FromRad: 21.47f is the float below 21.47 */
+    if (!(rad <= 21.47f) || !(rad >= -21.47f)) {
+        return PROTOCOL_ERR_RANGE;
+    }
+    *value = (int32_t)RoundFixed(ScaledFixed(rad, 100000000u, ANGLE32_FRAC_BITS), ANGLE32_FRAC_BITS);
+    return PROTOCOL_OK;
+}
+
+static uint32_t BitLength64(uint64_t x)
+{
+    uint32_t n = 0u;
+    while ((x != 0u) && (n < 64u)) {
+        x >>= 1;
+        n++;
+    }
+    return n;
 }
 
 ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
 {
+    /* the float nearest to value·1e-8 (ties to even), in integer arithmetic: value·2^k / 1e8 with
+     * 25 or 26 significant bits, then rounded to 24 with the remainder as sticky bit */
+    const uint64_t magnitude = (value < 0) ? (uint64_t)(-(int64_t)value) : (uint64_t)value;
+    uint64_t q;
+    uint64_t rest;
+    uint32_t k;
+    uint32_t drop;
+    uint32_t mant;
+    int32_t exponent;
+    uint32_t bits;
+    bool roundUp;
     if (rad == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    *rad = (float)((double)value * PROTOCOL_ANGLE32_RAD_PER_LSB);
+    if (magnitude == 0u) {
+        *rad = 0.0f;
+        return PROTOCOL_OK;
+    }
+    k = 52u - BitLength64(magnitude);              /* magnitude·2^k in [2^51, 2^52) */
+    q = (magnitude << k) / 100000000u;             /* in [2^24.4, 2^25.4) */
+    rest = (magnitude << k) % 100000000u;
+    drop = BitLength64(q) - 24u;                   /* 1 or 2 */
+    mant = (uint32_t)(q >> drop);
+    roundUp = ((q >> (drop - 1u)) & 1u) != 0u;     /* the first dropped bit: at least a half */
+    if (roundUp && (((q & ((UINT64_C(1) << (drop - 1u)) - 1u)) == 0u) && (rest == 0u)) &&
+        ((mant & 1u) == 0u)) {
+        roundUp = false;                           /* exactly a half: to even */
+    }
+    exponent = (int32_t)drop - (int32_t)k;         /* value = mant·2^exponent */
+    if (roundUp) {
+        mant++;
+        if (mant == 0x1000000u) {
+            mant >>= 1;
+            exponent++;
+        }
+    }
+    /* |value|·1e-8 is in [1e-8, 21.5]: always a normal float */
+    bits = ((uint32_t)(exponent + 23 + 127) << 23) | (mant & 0x7FFFFFu);
+    if (value < 0) {
+        bits |= 0x80000000u;
+    }
+    (void)memcpy(rad, &bits, sizeof(bits));
     return PROTOCOL_OK;
 }
