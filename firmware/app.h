@@ -6,23 +6,20 @@
  * attitude at the configured rate -> heartbeat. Every HAL and library return value is checked and
  * counted (AppCounters); nothing is ignored silently.
  *
- * Gyro sample sequence handling (sequence numbers from HalGyroSample.sequence):
- *   next expected     -> fed to the library;
- *   ahead by g+1      -> g samples lost: if g <= maxGapFillSamples they are substituted by linear
- *                        interpolation between the last good sample and this one (each fed to the
- *                        library, so the RK4 time step stays 2/fs) and counted; a longer gap is
- *                        not filled, flagged LARGE_GAP (time base compromised) and counted;
- *   same as last      -> duplicate, dropped and counted;
- *   behind            -> out of order (its slot was already filled), dropped and counted; after
- *                        resyncAfterOutOfOrder consecutive ones the stream is taken as restarted.
- * A FAULT sample or one the library rejects counts as missing (filled by the next gap fill).
- * A SATURATED sample is used (clipped values are the best available) and counted/flagged.
+ * Gyro sample sequence handling: sample_sequencer.h (gap fill by interpolation up to
+ * maxGapFillSamples, duplicates and out-of-order samples dropped, resync after
+ * resyncAfterOutOfOrder backward ones); every case counted here, a long gap or a resync flagged
+ * LARGE_GAP (time base compromised). A SATURATED sample is used (clipped values are the best
+ * available) and counted/flagged.
+ *
+ * The parts: app.c (settings, library feeding, the step), app_publish.c (attitude and status
+ * frames), app_commands.c (the command channel), sample_sequencer.c (the sequence policy).
  *
  * Commands (on settings.canChannel): see protocol.h. A command with a bad CRC, wrong length, a
  * repeated/out-of-sequence alive counter or a value out of range is rejected and counted, never
  * obeyed. A Status frame follows every command (accepted or not): LastCommand/LastCommandResult.
- * SET_CORRECTION is applied at the next RK4 step boundary with a continuous attitude (the library
- * is re-initialised at the current attitude, revolutions carried over).
+ * SET_CORRECTION is applied by the library at its next RK4 step boundary (ConeattSetCorrection_f32),
+ * the attitude, its revolutions and the sample index continuous.
  */
 #ifndef APP_H
 #define APP_H
@@ -34,6 +31,7 @@
 #include "hal_can.h"
 #include "hal_gyro.h"
 #include "protocol.h"
+#include "sample_sequencer.h"
 
 typedef struct {
     uint32_t sampleRateHz;             /* gyro sample rate fs (Hz), 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
@@ -87,12 +85,15 @@ typedef struct {
 } AppCounters;
 
 typedef enum {
-    APP_RUNNING = 0,
-    APP_FINISHED = 1,                  /* end of run handled: final frames sent */
-    APP_ERR_NULL_POINTER = 2,
+    APP_OK = 0,                        /* done; for AppStep: running */
+    APP_ERR_NULL_POINTER = 1,
+    APP_FINISHED = 2,                  /* AppStep/AppFinish: end of run handled, final frames sent */
     APP_ERR_SETTINGS = 3,              /* invalid AppSettings (or the library refused them) */
     APP_ERR_NOT_INITIALISED = 4
 } AppStatus;
+
+/* Human-readable name of a status (static string, never NULL). */
+const char *AppStatusName(AppStatus status);
 
 #define APP_TX_SLOTS 2u                /* queued frames: [0] attitude, [1] status */
 
@@ -105,22 +106,10 @@ typedef struct {
     ProtocolTxState tx;
     ProtocolRxState rx;
     AppCounters counters;
-    /* sequence tracking */
-    bool haveLast;
-    uint32_t lastSequence;             /* sequence of the last sample fed */
-    ConeattVector3_f32 lastRates;      /* its rates (rad/s) */
-    uint32_t accountedAhead;           /* sequence offsets after lastSequence already counted as
-                                        * missing (fault, rejected) */
-    uint32_t backwardRun;
+    Sequencer sequencer;               /* the sample sequence (sample_sequencer.h) */
     uint32_t samplesFed;               /* samples fed since the last (re)initialisation */
-    /* attitude bookkeeping across re-initialisations (SET_CORRECTION) */
-    int32_t precessionRevOffset;
-    int32_t spinRevOffset;
-    uint32_t sampleIndexOffset;
     bool haveAttitudeIndex;
-    uint32_t lastAttitudeIndex;
-    bool modeChangePending;
-    ConeattCorrection pendingMode;
+    uint32_t lastAttitudeIndex;        /* sample index of the last attitude seen */
     /* publishing */
     uint64_t publishCount;             /* attitude frames due so far since reset */
     uint8_t flagsSincePublish;         /* PROTOCOL_ATT_* accumulated */
@@ -150,7 +139,7 @@ typedef struct {
 AppStatus AppInit(App *app, const AppSettings *settings, uint64_t nowUs);
 
 /* One loop iteration at time nowUs (µs, from HalClockNowUs), waiting up to gyroTimeoutMs for a
- * sample. APP_RUNNING, or APP_FINISHED once an EndOfRun was handled. */
+ * sample. APP_OK (running), or APP_FINISHED once an EndOfRun was handled. */
 AppStatus AppStep(App *app, uint64_t nowUs, uint32_t gyroTimeoutMs);
 
 /* Ends the run now (signal, shutdown): publishes the final attitude and a status frame. */
@@ -158,7 +147,11 @@ AppStatus AppFinish(App *app, uint64_t nowUs);
 
 AppStatus AppGetCounters(const App *app, AppCounters *counters);
 
-/* Current attitude (with revolutions carried over re-initialisations) as it would be published. */
+/* Current attitude as it would be published. */
 AppStatus AppGetAttitude(const App *app, ProtocolAttitude *attitude);
+
+/* The gyro sample rate the app runs at now (Hz; a CONFIGURE command can change it): the port's
+ * main restarts its gyro when it changes. */
+AppStatus AppGetSampleRateHz(const App *app, uint32_t *sampleRateHz);
 
 #endif /* APP_H */

@@ -24,19 +24,19 @@ int main(void)
     if ((HalClockInit() != HAL_CLOCK_OK) || (HalCanOpen(0u, &halCanSettingsDefault) != HAL_CAN_OK) ||
         (HalGyroInit(&halGyroSettingsDefault) != HAL_GYRO_OK) ||
         (HalClockNowUs(&now) != HAL_CLOCK_OK) ||
-        (AppInit(&app, &appSettingsDefault, now) != APP_RUNNING)) {
+        (AppInit(&app, &appSettingsDefault, now) != APP_OK)) {
         printf("coneatt-fw-blank: initialisation failed\n");
         return 1;
     }
     for (i = 0u; i < STEPS; ++i) {
         if ((HalClockNowUs(&now) != HAL_CLOCK_OK) ||
-            (AppStep(&app, now + (uint64_t)i * 1000u, 0u) != APP_RUNNING)) {
+            (AppStep(&app, now + (uint64_t)i * 1000u, 0u) != APP_OK)) {
             printf("coneatt-fw-blank: step %u failed\n", (unsigned)i);
             return 1;
         }
     }
     if ((AppFinish(&app, now + (uint64_t)STEPS * 1000u) != APP_FINISHED) ||
-        (AppGetCounters(&app, &counters) != APP_RUNNING)) {
+        (AppGetCounters(&app, &counters) != APP_OK)) {
         printf("coneatt-fw-blank: finish failed\n");
         return 1;
     }

@@ -71,7 +71,7 @@ static bool StartApp(uint32_t *gyroRateHz)
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
         return false;
     }
-    if (AppInit(&app, &appSettingsDefault, nowUs) != APP_RUNNING) {
+    if (AppInit(&app, &appSettingsDefault, nowUs) != APP_OK) {
         return false;
     }
     if (!StartGyro(appSettingsDefault.sampleRateHz)) {
@@ -102,6 +102,7 @@ static void StartUp(uint32_t *gyroRateHz)
 int main(void)
 {
     uint32_t gyroRateHz = 0u;
+    uint32_t appRateHz = 0u;
 
     StartUp(&gyroRateHz);
     for (;;) {
@@ -120,15 +121,14 @@ int main(void)
             }
             continue;
         }
-        if (status != APP_RUNNING) {
+        if (status != APP_OK) {
             StartUp(&gyroRateHz);
             continue;
         }
-        /* A CONFIGURE command changed the sample rate: retune the sampling hardware.
-         * (App fields are private; app.h has no hook for this, see the port's report.) */
-        if (app.settings.sampleRateHz != gyroRateHz) {
-            if (StartGyro(app.settings.sampleRateHz)) {
-                gyroRateHz = app.settings.sampleRateHz;
+        /* A CONFIGURE command changed the sample rate: retune the sampling hardware. */
+        if ((AppGetSampleRateHz(&app, &appRateHz) == APP_OK) && (appRateHz != gyroRateHz)) {
+            if (StartGyro(appRateHz)) {
+                gyroRateHz = appRateHz;
             } else {
                 /* A rate the sampler cannot make exactly (10^6/fs an integer, 15..2000 Hz) or a
                  * sensor failure: the library must not integrate at a rate the hardware does not

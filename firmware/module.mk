@@ -6,7 +6,8 @@
 #   build/m4f/coneatt-fw-blank.elf  the same for Cortex-M4F (QEMU mps2-an386)
 # The host programs (coneatt-fw on SocketCAN, the frame tool) are host_sim/programs/module.mk's.
 # The frame codec is lib/coneatt_can. Include paths per layer: mk/layers.mk.
-FW_APP_SRCS        := firmware/app.c
+FW_APP_SRCS        := firmware/app.c firmware/app_publish.c firmware/app_commands.c \
+                      firmware/sample_sequencer.c
 FW_APP_OBJS        := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_OBJS)
 FW_APP_M4F_OBJS    := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_M4F_OBJS)
 
@@ -43,8 +44,9 @@ M4F_ELFS += $(STM32G4_ELF)
 stm32g4-check: $(STM32G4_ELF)                       ## static checks of the STM32G474 image (not run: no board)
 	@$(STM32G4_DIR)/check_image.sh $(STM32G4_ELF) $(ARM_PREFIX)
 
-# ---- Unity tests (mocked HAL) -------------------------------------------------------------------
-UNIT_TESTS += test_fw_app test_fw_commands
+# ---- Unity tests: the sequence policy alone (no mocks), the app with the HAL mocked ------------
+UNIT_TESTS += test_fw_sequencer test_fw_app test_fw_commands
+test_fw_sequencer_OBJS := $(HOSTDIR)/obj/firmware/sample_sequencer.o
 test_fw_app_OBJS       := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_app_MOCKS      := hal_can hal_gyro
 test_fw_commands_OBJS  := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)

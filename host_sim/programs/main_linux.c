@@ -72,7 +72,7 @@ static void PrintCounters(const App *app, const char *why)
     AppCounters c;
     HalCanBusStatus bus;
     HalGyroDiagnostics gyro;
-    if (AppGetCounters(app, &c) != APP_RUNNING) {
+    if (AppGetCounters(app, &c) != APP_OK) {
         fprintf(stderr, PROG ": cannot read counters\n");
         return;
     }
@@ -239,7 +239,7 @@ int main(int argc, char **argv)
         return 1;
     }
     appStatus = AppInit(&app, &settings, now);
-    if (appStatus != APP_RUNNING) {
+    if (appStatus != APP_OK) {
         fprintf(stderr, PROG ": invalid settings (sample rate, output rate <= fs/2, ...)\n");
         return 2;
     }
@@ -250,8 +250,8 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    appStatus = APP_RUNNING;
-    while ((stopSignal == 0) && (appStatus == APP_RUNNING)) {
+    appStatus = APP_OK;
+    while ((stopSignal == 0) && (appStatus == APP_OK)) {
         clockStatus = HalClockNowUs(&now);
         if (clockStatus != HAL_CLOCK_OK) {
             fprintf(stderr, PROG ": clock: %s\n", StatusTextClock(clockStatus));
@@ -270,7 +270,7 @@ int main(int argc, char **argv)
             exitCode = 1;
         }
         PrintCounters(&app, (stopSignal != 0) ? "signal" : "error");
-        if ((stopSignal == 0) && (appStatus != APP_RUNNING)) {
+        if ((stopSignal == 0) && (appStatus != APP_OK)) {
             exitCode = 1;
         }
     }

@@ -23,8 +23,9 @@ HOST_BINS += $(CONEATT_HOST_LIB)
 
 # Unity tests of the library (sources in tests/unit; the bodies of the bad-input and branch-coverage
 # tests are written once for both twins in tests/reliability/coneatt_*_twin.inc)
-UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust
+UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust test_coneatt_correction
 test_coneatt_OBJS          := $(CONEATT_HOST_OBJS)
+test_coneatt_correction_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_CPPFLAGS := -Itests/reliability

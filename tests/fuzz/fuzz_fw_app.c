@@ -61,7 +61,7 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
     uint32_t step;
     uint32_t idle = 0u;
     uint32_t maxSteps;
-    AppStatus st = APP_RUNNING;
+    AppStatus st = APP_OK;
 
     FuzzReaderInit(&reader, data, size);
     h0 = FuzzReadU8(&reader);
@@ -84,14 +84,14 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
     gs.sampleRateHz = (float)s.sampleRateHz;
     FUZZ_CHECK(HalGyroBusSetInterface("fuzz0", GYRO_CHANNEL) == HAL_GYRO_OK);
     FUZZ_CHECK(HalGyroInit(&gs) == HAL_GYRO_OK);
-    FUZZ_CHECK(AppInit(&app, &s, now) == APP_RUNNING);
+    FUZZ_CHECK(AppInit(&app, &s, now) == APP_OK);
 
     maxSteps = 8u * (uint32_t)size + 64u;
     for (step = 0u; step < maxSteps; ++step) {
         now += periodUs;
         st = AppStep(&app, now, 0u);
-        FUZZ_CHECK((st == APP_RUNNING) || (st == APP_FINISHED));
-        FUZZ_CHECK(AppGetCounters(&app, &counters) == APP_RUNNING);
+        FUZZ_CHECK((st == APP_OK) || (st == APP_FINISHED));
+        FUZZ_CHECK(AppGetCounters(&app, &counters) == APP_OK);
         if (st == APP_FINISHED) {
             break;
         }
@@ -106,7 +106,7 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
     (void)AppGetAttitude(&app, &att);
     FUZZ_CHECK(AppFinish(&app, now + periodUs) == APP_FINISHED);
     FUZZ_CHECK(AppStep(&app, now + 2u * periodUs, 0u) == APP_FINISHED);
-    FUZZ_CHECK(AppGetCounters(&app, &counters) == APP_RUNNING);
+    FUZZ_CHECK(AppGetCounters(&app, &counters) == APP_OK);
     FUZZ_CHECK(counters.substitutedSamples <= counters.samplesProcessed);
     (void)HalCanClose(FW_CHANNEL);
     return 0;

@@ -31,6 +31,9 @@ PARTS = [
     ("lib/coneatt", "lib/coneatt/src/coneatt_f64.gcda", "coneatt_impl.inc as float64"),
     ("lib/coneatt", "lib/coneatt/src/coneatt_common.gcda", "coneatt_common.c"),
     ("firmware", "firmware/app.gcda", "app.c"),
+    ("firmware", "firmware/app_publish.gcda", "app_publish.c"),
+    ("firmware", "firmware/app_commands.gcda", "app_commands.c"),
+    ("firmware", "firmware/sample_sequencer.gcda", "sample_sequencer.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol.gcda", "protocol.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/e2e_p05.gcda", "e2e_p05.c"),
 ]

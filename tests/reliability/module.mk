@@ -43,7 +43,7 @@ FUZZ_HARNESS_SRCS  := $(addprefix $(FUZZ_SRC_DIR)/,fuzz_common.c fuzz_fake_can.c
                         fuzz_sim_args.c fuzz_seeds.c)
 # What the harnesses exercise: the protocol, the firmware loop, the host gyro HAL's decode path,
 # the library (both twins) and host_sim's flag parser. No real CAN port: fuzz_fake_can.c is one.
-FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) firmware/app.c \
+FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) $(FW_APP_SRCS) \
                         hal/linux/hal_gyro_bus.c $(HAL_COMMON_SRCS) $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) \
                         $(SIM_LIB_SRCS)
 FUZZ_HOST_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_HARNESS_SRCS))
@@ -85,7 +85,7 @@ command_FUZZ_OBJS      := $(gyro_fd_FUZZ_OBJS)
 telemetry_FUZZ_OBJS    := $(gyro_fd_FUZZ_OBJS)
 e2e_FUZZ_OBJS          := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_e2e.c)
 gyro_bus_FUZZ_OBJS     := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_gyro_bus.c) $(FUZZ_BUS_OBJS)
-fw_app_FUZZ_OBJS       := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fw_app.c firmware/app.c) \
+fw_app_FUZZ_OBJS       := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fw_app.c $(FW_APP_SRCS)) \
                           $(FUZZ_BUS_OBJS) $(FUZZ_LIB_F32)
 coneatt_FUZZ_OBJS      := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_coneatt.c) $(FUZZ_LIB_ALL)
 frametool_FUZZ_OBJS    := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_frametool.c)

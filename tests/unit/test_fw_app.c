@@ -46,7 +46,7 @@ void tearDown(void) {}
 
 static void Init(void)
 {
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
 
 static float RateX(uint32_t seq) { return 10.0f + 0.001f * (float)(seq % 1000u); }
@@ -123,7 +123,7 @@ static void ExpectStatusFrame(const HalGyroDiagnostics *diag, const HalCanBusSta
 
 static void Step(void)
 {
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 0u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 0u, 5u));
 }
 
 /* Feeds samples first..last (all OK) with the sends the 100 Hz / 1 kHz default implies:
@@ -185,7 +185,7 @@ void test_publishes_initial_attitude_and_then_at_100hz(void)
     FeedRun(1u, 30u, false);
     a = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(30u, a.sampleIndex);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppGetCounters(&app, &c));
+    TEST_ASSERT_EQUAL(APP_OK, AppGetCounters(&app, &c));
     TEST_ASSERT_EQUAL_UINT32(31u, c.samplesReceived);
     TEST_ASSERT_EQUAL_UINT32(31u, c.samplesProcessed);
     TEST_ASSERT_EQUAL_UINT32(15u, c.attitudeUpdates);
@@ -221,7 +221,7 @@ void test_no_data_polls_commands_when_idle(void)
     Step();                                          /* polled already at this time */
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();                               /* idle at a new time: poll again */
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 7u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 7u, 5u));
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.samplesReceived);
 }
 
@@ -284,7 +284,7 @@ void test_fault_sample_is_substituted_not_lost(void)
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.samplesProcessed);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
 }
 
 void test_non_finite_sample_rejected_by_library_then_filled(void)
@@ -294,7 +294,7 @@ void test_non_finite_sample_rejected_by_library_then_filled(void)
     ExpectReadRates(3u, NAN, 0.0f, 0.0f);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.libraryErrors);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     ExpectRead(HAL_GYRO_OK, 4u, 0u);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
@@ -368,10 +368,10 @@ void test_heartbeat_period_and_counters_from_hal(void)
     Init();
     ExpectNoCommand();
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 0u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 0u, 5u));
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 99999u, 5u));   /* not yet */
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 99999u, 5u));   /* not yet */
     memset(&d, 0, sizeof(d));
     memset(&b, 0, sizeof(b));
     d.integrityErrors = 3u;
@@ -387,7 +387,7 @@ void test_heartbeat_period_and_counters_from_hal(void)
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();
     ExpectStatusFrame(&d, &b);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 100000u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 100000u, 5u));
     s = LastStatus();
     TEST_ASSERT_EQUAL_UINT32(100u, s.uptimeMs);
     TEST_ASSERT_EQUAL_UINT32(3u, s.crcErrors);
@@ -409,7 +409,7 @@ void test_status_hal_errors_are_counted(void)
     HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_ERR_NOT_INITIALISED);
     HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_ERR_NOT_OPEN);
     ExpectSend(HAL_CAN_OK);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 1000u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 1000u, 5u));
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.gyroErrors);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.rxErrors);
 }
@@ -510,7 +510,7 @@ void test_restarted_stream_resyncs_after_backward_run(void)
     Step();
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.sequenceResyncs);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     TEST_ASSERT_TRUE(app.timeBaseBroken);
     for (i = 3u; i <= 8u; ++i) {
         ExpectRead(HAL_GYRO_OK, i, 0u);
@@ -539,7 +539,7 @@ void test_large_gap_is_flagged_not_filled(void)
     Step();
     ExpectRead(HAL_GYRO_OK, 10u, 0u);
     Step();
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppGetAttitude(&app, &a));
+    TEST_ASSERT_EQUAL(APP_OK, AppGetAttitude(&app, &a));
     TEST_ASSERT_TRUE((a.flags & PROTOCOL_ATT_LARGE_GAP) != 0u);
     TEST_ASSERT_FALSE((a.flags & PROTOCOL_ATT_VALID) != 0u);
     TEST_ASSERT_EQUAL_UINT8(PROTOCOL_HEALTH_FAULT, a.health);
@@ -571,7 +571,7 @@ void test_sequence_wraps_without_loss(void)
         ExpectRead(HAL_GYRO_OK, 0xFFFFFFFFu + i, 0u);
         Step();
     }
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples + app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(5u, app.counters.samplesProcessed);
 }

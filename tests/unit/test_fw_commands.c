@@ -40,7 +40,7 @@ void setUp(void)
     now = 0u;
     memset(&app, 0, sizeof(app));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
 
 void tearDown(void) {}
@@ -103,7 +103,7 @@ static void StepWithCommand(const HalCanFrame *frame, bool expectStatus)
     if (expectStatus) {
         ExpectStatusFrame();
     }
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
 }
 
 static HalCanFrame Encode(const ProtocolCommand *cmd)
@@ -138,7 +138,7 @@ static void Feed(uint32_t first, uint32_t last, uint32_t every, uint32_t indexOf
         if ((every > 0u) && ((idx % every) == 0u) && ((idx % 2u) == 0u)) {
             HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK);
         }
-        TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+        TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     }
 }
 
@@ -218,6 +218,16 @@ void test_set_output_rate(void)
     TEST_ASSERT_EQUAL_UINT32(6u, app.counters.attitudeFrames);   /* + 14, 16 */
 }
 
+/* The library's mode of the step in progress and from its next step boundary on. */
+static void ExpectLibraryModes(ConeattCorrection current, ConeattCorrection next)
+{
+    ConeattCorrection c = (ConeattCorrection)9;
+    ConeattCorrection n = (ConeattCorrection)9;
+    TEST_ASSERT_EQUAL(CONEATT_OK, ConeattGetCorrection_f32(&app.library, &c, &n));
+    TEST_ASSERT_EQUAL(current, c);
+    TEST_ASSERT_EQUAL(next, n);
+}
+
 void test_set_correction_before_data_applies_at_once(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
@@ -226,7 +236,7 @@ void test_set_correction_before_data_applies_at_once(void)
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
-    TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     TEST_ASSERT_EQUAL_UINT8(0u, LastStatus().correctionMode);
 }
 
@@ -241,7 +251,7 @@ void test_set_correction_while_running_is_continuous(void)
     uint32_t seq;
 
     cfg.outputRateHz = 0u;
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
     ref = app.library;
     now = 0u;
     ExpectNoCommand();
@@ -252,10 +262,9 @@ void test_set_correction_while_running_is_continuous(void)
     f = Encode(&c);
     StepWithCommand(&f, true);                     /* pending until the next step boundary */
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
-    TEST_ASSERT_TRUE(app.modeChangePending);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_NONE);
     Feed(11u, 12u, 2u, 0u);                        /* boundary at sample 12: applied */
-    TEST_ASSERT_FALSE(app.modeChangePending);
-    TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     b = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(12u, b.sampleIndex);
     TEST_ASSERT_EQUAL_UINT8(0u, b.correctionMode);
@@ -448,6 +457,6 @@ void test_command_polls_are_bounded_per_step(void)
     }
     ExpectRead(HAL_GYRO_NO_DATA, 0u);
     ExpectStatusFrame();                          /* one status answers the batch */
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     TEST_ASSERT_EQUAL_UINT32(4u, app.counters.commandsAccepted);
 }

@@ -65,7 +65,8 @@ def glob(pattern):
 
 def units():
     can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/e2e_p05.c"]
-    fw_core = ["firmware/app.c"] + can
+    fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
+               "firmware/sample_sequencer.c"] + can
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",

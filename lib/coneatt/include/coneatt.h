@@ -29,6 +29,7 @@
  *                ConeattState                                                     (each _f32/_f64)
  *     constant   coneattSettingsDefault
  *     functions  ConeattInitialise, ConeattUpdate, ConeattGetAttitude, ConeattGetRollCorrection,
+ *                ConeattSetCorrection, ConeattGetCorrection,
  *                ConeattBodyRatesFromCone (eq. 3), ConeattConeRatesFromBody (eq. 4),
  *                ConeattAngleToDouble
  *     one only   ConeattStatusName, ConeattVersion, ConeattVersionString, the enums
@@ -113,6 +114,17 @@ ConeattStatus ConeattGetAttitude_f32(const ConeattState_f32 *state, ConeattAttit
 ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
                                            ConeattAngle_f32 *correction, uint32_t *skippedSteps);
 
+/* Switches the roll-correction mode at the next RK4 step boundary: the step in progress (the one
+ * the held samples belong to) finishes with the current mode, every later step uses `mode`; with
+ * no sample fed yet, from the first step. The attitude, its revolutions and the sample index
+ * carry on. CONEATT_ERR_INVALID_SETTINGS for an unknown mode; on any error the state is unchanged.
+ * A later call before the boundary replaces the pending mode. */
+ConeattStatus ConeattSetCorrection_f32(ConeattState_f32 *state, ConeattCorrection mode);
+
+/* The mode of the step in progress (*current) and the mode from the next boundary on (*next). */
+ConeattStatus ConeattGetCorrection_f32(const ConeattState_f32 *state, ConeattCorrection *current,
+                                       ConeattCorrection *next);
+
 /* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
 ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
                                            const ConeattCone_f32 *coneRates,
@@ -136,6 +148,9 @@ ConeattStatus ConeattUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f6
 ConeattStatus ConeattGetAttitude_f64(const ConeattState_f64 *state, ConeattAttitude_f64 *attitude);
 ConeattStatus ConeattGetRollCorrection_f64(const ConeattState_f64 *state,
                                            ConeattAngle_f64 *correction, uint32_t *skippedSteps);
+ConeattStatus ConeattSetCorrection_f64(ConeattState_f64 *state, ConeattCorrection mode);
+ConeattStatus ConeattGetCorrection_f64(const ConeattState_f64 *state, ConeattCorrection *current,
+                                       ConeattCorrection *next);
 ConeattStatus ConeattBodyRatesFromCone_f64(const ConeattCone_f64 *angles,
                                            const ConeattCone_f64 *coneRates,
                                            ConeattVector3_f64 *bodyRates);

@@ -67,4 +67,6 @@ typedef struct {
     uint32_t sampleIndex;                           /* index of the attitude (sample k) */
     CA_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
     uint32_t correctionSkips;                       /* steps whose radial phase was unobservable */
+    ConeattCorrection nextCorrection;               /* settings.correction from the next step
+                                                     * boundary on (ConeattSetCorrection) */
 } CA_NAME(ConeattState);

@@ -364,6 +364,10 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
     return isfinite(x) != 0;
 }
 
+static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
+    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER;
+}
+
 static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
@@ -376,7 +380,7 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         CA_FABS(c->initial.spin) > CA_C(1.0e6)) {
         return false;
     }
-    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER) {
+    if (!CA_NAME(CorrectionValid)(c->correction)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->nutationLimitRad) || !(c->nutationLimitRad > CA_C(0.0)) ||
@@ -438,6 +442,7 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
+    st.nextCorrection = settings->correction;
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -462,6 +467,7 @@ static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v) {
  * ConeattUpdate's commit checks. */
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     return state->guard == CA_GUARD && state->samplesInStep <= 2u &&
+           CA_NAME(CorrectionValid)(state->nextCorrection) &&
            CA_NAME(IsFinite)(state->nutation) && CA_NAME(AngleFinite)(&state->precession) &&
            CA_NAME(AngleFinite)(&state->spin) && CA_NAME(AngleFinite)(&state->rollCorrection) &&
            CA_NAME(IsFinite)(state->stepSixthHi) && CA_NAME(IsFinite)(state->stepSixthLo) &&
@@ -559,6 +565,37 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->sampleK = w;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
+    state->settings.correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, ConeattCorrection mode) {
+    if (state == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (!CA_NAME(CorrectionValid)(mode)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    state->nextCorrection = mode;
+    if (state->samplesInStep == 0u) {
+        state->settings.correction = mode; /* no step begun yet: the first one uses it */
+    }
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
+                                            ConeattCorrection *current, ConeattCorrection *next) {
+    if (state == NULL || current == NULL || next == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    *current = state->settings.correction;
+    *next = state->nextCorrection;
     return CONEATT_OK;
 }
 

@@ -1,0 +1,175 @@
+/*
+ * app_commands.c — the firmware's command channel: Command and EndOfRun frames decoded, checked
+ * (CRC, length, alive counter, ranges) and executed; every result reported. See app.h.
+ */
+#include <stddef.h>
+#include <string.h>
+
+#include "app.h"
+#include "app_internal.h"
+
+/* ---- commands ------------------------------------------------------------------------------ */
+static void CommandResult(App *app, uint8_t code, ProtocolCommandResult result)
+{
+    app->lastCommand = (code <= (uint8_t)PROTOCOL_CMD_CONFIGURE) ? code : 0u;
+    app->lastCommandResult = (uint8_t)result;
+    app->statusRequested = true;
+    if (result == PROTOCOL_CMD_RESULT_ACCEPTED) {
+        AppInc(&app->counters.commandsAccepted);
+    } else if (result == PROTOCOL_CMD_RESULT_FAILED) {
+        AppInc(&app->counters.commandsFailed);
+    } else {
+        AppInc(&app->counters.commandsRejected);
+    }
+}
+
+static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd)
+{
+    AppSettings s = app->settings;
+    float a = 0.0f;
+    float b = 0.0f;
+    float c = 0.0f;
+
+    switch (cmd->code) {
+    case PROTOCOL_CMD_RESET:
+        if ((ProtocolRadFFromAngle32(cmd->initialPrecession, &a) != PROTOCOL_OK) ||
+            (ProtocolRadFFromAngle32(cmd->initialNutation, &b) != PROTOCOL_OK) ||
+            (ProtocolRadFFromAngle32(cmd->initialSpin, &c) != PROTOCOL_OK)) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        s.initialPrecessionRad = a;
+        s.initialNutationRad = b;
+        s.initialSpinRad = c;
+        if (!AppSettingsValid(&s)) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        return AppStartLibrary(app, &s) ? PROTOCOL_CMD_RESULT_ACCEPTED : PROTOCOL_CMD_RESULT_FAILED;
+    case PROTOCOL_CMD_SET_CORRECTION:
+        if (cmd->correctionMode > 1u) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        /* the library switches at its next step boundary, the attitude continuous */
+        if (ConeattSetCorrection_f32(&app->library, (ConeattCorrection)cmd->correctionMode) !=
+            CONEATT_OK) {
+            AppInc(&app->counters.libraryErrors);
+            return PROTOCOL_CMD_RESULT_FAILED;
+        }
+        app->settings.correction = (ConeattCorrection)cmd->correctionMode;
+        app->librarySettings.correction = app->settings.correction;
+        return PROTOCOL_CMD_RESULT_ACCEPTED;
+    case PROTOCOL_CMD_SET_OUTPUT_RATE:
+        if (!AppOutputRateValid(cmd->outputRateHz, app->settings.sampleRateHz)) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        app->settings.outputRateHz = cmd->outputRateHz;
+        /* the next frame is due one output period after the current attitude (or at once if
+         * there is none yet) */
+        app->publishCount = app->haveAttitudeIndex
+            ? ((uint64_t)app->lastAttitudeIndex * cmd->outputRateHz) /
+                  app->settings.sampleRateHz + 1u
+            : 0u;
+        return PROTOCOL_CMD_RESULT_ACCEPTED;
+    case PROTOCOL_CMD_REQUEST_STATUS:
+        return PROTOCOL_CMD_RESULT_ACCEPTED;
+    case PROTOCOL_CMD_CONFIGURE:
+        s.sampleRateHz = cmd->sampleRateHz;
+        if (ProtocolRadFFromAngle32(cmd->referenceNutation, &a) != PROTOCOL_OK) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        s.referenceNutationRad = a;
+        s.outputRateHz = cmd->outputRateHz;
+        s.correction = (cmd->correctionMode == 0u) ? CONEATT_CORRECTION_NONE
+                                                    : CONEATT_CORRECTION_PAPER;
+        if ((cmd->correctionMode > 1u) || !AppSettingsValid(&s)) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        return AppStartLibrary(app, &s) ? PROTOCOL_CMD_RESULT_ACCEPTED : PROTOCOL_CMD_RESULT_FAILED;
+    default:
+        return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+    }
+}
+
+/* A decode error on the command channel: counted by kind. */
+static void CountFrameError(App *app, ProtocolStatus status)
+{
+    if (status == PROTOCOL_ERR_CRC) {
+        AppInc(&app->counters.crcErrors);
+    } else if (status != PROTOCOL_ERR_RANGE) {
+        AppInc(&app->counters.frameErrors);
+    } else {
+        /* RANGE: the frame was intact; the caller reports the value as out of range */
+    }
+}
+
+static void HandleCommandFrame(App *app, const HalCanFrame *frame)
+{
+    ProtocolMessage message;
+    ProtocolCounterCheck verdict;
+    ProtocolStatus status;
+
+    message.counter = E2E_P05_CHECK_ERROR;     /* written by the decode on success only */
+    status = ProtocolDecode(&app->rx, frame,
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN), &message);
+    verdict = message.counter;
+
+    if ((status == PROTOCOL_ERR_UNKNOWN_ID) || (status == PROTOCOL_ERR_WRONG_KIND)) {
+        AppInc(&app->counters.frameErrors);       /* not a coneatt frame, or one that is not for us */
+        return;
+    }
+    if (message.kind == PROTOCOL_FRAME_COMMAND) {
+        if (status == PROTOCOL_ERR_RANGE) {
+            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+            return;
+        }
+        if (status != PROTOCOL_OK) {
+            CountFrameError(app, status);
+            CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+            return;
+        }
+        if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
+            AppInc(&app->counters.counterErrors);
+            CommandResult(app, message.payload.command.code, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+            return;
+        }
+        if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
+            AppInc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
+        }
+        CommandResult(app, message.payload.command.code,
+                      ExecuteCommand(app, &message.payload.command));
+    } else {                                   /* PROTOCOL_FRAME_END_OF_RUN */
+        if (status != PROTOCOL_OK) {
+            CountFrameError(app, status);
+            if (status == PROTOCOL_ERR_RANGE) {
+                AppInc(&app->counters.frameErrors);
+            }
+            return;
+        }
+        if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
+            AppInc(&app->counters.counterErrors);
+            return;
+        }
+        app->endRequested = true;
+        app->endSamplesSent = message.payload.endOfRun.samplesSent;
+    }
+}
+
+void AppPollCommands(App *app)
+{
+    uint32_t i;
+    app->lastCommandPollUs = app->nowUs;
+    app->polledOnce = true;
+    for (i = 0u; i < app->settings.maxCommandsPerPoll; ++i) {
+        HalCanFrame frame;
+        HalCanStatus status = HalCanReceive(app->settings.canChannel, &frame, 0u);
+        if (status == HAL_CAN_NO_DATA) {
+            break;
+        }
+        if (status != HAL_CAN_OK) {
+            AppInc(&app->counters.rxErrors);
+            break;
+        }
+        HandleCommandFrame(app, &frame);
+    }
+}
+
