@@ -173,25 +173,26 @@ void AppNoteEvent(App *app, uint8_t attitudeFlag)
 
 /* One sample from the gyro HAL: counted, classified by the sequencer (sample_sequencer.h), then
  * the substitutes and the sample it offers are fed. */
-static void ProcessSample(App *app, HalGyroStatus status, const HalGyroSample *sample)
+static void ProcessSample(App *app, const HalGyroSample *sample)
 {
     ConeattVector3_f32 rates;
     SequencerPlan plan;
     bool substitute = false;
 
     AppInc(&app->counters.samplesReceived);
-    if (status == HAL_GYRO_SATURATED) {
+    if (sample->quality == HAL_GYRO_QUALITY_SATURATED) {
         AppInc(&app->counters.saturations);
         AppNoteEvent(app, PROTOCOL_ATT_SATURATED);
     }
-    if (status == HAL_GYRO_FAULT) {
+    if (sample->quality == HAL_GYRO_QUALITY_FAULT) {
         AppInc(&app->counters.gyroFaults);
         AppNoteEvent(app, 0u);
     }
     rates.x = sample->xRadps;
     rates.y = sample->yRadps;
     rates.z = sample->zRadps;
-    plan = SequencerPush(&app->sequencer, sample->sequence, status == HAL_GYRO_FAULT, &rates);
+    plan = SequencerPush(&app->sequencer, sample->sequence,
+                         sample->quality == HAL_GYRO_QUALITY_FAULT, &rates);
     if (plan.lost > 0u) {
         AppAdd(&app->counters.lostSamples, plan.lost);
         app->eventsSinceStatus = true;
@@ -282,9 +283,7 @@ AppStatus AppStep(App *app, uint64_t nowUs, uint32_t gyroTimeoutMs)
     gyro = HalGyroRead(&sample, app->endRequested ? 0u : gyroTimeoutMs);
     switch (gyro) {
     case HAL_GYRO_OK:
-    case HAL_GYRO_SATURATED:
-    case HAL_GYRO_FAULT:
-        ProcessSample(app, gyro, &sample);
+        ProcessSample(app, &sample);
         break;
     case HAL_GYRO_NO_DATA:
         if (app->endRequested) {

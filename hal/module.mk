@@ -6,8 +6,9 @@
 #   hal/blank  a port that compiles anywhere and does nothing (template for new ports).
 # The Cortex-M4F ports have their own fragments (hal/stm32g4, hal/mps2_an386). Include paths per
 # layer: mk/layers.mk.
-# hal/common: what every port links (the defaults of the portable settings, defined once)
-HAL_COMMON_SRCS    := hal/common/hal_settings.c
+# hal/common: what every port links (the defaults of the portable settings and the names of the
+# status codes, defined once)
+HAL_COMMON_SRCS    := hal/common/hal_settings.c hal/common/hal_status.c
 HAL_COMMON_OBJS    := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(HAL_COMMON_SRCS))
 HAL_COMMON_M4F_OBJS := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(HAL_COMMON_SRCS))
 HAL_LINUX_SRCS     := hal/linux/hal_can_socketcan.c hal/linux/hal_clock_linux.c hal/linux/hal_gyro_bus.c \

@@ -290,7 +290,7 @@ static int Command(Sender *s, const ProtocolCommand *cmd, const char *what)
         uint64_t start;
         ProtocolStatus ps = ProtocolEncodeCommand(&s->tx, cmd, &frame);
         if (ps != PROTOCOL_OK) {
-            fprintf(stderr, PROG ": cannot encode %s: %s\n", what, StatusTextProtocol(ps));
+            fprintf(stderr, PROG ": cannot encode %s: %s\n", what, ProtocolStatusName(ps));
             return -1;
         }
         if (SendFrame(s, &frame) != 0) {
@@ -365,7 +365,7 @@ static int FlushBlock(Sender *s, Pending *p)
     if (p->block.count > 0u) {
         ps = ProtocolEncodeGyroFd(&s->tx, &p->block, &frame);
         if (ps != PROTOCOL_OK) {
-            fprintf(stderr, PROG ": cannot encode GyroFd: %s\n", StatusTextProtocol(ps));
+            fprintf(stderr, PROG ": cannot encode GyroFd: %s\n", ProtocolStatusName(ps));
             return -1;
         }
         if (SendFrame(s, &frame) != 0) {
@@ -396,7 +396,7 @@ static int SendClassic(Sender *s, uint32_t sequence, const int32_t counts[3], ui
         a.rate = counts[axis];
         ps = ProtocolEncodeGyroClassic(&s->tx, &a, &frame);
         if (ps != PROTOCOL_OK) {
-            fprintf(stderr, PROG ": cannot encode GyroClassic: %s\n", StatusTextProtocol(ps));
+            fprintf(stderr, PROG ": cannot encode GyroClassic: %s\n", ProtocolStatusName(ps));
             return -1;
         }
         if (SendFrame(s, &frame) != 0) {
@@ -502,7 +502,7 @@ static int Stream(Sender *s, const Flags *f, const SimConfig *cfg, SimStream *st
             }
             ps = ProtocolEncodeTruth(&s->tx, &t, &p.truth[p.truthCount]);
             if (ps != PROTOCOL_OK) {
-                fprintf(stderr, PROG ": cannot encode Truth: %s\n", StatusTextProtocol(ps));
+                fprintf(stderr, PROG ": cannot encode Truth: %s\n", ProtocolStatusName(ps));
                 return -1;
             }
             p.truthCount++;

@@ -35,11 +35,11 @@
 
 typedef enum {
     HAL_CAN_OK = 0,
-    HAL_CAN_NO_DATA = 1,                 /* receive: nothing arrived within the timeout */
-    HAL_CAN_BUSY = 2,                    /* send: transmit queue full (ENOBUFS/EAGAIN, Tx FIFO
+    HAL_CAN_ERR_NULL_POINTER = 1,
+    HAL_CAN_NO_DATA = 2,                 /* receive: nothing arrived within the timeout */
+    HAL_CAN_BUSY = 3,                    /* send: transmit queue full (ENOBUFS/EAGAIN, Tx FIFO
                                           * full); nothing was sent, retry after HalCanWaitTx */
-    HAL_CAN_TIMEOUT = 3,                 /* HalCanWaitTx: still no room after the timeout */
-    HAL_CAN_ERR_NULL_POINTER = 4,
+    HAL_CAN_TIMEOUT = 4,                 /* HalCanWaitTx: still no room after the timeout */
     HAL_CAN_ERR_PARAM = 5,               /* bad channel, length, identifier, flags or settings */
     HAL_CAN_ERR_NOT_OPEN = 6,            /* channel not open */
     HAL_CAN_ERR_ALREADY_OPEN = 7,
@@ -54,6 +54,9 @@ typedef enum {
     HAL_CAN_ERR_BUS_OFF = 14,            /* send refused: controller is bus-off */
     HAL_CAN_ERR_IO = 15                  /* any other driver/OS error */
 } HalCanStatus;
+
+/* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */
+const char *HalCanStatusName(HalCanStatus status);
 
 typedef enum {
     HAL_CAN_BUS_ERROR_ACTIVE = 0,        /* TEC and REC < 96 */

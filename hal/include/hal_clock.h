@@ -19,6 +19,9 @@ typedef enum {
     HAL_CLOCK_ERR_HARDWARE = 3          /* the clock source failed (e.g. clock_gettime error) */
 } HalClockStatus;
 
+/* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */
+const char *HalClockStatusName(HalClockStatus status);
+
 /* Starts the time base. Time 0 is the moment of the first HalClockInit. */
 HalClockStatus HalClockInit(void);
 

@@ -26,18 +26,26 @@
 
 
 typedef enum {
-    HAL_GYRO_OK = 0,                     /* a new valid sample */
-    HAL_GYRO_NO_DATA = 1,                /* no new sample within the timeout */
-    HAL_GYRO_SATURATED = 2,              /* a new sample, at least one axis clipped at full scale
-                                          * (see saturatedMask); the values are the clipped ones */
-    HAL_GYRO_FAULT = 3,                  /* the sensor flagged this sample invalid (self-test,
-                                          * PLL, ...); sequence and timestamp are valid, rates not */
-    HAL_GYRO_ERR_NULL_POINTER = 4,
-    HAL_GYRO_ERR_PARAM = 5,              /* bad settings */
-    HAL_GYRO_ERR_NOT_INITIALISED = 6,
-    HAL_GYRO_ERR_TRANSPORT = 7           /* the link to the sensor failed (SPI error, CAN channel
+    HAL_GYRO_OK = 0,                     /* a new sample: see its quality */
+    HAL_GYRO_ERR_NULL_POINTER = 1,
+    HAL_GYRO_NO_DATA = 2,                /* no new sample within the timeout */
+    HAL_GYRO_ERR_PARAM = 3,              /* bad settings */
+    HAL_GYRO_ERR_NOT_INITIALISED = 4,
+    HAL_GYRO_ERR_TRANSPORT = 5           /* the link to the sensor failed (SPI error, CAN channel
                                           * could not be opened or read) */
 } HalGyroStatus;
+
+/* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */
+const char *HalGyroStatusName(HalGyroStatus status);
+
+/* What a delivered sample is worth (a field of the sample, not a read status). */
+typedef enum {
+    HAL_GYRO_QUALITY_OK = 0,             /* valid */
+    HAL_GYRO_QUALITY_SATURATED = 1,      /* at least one axis clipped at full scale (see
+                                          * saturatedMask); the values are the clipped ones */
+    HAL_GYRO_QUALITY_FAULT = 2           /* the sensor flagged this sample invalid (self-test,
+                                          * PLL, ...); sequence and timestamp are valid, rates not */
+} HalGyroQuality;
 
 typedef struct {
     float sampleRateHz;                  /* nominal output data rate fs (Hz), > 0 */
@@ -56,6 +64,7 @@ typedef struct {
     uint64_t timestampUs;                /* sampling instant on the HAL clock (µs) */
     uint32_t sequence;                   /* +1 per sampling instant, wraps at 2^32 */
     uint8_t saturatedMask;               /* HAL_GYRO_AXIS_* of clipped axes */
+    HalGyroQuality quality;
 } HalGyroSample;
 
 /* Link/transport diagnostics, cumulative since HalGyroInit. */
@@ -71,7 +80,7 @@ typedef struct {
 HalGyroStatus HalGyroInit(const HalGyroSettings *settings);
 
 /* Reads the next sample, waiting up to timeoutMs (ms; 0 = do not wait). On HAL_GYRO_OK,
- * HAL_GYRO_SATURATED and HAL_GYRO_FAULT, *sample is filled; otherwise it is untouched. */
+ * *sample is filled (its quality says whether it is valid); otherwise it is untouched. */
 HalGyroStatus HalGyroRead(HalGyroSample *sample, uint32_t timeoutMs);
 
 HalGyroStatus HalGyroGetDiagnostics(HalGyroDiagnostics *diagnostics);

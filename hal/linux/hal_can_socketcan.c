@@ -54,6 +54,9 @@ static Channel channels[HAL_CAN_MAX_CHANNELS];
 /* The interface each channel opens (hal_linux.h); "" = HAL_LINUX_DEFAULT_INTERFACE. Kept apart from
  * channels[], which HalCanClose clears. */
 static char interfaces[HAL_CAN_MAX_CHANNELS][HAL_LINUX_MAX_INTERFACE_NAME];
+#if HAL_LINUX_MAX_INTERFACE_NAME > IFNAMSIZ
+#error "HAL_LINUX_MAX_INTERFACE_NAME must not exceed the kernel's IFNAMSIZ"
+#endif
 
 HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name)
 {
@@ -63,7 +66,7 @@ HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name)
     }
     nameLen = strnlen(name, HAL_LINUX_MAX_INTERFACE_NAME);
     if ((channel >= HAL_CAN_MAX_CHANNELS) || (nameLen == 0u) ||
-        (nameLen >= HAL_LINUX_MAX_INTERFACE_NAME) || (nameLen >= IFNAMSIZ)) {
+        (nameLen >= HAL_LINUX_MAX_INTERFACE_NAME)) {
         return HAL_CAN_ERR_PARAM;
     }
     (void)memset(interfaces[channel], 0, sizeof(interfaces[channel]));

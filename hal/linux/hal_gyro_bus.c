@@ -44,7 +44,6 @@ static uint8_t SaturatedMaskFromFlags(uint8_t flags)
 
 typedef struct {
     HalGyroSample sample;
-    HalGyroStatus status;
 } RingEntry;
 
 static struct {
@@ -95,7 +94,7 @@ HalGyroStatus HalGyroBusSetInterface(const char *name, uint8_t canChannel)
     return HAL_GYRO_OK;
 }
 
-static void Push(const HalGyroSample *sample, HalGyroStatus status)
+static void Push(const HalGyroSample *sample)
 {
     uint32_t tail;
     if (bus.count >= RING_CAPACITY) {
@@ -104,18 +103,16 @@ static void Push(const HalGyroSample *sample, HalGyroStatus status)
     }
     tail = (bus.head + bus.count) % RING_CAPACITY;
     bus.ring[tail].sample = *sample;
-    bus.ring[tail].status = status;
     bus.count++;
 }
 
 static HalGyroStatus Pop(HalGyroSample *sample)
 {
-    HalGyroStatus status = bus.ring[bus.head].status;
     *sample = bus.ring[bus.head].sample;
     bus.head = (bus.head + 1u) % RING_CAPACITY;
     bus.count--;
     bus.diagnostics.samples++;
-    return status;
+    return HAL_GYRO_OK;
 }
 
 static void PushBlock(const ProtocolGyroBlock *block, uint64_t rxTimeUs)
@@ -123,7 +120,6 @@ static void PushBlock(const ProtocolGyroBlock *block, uint64_t rxTimeUs)
     uint32_t i;
     for (i = 0u; i < block->count; ++i) {
         HalGyroSample s;
-        HalGyroStatus status = HAL_GYRO_OK;
         uint64_t back = (uint64_t)(block->count - 1u - i) * bus.periodUs;
         (void)memset(&s, 0, sizeof(s));
         if ((ProtocolRateRadpsFromCounts(block->rate[i][0], &s.xRadps) != PROTOCOL_OK) ||
@@ -136,13 +132,13 @@ static void PushBlock(const ProtocolGyroBlock *block, uint64_t rxTimeUs)
         s.sequence = block->firstSequence + i;
         s.saturatedMask = SaturatedMaskFromFlags(block->flags[i]);
         if ((block->flags[i] & PROTOCOL_GYRO_FAULT) != 0u) {
-            status = HAL_GYRO_FAULT;
+            s.quality = HAL_GYRO_QUALITY_FAULT;
         } else if (s.saturatedMask != 0u) {
-            status = HAL_GYRO_SATURATED;
+            s.quality = HAL_GYRO_QUALITY_SATURATED;
         } else {
-            /* a good sample: HAL_GYRO_OK */
+            s.quality = HAL_GYRO_QUALITY_OK;
         }
-        Push(&s, status);
+        Push(&s);
     }
 }
 

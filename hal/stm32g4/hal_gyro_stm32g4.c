@@ -34,12 +34,12 @@
  * On HalGyroInit again (e.g. a new sample rate), sampling restarts and sequences continue from
  * the last one + 1, so the firmware does not see the stream go backwards.
  *
- * Scaling and saturation: rates in rad/s. An axis is saturated (HAL_GYRO_SATURATED, mask bit
+ * Scaling and saturation: rates in rad/s. An axis is saturated (HAL_GYRO_QUALITY_SATURATED, mask bit
  * set, value clipped to ±full scale) when its raw value is at the converter limit (ADC sum within
  * 1 % of either rail; BMI088 count at ±32767/-32768) or the rate exceeds the effective full
  * scale = min(settings.fullScaleRadps, sensor range: 349.07 rad/s for x, 34.91 rad/s for y/z).
  * A failed SPI read makes that sampling instant a HAL_GYRO_ERR_TRANSPORT result (no sample).
- * HAL_GYRO_FAULT is never produced: neither sensor flags individual samples.
+ * HAL_GYRO_QUALITY_FAULT is never produced: neither sensor flags individual samples.
  * Calibration (null, scale, misalignment, temperature) is not done here: constants below are
  * nominal and must be replaced by bench calibration.
  *
@@ -90,7 +90,7 @@
 
 typedef struct {
     HalGyroSample sample;
-    HalGyroStatus status;               /* OK, SATURATED or ERR_TRANSPORT */
+    HalGyroStatus status;               /* OK (see sample.quality) or ERR_TRANSPORT */
 } RingEntry;
 
 static RingEntry ring[RING_SIZE];
@@ -301,7 +301,9 @@ void ADC1_2_IRQHandler(void)
         entry->sample.saturatedMask = (uint8_t)((satX ? HAL_GYRO_AXIS_X : 0u) |
                                                 (satY ? HAL_GYRO_AXIS_Y : 0u) |
                                                 (satZ ? HAL_GYRO_AXIS_Z : 0u));
-        entry->status = (entry->sample.saturatedMask != 0u) ? HAL_GYRO_SATURATED : HAL_GYRO_OK;
+        entry->sample.quality = (entry->sample.saturatedMask != 0u) ? HAL_GYRO_QUALITY_SATURATED
+                                                                    : HAL_GYRO_QUALITY_OK;
+        entry->status = HAL_GYRO_OK;
     }
     MemoryBarrier();                                           /* entry before head */
     ringHead = head + 1u;

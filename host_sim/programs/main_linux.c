@@ -204,7 +204,7 @@ int main(int argc, char **argv)
 
     clockStatus = HalClockInit();
     if (clockStatus != HAL_CLOCK_OK) {
-        fprintf(stderr, PROG ": cannot start the clock: %s\n", StatusTextClock(clockStatus));
+        fprintf(stderr, PROG ": cannot start the clock: %s\n", HalClockStatusName(clockStatus));
         return 1;
     }
     canStatus = HalCanOpen(APP_CHANNEL, &can);
@@ -226,7 +226,7 @@ int main(int argc, char **argv)
     gyroStatus = HalGyroInit(&gyro);
     if (gyroStatus != HAL_GYRO_OK) {
         fprintf(stderr, PROG ": cannot start the bus gyro on %s: %s\n", iface,
-                StatusTextGyro(gyroStatus));
+                HalGyroStatusName(gyroStatus));
         return 2;
     }
     if (InstallSignals() != 0) {
@@ -235,7 +235,7 @@ int main(int argc, char **argv)
     }
     clockStatus = HalClockNowUs(&now);
     if (clockStatus != HAL_CLOCK_OK) {
-        fprintf(stderr, PROG ": clock: %s\n", StatusTextClock(clockStatus));
+        fprintf(stderr, PROG ": clock: %s\n", HalClockStatusName(clockStatus));
         return 1;
     }
     appStatus = AppInit(&app, &settings, now);
@@ -254,7 +254,7 @@ int main(int argc, char **argv)
     while ((stopSignal == 0) && (appStatus == APP_OK)) {
         clockStatus = HalClockNowUs(&now);
         if (clockStatus != HAL_CLOCK_OK) {
-            fprintf(stderr, PROG ": clock: %s\n", StatusTextClock(clockStatus));
+            fprintf(stderr, PROG ": clock: %s\n", HalClockStatusName(clockStatus));
             exitCode = 1;
             break;
         }

@@ -1,6 +1,6 @@
 /*
- * status_text.h — human-readable text for HAL and protocol status codes (for the programs'
- * messages; the firmware logic itself never needs text). Static strings, never NULL.
+ * status_text.h — the host programs' text for a CAN status: the HAL's name plus what to do on Linux
+ * (the firmware logic itself never needs text). Static strings, never NULL.
  */
 #ifndef STATUS_TEXT_H
 #define STATUS_TEXT_H
@@ -10,10 +10,8 @@
 #include "hal_gyro.h"
 #include "protocol.h"
 
-/* e.g. "address family not supported (kernel without CAN? try tools/vcan-vm)" */
+/* HalCanStatusName() with the Linux advice where there is one, e.g. "address family not supported
+ * (kernel without CAN? try tools/vcan-vm)". The other modules' texts are their *StatusName(). */
 const char *StatusTextCan(HalCanStatus status);
-const char *StatusTextGyro(HalGyroStatus status);
-const char *StatusTextClock(HalClockStatus status);
-const char *StatusTextProtocol(ProtocolStatus status);
 
 #endif /* STATUS_TEXT_H */

@@ -87,17 +87,20 @@ int FuzzOne_gyro_bus(const uint8_t *data, size_t size)
             }
             continue;
         }
-        FUZZ_CHECK((st == HAL_GYRO_OK) || (st == HAL_GYRO_SATURATED) || (st == HAL_GYRO_FAULT));
+        FUZZ_CHECK(st == HAL_GYRO_OK);
+        FUZZ_CHECK((sample.quality == HAL_GYRO_QUALITY_OK) ||
+                   (sample.quality == HAL_GYRO_QUALITY_SATURATED) ||
+                   (sample.quality == HAL_GYRO_QUALITY_FAULT));
         delivered++;
         FUZZ_CHECK(isfinite(sample.xRadps) && isfinite(sample.yRadps) && isfinite(sample.zRadps));
         FUZZ_CHECK((fabsf(sample.xRadps) <= RATE_LIMIT_RADPS) &&
                    (fabsf(sample.yRadps) <= RATE_LIMIT_RADPS) &&
                    (fabsf(sample.zRadps) <= RATE_LIMIT_RADPS));
         FUZZ_CHECK((sample.saturatedMask & (uint8_t)~0x07u) == 0u);
-        if (st == HAL_GYRO_OK) {
+        if (sample.quality == HAL_GYRO_QUALITY_OK) {
             FUZZ_CHECK(sample.saturatedMask == 0u);
         }
-        if (st == HAL_GYRO_SATURATED) {
+        if (sample.quality == HAL_GYRO_QUALITY_SATURATED) {
             FUZZ_CHECK(sample.saturatedMask != 0u);
         }
     }

@@ -53,7 +53,8 @@ static float RateX(uint32_t seq) { return 10.0f + 0.001f * (float)(seq % 1000u);
 static float RateY(uint32_t seq) { return 0.2f * cosf(0.01f * (float)(seq % 1000u)); }
 static float RateZ(uint32_t seq) { return 0.2f * sinf(0.01f * (float)(seq % 1000u)); }
 
-static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
+static void ExpectReadQuality(HalGyroStatus status, HalGyroQuality quality, uint32_t seq,
+                              uint8_t satMask)
 {
     HalGyroSample *s;
     TEST_ASSERT_TRUE(sampleUsed < sizeof(samplePool) / sizeof(samplePool[0]));
@@ -65,10 +66,16 @@ static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
     s->sequence = seq;
     s->timestampUs = (uint64_t)seq * 1000u;
     s->saturatedMask = satMask;
+    s->quality = quality;
     HalGyroRead_ExpectAnyArgsAndReturn(status);
-    if ((status == HAL_GYRO_OK) || (status == HAL_GYRO_SATURATED) || (status == HAL_GYRO_FAULT)) {
+    if (status == HAL_GYRO_OK) {
         HalGyroRead_ReturnThruPtr_sample(s);
     }
+}
+
+static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
+{
+    ExpectReadQuality(status, HAL_GYRO_QUALITY_OK, seq, satMask);
 }
 
 static void ExpectReadRates(uint32_t seq, float x, float y, float z)
@@ -258,7 +265,7 @@ void test_saturated_sample_is_used_counted_and_flagged(void)
     ProtocolAttitude a;
     Init();
     FeedRun(0u, 4u, true);
-    ExpectRead(HAL_GYRO_SATURATED, 5u, HAL_GYRO_AXIS_X);
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_SATURATED, 5u, HAL_GYRO_AXIS_X);
     Step();
     FeedRun(6u, 10u, false);
     a = LastAttitude();
@@ -276,7 +283,7 @@ void test_fault_sample_is_substituted_not_lost(void)
 {
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_FAULT, 1u, 0u);
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 1u, 0u);
     Step();
     ExpectRead(HAL_GYRO_OK, 2u, 0u);
     Step();
@@ -549,7 +556,7 @@ void test_gap_with_a_fault_inside_is_not_double_counted(void)
 {
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_FAULT, 2u, 0u);              /* 1 lost, 2 faulty */
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 2u, 0u);              /* 1 lost, 2 faulty */
     Step();
     ExpectRead(HAL_GYRO_OK, 4u, 0u);                 /* 3 lost too */
     Step();

@@ -36,6 +36,9 @@ typedef enum {
                                          * or maxDeltaCounter 0 */
 } E2eP05Status;
 
+/* Human-readable name of a status (static string, never NULL). */
+const char *E2eP05StatusName(E2eP05Status status);
+
 typedef enum {
     E2E_P05_CHECK_OK = 0,               /* CRC good, counter +1 */
     E2E_P05_CHECK_INITIAL = 1,          /* CRC good, first frame since init: counter adopted */

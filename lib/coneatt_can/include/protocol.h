@@ -95,6 +95,9 @@ typedef enum {
     PROTOCOL_ERR_INTERNAL = 8          /* E2E library refused the parameters (a bug) */
 } ProtocolStatus;
 
+/* Human-readable name of a status (static string, never NULL). */
+const char *ProtocolStatusName(ProtocolStatus status);
+
 typedef enum {
     PROTOCOL_FRAME_COMMAND = 0,
     PROTOCOL_FRAME_GYRO_FD = 1,

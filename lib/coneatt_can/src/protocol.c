@@ -256,6 +256,22 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
     return PROTOCOL_OK;
 }
 
+const char *ProtocolStatusName(ProtocolStatus status)
+{
+    switch (status) {
+    case PROTOCOL_OK: return "ok";
+    case PROTOCOL_ERR_NULL_POINTER: return "null pointer";
+    case PROTOCOL_ERR_UNKNOWN_ID: return "unknown identifier";
+    case PROTOCOL_ERR_WRONG_KIND: return "wrong frame kind";
+    case PROTOCOL_ERR_WRONG_LENGTH: return "wrong length";
+    case PROTOCOL_ERR_WRONG_FORMAT: return "wrong format (FD flag)";
+    case PROTOCOL_ERR_CRC: return "CRC mismatch";
+    case PROTOCOL_ERR_RANGE: return "value out of range";
+    case PROTOCOL_ERR_INTERNAL: return "internal error";
+    default: return "unknown protocol status";
+    }
+}
+
 ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
                                       uint8_t *count)
 {
@@ -1025,45 +1041,55 @@ ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps)
 
 /* ---- float-only fixed-point conversions (the flight path: no double arithmetic) ------------- */
 
+/* The bits of an IEEE-754 binary32 (the float's object representation, copied). */
+static uint32_t FloatBits(float x)
+{
+    uint32_t bits;
+    (void)memcpy(&bits, &x, sizeof(bits));
+    return bits;
+}
+
 /* x·scale·2^fracBits exactly up to the rounding of the last fractional bit (round half up on the
  * magnitude), as a signed integer. x finite; the caller bounds |x| so the result fits an int64
  * (|x|·scale·2^fracBits < 2^63). scale < 2^30. */
 static int64_t ScaledFixed(float x, uint32_t scale, uint32_t fracBits)
 {
-    uint32_t bits;
-    uint32_t biased;
-    uint32_t mant;
+    const uint32_t bits = FloatBits(x);
+    uint32_t biased = (bits >> 23) & 0xFFu;
+    uint32_t mant = bits & 0x7FFFFFu;
     int32_t shift;
     uint64_t p;
-    (void)memcpy(&bits, &x, sizeof(bits));
-    biased = (bits >> 23) & 0xFFu;
-    mant = bits & 0x7FFFFFu;
+    int64_t magnitude;
     if (biased != 0u) {
         mant |= 0x800000u;                        /* normal: implicit bit; value mant·2^(e-150) */
     } else {
         biased = 1u;                              /* subnormal: mant·2^-149 */
     }
     p = (uint64_t)mant * (uint64_t)scale;         /* < 2^24 · 2^30 */
-    shift = (int32_t)biased - 150 + (int32_t)fracBits;
+    shift = (int32_t)biased - 150;
+    shift += (int32_t)fracBits;
     if (shift >= 0) {
         p <<= (uint32_t)shift;                    /* fits: bounded by the caller */
     } else if (shift > -63) {
         const uint32_t s = (uint32_t)(-shift);
-        p = (p + (UINT64_C(1) << (s - 1u))) >> s;
+        const uint64_t half = UINT64_C(1) << (s - 1u);
+        p = (p + half) >> s;
     } else {
         p = 0u;
     }
-    return ((bits >> 31) != 0u) ? -(int64_t)p : (int64_t)p;
+    magnitude = (int64_t)p;
+    return ((bits >> 31) != 0u) ? -magnitude : magnitude;
 }
 
 /* fixed / 2^fracBits rounded to nearest, halves away from zero (llround's rounding). */
 static int64_t RoundFixed(int64_t fixed, uint32_t fracBits)
 {
     const uint64_t half = UINT64_C(1) << (fracBits - 1u);
-    if (fixed < 0) {
-        return -(int64_t)(((uint64_t)(-fixed) + half) >> fracBits);
-    }
-    return (int64_t)(((uint64_t)fixed + half) >> fracBits);
+    const bool negative = fixed < 0;
+    const uint64_t magnitude = negative ? (uint64_t)(-fixed) : (uint64_t)fixed;
+    const uint64_t rounded = (magnitude + half) >> fracBits;
+    const int64_t value = (int64_t)rounded;
+    return negative ? -value : value;
 }
 
 #define ANGLE64_FRAC_BITS 20u   /* |wrapped| <= 1000 rad: 1e12 · 2^20 < 2^63 */
@@ -1134,9 +1160,10 @@ ProtocolStatus ProtocolAngle32FromRadF(float rad, int32_t *value)
 
 static uint32_t BitLength64(uint64_t x)
 {
+    uint64_t rest = x;
     uint32_t n = 0u;
-    while ((x != 0u) && (n < 64u)) {
-        x >>= 1;
+    while ((rest != 0u) && (n < 64u)) {
+        rest >>= 1;
         n++;
     }
     return n;
@@ -1147,12 +1174,16 @@ ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
     /* the float nearest to value·1e-8 (ties to even), in integer arithmetic: value·2^k / 1e8 with
      * 25 or 26 significant bits, then rounded to 24 with the remainder as sticky bit */
     const uint64_t magnitude = (value < 0) ? (uint64_t)(-(int64_t)value) : (uint64_t)value;
+    uint64_t scaled;
     uint64_t q;
     uint64_t rest;
+    uint64_t below;
     uint32_t k;
+    uint32_t qBits;
     uint32_t drop;
     uint32_t mant;
     int32_t exponent;
+    uint32_t biased;
     uint32_t bits;
     bool roundUp;
     if (rad == NULL) {
@@ -1163,13 +1194,18 @@ ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
         return PROTOCOL_OK;
     }
     k = 52u - BitLength64(magnitude);              /* magnitude·2^k in [2^51, 2^52) */
-    q = (magnitude << k) / 100000000u;             /* in [2^24.4, 2^25.4) */
-    rest = (magnitude << k) % 100000000u;
-    drop = BitLength64(q) - 24u;                   /* 1 or 2 */
+    scaled = magnitude << k;
+    q = scaled / 100000000u;                       /* in [2^24.4, 2^25.4) */
+    rest = scaled % 100000000u;
+    qBits = BitLength64(q);
+    if ((qBits < 25u) || (qBits > 26u)) {
+        return PROTOCOL_ERR_INTERNAL;              /* cannot happen: the bounds above */
+    }
+    drop = qBits - 24u;                            /* 1 or 2 */
     mant = (uint32_t)(q >> drop);
     roundUp = ((q >> (drop - 1u)) & 1u) != 0u;     /* the first dropped bit: at least a half */
-    if (roundUp && (((q & ((UINT64_C(1) << (drop - 1u)) - 1u)) == 0u) && (rest == 0u)) &&
-        ((mant & 1u) == 0u)) {
+    below = q & ((UINT64_C(1) << (drop - 1u)) - 1u);
+    if (roundUp && (below == 0u) && (rest == 0u) && ((mant & 1u) == 0u)) {
         roundUp = false;                           /* exactly a half: to even */
     }
     exponent = (int32_t)drop - (int32_t)k;         /* value = mant·2^exponent */
@@ -1181,7 +1217,9 @@ ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
         }
     }
     /* |value|·1e-8 is in [1e-8, 21.5]: always a normal float */
-    bits = ((uint32_t)(exponent + 23 + 127) << 23) | (mant & 0x7FFFFFu);
+    exponent += 23 + 127;
+    biased = (uint32_t)exponent;
+    bits = (biased << 23) | (mant & 0x7FFFFFu);
     if (value < 0) {
         bits |= 0x80000000u;
     }
