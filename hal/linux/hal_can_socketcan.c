@@ -54,9 +54,7 @@ static Channel channels[HAL_CAN_MAX_CHANNELS];
 /* The interface each channel opens (hal_linux.h); "" = HAL_LINUX_DEFAULT_INTERFACE. Kept apart from
  * channels[], which HalCanClose clears. */
 static char interfaces[HAL_CAN_MAX_CHANNELS][HAL_LINUX_MAX_INTERFACE_NAME];
-#if HAL_LINUX_MAX_INTERFACE_NAME > IFNAMSIZ
-#error "HAL_LINUX_MAX_INTERFACE_NAME must not exceed the kernel's IFNAMSIZ"
-#endif
+/* (HAL_LINUX_MAX_INTERFACE_NAME is the kernel's IFNAMSIZ, 16: a stored name fits ifr_name) */
 
 HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name)
 {

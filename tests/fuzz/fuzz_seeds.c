@@ -16,6 +16,7 @@
 
 #include "fuzz_common.h"
 #include "fuzz_harnesses.h"
+#include "static_cone.h"
 
 const FuzzHarness fuzzHarnesses[FUZZ_HARNESS_COUNT] = {
     {"gyro_fd", FuzzOne_gyro_fd},
@@ -105,13 +106,8 @@ static void PutFrame(Seed *s, const HalCanFrame *frame, uint8_t ctl)
 /* ---- the static cone of eq. (2) -------------------------------------------------------------- */
 static void ConeRates(double t, double w[3])
 {
-    const double omega = 180.0 * DEG_D;
-    const double spin = 1440.0 * DEG_D;
-    const double alpha = 5.0 * DEG_D;
-    const double phase = (omega - spin) * t;
-    w[0] = omega * (cos(alpha) - 1.0) + spin;
-    w[1] = -omega * cos(phase) * sin(alpha);
-    w[2] = -omega * sin(phase) * sin(alpha);
+    StaticConeRates(STATIC_CONE_PAPER_CONING_DPS, STATIC_CONE_PAPER_SPIN_DPS,
+                    STATIC_CONE_PAPER_ALPHA_DEG, t, w);
 }
 
 static int32_t Counts(double radps)

@@ -82,15 +82,12 @@ static void CA_NAME(SettingsRanges)(void)
 static CA_NAME(ConeattVector3) CA_NAME(ConeRates)(double coningDps, double spinDps, double alphaDeg, double t,
                                           double scaleX)
 {
-    const double d = 3.14159265358979323846 / 180.0;
-    const double w = coningDps * d;
-    const double w0 = spinDps * d;
-    const double a = alphaDeg * d;
-    const double phi = (w - w0) * t;
+    double w[3];
     CA_NAME(ConeattVector3) v;
-    v.x = (CA_REAL)((w * (cos(a) - 1.0) + w0) * (1.0 + scaleX));
-    v.y = (CA_REAL)(-w * cos(phi) * sin(a));
-    v.z = (CA_REAL)(-w * sin(phi) * sin(a));
+    StaticConeRates(coningDps, spinDps, alphaDeg, t, w);
+    v.x = (CA_REAL)(w[0] * (1.0 + scaleX));
+    v.y = (CA_REAL)w[1];
+    v.z = (CA_REAL)w[2];
     return v;
 }
 

@@ -16,14 +16,12 @@ static void CA_NAME(InitDefault)(CA_NAME(ConeattState) *s)
  * sample i of 1 kHz, written here from the closed form. */
 static CA_NAME(ConeattVector3) CA_NAME(Cone)(int i)
 {
-    const double omega = 180.0 * RT_DEG;
-    const double spin = 1440.0 * RT_DEG;
-    const double alpha = 5.0 * RT_DEG;
-    const double phase = (omega - spin) * (double)i / 1000.0;
+    double w[3];
     CA_NAME(ConeattVector3) v;
-    v.x = (CA_REAL)(omega * (cos(alpha) - 1.0) + spin);
-    v.y = (CA_REAL)(-omega * cos(phase) * sin(alpha));
-    v.z = (CA_REAL)(-omega * sin(phase) * sin(alpha));
+    StaticConePaperRates((unsigned long)i, w);
+    v.x = (CA_REAL)w[0];
+    v.y = (CA_REAL)w[1];
+    v.z = (CA_REAL)w[2];
     return v;
 }
 

@@ -49,7 +49,7 @@ FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) $(FW_APP_SRCS) \
 FUZZ_HOST_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_HARNESS_SRCS))
 FUZZ_HOST_DEP_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_UNDER_TEST_SRCS))
 $(FUZZ_HOST_OBJS) $(HOSTDIR)/obj/$(FUZZ_SRC_DIR)/seedgen_main.o: \
-    HOST_CPPFLAGS += -I$(FUZZ_SRC_DIR)
+    HOST_CPPFLAGS += -I$(FUZZ_SRC_DIR) -Itests/unit
 
 UNIT_TESTS += test_fuzz_regressions
 test_fuzz_regressions_SRC      := $(FUZZ_SRC_DIR)/test_fuzz_regressions.c

@@ -10,15 +10,12 @@
  * 1 kHz, with a longitudinal scale error k = 1e-3 (the error the correction removes). */
 static CA_NAME(ConeattVector3) CA_NAME(CorrCone)(uint32_t i)
 {
-    const double deg = 3.14159265358979323846 / 180.0;
-    const double omega = 180.0 * deg;
-    const double spin = 1440.0 * deg;
-    const double alpha = 5.0 * deg;
-    const double phase = (omega - spin) * (double)i / 1000.0;
+    double w[3];
     CA_NAME(ConeattVector3) v;
-    v.x = (CA_REAL)((omega * (cos(alpha) - 1.0) + spin) * 1.001);
-    v.y = (CA_REAL)(-omega * cos(phase) * sin(alpha));
-    v.z = (CA_REAL)(-omega * sin(phase) * sin(alpha));
+    StaticConePaperRates((unsigned long)i, w);
+    v.x = (CA_REAL)(w[0] * 1.001);
+    v.y = (CA_REAL)w[1];
+    v.z = (CA_REAL)w[2];
     return v;
 }
 

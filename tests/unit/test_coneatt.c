@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "static_cone.h"
 #include "unity.h"
 
 #define PI 3.14159265358979323846
@@ -35,13 +36,7 @@ typedef struct {
 } Result;
 
 static void TruthRates(const Scenario *sc, double t, double w[3]) {
-    const double omega = sc->coningDps * DEG;
-    const double spin = sc->spinDps * DEG;
-    const double alpha = sc->alphaDeg * DEG;
-    const double phase = (omega - spin) * t;
-    w[0] = omega * (cos(alpha) - 1.0) + spin;
-    w[1] = -omega * cos(phase) * sin(alpha);
-    w[2] = -omega * sin(phase) * sin(alpha);
+    StaticConeRates(sc->coningDps, sc->spinDps, sc->alphaDeg, t, w);
 }
 
 /* double -> float32 -> double. Through a volatile on purpose: GCC 12.2 at -O2 (its SLP vectorizer)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "static_cone.h"
 #include "unity.h"
 
 void setUp(void) {}

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "static_cone.h"
 #include "unity.h"
 
 void setUp(void) {}

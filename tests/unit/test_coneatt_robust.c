@@ -18,9 +18,9 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "static_cone.h"
 #include "unity.h"
 
-#define RT_DEG (3.14159265358979323846 / 180.0)
 
 void setUp(void) {}
 void tearDown(void) {}

@@ -18,27 +18,18 @@
 
 #include "app.h"
 #include "fw_test_frames.h"
+#include "fw_test_pools.h"
 
 static App app;
 static AppSettings cfg;
 
-/* ReturnThruPtr copies at call time: the sources must outlive the expectation. */
-static HalGyroSample samplePool[1024];
-static uint32_t sampleUsed;
-static HalCanFrame framePool[64];
-static uint32_t frameUsed;
-static HalGyroDiagnostics diagPool[32];
-static HalCanBusStatus busPool[32];
-static uint32_t statusUsed;
 
 void setUp(void)
 {
     cfg = appSettingsDefault;
     cfg.statusPeriodMs = 0u;
     cfg.commandPollPeriodUs = 1000000000u;
-    sampleUsed = 0u;
-    frameUsed = 0u;
-    statusUsed = 0u;
+    FwPoolsReset();
     memset(&app, 0, sizeof(app));
 }
 
@@ -56,21 +47,16 @@ static float RateZ(uint32_t seq) { return 0.2f * sinf(0.01f * (float)(seq % 1000
 static void ExpectReadQuality(HalGyroStatus status, HalGyroQuality quality, uint32_t seq,
                               uint8_t satMask)
 {
-    HalGyroSample *s;
-    TEST_ASSERT_TRUE(sampleUsed < sizeof(samplePool) / sizeof(samplePool[0]));
-    s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = RateX(seq);
-    s->yRadps = RateY(seq);
-    s->zRadps = RateZ(seq);
-    s->sequence = seq;
-    s->timestampUs = (uint64_t)seq * 1000u;
-    s->saturatedMask = satMask;
-    s->quality = quality;
-    HalGyroRead_ExpectAnyArgsAndReturn(status);
-    if (status == HAL_GYRO_OK) {
-        HalGyroRead_ReturnThruPtr_sample(s);
-    }
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = RateX(seq);
+    s.yRadps = RateY(seq);
+    s.zRadps = RateZ(seq);
+    s.sequence = seq;
+    s.timestampUs = (uint64_t)seq * 1000u;
+    s.saturatedMask = satMask;
+    s.quality = quality;
+    FwExpectSample(status, &s);
 }
 
 static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
@@ -80,14 +66,13 @@ static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
 
 static void ExpectReadRates(uint32_t seq, float x, float y, float z)
 {
-    HalGyroSample *s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = x;
-    s->yRadps = y;
-    s->zRadps = z;
-    s->sequence = seq;
-    HalGyroRead_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroRead_ReturnThruPtr_sample(s);
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = x;
+    s.yRadps = y;
+    s.zRadps = z;
+    s.sequence = seq;
+    FwExpectSample(HAL_GYRO_OK, &s);
 }
 
 static void ExpectNoCommand(void)
@@ -97,10 +82,7 @@ static void ExpectNoCommand(void)
 
 static void ExpectCommandFrame(const HalCanFrame *frame)
 {
-    HalCanFrame *f = &framePool[frameUsed++];
-    *f = *frame;
-    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanReceive_ReturnThruPtr_frame(f);
+    FwExpectCommandFrame(frame);
 }
 
 static void ExpectSend(HalCanStatus status)
@@ -110,22 +92,7 @@ static void ExpectSend(HalCanStatus status)
 
 static void ExpectStatusFrame(const HalGyroDiagnostics *diag, const HalCanBusStatus *bus)
 {
-    HalGyroDiagnostics *d = &diagPool[statusUsed];
-    HalCanBusStatus *b = &busPool[statusUsed];
-    statusUsed++;
-    memset(d, 0, sizeof(*d));
-    memset(b, 0, sizeof(*b));
-    if (diag != NULL) {
-        *d = *diag;
-    }
-    if (bus != NULL) {
-        *b = *bus;
-    }
-    HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroGetDiagnostics_ReturnThruPtr_diagnostics(d);
-    HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanGetBusStatus_ReturnThruPtr_status(b);
-    ExpectSend(HAL_CAN_OK);
+    FwExpectStatusFrame(diag, bus);
 }
 
 static void Step(void)

@@ -15,18 +15,12 @@
 
 #include "app.h"
 #include "fw_test_frames.h"
+#include "fw_test_pools.h"
 
 static App app;
 static AppSettings cfg;
 static ProtocolTxState host;
 
-static HalGyroSample samplePool[512];
-static uint32_t sampleUsed;
-static HalCanFrame framePool[64];
-static uint32_t frameUsed;
-static HalGyroDiagnostics diagPool[32];
-static HalCanBusStatus busPool[32];
-static uint32_t statusUsed;
 static uint64_t now;
 
 void setUp(void)
@@ -34,9 +28,7 @@ void setUp(void)
     cfg = appSettingsDefault;
     cfg.statusPeriodMs = 0u;
     cfg.commandPollPeriodUs = 1000u;
-    sampleUsed = 0u;
-    frameUsed = 0u;
-    statusUsed = 0u;
+    FwPoolsReset();
     now = 0u;
     memset(&app, 0, sizeof(app));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
@@ -47,24 +39,18 @@ void tearDown(void) {}
 
 static void ExpectRead(HalGyroStatus status, uint32_t seq)
 {
-    HalGyroSample *s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = 20.0f;
-    s->yRadps = 0.3f * cosf(0.02f * (float)seq);
-    s->zRadps = 0.3f * sinf(0.02f * (float)seq);
-    s->sequence = seq;
-    HalGyroRead_ExpectAnyArgsAndReturn(status);
-    if (status == HAL_GYRO_OK) {
-        HalGyroRead_ReturnThruPtr_sample(s);
-    }
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = 20.0f;
+    s.yRadps = 0.3f * cosf(0.02f * (float)seq);
+    s.zRadps = 0.3f * sinf(0.02f * (float)seq);
+    s.sequence = seq;
+    FwExpectSample(status, &s);
 }
 
 static void ExpectFrame(const HalCanFrame *frame)
 {
-    HalCanFrame *f = &framePool[frameUsed++];
-    *f = *frame;
-    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanReceive_ReturnThruPtr_frame(f);
+    FwExpectCommandFrame(frame);
 }
 
 static void ExpectNoCommand(void)
@@ -74,16 +60,7 @@ static void ExpectNoCommand(void)
 
 static void ExpectStatusFrame(void)
 {
-    HalGyroDiagnostics *d = &diagPool[statusUsed];
-    HalCanBusStatus *b = &busPool[statusUsed];
-    statusUsed++;
-    memset(d, 0, sizeof(*d));
-    memset(b, 0, sizeof(*b));
-    HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroGetDiagnostics_ReturnThruPtr_diagnostics(d);
-    HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanGetBusStatus_ReturnThruPtr_status(b);
-    HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK);
+    FwExpectStatusFrame(NULL, NULL);
 }
 
 static ProtocolStatusFrame LastStatus(void) { return SentStatus(&app); }

@@ -1203,7 +1203,7 @@ ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
     }
     drop = qBits - 24u;                            /* 1 or 2 */
     mant = (uint32_t)(q >> drop);
-    roundUp = ((q >> (drop - 1u)) & 1u) != 0u;     /* the first dropped bit: at least a half */
+    roundUp = ((q >> (drop - 1u)) & UINT64_C(1)) != 0u; /* the first dropped bit: >= a half */
     below = q & ((UINT64_C(1) << (drop - 1u)) - 1u);
     if (roundUp && (below == 0u) && (rest == 0u) && ((mant & 1u) == 0u)) {
         roundUp = false;                           /* exactly a half: to even */
