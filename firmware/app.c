@@ -322,38 +322,37 @@ AppStatus AppFinish(App *app, uint64_t nowUs)
     return APP_FINISHED;
 }
 
-AppStatus AppGetCounters(const App *app, AppCounters *counters)
+/* A getter's checks: both pointers given, the app initialised. */
+static AppStatus Readable(const App *app, const void *out)
 {
-    if ((app == NULL) || (counters == NULL)) {
+    if ((app == NULL) || (out == NULL)) {
         return APP_ERR_NULL_POINTER;
     }
-    if (app->guard != APP_GUARD) {
-        return APP_ERR_NOT_INITIALISED;
+    return (app->guard == APP_GUARD) ? APP_OK : APP_ERR_NOT_INITIALISED;
+}
+
+AppStatus AppGetCounters(const App *app, AppCounters *counters)
+{
+    const AppStatus status = Readable(app, counters);
+    if (status == APP_OK) {
+        *counters = app->counters;
     }
-    *counters = app->counters;
-    return APP_OK;
+    return status;
 }
 
 AppStatus AppGetSampleRateHz(const App *app, uint32_t *sampleRateHz)
 {
-    if ((app == NULL) || (sampleRateHz == NULL)) {
-        return APP_ERR_NULL_POINTER;
+    const AppStatus status = Readable(app, sampleRateHz);
+    if (status == APP_OK) {
+        *sampleRateHz = app->settings.sampleRateHz;
     }
-    if (app->guard != APP_GUARD) {
-        return APP_ERR_NOT_INITIALISED;
-    }
-    *sampleRateHz = app->settings.sampleRateHz;
-    return APP_OK;
+    return status;
 }
 
 const char *AppStatusName(AppStatus status)
 {
-    switch (status) {
-    case APP_OK: return "ok";
-    case APP_ERR_NULL_POINTER: return "null_pointer";
-    case APP_FINISHED: return "finished";
-    case APP_ERR_SETTINGS: return "settings";
-    case APP_ERR_NOT_INITIALISED: return "not_initialised";
-    default: return "unknown_status";
-    }
+    static const char *const names[] = { "ok", "null pointer", "finished", "invalid settings",
+                                         "not initialised" };
+    const uint32_t i = (uint32_t)status;
+    return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown app status";
 }

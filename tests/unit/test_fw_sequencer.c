@@ -11,6 +11,10 @@
 #include "unity.h"
 
 static Sequencer seq;
+/* what the last PushFeed offered: the x of each offer, whether it was a substitute, how many */
+static float out[16];
+static bool subs[16];
+static uint32_t n;
 
 static void Start(uint32_t maxGap, uint32_t resyncAfter)
 {
@@ -33,34 +37,45 @@ static ConeattVector3_f32 V(float x)
 }
 
 /* Pushes one good sample with rates V(x) and feeds everything offered; the library accepts all.
- * Returns the plan; out[] gets the x of every offer (substitutes marked by subs[]). */
-static SequencerPlan PushFeed(uint32_t sequence, float x, float *out, bool *subs, uint32_t *n)
+ * Returns the plan; out[] gets the x of every offer (substitutes marked by subs[]), n the count. */
+static SequencerPlan PushFeed(uint32_t sequence, float x)
 {
     const ConeattVector3_f32 r = V(x);
     ConeattVector3_f32 got;
     bool substitute = false;
     SequencerPlan plan = SequencerPush(&seq, sequence, false, &r);
-    *n = 0u;
+    n = 0u;
     while (SequencerNext(&seq, &got, &substitute)) {
-        TEST_ASSERT_TRUE(*n < 16u);
+        TEST_ASSERT_TRUE(n < 16u);
         TEST_ASSERT_EQUAL_FLOAT(2.0f * got.x, got.y);
         TEST_ASSERT_EQUAL_FLOAT(-got.x, got.z);
-        out[*n] = got.x;
-        subs[*n] = substitute;
-        (*n)++;
+        out[n] = got.x;
+        subs[n] = substitute;
+        n++;
         SequencerDone(&seq, true);
     }
     return plan;
 }
 
+/* Pushes without feeding (fault: the sensor flagged the sample invalid). */
+static SequencerPlan Push(uint32_t sequence, bool fault, float x)
+{
+    const ConeattVector3_f32 r = V(x);
+    return SequencerPush(&seq, sequence, fault, &r);
+}
+
+/* The next offer (rates dropped): true if there is one, *substitute as offered. */
+static bool Offered(bool *substitute)
+{
+    ConeattVector3_f32 got;
+    return SequencerNext(&seq, &got, substitute);
+}
+
 void test_in_order_samples_are_fed_once_each(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     uint32_t i;
     for (i = 0u; i < 5u; ++i) {
-        SequencerPlan p = PushFeed(100u + i, (float)i, out, subs, &n);
+        SequencerPlan p = PushFeed(100u + i, (float)i);
         TEST_ASSERT_TRUE(p.feed);
         TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
         TEST_ASSERT_EQUAL_UINT32(0u, p.fills);
@@ -75,12 +90,9 @@ void test_in_order_samples_are_fed_once_each(void)
 
 void test_gap_is_filled_by_linear_interpolation_before_the_sample(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     SequencerPlan p;
-    (void)PushFeed(10u, 0.0f, out, subs, &n);
-    p = PushFeed(14u, 8.0f, out, subs, &n);       /* 11, 12, 13 lost */
+    (void)PushFeed(10u, 0.0f);
+    p = PushFeed(14u, 8.0f);       /* 11, 12, 13 lost */
     TEST_ASSERT_EQUAL_UINT32(3u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(3u, p.fills);
     TEST_ASSERT_FALSE(p.largeGap);
@@ -96,19 +108,16 @@ void test_gap_is_filled_by_linear_interpolation_before_the_sample(void)
 
 void test_gap_longer_than_the_limit_is_not_filled(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     SequencerPlan p;
-    (void)PushFeed(0u, 1.0f, out, subs, &n);
-    p = PushFeed(6u, 3.0f, out, subs, &n);        /* 5 lost > 4 */
+    (void)PushFeed(0u, 1.0f);
+    p = PushFeed(6u, 3.0f);        /* 5 lost > 4 */
     TEST_ASSERT_TRUE(p.largeGap);
     TEST_ASSERT_EQUAL_UINT32(5u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(0u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_EQUAL_FLOAT(3.0f, out[0]);
     /* a gap exactly at the limit is filled */
-    p = PushFeed(11u, 8.0f, out, subs, &n);
+    p = PushFeed(11u, 8.0f);
     TEST_ASSERT_FALSE(p.largeGap);
     TEST_ASSERT_EQUAL_UINT32(4u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(5u, n);
@@ -116,22 +125,19 @@ void test_gap_longer_than_the_limit_is_not_filled(void)
 
 void test_duplicates_and_out_of_order_samples_are_dropped(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     SequencerPlan p;
-    (void)PushFeed(5u, 1.0f, out, subs, &n);
-    (void)PushFeed(6u, 2.0f, out, subs, &n);
-    p = PushFeed(6u, 9.0f, out, subs, &n);
+    (void)PushFeed(5u, 1.0f);
+    (void)PushFeed(6u, 2.0f);
+    p = PushFeed(6u, 9.0f);
     TEST_ASSERT_TRUE(p.duplicate);
     TEST_ASSERT_FALSE(p.feed);
     TEST_ASSERT_EQUAL_UINT32(0u, n);
-    p = PushFeed(4u, 9.0f, out, subs, &n);
+    p = PushFeed(4u, 9.0f);
     TEST_ASSERT_TRUE(p.outOfOrder);
     TEST_ASSERT_FALSE(p.resync || p.feed);
     TEST_ASSERT_EQUAL_UINT32(0u, n);
     /* the stream goes on where it was */
-    p = PushFeed(7u, 3.0f, out, subs, &n);
+    p = PushFeed(7u, 3.0f);
     TEST_ASSERT_TRUE(p.feed);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_FLOAT(3.0f, out[0]);
@@ -139,33 +145,27 @@ void test_duplicates_and_out_of_order_samples_are_dropped(void)
 
 void test_consecutive_backward_samples_resync_the_stream(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     SequencerPlan p;
-    (void)PushFeed(1000u, 1.0f, out, subs, &n);
-    p = PushFeed(3u, 2.0f, out, subs, &n);
+    (void)PushFeed(1000u, 1.0f);
+    p = PushFeed(3u, 2.0f);
     TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
-    p = PushFeed(4u, 2.0f, out, subs, &n);
+    p = PushFeed(4u, 2.0f);
     TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
-    p = PushFeed(5u, 5.0f, out, subs, &n);        /* the third in a row (resyncAfter = 3) */
+    p = PushFeed(5u, 5.0f);        /* the third in a row (resyncAfter = 3) */
     TEST_ASSERT_TRUE(p.outOfOrder && p.resync && p.feed);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_EQUAL_FLOAT(5.0f, out[0]);
     TEST_ASSERT_EQUAL_UINT32(5u, seq.lastSequence);
-    p = PushFeed(6u, 6.0f, out, subs, &n);        /* and counted from there */
+    p = PushFeed(6u, 6.0f);        /* and counted from there */
     TEST_ASSERT_TRUE(p.feed && !p.outOfOrder);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
 }
 
 void test_sequence_numbers_wrap_at_2_pow_32(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
     SequencerPlan p;
-    (void)PushFeed(0xFFFFFFFEu, 0.0f, out, subs, &n);
-    p = PushFeed(1u, 6.0f, out, subs, &n);        /* 0xFFFFFFFF and 0 lost */
+    (void)PushFeed(0xFFFFFFFEu, 0.0f);
+    p = PushFeed(1u, 6.0f);        /* 0xFFFFFFFF and 0 lost */
     TEST_ASSERT_EQUAL_UINT32(2u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(2u, p.fills);
     TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]);
@@ -175,21 +175,16 @@ void test_sequence_numbers_wrap_at_2_pow_32(void)
 
 void test_fault_sample_is_counted_once_and_filled_by_the_next(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
-    const ConeattVector3_f32 junk = V(1000.0f);
-    ConeattVector3_f32 got;
     bool substitute = false;
     SequencerPlan p;
-    (void)PushFeed(20u, 1.0f, out, subs, &n);
-    p = SequencerPush(&seq, 21u, true, &junk);    /* the sensor flags 21 invalid */
+    (void)PushFeed(20u, 1.0f);
+    p = Push(21u, true, 1000.0f);                 /* the sensor flags 21 invalid */
     TEST_ASSERT_FALSE(p.feed);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);         /* a fault, not a lost sample */
-    TEST_ASSERT_FALSE(SequencerNext(&seq, &got, &substitute));
-    p = SequencerPush(&seq, 23u, true, &junk);    /* 22 never came, 23 faulty */
+    TEST_ASSERT_FALSE(Offered(&substitute));
+    p = Push(23u, true, 1000.0f);                 /* 22 never came, 23 faulty */
     TEST_ASSERT_EQUAL_UINT32(1u, p.lost);
-    p = PushFeed(24u, 5.0f, out, subs, &n);       /* 21..23 filled, none counted again */
+    p = PushFeed(24u, 5.0f);                      /* 21..23 filled, none counted again */
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(3u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(4u, n);
@@ -199,25 +194,20 @@ void test_fault_sample_is_counted_once_and_filled_by_the_next(void)
 
 void test_refused_fill_gives_up_the_rest_and_the_next_sample_refills(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
-    const ConeattVector3_f32 r = V(9.0f);
-    ConeattVector3_f32 got;
     bool substitute = false;
     SequencerPlan p;
-    (void)PushFeed(0u, 1.0f, out, subs, &n);
-    p = SequencerPush(&seq, 3u, false, &r);       /* 1, 2 lost: two fills, then 3 */
+    (void)PushFeed(0u, 1.0f);
+    p = Push(3u, false, 9.0f);                    /* 1, 2 lost: two fills, then 3 */
     TEST_ASSERT_EQUAL_UINT32(2u, p.lost);
-    TEST_ASSERT_TRUE(SequencerNext(&seq, &got, &substitute));
+    TEST_ASSERT_TRUE(Offered(&substitute));
     TEST_ASSERT_TRUE(substitute);
     SequencerDone(&seq, true);                    /* fill for 1 taken */
-    TEST_ASSERT_TRUE(SequencerNext(&seq, &got, &substitute));
+    TEST_ASSERT_TRUE(Offered(&substitute));
     SequencerDone(&seq, false);                   /* fill for 2 refused by the library */
-    TEST_ASSERT_FALSE(SequencerNext(&seq, &got, &substitute));
+    TEST_ASSERT_FALSE(Offered(&substitute));
     TEST_ASSERT_EQUAL_UINT32(1u, seq.lastSequence);
     /* 4 arrives: 2 and 3 are filled again, not counted lost a second time */
-    p = PushFeed(4u, 5.0f, out, subs, &n);
+    p = PushFeed(4u, 5.0f);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(2u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(3u, n);
@@ -226,18 +216,13 @@ void test_refused_fill_gives_up_the_rest_and_the_next_sample_refills(void)
 
 void test_refused_first_sample_leaves_the_stream_unstarted(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
-    const ConeattVector3_f32 r = V(1.0f);
-    ConeattVector3_f32 got;
     bool substitute = false;
-    SequencerPlan p = SequencerPush(&seq, 50u, false, &r);
+    SequencerPlan p = Push(50u, false, 1.0f);
     TEST_ASSERT_TRUE(p.feed);
-    TEST_ASSERT_TRUE(SequencerNext(&seq, &got, &substitute));
+    TEST_ASSERT_TRUE(Offered(&substitute));
     SequencerDone(&seq, false);
     TEST_ASSERT_FALSE(seq.haveLast);
-    p = PushFeed(60u, 2.0f, out, subs, &n);       /* still a first sample: no gap */
+    p = PushFeed(60u, 2.0f);                      /* still a first sample: no gap */
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_TRUE(seq.haveLast);
@@ -245,15 +230,11 @@ void test_refused_first_sample_leaves_the_stream_unstarted(void)
 
 void test_tail_lost_at_the_end_of_the_run(void)
 {
-    float out[16];
-    bool subs[16];
-    uint32_t n = 0u;
-    const ConeattVector3_f32 junk = V(0.0f);
     TEST_ASSERT_EQUAL_UINT32(7u, SequencerTailLost(&seq, 7u, false));  /* nothing ever came */
-    (void)PushFeed(0u, 1.0f, out, subs, &n);
-    (void)PushFeed(1u, 1.0f, out, subs, &n);
+    (void)PushFeed(0u, 1.0f);
+    (void)PushFeed(1u, 1.0f);
     TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 2u, true));
     TEST_ASSERT_EQUAL_UINT32(3u, SequencerTailLost(&seq, 5u, true));   /* 2, 3, 4 */
-    (void)SequencerPush(&seq, 3u, true, &junk);                        /* 2 lost, 3 faulty */
+    (void)Push(3u, true, 0.0f);                                        /* 2 lost, 3 faulty */
     TEST_ASSERT_EQUAL_UINT32(1u, SequencerTailLost(&seq, 5u, true));   /* only 4 is new */
 }

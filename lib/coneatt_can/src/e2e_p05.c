@@ -144,10 +144,8 @@ E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state,
 
 const char *E2eP05StatusName(E2eP05Status status)
 {
-    switch (status) {
-    case E2E_P05_OK: return "ok";
-    case E2E_P05_ERR_NULL_POINTER: return "null pointer";
-    case E2E_P05_ERR_PARAM: return "invalid parameter (length or maxDeltaCounter)";
-    default: return "unknown E2E status";
-    }
+    static const char *const names[] = { "ok", "null pointer",
+                                         "invalid parameter (length or maxDeltaCounter)" };
+    const uint32_t i = (uint32_t)status;
+    return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown E2E status";
 }

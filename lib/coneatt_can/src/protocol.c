@@ -258,18 +258,11 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
 
 const char *ProtocolStatusName(ProtocolStatus status)
 {
-    switch (status) {
-    case PROTOCOL_OK: return "ok";
-    case PROTOCOL_ERR_NULL_POINTER: return "null pointer";
-    case PROTOCOL_ERR_UNKNOWN_ID: return "unknown identifier";
-    case PROTOCOL_ERR_WRONG_KIND: return "wrong frame kind";
-    case PROTOCOL_ERR_WRONG_LENGTH: return "wrong length";
-    case PROTOCOL_ERR_WRONG_FORMAT: return "wrong format (FD flag)";
-    case PROTOCOL_ERR_CRC: return "CRC mismatch";
-    case PROTOCOL_ERR_RANGE: return "value out of range";
-    case PROTOCOL_ERR_INTERNAL: return "internal error";
-    default: return "unknown protocol status";
-    }
+    static const char *const names[] = {
+        "ok", "null pointer", "unknown identifier", "wrong frame kind", "wrong length",
+        "wrong format (FD flag)", "CRC mismatch", "value out of range", "internal error" };
+    const uint32_t i = (uint32_t)status;
+    return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown protocol status";
 }
 
 ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
