@@ -3,13 +3,15 @@
 #
 # Conventions for module fragments (lib/*/module.mk, hal/module.mk, hal/*/module.mk,
 # firmware/module.mk, host_sim/module.mk, host_sim/*/module.mk, tests/module.mk, tests/*/module.mk,
-# included in that order: a fragment may use what the fragments of the layers below define).
+# tools/*/module.mk, included in that order: a fragment may use what the fragments of the layers
+# below define).
 # Each fragment builds what its folder is (an image is linked by the fragment of its main) and
 # registers the tests of its folder. Include paths are per layer (mk/layers.mk), not per fragment.
 #   HOST_BINS  += <host outputs>           built by `make all`
 #   M4F_ELFS   += <build/m4f/....elf>      built by `make firmware`, sized by `make size`;
 #                                          link with $(eval $(call M4F_ELF_template,<elf>,<objs>))
 #   UNIT_TESTS += test_x (+ test_x_OBJS/_MOCKS/_CPPFLAGS, see mk/rules.mk): run by `make test`
+#   TEST_DEPS  += <target>                 also built before `make test` runs (e.g. the Python package)
 #   SIM_DEPS   += <target>  /  PAPER_DEPS += <target>  /  BENCH_DEPS += <target>
 #       `make sim`, `make paper` and `make bench` first run the fast dependency check
 #       (tools/deps.sh --quick), then build every target listed in their variable. A fragment gives
@@ -38,12 +40,13 @@ UNIT_TESTS    :=
 SIM_DEPS      :=
 PAPER_DEPS    :=
 BENCH_DEPS    :=
+TEST_DEPS     :=
 
 include $(sort $(wildcard lib/*/module.mk)) $(wildcard hal/module.mk) \
         $(sort $(wildcard hal/*/module.mk)) $(wildcard firmware/module.mk) \
         $(wildcard host_sim/module.mk) $(sort $(wildcard host_sim/*/module.mk)) \
         $(wildcard tests/module.mk) \
-        $(sort $(wildcard tests/*/module.mk))
+        $(sort $(wildcard tests/*/module.mk)) $(sort $(wildcard tools/*/module.mk))
 
 $(foreach t,$(UNIT_TESTS),$(eval $(call UNIT_TEST_template,$(t))))
 UNIT_TEST_BINS := $(addprefix $(TESTBINDIR)/,$(UNIT_TESTS))
@@ -69,7 +72,8 @@ $(M4F_FLAGS_FILE):
 
 # What the runner gets from the fragments (tests/module.mk defines the target-test and self-check).
 TEST_BUILD_PREREQS := $(HOST_BINS) $(UNIT_TEST_BINS) $(CONEATT_M4F_LIB) $(M4F_ELFS) \
-                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF)
+                      $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(SELFCHECK_BINS) $(SELFCHECK_TARGET_ELF) \
+                      $(Q31_TEST_PREREQS) $(TEST_DEPS)
 RUN_TESTS_ENV := PYTHON=$(PYTHON) QEMU_M4F_CMD="$(QEMU_ARM) $(QEMU_M4F_FLAGS)" \
                  QEMU_TIMEOUT_S=$(QEMU_TIMEOUT_S) TEST_WORKDIR=$(BUILD)/test
 RUN_TESTS_ARGS := --pytest tests/py \
@@ -98,11 +102,12 @@ test:                                               ## deps check, build everyth
 _test-build: $(TEST_BUILD_PREREQS)
 	$(CCDB_WRITE)
 
-target-test:                                        ## lib/coneatt on mps2-an386 under QEMU vs the same source on the host
+target-test:                                        ## lib/coneatt on mps2-an386 under QEMU vs the same source on the host; the q31 twin on microbit (M0) and mps2-an385 (M3)
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory _target-test-build
 	@$(PYTHON) tests/target/compare.py --host $(TARGET_TEST_HOST) --elf $(TARGET_TEST_ELF) \
 	    --qemu-cmd "$(QEMU_ARM) $(QEMU_M4F_FLAGS)" --timeout $(QEMU_TIMEOUT_S)
+	+@$(MAKE) --no-print-directory q31-target-test
 _target-test-build: $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) ; @:
 
 firmware:                                           ## Cortex-M4F build: library + every image in M4F_ELFS, with sizes

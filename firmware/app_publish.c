@@ -183,6 +183,7 @@ void AppSendStatus(App *app)
     st.lastCommandResult = app->lastCommandResult;
     st.busState = (uint8_t)((unsigned)bus.state & 3u);
     st.correctionMode = CurrentMode(app);
+    st.protocolVersion = (uint8_t)PROTOCOL_VERSION;
     st.txErrorCounter = bus.txErrorCounter;
     st.rxErrorCounter = bus.rxErrorCounter;
     if (ProtocolEncodeStatus(&app->tx, &st, &frame) != PROTOCOL_OK) {

@@ -1,21 +1,59 @@
 /*
- * run.c — the run loop: stream -> library (f32 or f64) -> scored against the truth
+ * run.c — the run loop: stream -> library (f32, f64 or q31) -> scored against the truth
  * (see scenario.h). Reentrant: every state lives in the caller's frame.
  */
 #include <math.h>
 #include <string.h>
 
+#include "coneatt_prefilter.h"
 #include "sim_internal.h"
 
 /* ---------------------------------------------------------------------------------------------
  * run
  * ------------------------------------------------------------------------------------------- */
-/* The library, either twin, behind one face. */
+/* The library, any twin, behind one face. The q31 twin gets the settings and the rates converted
+ * with its SI helpers (rates rounded to Q20 rad/s, angles to binary angles). */
 typedef struct {
     SimPrecision precision;
+    uint32_t prefilter; /* 1: the measurement pre-processing runs in front of the update */
     ConeattState_f32 s32;
     ConeattState_f64 s64;
+    ConeattState_q31 s31;
+    ConeattPrefilterState_f32 p32;
+    ConeattPrefilterState_f64 p64;
 } LibBox;
+
+/* The pre-processing is told what the flight computer would know about its gyro: the constant
+ * biases as a pre-launch rest estimate gives them (plus --rest-bias-error-dps), and the gyro
+ * filter (--assumed-bandwidth-hz, by default the model's own), as a Butterworth on every axis. */
+static ConeattStatus prefilterInit(LibBox *box, const SimConfig *cfg)
+{
+    const double fc = (cfg->assumedBandwidthHz < 0.0) ? cfg->bandwidthHz : cfg->assumedBandwidthHz;
+    uint32_t i;
+    if (cfg->precision == SIM_PRECISION_F64) {
+        ConeattPrefilterSettings_f64 p = coneattPrefilterSettingsDefault_f64;
+        p.sampleRateHz = cfg->rateHz;
+        for (i = 0u; i < 3u; ++i) {
+            p.restBiasRadps[i] = (cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0);
+            if (fc > 0.0) {
+                p.filter[i].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+                p.filter[i].cutoffHz = fc;
+            }
+        }
+        return ConeattPrefilterInitialise_f64(&box->p64, &p);
+    } else {
+        ConeattPrefilterSettings_f32 p = coneattPrefilterSettingsDefault_f32;
+        p.sampleRateHz = (float)cfg->rateHz;
+        for (i = 0u; i < 3u; ++i) {
+            p.restBiasRadps[i] = (float)((cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0));
+            if (fc > 0.0) {
+                p.filter[i].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+                p.filter[i].cutoffHz = (float)fc;
+            }
+        }
+        return ConeattPrefilterInitialise_f32(&box->p32, &p);
+    }
+}
 
 typedef struct {
     uint32_t sampleIndex;
@@ -24,12 +62,112 @@ typedef struct {
     double nutationRad;
 } LibAttitude;
 
+static ConeattStatus prefilterStep(LibBox *box, const GyroSample *g)
+{
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattVector3_f64 clean;
+        return ConeattPrefilterUpdate_f64(&box->p64, &g->rates64, &clean);
+    }
+    {
+        ConeattVector3_f32 clean;
+        return ConeattPrefilterUpdate_f32(&box->p32, &g->rates32, &clean);
+    }
+}
+
+/* The pre-processing runs before the attitude starts, as on a flight computer that powers up
+ * before it initialises the attitude: over --prefilter-warmup-s of the motion before t = 0 (the
+ * truth is the static initial cone there: ramps start at t >= 0), measured by a gyro model of the
+ * same settings on its own noise draws (so the run's own samples are those of --prefilter off).
+ * With a gyro filter it is settled at the first warm-up input and fed the oversampled rates. */
+static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
+{
+    TruthModel tm;
+    GyroModelConfig gc;
+    GyroModel gyro;
+    ConeattVector3_f64 w;
+    GyroSample g;
+    uint64_t n;
+    uint64_t k;
+    uint32_t m;
+    uint32_t i;
+    double fo;
+    if (!(cfg->prefilterWarmupS > 0.0)) {
+        return SIM_OK;
+    }
+    if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
+        return SIM_ERR_SETUP;
+    }
+    for (i = 0u; i < 3u; ++i) {
+        gc.scale[i] = cfg->scale[i];
+        gc.biasDps[i] = cfg->biasDps[i];
+        gc.saturationDps[i] = SimSaturationAxisDps(cfg, i);
+        gc.misalignDeg[i] = cfg->misalignDeg[i];
+    }
+    gc.arwDpsRtHz = cfg->arwDpsRtHz;
+    gc.sampleRateHz = cfg->rateHz;
+    gc.quantDps = cfg->quantDps;
+    gc.rrwDpsRtS = 0.0; /* the run's bias walk starts at t = 0 */
+    gc.bandwidthHz = cfg->bandwidthHz;
+    if (GyroModelInit(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
+        return SIM_ERR_SETUP;
+    }
+    m = gyro.oversample;
+    fo = cfg->rateHz * (double)m;
+    n = (uint64_t)llround(cfg->prefilterWarmupS * cfg->rateHz) * (uint64_t)m;
+    for (k = n; k >= 1u; --k) {
+        const double kd = (double)k;
+        const double tHi = -kd / fo;
+        const double tLo = fma(tHi, -fo, -kd) / fo; /* −k/fo − tHi */
+        if (TruthBodyRatesAt(&tm, tHi, tLo, &w) != TRUTH_OK) {
+            return SIM_ERR_TRUTH;
+        }
+        if (gyro.filtered != 0u) {
+            const GyroStatus gs = (k == n) ? GyroModelFilterSettle(&gyro, &w) : GyroModelFilterPush(&gyro, &w);
+            if (gs != GYRO_OK) {
+                return SIM_ERR_GYRO;
+            }
+        }
+        if ((k % m) == 0u) {
+            if (GyroModelMeasure(&gyro, &w, &g) != GYRO_OK) {
+                return SIM_ERR_GYRO;
+            }
+            if (prefilterStep(box, &g) != CONEATT_OK) {
+                return SIM_ERR_LIBRARY;
+            }
+        }
+    }
+    return SIM_OK;
+}
+
 static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState *t0)
 {
     const double p0 = SimTurnsToRad(&t0->precession);
     const double s0 = SimTurnsToRad(&t0->spin);
     const double refNut = t0->nutationRad;
     box->precision = cfg->precision;
+    box->prefilter = cfg->prefilter;
+    if (cfg->prefilter != 0u) {
+        const ConeattStatus ps = prefilterInit(box, cfg);
+        if (ps != CONEATT_OK) {
+            return ps;
+        }
+    }
+    if (cfg->precision == SIM_PRECISION_Q31) {
+        ConeattSettings_f64 s = coneattSettingsDefault_f64;
+        ConeattSettings_q31 q;
+        ConeattStatus st;
+        s.sampleRateHz = cfg->rateHz;
+        s.initial.precession = p0;
+        s.initial.nutation = t0->nutationRad;
+        s.initial.spin = s0;
+        s.correction = cfg->correction;
+        s.referenceNutationRad = refNut;
+        st = ConeattQ31SettingsFromF64(&s, &q);
+        if (st != CONEATT_OK) {
+            return st;
+        }
+        return ConeattInitialise_q31(&box->s31, &q);
+    }
     if (cfg->precision == SIM_PRECISION_F64) {
         ConeattSettings_f64 s = coneattSettingsDefault_f64;
         s.sampleRateHz = cfg->rateHz;
@@ -53,8 +191,25 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
 
 static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
 {
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattVector3_q31 w;
+        w.x = ConeattQ31RateFromRadps(g->rates64.x);
+        w.y = ConeattQ31RateFromRadps(g->rates64.y);
+        w.z = ConeattQ31RateFromRadps(g->rates64.z);
+        return ConeattUpdate_q31(&box->s31, &w);
+    }
     if (box->precision == SIM_PRECISION_F64) {
+        if (box->prefilter != 0u) {
+            ConeattVector3_f64 clean;
+            const ConeattStatus ps = ConeattPrefilterUpdate_f64(&box->p64, &g->rates64, &clean);
+            return (ps != CONEATT_OK) ? ps : ConeattUpdate_f64(&box->s64, &clean);
+        }
         return ConeattUpdate_f64(&box->s64, &g->rates64);
+    }
+    if (box->prefilter != 0u) {
+        ConeattVector3_f32 clean;
+        const ConeattStatus ps = ConeattPrefilterUpdate_f32(&box->p32, &g->rates32, &clean);
+        return (ps != CONEATT_OK) ? ps : ConeattUpdate_f32(&box->s32, &clean);
     }
     return ConeattUpdate_f32(&box->s32, &g->rates32);
 }
@@ -62,6 +217,24 @@ static ConeattStatus libUpdate(LibBox *box, const GyroSample *g)
 static ConeattStatus libAttitude(const LibBox *box, LibAttitude *out)
 {
     ConeattStatus st;
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattAttitude_q31 a;
+        st = ConeattGetAttitude_q31(&box->s31, &a);
+        if (st == CONEATT_OK) {
+            ConeattAngle_q31 wrapped;
+            out->sampleIndex = a.sampleIndex;
+            wrapped = a.precession;
+            wrapped.revolutions = 0;
+            out->rev[0] = a.precession.revolutions;
+            out->rad[0] = ConeattQ31AngleTotalRad(&wrapped);
+            wrapped = a.spin;
+            wrapped.revolutions = 0;
+            out->rev[1] = a.spin.revolutions;
+            out->rad[1] = ConeattQ31AngleTotalRad(&wrapped);
+            out->nutationRad = ConeattQ31AngleToRad(a.nutation);
+        }
+        return st;
+    }
     if (box->precision == SIM_PRECISION_F64) {
         ConeattAttitude_f64 a;
         st = ConeattGetAttitude_f64(&box->s64, &a);
@@ -91,6 +264,14 @@ static ConeattStatus libAttitude(const LibBox *box, LibAttitude *out)
 static ConeattStatus libRollCorrection(const LibBox *box, double *totalRad, uint32_t *skips)
 {
     ConeattStatus st;
+    if (box->precision == SIM_PRECISION_Q31) {
+        ConeattAngle_q31 c;
+        st = ConeattGetRollCorrection_q31(&box->s31, &c, skips);
+        if (st == CONEATT_OK) {
+            *totalRad = ConeattQ31AngleTotalRad(&c);
+        }
+        return st;
+    }
     if (box->precision == SIM_PRECISION_F64) {
         ConeattAngle_f64 c;
         st = ConeattGetRollCorrection_f64(&box->s64, &c, skips);
@@ -205,6 +386,12 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     }
     if (libInit(&box, cfg, &truth) != CONEATT_OK) {
         return SIM_ERR_LIBRARY;
+    }
+    if (cfg->prefilter != 0u) {
+        sst = prefilterWarmup(&box, cfg);
+        if (sst != SIM_OK) {
+            return sst;
+        }
     }
     if (libAttitude(&box, &att) != CONEATT_OK) {
         return SIM_ERR_LIBRARY;

@@ -31,7 +31,8 @@
 #define SIM_DEFAULT_SEED 1u
 #define SIM_NAME_LEN 16u
 
-typedef enum { SIM_PRECISION_F32 = 0, SIM_PRECISION_F64 = 1 } SimPrecision;
+/* Library twin: float32, float64, or the fixed-point q31 twin (modes none and paper only). */
+typedef enum { SIM_PRECISION_F32 = 0, SIM_PRECISION_F64 = 1, SIM_PRECISION_Q31 = 2 } SimPrecision;
 
 /* How the paper's "proportional error (%)" column becomes the scale factor k. */
 typedef enum {
@@ -57,6 +58,13 @@ typedef struct {
     double rrwDpsRtS;                /* rate random walk (°/s/√s), 0: none */
     double misalignDeg[3];           /* sense-axis tilts x→+y, y→+x, z→+x (deg) */
     double bandwidthHz;              /* gyro filter cutoff (Hz), 0: none */
+    uint32_t prefilter;              /* 1: the library's measurement pre-processing
+                                      * (coneatt_prefilter.h) runs in front of the update */
+    double assumedBandwidthHz;       /* the gyro filter cutoff the pre-processing is told (Hz);
+                                      * < 0: the model's own (bandwidthHz), 0: none */
+    double restBiasErrorDps;         /* error of the pre-launch rest-bias estimate given to the
+                                      * pre-processing, added on every axis (°/s) */
+    double prefilterWarmupS;         /* the pre-processing runs this long before t = 0 (s) */
     uint64_t seed;
     ConeattCorrection correction;
     SimPrecision precision;

@@ -2,7 +2,15 @@
 # is made here with the project's own rules; tests/py/test_consumer.py builds the same main.c with
 # CMake (host and Cortex-M4F), pkg-config and find_package and compares each run with this one.
 CONSUMER_REF := $(HOSTDIR)/consumer/consumer_ref
-$(CONSUMER_REF): $(HOSTDIR)/obj/tests/consumer/main.o $(CONEATT_HOST_LIB)
+$(CONSUMER_REF): $(HOSTDIR)/obj/tests/consumer/main.o $(CONEATT_CAN_OBJS) $(CONEATT_HOST_LIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^ $(HOST_LDLIBS)
 HOST_BINS += $(CONSUMER_REF)
+
+# The q31 consumer (tests/consumer/main_q31.c): its host reference, integer-only, so the Cortex-M0+
+# run must be bit-identical to it.
+CONSUMER_Q31_REF := $(HOSTDIR)/consumer/consumer_q31_ref
+$(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+	@mkdir -p $(@D)
+	$(HOST_CC) -o $@ $^
+HOST_BINS += $(CONSUMER_Q31_REF)

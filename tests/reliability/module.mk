@@ -45,6 +45,7 @@ FUZZ_HARNESS_SRCS  := $(addprefix $(FUZZ_SRC_DIR)/,fuzz_common.c fuzz_fake_can.c
 # the library (both twins) and host_sim's flag parser. No real CAN port: fuzz_fake_can.c is one.
 FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) $(FW_APP_SRCS) \
                         hal/linux/hal_gyro_bus.c $(HAL_COMMON_SRCS) $(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) \
+                        $(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI) \
                         $(SIM_LIB_SRCS)
 FUZZ_HOST_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_HARNESS_SRCS))
 FUZZ_HOST_DEP_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FUZZ_UNDER_TEST_SRCS))
@@ -78,7 +79,7 @@ FUZZ_BASE_OBJS := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_common.c $(CONEATT_CAN_SRCS
 FUZZ_BUS_OBJS  := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_fake_can.c hal/linux/hal_gyro_bus.c \
                     $(HAL_COMMON_SRCS))
 FUZZ_LIB_F32   := $(call fz_obj,$(CONEATT_SRCS_F32))
-FUZZ_LIB_ALL   := $(call fz_obj,$(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64))
+FUZZ_LIB_ALL   := $(call fz_obj,$(CONEATT_SRCS_F32) $(CONEATT_SRCS_F64) $(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI))
 gyro_fd_FUZZ_OBJS      := $(call fz_obj,$(FUZZ_SRC_DIR)/fuzz_protocol.c)
 gyro_classic_FUZZ_OBJS := $(gyro_fd_FUZZ_OBJS)
 command_FUZZ_OBJS      := $(gyro_fd_FUZZ_OBJS)

@@ -73,7 +73,7 @@ static void CA_NAME(SwitchAtNextBoundary)(uint32_t held)
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattGetAttitude)(&y, &ay));
     TEST_ASSERT_EQUAL_MEMORY(&ay, &ax, sizeof(ax));
     /* y with the new mode written in is now x, byte for byte */
-    y.settings.correction = CONEATT_CORRECTION_PAPER;
+    y.correction = CONEATT_CORRECTION_PAPER;
     y.nextCorrection = CONEATT_CORRECTION_PAPER;
     TEST_ASSERT_EQUAL_MEMORY(&y, &x, sizeof(x));
     /* ... and both step alike under PAPER, which now corrects (Δε != 0 at k = 1e-3) */
