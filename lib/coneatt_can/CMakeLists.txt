@@ -14,7 +14,7 @@ foreach(_line IN LISTS _cc_version_lines)
 endforeach()
 project(coneatt_can VERSION ${_cc_MAJOR}.${_cc_MINOR}.${_cc_PATCH} LANGUAGES C)
 
-set(CONEATT_CAN_SOURCES src/protocol.c src/e2e_p05.c)
+set(CONEATT_CAN_SOURCES src/protocol.c src/protocol_classic.c src/protocol_units.c src/e2e_p05.c)
 add_library(coneatt_can STATIC ${CONEATT_CAN_SOURCES})
 add_library(coneatt::coneatt_can ALIAS coneatt_can)
 target_include_directories(coneatt_can PUBLIC
