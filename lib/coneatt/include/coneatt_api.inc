@@ -65,7 +65,9 @@ typedef struct {
     uint32_t sampleIndex;                           /* index of the attitude (sample k) */
     uint32_t correctionSkips;                       /* steps whose radial phase was unobservable
                                                      * (stops at UINT32_MAX) */
-    ConeattCorrection correction;                   /* settings.correction */
+    ConeattCorrection correction;                   /* the mode of the step in progress */
+    ConeattCorrection nextCorrection;               /* the mode from the next step boundary on
+                                                     * (ConeattSetCorrection) */
     uint32_t radialPhaseKSet;                       /* 1: radialPhaseK belongs to sampleK */
     CA_REAL stepSixthHi, stepSixthLo;          /* h/6 = 1/(3 fs) as an unevaluated sum (s) */
     CA_REAL sampleIntervalS;                   /* 1/fs (s) */

@@ -1,11 +1,13 @@
 /*
- * protocol.c — coneatt CAN frame layouts, see protocol.h and lib/coneatt_can/coneatt.dbc.
+ * protocol.c — coneatt CAN frame layouts, see protocol.h and lib/coneatt_can/coneatt.dbc: the
+ * frame table, bit packing, E2E protection and every frame's encoder and decoder. GyroClassic
+ * reassembly is protocol_classic.c, the unit conversions protocol_units.c.
  *
  * Bit positions below are DBC start bits (little endian, LSB first): bit n = bit n%8 of byte n/8.
  */
 #include "protocol.h"
+#include "protocol_internal.h"
 
-#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -85,7 +87,6 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
 #define ANGLE32_PI             314159265L
 #define ANGLE32_HALF_PI        157079633L
 
-#define PI_D                   3.14159265358979323846
 
 /* ---- bit helpers -------------------------------------------------------------------------- */
 static void PutBits(uint8_t *data, uint32_t start, uint32_t length, uint64_t value)
@@ -256,6 +257,45 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
     return PROTOCOL_OK;
 }
 
+const char *ProtocolStatusName(ProtocolStatus status)
+{
+    static const char *const names[] = {
+        "ok", "null pointer", "unknown identifier", "wrong frame kind", "wrong length",
+        "wrong format (FD flag)", "CRC mismatch", "value out of range", "internal error" };
+    const uint32_t i = (uint32_t)status;
+    return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown protocol status";
+}
+
+ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
+                                      uint8_t *count)
+{
+    uint32_t k;
+    uint8_t n = 0u;
+    if ((filters == NULL) || (count == NULL)) {
+        return PROTOCOL_ERR_NULL_POINTER;
+    }
+    for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
+        if ((kinds & PROTOCOL_KIND_BIT(k)) != 0u) {
+            n++;
+        }
+    }
+    if (n > capacity) {
+        return PROTOCOL_ERR_RANGE;
+    }
+    n = 0u;
+    for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
+        if ((kinds & PROTOCOL_KIND_BIT(k)) != 0u) {
+            filters[n].id = frameDefs[k].id;
+            filters[n].mask = HAL_CAN_STD_ID_MAX;
+            filters[n].extended = false;
+            filters[n].matchExtended = true;
+            n++;
+        }
+    }
+    *count = n;
+    return PROTOCOL_OK;
+}
+
 ProtocolStatus ProtocolIdentify(const HalCanFrame *frame, ProtocolFrameKind *kind)
 {
     uint32_t k;
@@ -322,7 +362,7 @@ static bool GyroBlockValid(const ProtocolGyroBlock *block)
     return true;
 }
 
-static bool GyroAxisValid(const ProtocolGyroAxis *axis)
+bool ProtocolGyroAxisValid(const ProtocolGyroAxis *axis)
 {
     return (axis->axis <= 2u) &&
            ((axis->flags & (uint8_t)~(PROTOCOL_GYRO_SAT_X | PROTOCOL_GYRO_FAULT)) == 0u) &&
@@ -443,7 +483,7 @@ ProtocolStatus ProtocolEncodeGyroClassic(ProtocolTxState *tx, const ProtocolGyro
     if ((tx == NULL) || (axis == NULL) || (frame == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    if (!GyroAxisValid(axis)) {
+    if (!ProtocolGyroAxisValid(axis)) {
         return PROTOCOL_ERR_RANGE;
     }
     BeginFrame(PROTOCOL_FRAME_GYRO_CLASSIC, frame);
@@ -476,7 +516,7 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
     out.flags = (uint8_t)((GetBits(frame->data, GCL_SATURATED, 1u) != 0u ? PROTOCOL_GYRO_SAT_X : 0u) |
                           (GetBits(frame->data, GCL_FAULT, 1u) != 0u ? PROTOCOL_GYRO_FAULT : 0u));
     out.rate = GetS32(frame->data, GCL_RATE, PROTOCOL_RATE_BITS);
-    if (!GyroAxisValid(&out)) {
+    if (!ProtocolGyroAxisValid(&out)) {
         return PROTOCOL_ERR_RANGE;
     }
     *axis = out;
@@ -872,189 +912,4 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
         break;
     }
     return status;
-}
-
-/* ---- GyroClassic reassembly ------------------------------------------------------------ */
-ProtocolStatus ProtocolClassicAssemblerInit(ProtocolClassicAssembler *assembler)
-{
-    if (assembler == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    (void)memset(assembler, 0, sizeof(*assembler));
-    return PROTOCOL_OK;
-}
-
-static uint32_t UnwrapSequence(const ProtocolClassicAssembler *assembler, uint8_t low)
-{
-    uint32_t expected;
-    int32_t delta;
-    int64_t unwrapped;
-    if (!assembler->haveSequence) {
-        return low;
-    }
-    expected = assembler->lastSequence + 1u;
-    delta = (int32_t)(int8_t)(uint8_t)(low - (uint8_t)(expected & 0xFFu));
-    unwrapped = (int64_t)expected + delta;
-    return (uint32_t)unwrapped;        /* modulo 2^32: the sequence wraps */
-}
-
-ProtocolStatus ProtocolClassicAssemblerAdd(ProtocolClassicAssembler *assembler,
-                                           const ProtocolGyroAxis *axis, ProtocolGyroBlock *block,
-                                           bool *complete)
-{
-    uint32_t sequence;
-    uint8_t bit;
-
-    if ((assembler == NULL) || (axis == NULL) || (block == NULL) || (complete == NULL)) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    if (!GyroAxisValid(axis)) {
-        return PROTOCOL_ERR_RANGE;
-    }
-    *complete = false;
-    sequence = assembler->collecting ? assembler->sequence : UnwrapSequence(assembler, axis->sequenceLow);
-    if (assembler->collecting && ((uint8_t)(sequence & 0xFFu) != axis->sequenceLow)) {
-        /* a new sample started before the previous one was complete */
-        assembler->incompleteSamples++;
-        assembler->collecting = false;
-        sequence = UnwrapSequence(assembler, axis->sequenceLow);
-    }
-    if (!assembler->collecting) {
-        assembler->collecting = true;
-        assembler->sequence = sequence;
-        assembler->axesPresent = 0u;
-        assembler->flags = 0u;
-        assembler->rate[0] = 0;
-        assembler->rate[1] = 0;
-        assembler->rate[2] = 0;
-        assembler->haveSequence = true;
-        assembler->lastSequence = sequence;
-    }
-    bit = (uint8_t)(1u << axis->axis);
-    if ((assembler->axesPresent & bit) != 0u) {
-        assembler->repeatedAxes++;
-    }
-    assembler->axesPresent = (uint8_t)(assembler->axesPresent | bit);
-    assembler->rate[axis->axis] = axis->rate;
-    if ((axis->flags & PROTOCOL_GYRO_SAT_X) != 0u) {
-        assembler->flags = (uint8_t)(assembler->flags | bit);
-    }
-    if ((axis->flags & PROTOCOL_GYRO_FAULT) != 0u) {
-        assembler->flags = (uint8_t)(assembler->flags | PROTOCOL_GYRO_FAULT);
-    }
-    if (assembler->axesPresent == 0x07u) {
-        (void)memset(block, 0, sizeof(*block));
-        block->firstSequence = assembler->sequence;
-        block->count = 1u;
-        block->rate[0][0] = assembler->rate[0];
-        block->rate[0][1] = assembler->rate[1];
-        block->rate[0][2] = assembler->rate[2];
-        block->flags[0] = assembler->flags;
-        assembler->collecting = false;
-        *complete = true;
-    }
-    return PROTOCOL_OK;
-}
-
-/* ---- unit conversions ------------------------------------------------------------------- */
-ProtocolStatus ProtocolRateCountsFromRadps(double radps, int32_t *counts)
-{
-    double value;
-    if (counts == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    if (!isfinite(radps)) {
-        *counts = 0;
-        return PROTOCOL_ERR_RANGE;
-    }
-    value = radps * (180000.0 / PI_D);
-    if (value > (double)PROTOCOL_RATE_MAX) {
-        *counts = (int32_t)PROTOCOL_RATE_MAX;
-        return PROTOCOL_ERR_RANGE;
-    }
-    if (value < (double)PROTOCOL_RATE_MIN) {
-        *counts = (int32_t)PROTOCOL_RATE_MIN;
-        return PROTOCOL_ERR_RANGE;
-    }
-    *counts = (int32_t)llround(value);
-    return PROTOCOL_OK;
-}
-
-ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps)
-{
-    if (radps == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    *radps = (float)((double)counts * (PI_D / 180000.0));
-    return PROTOCOL_OK;
-}
-
-#define TWO_PI_NRAD_INT   6283185307LL   /* 2π·1e9, integer part */
-#define TWO_PI_NRAD_FRAC  179586477LL    /* fractional part of 2π·1e9, times 1e9 */
-#define MAX_REVOLUTIONS   1400000000L    /* |revolutions| for which 2π·rev·1e9 fits an int64 */
-
-ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float angleLow,
-                                        int64_t *value)
-{
-    int64_t revs;
-    double wrapped;
-    if (value == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    if ((revolutions > MAX_REVOLUTIONS) || (revolutions < -MAX_REVOLUTIONS) ||
-        !isfinite(angle) || !isfinite(angleLow)) {
-        return PROTOCOL_ERR_RANGE;
-    }
-    wrapped = ((double)angle + (double)angleLow) * 1e9;
-    if ((wrapped > 1e12) || (wrapped < -1e12)) {
-        return PROTOCOL_ERR_RANGE;     /* not a wrapped angle */
-    }
-    revs = (int64_t)revolutions;
-    *value = revs * TWO_PI_NRAD_INT + (revs * TWO_PI_NRAD_FRAC) / 1000000000LL +
-             (int64_t)llround(wrapped);
-    return PROTOCOL_OK;
-}
-
-uint8_t ProtocolGyroSatFlag(uint32_t axis)
-{
-    static const uint8_t sat[3] = { PROTOCOL_GYRO_SAT_X, PROTOCOL_GYRO_SAT_Y, PROTOCOL_GYRO_SAT_Z };
-    return (axis < 3u) ? sat[axis] : 0u;
-}
-
-ProtocolStatus ProtocolAngle64FromRad(double rad, int64_t *value)
-{
-    if (value == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    if (!isfinite(rad) || (rad > 9.2e9) || (rad < -9.2e9)) {
-        return PROTOCOL_ERR_RANGE;
-    }
-    *value = (int64_t)llround(rad * 1e9);
-    return PROTOCOL_OK;
-}
-
-ProtocolStatus ProtocolAngle32FromRad(double rad, int32_t *value)
-{
-    if (value == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    if (!isfinite(rad) || (rad > 21.47) || (rad < -21.47)) {
-        return PROTOCOL_ERR_RANGE;
-    }
-    *value = (int32_t)llround(rad * 1e8);
-    return PROTOCOL_OK;
-}
-
-ProtocolStatus ProtocolAngle32FromRadF(float rad, int32_t *value)
-{
-    return ProtocolAngle32FromRad((double)rad, value);
-}
-
-ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
-{
-    if (rad == NULL) {
-        return PROTOCOL_ERR_NULL_POINTER;
-    }
-    *rad = (float)((double)value * PROTOCOL_ANGLE32_RAD_PER_LSB);
-    return PROTOCOL_OK;
 }
