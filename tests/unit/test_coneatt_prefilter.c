@@ -119,6 +119,8 @@ typedef struct {
     double coningRate;
     double amplitude;
     bool ready;
+    bool settled;
+    bool removing;
 } Est;
 
 static Est PfEstimates(const Pf *p) {
@@ -132,6 +134,8 @@ static Est PfEstimates(const Pf *p) {
         e.coningRate = x.coningRateRadps;
         e.amplitude = x.coningAmplitudeRadps;
         e.ready = x.ready;
+        e.settled = x.settled;
+        e.removing = x.removing;
     } else {
         ConeattPrefilterEstimates_f32 x;
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattPrefilterGetEstimates_f32(&p->s32, &x));
@@ -141,6 +145,8 @@ static Est PfEstimates(const Pf *p) {
         e.coningRate = x.coningRateRadps;
         e.amplitude = x.coningAmplitudeRadps;
         e.ready = x.ready;
+        e.settled = x.settled;
+        e.removing = x.removing;
     }
     return e;
 }
@@ -336,6 +342,27 @@ static void CheckLowSpin(bool f64) {
     TEST_ASSERT_TRUE_MESSAGE(r.outRms < 3e-4, "radial residual rms");
     TEST_ASSERT_DOUBLE_WITHIN(0.05 * PT_DEG, 180.0 * PT_DEG * cos(5.0 * PT_DEG), r.est.coningRate);
 }
+/* A clean cone at the slow end, every sample from t = 0: until the fit has settled (ν̂ = −ωx is
+ * 14 % off) a small fitted offset is leak, not offset, and the output stays the raw signal; after
+ * settling the offsets are removed. The output never strays far from X: max 0.3 °/s (2 % of the
+ * 15.7 °/s coning), rms 0.02 °/s over 20 s (removing the leaky estimate from the start gave
+ * max 4.6, rms 0.48). */
+static void CheckCleanFromStart(bool f64) {
+    Cone k = F1Cone();
+    const Config c = DefaultConfig(1000.0);
+    Result r;
+    k.spinDps = 1440.0;
+    k.fs = 1000.0;
+    k.durationS = 20.0;
+    k.settleS = 0.0;
+    r = RunCone(f64, &k, &c);
+    TEST_ASSERT_TRUE_MESSAGE(r.outMax < 0.3, "max distortion of a clean signal");
+    TEST_ASSERT_TRUE_MESSAGE(r.outRms < 0.02, "rms distortion of a clean signal");
+    TEST_ASSERT_TRUE(r.est.settled && r.est.removing);
+}
+void test_Offsets_CleanSignalFromStart_LowSpin_f64(void) { CheckCleanFromStart(true); }
+void test_Offsets_CleanSignalFromStart_LowSpin_f32(void) { CheckCleanFromStart(false); }
+
 void test_Offsets_LowSpin_f64(void) { CheckLowSpin(true); }
 void test_Offsets_LowSpin_f32(void) { CheckLowSpin(false); }
 

@@ -37,6 +37,12 @@
  *    samples), capped by maxOffsetWindowS; the sums are re-centred on o every fit sample so float32
  *    rounds at the size of the coning signal, not of the offset. The fit restarts (keeping o) when
  *    νc has moved by restartFraction since it started (its old data were fitted at a wrong ν).
+ *    Until the fit has settled (a half-full window agreeing with νc) its offset is removed only
+ *    where it exceeds the rotating part |a| (a fit at a wrong ν̂ leaks ≈ |a|·δ/|ν| of the coning
+ *    into o: a small early o is more likely leak, and the raw signal the better output; a large
+ *    one, a 0.1° tilt at 100,000 °/s, is removed at once). Large offsets are still in the output
+ *    for the first half turn (the fit is not usable yet): start the attitude after the estimates'
+ *    `removing` (or `settled`), e.g. ~0.3 s at 100,000 °/s, ~5 s at 1,440 °/s.
  *    A ramping offset (misalignment coupling under spin decay) is followed without lag by Brown's
  *    double smoothing: the offset removed is 2o − ō (ō the EMA of o over the same window) plus
  *    Brown's trend between fit samples. The fit, the frequency and the different-filter

@@ -55,7 +55,9 @@ typedef struct {
     uint32_t flags;                         /* bit 0: fit ready; bit 1: previous sample held;
                                              * bit 2: radial filters differ (widely-linear inverse);
                                              * bit 3: a radial filter is compensated;
-                                             * bit 4: the x filter is compensated */
+                                             * bit 4: the x filter is compensated;
+                                             * bit 5: frequency on; bit 6: settled;
+                                             * bit 7: offsets being removed */
     CA_NAME(ConeattPrefilterSettings) settings;
     CA_REAL sampleIntervalS;           /* Δt = 1/fs (s) */
     CA_REAL fitIntervalS;              /* K·Δt (s) */
@@ -109,6 +111,10 @@ typedef struct {
                                              * the filter compensation */
     CA_REAL windowSamples;             /* Σ λ^k: effective length of the offset fit */
     bool ready;                             /* the fit spans enough of a turn: offsets valid */
+    bool settled;                           /* a half-full window agreed with the radial
+                                             * frequency: the estimates have converged */
+    bool removing;                          /* the offsets are being removed from the output
+                                             * (from settling on, or earlier where |o| > |a|) */
     uint32_t samples;                       /* samples processed */
     uint32_t restarts;                      /* restarts of the offset fit (restartFraction) */
 } CA_NAME(ConeattPrefilterEstimates);

@@ -15,7 +15,9 @@
 #define CA_PF_RADIAL_FILTER UINT32_C(8)  /* a radial filter is compensated */
 #define CA_PF_X_FILTER UINT32_C(16)      /* the x filter's delay is compensated */
 #define CA_PF_FREQUENCY_ON UINT32_C(32) /* the radial frequency is being tracked */
-#define CA_PF_FLAGS_MASK UINT32_C(63)
+#define CA_PF_SETTLED UINT32_C(64)      /* a half-full window agreed with νc: the fit has settled */
+#define CA_PF_REMOVING UINT32_C(128)    /* the offsets are being removed from the output */
+#define CA_PF_FLAGS_MASK UINT32_C(255)
 
 /* The reference step e^{iν̂KΔt} is recomputed with sin/cos every CA_PF_BLOCK fit steps, or sooner
  * when ν̂ has moved by more than CA_PF_MAX_STEP_DELTA rad per fit step; in between it is corrected
@@ -324,6 +326,10 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
          * ≈ |a|·Δν/|ν|): forget them (at most once per half window) and start again from the
          * current offset */
         if (s->s0 * oneMinusLambda >= CA_C(0.5) &&
+            !(CA_FABS(s->coningRate - s->restartConingRate) > s->settings.restartFraction * CA_FABS(nu))) {
+            s->flags |= CA_PF_SETTLED;
+        }
+        if (s->s0 * oneMinusLambda >= CA_C(0.5) &&
             CA_FABS(s->coningRate - s->restartConingRate) > s->settings.restartFraction * CA_FABS(nu)) {
             s->s0 = CA_C(0.0);
             s->s1Re = CA_C(0.0);
@@ -371,6 +377,20 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
                 s->offsetSlopeIm = trend * s->offsetLagIm;
             }
             s->flags |= CA_PF_READY;
+            if ((s->flags & CA_PF_REMOVING) == 0u) {
+                /* Until the fit has settled its offset is removed only where it exceeds the
+                 * rotating part |a|: a fit at a wrong ν̂ (ν = −ωx is 14 % off at 1,440 °/s) leaks
+                 * ≈ |a|·δ/|ν| of the coning into o, so a small early o is more likely leak than
+                 * offset and the raw signal is the better output; a large one (a 0.1° tilt at
+                 * 100,000 °/s: 175 °/s on a 16 °/s signal) is removed at once. */
+                const CA_REAL aRe = (s->s0 * s->r1Re - (s->s1Re * s->r0Re + s->s1Im * s->r0Im)) * inv;
+                const CA_REAL aIm = (s->s0 * s->r1Im - (s->s1Re * s->r0Im - s->s1Im * s->r0Re)) * inv;
+                const CA_REAL oRe = s->offsetRe + s->offsetLagRe;
+                const CA_REAL oIm = s->offsetIm + s->offsetLagIm;
+                if ((s->flags & CA_PF_SETTLED) != 0u || oRe * oRe + oIm * oIm > aRe * aRe + aIm * aIm) {
+                    s->flags |= CA_PF_REMOVING;
+                }
+            }
             if (s->s0 * oneMinusLambda >= CA_C(0.5)) {
                 s->flags |= CA_PF_FREQUENCY_ON; /* the fit has a half-full window: rc is clean */
             }
@@ -510,8 +530,12 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
      * o + (o − ō) removes the lag of a ramp (Brown's double smoothing) and keeps the zero at ν;
      * between fit samples the offset moves on with Brown's trend (m samples on: + m·slope) */
     m = (CA_REAL)phase;
-    oy = y - ((s->offsetRe + s->offsetLagRe) + m * s->offsetSlopeRe);
-    oz = z - ((s->offsetIm + s->offsetLagIm) + m * s->offsetSlopeIm);
+    oy = y;
+    oz = z;
+    if ((s->flags & CA_PF_REMOVING) != 0u) {
+        oy = y - ((s->offsetRe + s->offsetLagRe) + m * s->offsetSlopeRe);
+        oz = z - ((s->offsetIm + s->offsetLagIm) + m * s->offsetSlopeIm);
+    }
     if (phase != 0u && !CA_NAME(IsFinite)(wx + oy + oz)) {
         return CONEATT_ERR_NOT_INITIALISED; /* a corrupted field of the light path: nothing written */
     }
@@ -537,6 +561,8 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
         return CONEATT_ERR_NOT_INITIALISED;
     }
     e.ready = (state->flags & CA_PF_READY) != 0u;
+    e.settled = (state->flags & CA_PF_SETTLED) != 0u;
+    e.removing = (state->flags & CA_PF_REMOVING) != 0u;
     e.offsetRadps[0] = state->offsetRe + state->offsetLagRe;
     e.offsetRadps[1] = state->offsetIm + state->offsetLagIm;
     {
