@@ -28,10 +28,22 @@ void tearDown(void) {}
 #define CA_TWIN 32
 #include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
 #undef CA_TWIN
 #define CA_TWIN 64
 #include "coneatt_twin.h"
 #include "coneatt_robust_twin.inc"
+#include "coneatt_edges_twin.inc"
+
+/* issue 11, item 12 (tests/unit/coneatt_edges_twin.inc) */
+void test_NutationOutsideZeroPi_Refused_f32(void) { EdgeNutationOutsideZeroPi_f32(); }
+void test_NutationOutsideZeroPi_Refused_f64(void) { EdgeNutationOutsideZeroPi_f64(); }
+void test_SampleIndex_RefusesToWrap_f32(void) { EdgeSampleIndexDoesNotWrap_f32(); }
+void test_SampleIndex_RefusesToWrap_f64(void) { EdgeSampleIndexDoesNotWrap_f64(); }
+void test_CorrectionSkips_Saturate_f32(void) { EdgeCorrectionSkipsSaturate_f32(); }
+void test_CorrectionSkips_Saturate_f64(void) { EdgeCorrectionSkipsSaturate_f64(); }
+void test_PureFunctions_RefuseNonFinite_f32(void) { EdgePureFunctionsRefuseNonFinite_f32(); }
+void test_PureFunctions_RefuseNonFinite_f64(void) { EdgePureFunctionsRefuseNonFinite_f64(); }
 
 void test_NullPointers_f32(void) { NullPointers_f32(); }
 void test_NullPointers_f64(void) { NullPointers_f64(); }

@@ -114,7 +114,8 @@ ConeattStatus ConeattInitialise_f32(ConeattState_f32 *state, const ConeattSettin
 
 /* Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of 2/fs and
  * moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the sample is
- * then not counted: the caller decides how to fill the gap). */
+ * then not counted: the caller decides how to fill the gap). After 2^32 - 2 samples the sample
+ * index would wrap: the step is refused with CONEATT_ERR_INPUT_RANGE (re-initialise to go on). */
 ConeattStatus ConeattUpdate_f32(ConeattState_f32 *state, const ConeattVector3_f32 *rates);
 
 /* Copies the current attitude out. */
@@ -124,13 +125,16 @@ ConeattStatus ConeattGetAttitude_f32(const ConeattState_f32 *state, ConeattAttit
 ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
                                            ConeattAngle_f32 *correction, uint32_t *skippedSteps);
 
-/* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
+/* Eq. (3): body rates from the cone attitude and its rates. Pure function. NON_FINITE_INPUT for a
+ * NaN/Inf input, INPUT_RANGE when finite inputs overflow; output untouched on error. */
 ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
                                            const ConeattCone_f32 *coneRates,
                                            ConeattVector3_f32 *bodyRates);
 
 /* Eq. (4): cone-attitude rates from body rates. Fails with CONEATT_ERR_SINGULAR_NUTATION when
- * |sin δ2| < sinNutationLimit (pass e.g. sin of the settings' limit); output untouched then. */
+ * sin δ2 < sinNutationLimit (the signed sine: δ2 in (0, π) gives a positive one; pass e.g. sin of
+ * the settings' limit), NON_FINITE_INPUT for a NaN/Inf input, INPUT_RANGE when finite inputs
+ * overflow; the output is untouched on every error. */
 ConeattStatus ConeattConeRatesFromBody_f32(const ConeattCone_f32 *angles,
                                            const ConeattVector3_f32 *bodyRates,
                                            float sinNutationLimit, ConeattCone_f32 *coneRates);

@@ -27,6 +27,21 @@
  * ever differenced between samples (eq. 16), so each sample's error cancels in the sum.
  */
 
+/* CA_INLINE (also used by coneatt_impl.inc): functions of the step's hot path that GCC would otherwise keep out of line (called three times
+ * each): inlined, they keep their values in FPU registers instead of passing them in memory. */
+#if defined(__GNUC__)
+#define CA_INLINE inline __attribute__((always_inline))
+#else
+#define CA_INLINE inline
+#endif
+/* CA_COLD: functions off the update's usual path (settings, getters, wraps, wide arguments):
+ * compiled for size (GCC's cold attribute), which keeps the library's flash down. */
+#if defined(__GNUC__)
+#define CA_COLD __attribute__((cold))
+#else
+#define CA_COLD
+#endif
+
 /* SinCos's domain. Up to CA_SINCOS_FAST_ARG one reduction by π/2 (below: exact up to
  * n·|π/2 − (hi + lo)| < 1e-10 rad, and x·2/π rounds to within 0.004 of the nearest integer, so
  * |r| stays inside the kernel's fit interval). Above it, up to CA_SINCOS_MAX_ARG (2^30 turns, the
@@ -62,7 +77,7 @@
 
 /* sin r and cos r − 1 for |r| <= π/4 (a little beyond is fine: the fit interval is 2 % wider).
  * cos − 1 is returned rather than cos so a rotation by a small r keeps its precision. */
-static void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
     const CA_REAL z = r * r;
     const CA_REAL ps = CA_FMA(z, CA_FMA(z, CA_S3, CA_S2), CA_S1);
     const CA_REAL pc = CA_FMA(z, CA_FMA(z, CA_FMA(z, CA_C3, CA_C2), CA_C1), CA_C(-0.5));
@@ -72,37 +87,24 @@ static void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
 
 /* x − 2π·(nearest whole turn), for CA_SINCOS_FAST_ARG < |x| <= CA_SINCOS_MAX_ARG: the head
  * product is rounded once by the fma, the result is below 2π plus a few rad. */
-static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
+CA_COLD static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
     /* whole turns toward zero (|x/2π| < 1.07e9 fits int32): the rest is below one turn */
     const CA_REAL n = (CA_REAL)(int32_t)(x * CA_MATH_INV_TWO_PI);
     return CA_FMA(-n, CA_MATH_TWO_PI_LO, CA_FMA(-n, CA_MATH_TWO_PI_HI, x));
 }
 
-/* sin x and cos x. x = n·π/2 + r with |r| <= π/4, n the nearest integer to x·2/π, r from the
- * two-part π/2 (the first fma is exact: |x − n·hi| < 1 is a multiple of ulp(x) ≥ 2^-24). False
- * (and 0, 1 out) when |x| > CA_SINCOS_MAX_ARG or x is NaN. */
-static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
-    CA_REAL nReal;
-    CA_REAL r;
+/* sin x and cos x for |x| <= CA_SINCOS_FAST_ARG (callers check): x = n·π/2 + r with |r| <= π/4,
+ * n the nearest integer to x·2/π, r from the two-part π/2 (the first fma is exact: |x − n·hi| < 1
+ * is a multiple of ulp(x) ≥ 2^-24). */
+static CA_INLINE void CA_NAME(SinCosReduced)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+    const CA_REAL nReal = (x * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
+    const CA_REAL r = CA_FMA(-nReal, CA_PIO2_LO, CA_FMA(-nReal, CA_PIO2_HI, x));
+    const uint32_t quadrant = (uint32_t)(int32_t)nReal; /* two's complement: low bits = n mod 4 */
     CA_REAL sr;
     CA_REAL cm1;
     CA_REAL cr;
-    uint32_t quadrant;
-    CA_REAL reduced = x;
-    if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
-        if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
-            *s = CA_C(0.0);
-            *c = CA_C(1.0);
-            return false;
-        }
-        reduced = CA_NAME(ReduceTurns)(x);
-    }
-    nReal = (reduced * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
-    r = CA_FMA(-nReal, CA_PIO2_HI, reduced);
-    r = CA_FMA(-nReal, CA_PIO2_LO, r);
     CA_NAME(SinCosKernel)(r, &sr, &cm1);
     cr = CA_C(1.0) + cm1;
-    quadrant = (uint32_t)(int32_t)nReal; /* two's complement: the low bits are n mod 4 */
     if ((quadrant & 1u) != 0u) {
         const CA_REAL t = sr;
         sr = cr;
@@ -114,7 +116,34 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
     }
     *s = sr;
     *c = cr;
+}
+
+/* sin x and cos x; above CA_SINCOS_FAST_ARG whole turns are taken out first (ReduceTurns). False
+ * (and 0, 1 out) when |x| > CA_SINCOS_MAX_ARG or x is NaN. */
+static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+    CA_REAL reduced = x;
+    if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
+        if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
+            *s = CA_C(0.0);
+            *c = CA_C(1.0);
+            return false;
+        }
+        reduced = CA_NAME(ReduceTurns)(x);
+    }
+    CA_NAME(SinCosReduced)(reduced, s, c);
     return true;
+}
+
+/* SinCos of two angles (the RK4 step start's φ and δ2) in one call: both on the fast path share
+ * the polynomial's coefficients. */
+static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
+                                CA_REAL *c2) {
+    if ((CA_FABS(x1) <= CA_SINCOS_FAST_ARG) && (CA_FABS(x2) <= CA_SINCOS_FAST_ARG)) {
+        CA_NAME(SinCosReduced)(x1, s1, c1);
+        CA_NAME(SinCosReduced)(x2, s2, c2);
+        return true;
+    }
+    return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
 }
 
 /* atan a = a + a³(A1 + a²(A2 + a²(A3 + a² A4))) on [0, tan(π/8)], relative error 2.1e-8. */
@@ -127,7 +156,7 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
 /* atan2(y, x) in [−π, π], one division: the ratio of the smaller to the larger magnitude is
  * brought below tan(π/8) with atan(n/d) = π/4 + atan((n − d)/(n + d)) before dividing.
  * atan2(0, 0) = 0; the sign of a zero y is not looked at (atan2(−0, −1) = +π). */
-static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
+static CA_INLINE CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
     const CA_REAL ax = CA_FABS(x);
     const CA_REAL ay = CA_FABS(y);
     const bool swap = ay > ax;
@@ -160,7 +189,7 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
 
 #else /* the float64 twin: the C library, same domains */
 
-static void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static inline void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
     const CA_REAL h = CA_SIN(CA_C(0.5) * r);
     *s = CA_SIN(r);
     *cm1 = CA_C(-2.0) * h * h; /* cos r − 1 without cancellation */
@@ -177,22 +206,39 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
     return true;
 }
 
+static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
+                                CA_REAL *c2) {
+    return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
+}
+
 static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
     return CA_ATAN2(y, x);
 }
 
 #endif
 
-/* (c, s) = (cos, sin) of an angle a, turned to a + d: with d <= π/4 by the kernel (a rotation
- * that keeps the precision of (c, s) because it adds c·(cos d − 1) − s·sin d to c), else by a
- * full SinCos of d. False (c, s untouched) when d is beyond SinCos's domain. Used for the RK4
- * stages, whose angles move by a small d from the step start. */
-static bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+#define CA_ROTATE_SMALL CA_C(0.0009765625) /* 2^-10 */
+
+/* (c, s) = (cos, sin) of an angle a, turned to a + d, for any d up to SinCos's domain: below 2^-10
+ * by a second-order series, up to π/4 by the kernel (a rotation that keeps the precision of
+ * (c, s): it adds c·(cos d − 1) − s·sin d to c), beyond by a full SinCos of d. False (c, s
+ * untouched) when d is beyond SinCos's domain. Out of line; the RK4 stages call the inline
+ * RotateSmall / RotateMid, which take their own case inline and come here for the others. */
+CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     CA_REAL sd;
     CA_REAL cm1;
-    CA_REAL c0 = *c;
-    CA_REAL s0 = *s;
-    if (CA_FABS(d) <= CA_QUARTER_PI) {
+    const CA_REAL c0 = *c;
+    const CA_REAL s0 = *s;
+    const CA_REAL ad = CA_FABS(d);
+    if (ad <= CA_ROTATE_SMALL) {
+        /* second order: cos(a + d) = c − d·(s + d/2·c), sin(a + d) = s + d·(c − d/2·s); the first
+         * term left out, d³/6, is below 3e-11 */
+        const CA_REAL halfD = CA_C(0.5) * d;
+        *c = CA_FMA(-d, CA_FMA(halfD, c0, s0), c0);
+        *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
+        return true;
+    }
+    if (ad <= CA_QUARTER_PI) {
         CA_NAME(SinCosKernel)(d, &sd, &cm1);
     } else {
         CA_REAL cd;
@@ -204,4 +250,33 @@ static bool CA_NAME(Rotate)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
     *c = c0 + CA_FMA(c0, cm1, -s0 * sd);
     *s = s0 + CA_FMA(s0, cm1, c0 * sd);
     return true;
+}
+
+/* RotateAny with its |d| <= 2^-10 case inline (the nutation's stage offsets, stage 3's phase). */
+static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+    if (CA_FABS(d) <= CA_ROTATE_SMALL) {
+        const CA_REAL c0 = *c;
+        const CA_REAL s0 = *s;
+        const CA_REAL halfD = CA_C(0.5) * d;
+        *c = CA_FMA(-d, CA_FMA(halfD, c0, s0), c0);
+        *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
+        return true;
+    }
+    return CA_NAME(RotateAny)(d, c, s);
+}
+
+/* RotateAny with its |d| <= π/4 case inline, by the kernel (the phase's stage offsets at stages 2
+ * and 4, h/2·φ' and h·φ'). */
+static CA_INLINE bool CA_NAME(RotateMid)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+    if (CA_FABS(d) <= CA_QUARTER_PI) {
+        const CA_REAL c0 = *c;
+        const CA_REAL s0 = *s;
+        CA_REAL sd;
+        CA_REAL cm1;
+        CA_NAME(SinCosKernel)(d, &sd, &cm1);
+        *c = c0 + CA_FMA(c0, cm1, -s0 * sd);
+        *s = s0 + CA_FMA(s0, cm1, c0 * sd);
+        return true;
+    }
+    return CA_NAME(RotateAny)(d, c, s);
 }
