@@ -24,7 +24,7 @@ def sim(*args):
 
 
 def roll(tmp_path, *args):
-    out = tmp_path / "run.json"
+    out = tmp_path / ("run%d.json" % len(list(tmp_path.glob("run*.json"))))
     r = sim(*args, "--json", str(out))
     assert r.returncode == 0, r.stderr
     with open(str(out)) as f:
