@@ -95,6 +95,9 @@ typedef enum {
     PROTOCOL_ERR_INTERNAL = 8          /* E2E library refused the parameters (a bug) */
 } ProtocolStatus;
 
+/* Human-readable name of a status (static string, never NULL). */
+const char *ProtocolStatusName(ProtocolStatus status);
+
 typedef enum {
     PROTOCOL_FRAME_COMMAND = 0,
     PROTOCOL_FRAME_GYRO_FD = 1,
@@ -265,6 +268,12 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind);
 
 /* Frame kind from the identifier (PROTOCOL_ERR_UNKNOWN_ID for anything else). */
 ProtocolStatus ProtocolIdentify(const HalCanFrame *frame, ProtocolFrameKind *kind);
+
+/* Exact-identifier receive filters (11-bit, standard frames only) for every frame kind in the set
+ * `kinds` (PROTOCOL_KIND_BIT(...) | ...), into filters[0 .. *count-1]. PROTOCOL_ERR_RANGE (nothing
+ * written) when they need more than `capacity` entries. */
+ProtocolStatus ProtocolExactIdFilters(uint32_t kinds, HalCanFilter *filters, uint8_t capacity,
+                                      uint8_t *count);
 
 /* Static description of a frame kind. */
 ProtocolStatus ProtocolFrameInfo(ProtocolFrameKind kind, uint32_t *id, uint8_t *length,
