@@ -666,6 +666,7 @@ class LogAnalysis:
         sets["rate_hz"] = fs
         sets["correction"] = self.correction()
         sets["precision"] = "f32"
+        sets["prefilter"] = "off"      # the firmware runs the update on the raw rates
         if settings:
             sets.update(settings)
         res = {"program": "tools/score", "scenario": scenario, "paper_table": None,
