@@ -86,7 +86,7 @@ static void CA_NAME(EdgePureFunctionsRefuseNonFinite)(void)
     CA_NAME(ConeattVector3) bw;
     const CA_REAL nan = (CA_REAL)NAN;
     const CA_REAL inf = (CA_REAL)INFINITY;
-    const CA_REAL lim = (CA_REAL)sin(0.05 * RT_DEG);
+    const CA_REAL lim = (CA_REAL)sin(0.05 * STATIC_CONE_DEG);
     int field;
     for (field = 0; field < 6; field++) {
         a.precession = CA_C(0.3);

@@ -505,6 +505,10 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
     return isfinite(x) != 0;
 }
 
+static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
+    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER;
+}
+
 CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
@@ -519,7 +523,7 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         CA_FABS(c->initial.spin) > CA_C(1.0e6)) {
         return false;
     }
-    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER) {
+    if (!CA_NAME(CorrectionValid)(c->correction)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->nutationLimitRad) || !(c->nutationLimitRad > CA_C(0.0)) ||
@@ -595,6 +599,7 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
+    st.nextCorrection = settings->correction;
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -714,7 +719,8 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
 static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
-           (state->radialPhaseKSet <= 1u) && CA_NAME(StateRealsFinite)(state);
+           (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
+           CA_NAME(StateRealsFinite)(state);
 }
 
 /* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
@@ -822,6 +828,37 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
+    state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, ConeattCorrection mode) {
+    if (state == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (!CA_NAME(CorrectionValid)(mode)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    state->nextCorrection = mode;
+    if (state->samplesInStep == 0u) {
+        state->correction = mode; /* no step begun yet: the first one uses it */
+    }
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
+                                            ConeattCorrection *current, ConeattCorrection *next) {
+    if (state == NULL || current == NULL || next == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    *current = state->correction;
+    *next = state->nextCorrection;
     return CONEATT_OK;
 }
 
