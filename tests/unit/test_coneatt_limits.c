@@ -139,3 +139,32 @@ void test_q31_settings_rate_limits(void)
     TEST_ASSERT_EQUAL_UINT32(1u, hz);
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, Q31Rate(0.25, &hz));
 }
+
+/* The defaults are the ones coneatt_prefilter.h documents ("Defaults: fs 1000 Hz; rest biases 0;
+ * no sensor filter on any axis; offset removal on, fit on every 8th sample, window 2 turns, capped
+ * at 2 s; radial-frequency window 2 turns but at least 0.05 s; restart fraction 1e-3; min radial
+ * rate 1e-3 rad/s; max rate 2000 rad/s"), in both twins. */
+#define CHECK_DEFAULTS(d, real)                                                                   \
+    do {                                                                                          \
+        unsigned k;                                                                               \
+        TEST_ASSERT_TRUE((d).sampleRateHz == (real)1000.0);                                       \
+        for (k = 0u; k < 3u; k++) {                                                               \
+            TEST_ASSERT_TRUE((d).restBiasRadps[k] == (real)0.0);                                  \
+            TEST_ASSERT_EQUAL_INT(CONEATT_GYRO_FILTER_NONE, (d).filter[k].type);                  \
+        }                                                                                         \
+        TEST_ASSERT_TRUE((d).removeRadialOffsets);                                                \
+        TEST_ASSERT_EQUAL_UINT32(8u, (d).fitDecimation);                                          \
+        TEST_ASSERT_TRUE((d).offsetWindowRevolutions == (real)2.0);                               \
+        TEST_ASSERT_TRUE((d).maxOffsetWindowS == (real)2.0);                                      \
+        TEST_ASSERT_TRUE((d).frequencyWindowRevolutions == (real)2.0);                            \
+        TEST_ASSERT_TRUE((d).frequencyMinWindowS == (real)0.05);                                  \
+        TEST_ASSERT_TRUE((d).restartFraction == (real)1.0e-3);                                    \
+        TEST_ASSERT_TRUE((d).minRadialRateRadps == (real)1.0e-3);                                 \
+        TEST_ASSERT_TRUE((d).maxRateRadps == (real)2000.0);                                       \
+    } while (0)
+
+void test_prefilter_defaults_as_documented(void)
+{
+    CHECK_DEFAULTS(coneattPrefilterSettingsDefault_f32, float);
+    CHECK_DEFAULTS(coneattPrefilterSettingsDefault_f64, double);
+}
