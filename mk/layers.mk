@@ -47,4 +47,4 @@ define CCDB_RECORD
 $(shell mkdir -p $(@D))$(file >$(@:.o=.ccj),{"directory": "$(CURDIR)", "file": "$(call ccdb_esc,$<)", "output": "$(call ccdb_esc,$@)", "command": "$(call ccdb_esc,$(1))"},)
 endef
 CCDB_WRITE = @mkdir -p $(BUILD) && { echo '['; find $(BUILD) -name '*.ccj' -type f 2>/dev/null | \
-    LC_ALL=C sort | xargs -r cat | sed '$$ s/,$$//'; echo ']'; } >$(CCDB).tmp && mv -f $(CCDB).tmp $(CCDB)
+    LC_ALL=C sort | xargs -r cat | sed '$$ s/,$$//'; echo ']'; } >$(CCDB).tmp.$$$$ && mv -f $(CCDB).tmp.$$$$ $(CCDB)
