@@ -1,15 +1,21 @@
-/*
- * coneatt_prefilter.h — measurement pre-processing in front of the cone-attitude update: what a
+/**
+ * @file coneatt_prefilter.h
+ * @brief Measurement pre-processing in front of the cone-attitude update.
+ *
+ * Measurement pre-processing in front of the cone-attitude update: what a
  * real MEMS gyro adds and the flight computer can remove before integrating. Usable on its own,
  * in front of any correction mode:
  *
+ * @code
  *     ConeattPrefilterState_f32 pf;
  *     ConeattPrefilterSettings_f32 pcfg = coneattPrefilterSettingsDefault_f32;
  *     pcfg.sampleRateHz = 20000.0f;
  *     pcfg.filter[1].type = pcfg.filter[2].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
  *     pcfg.filter[1].cutoffHz = pcfg.filter[2].cutoffHz = 500.0f;
  *     if (ConeattPrefilterInitialise_f32(&pf, &pcfg) != CONEATT_OK) { ... }
- *     per sample: ConeattPrefilterUpdate_f32(&pf, &raw, &clean); ConeattUpdate_f32(&st, &clean);
+ *     // per sample:
+ *     ConeattPrefilterUpdate_f32(&pf, &raw, &clean); ConeattUpdate_f32(&st, &clean);
+ * @endcode
  *
  * Per sample, in this order:
  * 1. Rest biases (settings.restBiasRadps, measured before launch, see ConeattRestBias*) subtracted.
@@ -64,55 +70,109 @@
 
 /* ---- float32 twin ---------------------------------------------------------------------------- */
 
-/* Defaults: fs 1000 Hz; rest biases 0; no sensor filter on any axis; offset removal on, fit on
- * every 8th sample, window 2 turns, capped at 2 s; radial-frequency window 2 turns but at least
- * 0.05 s; restart fraction 1e-3; min radial rate 1e-3 rad/s; max rate 2000 rad/s. */
+/** Default pre-processing settings: fs 1000 Hz; rest biases 0; no sensor filter on any axis;
+ * offset removal on, fit on every 8th sample, window 2 turns, capped at 2 s; radial-frequency
+ * window 2 turns but at least 0.05 s; restart fraction 1e-3; min radial rate 1e-3 rad/s; max rate
+ * 2000 rad/s. */
 extern const ConeattPrefilterSettings_f32 coneattPrefilterSettingsDefault_f32;
 
-/* Checks the settings (CONEATT_ERR_INVALID_SETTINGS) and starts the state. */
+/**
+ * @brief Checks the settings and starts the state (empty fit, no offsets yet).
+ * @param state    caller-allocated state; written only on CONEATT_OK
+ * @param settings the settings (e.g. a copy of coneattPrefilterSettingsDefault_f32, edited);
+ *                 ranges in ConeattPrefilterSettings_f32
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (state or settings NULL);
+ *         CONEATT_ERR_INVALID_SETTINGS (a setting non-finite or out of its range, an unknown
+ *         filter type, or a state derived from the settings that would not be finite)
+ */
 ConeattStatus ConeattPrefilterInitialise_f32(ConeattPrefilterState_f32 *state,
                                              const ConeattPrefilterSettings_f32 *settings);
 
-/* One raw gyro sample (rad/s) in, the pre-processed sample out. NaN/Inf input:
- * CONEATT_ERR_NON_FINITE_INPUT; |rate| above maxRateRadps: CONEATT_ERR_INPUT_RANGE; a state never
- * initialised or corrupted: CONEATT_ERR_NOT_INITIALISED. On error nothing is written. */
+/**
+ * @brief One raw gyro sample in, the pre-processed sample out (rest biases, filter compensation,
+ *        spin-synchronous offset removal, in the order of the file description).
+ * @param state an initialised state
+ * @param raw   the raw body rates ωx, ωy, ωz (rad/s)
+ * @param out   the pre-processed rates (rad/s), e.g. the input of ConeattUpdate_f32
+ * @return CONEATT_OK; on every error neither the state nor out is written:
+ *         CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED (a state never
+ *         initialised or corrupted); CONEATT_ERR_NON_FINITE_INPUT (NaN/Inf in raw);
+ *         CONEATT_ERR_INPUT_RANGE (|rate| above settings.maxRateRadps on an axis)
+ */
 ConeattStatus ConeattPrefilterUpdate_f32(ConeattPrefilterState_f32 *state,
                                          const ConeattVector3_f32 *raw, ConeattVector3_f32 *out);
 
-/* The offsets being removed, the radial frequency ν̂, the coning amplitude, readiness. */
+/**
+ * @brief The offsets being removed, the radial frequency ν̂, the coning amplitude, readiness.
+ * @param state     an initialised state
+ * @param estimates where the estimates go (units in ConeattPrefilterEstimates_f32); written only
+ *                  on CONEATT_OK
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED
+ *         (a state never initialised or corrupted)
+ */
 ConeattStatus ConeattPrefilterGetEstimates_f32(const ConeattPrefilterState_f32 *state,
                                                ConeattPrefilterEstimates_f32 *estimates);
 
-/* Defaults: at least 1000 samples; at rest means |ω| <= 0.175 rad/s (10 °/s) on every axis. */
+/** Default rest-bias settings: at least 1000 samples; at rest means |ω| <= 0.175 rad/s (10 °/s) on
+ * every axis. */
 extern const ConeattRestBiasSettings_f32 coneattRestBiasSettingsDefault_f32;
 
-/* Starts an empty accumulator (CONEATT_ERR_INVALID_SETTINGS for bad settings). */
+/**
+ * @brief Starts an empty rest-bias accumulator.
+ * @param state    caller-allocated accumulator; written only on CONEATT_OK
+ * @param settings the settings (e.g. a copy of coneattRestBiasSettingsDefault_f32, edited)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_INVALID_SETTINGS
+ *         (minSamples < 2, or maxRestRateRadps not finite or outside (0, 1e5])
+ */
 ConeattStatus ConeattRestBiasInitialise_f32(ConeattRestBiasState_f32 *state,
                                             const ConeattRestBiasSettings_f32 *settings);
 
-/* Adds one stationary sample (rad/s). A sample above maxRestRateRadps is counted as moving (the
- * window will be refused); NaN/Inf: CONEATT_ERR_NON_FINITE_INPUT, sample not added. */
+/**
+ * @brief Adds one stationary sample. A sample above maxRestRateRadps on any axis is counted as
+ *        moving, not summed (the window will be refused by ConeattRestBiasFinish_f32).
+ * @param state an initialised accumulator
+ * @param rates the body rates ωx, ωy, ωz (rad/s)
+ * @return CONEATT_OK (also for a moving sample); on every error the sample is not added and the
+ *         state not written: CONEATT_ERR_NULL_POINTER (an argument NULL);
+ *         CONEATT_ERR_NOT_INITIALISED (an accumulator never initialised or corrupted);
+ *         CONEATT_ERR_NON_FINITE_INPUT (NaN/Inf in rates); CONEATT_ERR_INPUT_RANGE (already
+ *         UINT32_MAX samples: the count would wrap)
+ */
 ConeattStatus ConeattRestBiasAdd_f32(ConeattRestBiasState_f32 *state, const ConeattVector3_f32 *rates);
 
-/* Mean, its standard error and the sample standard deviation per axis. Refused with
- * CONEATT_ERR_TOO_FEW_SAMPLES (fewer than minSamples) or CONEATT_ERR_NOT_AT_REST (a sample above
- * maxRestRateRadps); the result is then not written. */
+/**
+ * @brief Mean, its standard error and the sample standard deviation per axis.
+ * @param state  an initialised accumulator (not changed)
+ * @param result where the result goes (rad/s); written only on CONEATT_OK
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED
+ *         (an accumulator never initialised or corrupted); CONEATT_ERR_NOT_AT_REST (a sample was
+ *         above maxRestRateRadps; checked first); CONEATT_ERR_TOO_FEW_SAMPLES (fewer than
+ *         minSamples)
+ */
 ConeattStatus ConeattRestBiasFinish_f32(const ConeattRestBiasState_f32 *state,
                                         ConeattRestBiasResult_f32 *result);
 
 /* ---- float64 twin (host builds, CONEATT_ENABLE_F64) ----------------------------------------- */
 #if defined(CONEATT_ENABLE_F64)
+/** Float64 twin of coneattPrefilterSettingsDefault_f32 (the same values). */
 extern const ConeattPrefilterSettings_f64 coneattPrefilterSettingsDefault_f64;
+/** Float64 twin: @copydoc ConeattPrefilterInitialise_f32 */
 ConeattStatus ConeattPrefilterInitialise_f64(ConeattPrefilterState_f64 *state,
                                              const ConeattPrefilterSettings_f64 *settings);
+/** Float64 twin: @copydoc ConeattPrefilterUpdate_f32 */
 ConeattStatus ConeattPrefilterUpdate_f64(ConeattPrefilterState_f64 *state,
                                          const ConeattVector3_f64 *raw, ConeattVector3_f64 *out);
+/** Float64 twin: @copydoc ConeattPrefilterGetEstimates_f32 */
 ConeattStatus ConeattPrefilterGetEstimates_f64(const ConeattPrefilterState_f64 *state,
                                                ConeattPrefilterEstimates_f64 *estimates);
+/** Float64 twin of coneattRestBiasSettingsDefault_f32 (the same values). */
 extern const ConeattRestBiasSettings_f64 coneattRestBiasSettingsDefault_f64;
+/** Float64 twin: @copydoc ConeattRestBiasInitialise_f32 */
 ConeattStatus ConeattRestBiasInitialise_f64(ConeattRestBiasState_f64 *state,
                                             const ConeattRestBiasSettings_f64 *settings);
+/** Float64 twin: @copydoc ConeattRestBiasAdd_f32 */
 ConeattStatus ConeattRestBiasAdd_f64(ConeattRestBiasState_f64 *state, const ConeattVector3_f64 *rates);
+/** Float64 twin: @copydoc ConeattRestBiasFinish_f32 */
 ConeattStatus ConeattRestBiasFinish_f64(const ConeattRestBiasState_f64 *state,
                                         ConeattRestBiasResult_f64 *result);
 #endif
