@@ -174,6 +174,9 @@ const char *SimReadingName(SimPaperReading r)
 
 const char *SimCorrectionName(ConeattCorrection c)
 {
+    if (c == CONEATT_CORRECTION_ROBUST) {
+        return "robust";
+    }
     return (c == CONEATT_CORRECTION_PAPER) ? "paper" : "none";
 }
 
@@ -236,8 +239,8 @@ static const FlagDef FLAGS[] = {
      "angle random walk density (deg/sqrt(s) = deg/s/sqrt(Hz)); per-sample sigma = N sqrt(fs)"},
     {"--bias-dps", F_BIAS, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias, all axes (deg/s)"},
     {"--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)"},
-    {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, "none|paper",
-     "roll correction: none, or the paper's radial-gyro correction (eqs. 15-26)"},
+    {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, "none|paper|robust",
+     "roll correction: none, the paper's radial-gyro correction (eqs. 15-26), or robust (k estimated and fed back, docs/ROBUST.md)"},
     {"--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64",
      "library twin to run: f32 (flight) or f64 (host reference)"},
     {"--alpha-rate-dps", F_ALPHA_RATE, K_NUMBER, -100.0, 100.0, 0, "R",
@@ -577,8 +580,10 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
                 cfg->correction = CONEATT_CORRECTION_NONE;
             } else if (strcmp(v, "paper") == 0) {
                 cfg->correction = CONEATT_CORRECTION_PAPER;
+            } else if (strcmp(v, "robust") == 0) {
+                cfg->correction = CONEATT_CORRECTION_ROBUST;
             } else {
-                (void)snprintf(err, errLen, "--correction: '%s' is not none or paper", v);
+                (void)snprintf(err, errLen, "--correction: '%s' is not none, paper or robust", v);
                 return SIM_ARGS_ERROR;
             }
         } else if (f->id == F_PRECISION) {
@@ -940,6 +945,29 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             r.filledSamples += 1u;
         }
         r.samples += 1u;
+        if (getenv("CONEATT_ROBUST_TRACE") != NULL && cfg->correction == CONEATT_CORRECTION_ROBUST) {
+            static uint32_t lastCount = 0u;
+            static int lastSource = -1;
+            ConeattRobustEstimate_f64 e;
+            ConeattStatus gs;
+            if (cfg->precision == SIM_PRECISION_F64) {
+                gs = ConeattGetRobustEstimate_f64(&box.s64, &e);
+            } else {
+                ConeattRobustEstimate_f32 e32;
+                gs = ConeattGetRobustEstimate_f32(&box.s32, &e32);
+                e.kApplied = e32.kApplied; e.kStatic = e32.kStatic; e.kStaticSigma = e32.kStaticSigma;
+                e.kCentre = e32.kCentre; e.centreResidK = e32.centreResidK; e.gate = e32.gate;
+                e.source = e32.source; e.centreEstimates = e32.centreEstimates;
+            }
+            if (gs == CONEATT_OK &&
+                (e.centreEstimates != lastCount || (int)e.source != lastSource)) {
+                lastCount = e.centreEstimates;
+                lastSource = (int)e.source;
+                (void)fprintf(stderr, "trace t %.4f kApplied %.6g kStatic %.6g sd %.3g kCentre %.6g resid %.3g gate %d source %d n %u\n",
+                              (double)index / cfg->rateHz, e.kApplied, e.kStatic, e.kStaticSigma,
+                              e.kCentre, e.centreResidK, (int)e.gate, (int)e.source, (unsigned)e.centreEstimates);
+            }
+        }
         if (libAttitude(&box, &att) != CONEATT_OK) {
             r.aborted = 1u;
             break;
@@ -984,6 +1012,22 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             r.rollCorrectionDeg = corr * RAD_TO_DEG;
             r.correctionSkips = skips;
         }
+    }
+    if (getenv("CONEATT_ROBUST_DEBUG") != NULL && cfg->correction == CONEATT_CORRECTION_ROBUST) {
+        ConeattRobustEstimate_f64 e;
+        if (cfg->precision == SIM_PRECISION_F64) {
+            (void)ConeattGetRobustEstimate_f64(&box.s64, &e);
+        } else {
+            ConeattRobustEstimate_f32 e32;
+            (void)ConeattGetRobustEstimate_f32(&box.s32, &e32);
+            e.kApplied = e32.kApplied; e.kStatic = e32.kStatic; e.kStaticSigma = e32.kStaticSigma;
+            e.kCentre = e32.kCentre; e.centreResidK = e32.centreResidK; e.gate = e32.gate;
+            e.source = e32.source; e.blocksCommitted = e32.blocksCommitted;
+            e.centreEstimates = e32.centreEstimates;
+        }
+        (void)fprintf(stderr, "robust: kApplied %.6g kStatic %.6g sd %.3g kCentre %.6g resid %.3g gate %d source %d blocks %u centres %u\n",
+                      e.kApplied, e.kStatic, e.kStaticSigma, e.kCentre, e.centreResidK, (int)e.gate, (int)e.source,
+                      (unsigned)e.blocksCommitted, (unsigned)e.centreEstimates);
     }
     *result = r;
     return (r.aborted != 0u) ? SIM_ERR_LIBRARY : SIM_OK;

@@ -53,8 +53,28 @@ typedef enum {
 /* Roll-correction mode. */
 typedef enum {
     CONEATT_CORRECTION_NONE = 0,        /* plain RK4 on the gyro rates */
-    CONEATT_CORRECTION_PAPER = 1        /* radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_PAPER = 1,       /* radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_ROBUST = 2       /* estimate the longitudinal scale error k and feed ωx/(1+k̂)
+                                         * back: static-cone-gated estimator on the paper's
+                                         * innovation, cone-centre estimator otherwise
+                                         * (coneatt_robust.inc, docs/ROBUST.md) */
 } ConeattCorrection;
+
+/* Robust mode: state of the static-cone gate (the monitor on the radial rate |ω_r|). */
+typedef enum {
+    CONEATT_ROBUST_GATE_WARMUP = 0,     /* first block not complete yet */
+    CONEATT_ROBUST_GATE_OPEN = 1,       /* every block so far static: the static estimator runs */
+    CONEATT_ROBUST_GATE_CLOSED = 2,     /* a block failed after >= 1 static block: estimate frozen */
+    CONEATT_ROBUST_GATE_REFUSED = 3     /* the first block already failed: no static estimate */
+} ConeattRobustGate;
+
+/* Robust mode: which estimate of k is fed back. */
+typedef enum {
+    CONEATT_ROBUST_SOURCE_NONE = 0,     /* no estimate trusted yet: k̂ = 0 (uncorrected) */
+    CONEATT_ROBUST_SOURCE_STATIC = 1,   /* static-cone estimator, gate open */
+    CONEATT_ROBUST_SOURCE_CENTRE = 2,   /* cone-centre estimator */
+    CONEATT_ROBUST_SOURCE_FROZEN = 3    /* the static estimate frozen when the gate closed */
+} ConeattRobustSource;
 
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);

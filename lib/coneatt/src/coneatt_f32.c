@@ -1,6 +1,7 @@
 /* coneatt_f32.c — the float32 twin: coneatt_impl.inc compiled with float. */
 #include <math.h>
 #include <stddef.h> /* NULL */
+#include <string.h> /* memset */
 
 #include "coneatt.h"
 

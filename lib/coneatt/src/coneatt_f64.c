@@ -2,6 +2,7 @@
  * tests and benchmarks can measure the float32 round-off against the same algorithm in double. */
 #include <math.h>
 #include <stddef.h> /* NULL */
+#include <string.h> /* memset */
 
 #include "coneatt.h"
 

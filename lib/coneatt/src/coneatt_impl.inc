@@ -348,6 +348,12 @@ static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAM
     return true;
 }
 
+static bool CA_NAME(IsFinite)(CA_REAL x);
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
+
+/* ---- the robust correction (CONEATT_CORRECTION_ROBUST) ------------------------------------- */
+#include "coneatt_robust.inc"
+
 /* ---- settings, state ----------------------------------------------------------------------- */
 
 const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
@@ -357,7 +363,20 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
     CA_C(5.0) * CA_DEG,                                  /* referenceNutationRad */
     CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
     CA_C(1.0e-3),                                        /* minRadialRateRadps */
-    CA_C(2000.0)                                         /* maxRateRadps */
+    CA_C(2000.0),                                        /* maxRateRadps */
+    {                                                    /* robust (see coneatt_api.inc) */
+        CA_C(0.05),                                      /* blockS (s) */
+        CA_C(5.0),                                       /* gateSigmas */
+        CA_C(2.0e-7),                                    /* gateDriftK */
+        CA_C(0.1),                                       /* acceptRelSigma */
+        CA_C(0.05),                                      /* maxScaleError */
+        CA_C(0.25),                                      /* centreResidRel */
+        CA_C(5.0e-7),                                    /* centreResidAbs */
+        CA_C(0.2),                                       /* centreAgreeRel */
+        CA_C(0.01),                                      /* radialLowPassS (s) */
+        CA_C(3.0),                                       /* centreSigmas */
+        4u                                               /* centreRevolutions */
+    }
 };
 
 static bool CA_NAME(IsFinite)(CA_REAL x) {
@@ -376,7 +395,11 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         CA_FABS(c->initial.spin) > CA_C(1.0e6)) {
         return false;
     }
-    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER) {
+    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER &&
+        c->correction != CONEATT_CORRECTION_ROBUST) {
+        return false;
+    }
+    if (c->correction == CONEATT_CORRECTION_ROBUST && !CA_NAME(RobustSettingsValid)(&c->robust)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->nutationLimitRad) || !(c->nutationLimitRad > CA_C(0.0)) ||
@@ -401,8 +424,6 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     }
     return true;
 }
-
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
 
 ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
                                          const CA_NAME(ConeattSettings) *settings) {
@@ -438,6 +459,7 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
+    CA_NAME(RobustInit)(&st.robust, settings);
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -470,13 +492,17 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
            CA_NAME(IsFinite)(state->sinNutationLimit) &&
            CA_NAME(IsFinite)(state->settings.maxRateRadps) &&
            CA_NAME(IsFinite)(state->settings.minRadialRateRadps) &&
-           CA_NAME(VectorFinite)(&state->sampleK) && CA_NAME(VectorFinite)(&state->sampleMid);
+           CA_NAME(VectorFinite)(&state->sampleK) && CA_NAME(VectorFinite)(&state->sampleMid) &&
+           (state->settings.correction != CONEATT_CORRECTION_ROBUST ||
+            CA_NAME(RobustStateValid)(&state->robust));
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
                                      const CA_NAME(ConeattVector3) *rates) {
     CA_NAME(ConeattVector3) w;
     CA_NAME(StepSamples) samples;
+    CA_NAME(StepSamples) integrated;   /* what the RK4 integrates (robust: ωx fed back) */
+    CA_NAME(ConeattVector3) corrected[3];
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
     CA_NAME(ConeattAngle) precession;
@@ -526,13 +552,28 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         errHi = CA_C(0.0);
         errLo = CA_C(0.0);
     }
-    status = CA_NAME(Rk4Step)(state, &samples, errHi / (CA_C(2.0) * state->sampleIntervalS), &inc);
+    integrated = samples;
+    if (state->settings.correction == CONEATT_CORRECTION_ROBUST) {
+        /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
+        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust.kApplied);
+        corrected[0] = state->sampleK;
+        corrected[1] = state->sampleMid;
+        corrected[2] = w;
+        corrected[0].x *= gain;
+        corrected[1].x *= gain;
+        corrected[2].x *= gain;
+        integrated.w[0] = &corrected[0];
+        integrated.w[1] = &corrected[1];
+        integrated.w[2] = &corrected[2];
+        CA_NAME(SimpsonX)(state, &integrated);
+    }
+    status = CA_NAME(Rk4Step)(state, &integrated, errHi / (CA_C(2.0) * state->sampleIntervalS), &inc);
     if (status != CONEATT_OK) {
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
-    CA_NAME(TwoSum)(samples.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
-    spinIncLo += samples.spinFromXLo;
+    CA_NAME(TwoSum)(integrated.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
+    spinIncLo += integrated.spinFromXLo;
     CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
     spinIncLo += e - errLo;
     correction = state->rollCorrection;
@@ -555,6 +596,15 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->rollCorrection = correction;
     if (skipped) {
         state->correctionSkips++;
+    }
+    if (state->settings.correction == CONEATT_CORRECTION_ROBUST) {
+        /* the estimators cannot fail: they run on the committed step, in place */
+        CA_NAME(ConeattRobustState) *rob = &state->robust;
+        CA_NAME(RobustStaticStep)(state, &samples, rob);
+        CA_NAME(RobustCentreStep)(state, rob, &precession, nutation, inc.precessionInc,
+                                  samples.spinFromXHi + samples.spinFromXLo,
+                                  CA_SQRT(w.y * w.y + w.z * w.z));
+        CA_NAME(RobustChooseK)(state, &samples, rob);
     }
     state->sampleK = w;
     state->samplesInStep = 1u;

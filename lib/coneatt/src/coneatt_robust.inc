@@ -1,0 +1,575 @@
+/*
+ * coneatt_robust.inc — the robust roll correction (CONEATT_CORRECTION_ROBUST), written once and
+ * compiled into both precision twins by coneatt_impl.inc (same macro vocabulary: CA_REAL, CA_NAME,
+ * CA_C, CA_SIN ...). docs/ROBUST.md derives what is used here.
+ *
+ * The mode estimates the longitudinal gyro's scale error k (measured ωx = (1 + k)·ωx) and feeds
+ * ωx/(1 + k̂) to the RK4 update; it never rewrites δ3 per step (the paper's Δε of eq. 26 carries
+ * the radial phase noise of every sample into the roll, and reads every change of the nutation as
+ * k). Two estimators:
+ *
+ * 1. Static-cone estimator (RobustStaticStep, RobustBlockEnd). In a static cone the paper's
+ *    innovation E = Σ Δε (eqs. 16, 22, 25 on the raw samples, reference nutation = the initial
+ *    one) grows as k·X with X = ∫ωx dt. The samples are cut into blocks; a block is committed only
+ *    if the radial rate R = |ω_r| stayed static (gate: its variance about the block mean within
+ *    noise, its mean within noise or gateDriftK of the first block's), otherwise it is rolled back
+ *    and the estimate frozen for good (a static phase after a dynamic one has an unknown nutation,
+ *    which eq. 22 would need). k̂ = (Ē_b − Ē_0)/(X̄_b − X̄_0) between the first block and the last
+ *    committed one: the radial phase telescopes, so its noise enters only at the two ends.
+ *
+ * 2. Cone-centre estimator (RobustCentreStep, RobustRevolutionEnd). With a residual error κ on ωx
+ *    the library's cone settles on a self-consistent one whose nutation α̂ solves
+ *    tan α̂ = R/(R cot α + s·κ·ωx) (s = sign of δ1'), and the estimate starts at the true α: the
+ *    difference α − α̂ becomes an undamped libration of δ2 at the precession rate, phased on the
+ *    precession angle at that moment. In p = sin δ2·e^{iδ1} it is a circle whose centre is offset
+ *    from the reference axis by ½cos α̂·(α − α̂)·e^{iδ1(0)}. That centre is set by the start and
+ *    survives slow changes of α and of the coning rate (an adiabatic shrink or growth of the
+ *    circle moves no centre). Every later change of k̂ adds a libration of its own, booked in the
+ *    centre model M(k) = m0 + m1·k + m2·k² (second order in κ). The centre is measured once per
+ *    precession revolution: a box mean over the first revolution, then a triangular window over
+ *    the last two (it cancels the bias a linear drift of the radius puts in a box mean); the
+ *    model is averaged over the same windows, and k solved from it (Gauss-Newton, 4 iterations).
+ *    It assumes the cone axis fixed in inertial space.
+ *
+ * Feedback priority: the static estimate while the gate is open and its σ < acceptRelSigma·|k̂|,
+ * else a trusted centre estimate, else the frozen static one, else 0.
+ */
+
+#define CA_ROBUST_GN_ITERATIONS 4u
+
+/* *sum += x with Kahan's compensation in *low: the revolution integrals add ~10^4 terms whose
+ * sum is a small difference of large parts (a circle integrates to ~0), which float32 would
+ * otherwise lose and the float64 twin would not. */
+static void CA_NAME(KahanAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL x) {
+    const CA_REAL y = x - *low;
+    const CA_REAL t = *sum + y;
+    *low = (t - *sum) - y;
+    *sum = t;
+}
+
+static bool CA_NAME(RobustSettingsValid)(const CA_NAME(ConeattRobustSettings) *r) {
+    const CA_REAL v[10] = {r->blockS,          r->gateSigmas,     r->gateDriftK,
+                           r->acceptRelSigma,  r->maxScaleError,  r->centreResidRel,
+                           r->centreResidAbs,  r->centreAgreeRel, r->radialLowPassS,
+                           r->centreSigmas};
+    uint32_t i;
+    if (r->centreRevolutions < 1u || r->centreRevolutions > 1000u || !(r->centreSigmas >= CA_C(0.0)) ||
+        !(r->centreSigmas <= CA_C(100.0))) {
+        return false;
+    }
+    for (i = 0u; i < 10u; i++) {
+        if (!CA_NAME(IsFinite)(v[i])) {
+            return false;
+        }
+    }
+    return r->blockS >= CA_C(1.0e-3) && r->blockS <= CA_C(10.0) && r->gateSigmas >= CA_C(1.0) &&
+           r->gateSigmas <= CA_C(100.0) && r->gateDriftK >= CA_C(0.0) &&
+           r->gateDriftK <= CA_C(1.0) && r->acceptRelSigma > CA_C(0.0) &&
+           r->acceptRelSigma <= CA_C(1.0) && r->maxScaleError > CA_C(0.0) &&
+           r->maxScaleError <= CA_C(0.5) && r->centreResidRel >= CA_C(0.0) &&
+           r->centreResidRel <= CA_C(10.0) && r->centreResidAbs >= CA_C(0.0) &&
+           r->centreResidAbs <= CA_C(1.0) && r->centreAgreeRel >= CA_C(0.0) &&
+           r->centreAgreeRel <= CA_C(10.0) && r->radialLowPassS >= CA_C(1.0e-4) &&
+           r->radialLowPassS <= CA_C(10.0);
+}
+
+static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) *r) {
+    r->blockN = 0u;
+    r->eLocal = CA_C(0.0);
+    r->xLocal = CA_C(0.0);
+    r->sumE = CA_C(0.0);
+    r->sumX = CA_C(0.0);
+    r->sumR = CA_C(0.0);
+    r->sumR2 = CA_C(0.0);
+    r->sumDR2 = CA_C(0.0);
+}
+
+/* Initial robust state. fs and the initial attitude come from the (validated) settings. */
+static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
+                                const CA_NAME(ConeattSettings) *c) {
+    /* one step = 2 samples; at least 4 steps per block */
+    const CA_REAL steps = c->robust.blockS * c->sampleRateHz * CA_C(0.5);
+    (void)memset(r, 0, sizeof(*r));
+    r->gate = (uint32_t)CONEATT_ROBUST_GATE_WARMUP;
+    r->source = (uint32_t)CONEATT_ROBUST_SOURCE_NONE;
+    r->blockSteps = steps < CA_C(4.0) ? 4u : (steps > CA_C(1.0e8) ? 100000000u : (uint32_t)steps);
+    CA_NAME(RobustBlockReset)(r);
+    r->radialPrev = CA_C(-1.0);
+    r->kStaticSigma = CA_C(-1.0);
+    r->cosP0 = CA_COS(c->initial.precession);
+    r->sinP0 = CA_SIN(c->initial.precession);
+    r->pRe = CA_SIN(c->initial.nutation) * r->cosP0;
+    r->pIm = CA_SIN(c->initial.nutation) * r->sinP0;
+    r->nutationMean = c->initial.nutation;
+    r->cotAlpha0 = CA_COS(c->initial.nutation) / CA_SIN(c->initial.nutation);
+    r->kApplied = CA_C(0.0);
+}
+
+/* Every real of the robust state finite, the enums in range (corruption check, robust mode). */
+static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) *r) {
+    const CA_REAL v[12] = {r->kApplied, r->kStatic,  r->kCentre, r->m0Re,   r->m0Im,  r->m1Re,
+                           r->m1Im,     r->m2Re,     r->m2Im,    r->aRe,    r->bRe,   r->phase};
+    uint32_t i;
+    if (r->gate > 3u || r->source > 3u || r->blockSteps < 4u || r->blockN > r->blockSteps) {
+        return false;
+    }
+    for (i = 0u; i < 12u; i++) {
+        if (!CA_NAME(IsFinite)(v[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* End of a static block: the gate, then commit or roll back. */
+static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
+                                    CA_NAME(ConeattRobustState) *r) {
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const CA_REAL n = (CA_REAL)r->blockN;
+    const CA_REAL meanDr = r->sumR / n;
+    const CA_REAL var = r->sumR2 / n - meanDr * meanDr;
+    /* first differences of white noise have twice its variance; R is sampled once per step */
+    const CA_REAL nDiff = (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) ? n - CA_C(1.0) : n;
+    const CA_REAL noiseVar = r->sumDR2 / (CA_C(2.0) * (nDiff > CA_C(1.0) ? nDiff : CA_C(1.0)));
+    /* the |ω_r| change that would bias k by gateDriftK if it were a nutation change */
+    const CA_REAL wxBlock = CA_FABS(r->xLocal) / (n * CA_C(2.0) * st->sampleIntervalS);
+    const CA_REAL biasDrift = cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->settings.initial.nutation)) *
+                              CA_C(0.5) * wxBlock;
+    const bool steady =
+        var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) + biasDrift * biasDrift;
+    if (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) {
+        /* the block's reference R was its first sample (radial0 holds it) */
+        r->radial0 += meanDr;
+        r->noiseVar = noiseVar;
+        if (steady) {
+            r->meanE0 = r->sumE / n;
+            r->meanX0 = r->sumX / n;
+            r->noiseVar0 = noiseVar;
+            r->n0 = r->blockN;
+            r->spanEHi = r->eLocal;
+            r->spanELo = CA_C(0.0);
+            r->spanXHi = r->xLocal;
+            r->spanXLo = CA_C(0.0);
+            r->gate = (uint32_t)CONEATT_ROBUST_GATE_OPEN;
+        } else {
+            r->gate = (uint32_t)CONEATT_ROBUST_GATE_REFUSED;
+        }
+    } else {
+        const CA_REAL n0 = (CA_REAL)r->n0;
+        const CA_REAL noiseDrift =
+            cfg->gateSigmas * CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n));
+        const CA_REAL tol = noiseDrift > biasDrift ? noiseDrift : biasDrift;
+        if (steady && CA_FABS(meanDr) <= tol) {
+            const CA_REAL dE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
+            const CA_REAL dX = (r->spanXHi - r->meanX0) + r->spanXLo + r->sumX / n;
+            CA_REAL e;
+            if (CA_FABS(dX) > CA_C(0.0) && r->radial0 > CA_C(0.0) && wxBlock > CA_C(0.0)) {
+                /* noise makes |ω_r| read high by σ²/(2|ω_r|) (two axes), which eq. (22) turns
+                 * into a k bias of −σ²·cot α0/(2|ω_r|·|ωx|): add it back */
+                r->kStatic = dE / dX + r->noiseVar0 * r->cotAlpha0 / (CA_C(2.0) * r->radial0 * wxBlock);
+                r->kStaticSigma = CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
+                                  (r->radial0 * CA_FABS(dX));
+                r->blocksCommitted++;
+            }
+            CA_NAME(TwoSum)(r->spanEHi, r->eLocal, &r->spanEHi, &e);
+            r->spanELo += e;
+            CA_NAME(TwoSum)(r->spanXHi, r->xLocal, &r->spanXHi, &e);
+            r->spanXLo += e;
+        } else {
+            r->gate = (uint32_t)CONEATT_ROBUST_GATE_CLOSED; /* roll back: the block is dropped */
+        }
+    }
+    CA_NAME(RobustBlockReset)(r);
+}
+
+/* The static estimator's share of one step, on the RAW samples (before the feedback). */
+static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
+                                      const CA_NAME(StepSamples) *raw,
+                                      CA_NAME(ConeattRobustState) *r) {
+    CA_REAL hi;
+    CA_REAL lo;
+    CA_REAL radial;
+    CA_REAL dr;
+    if (r->gate != (uint32_t)CONEATT_ROBUST_GATE_WARMUP &&
+        r->gate != (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
+        return;
+    }
+    if (!CA_NAME(RollErrorStep)(st, raw, &hi, &lo)) {
+        /* radial phase lost: not a static cone */
+        r->gate = (uint32_t)(r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP
+                                 ? CONEATT_ROBUST_GATE_REFUSED
+                                 : CONEATT_ROBUST_GATE_CLOSED);
+        CA_NAME(RobustBlockReset)(r);
+        return;
+    }
+    radial = CA_SQRT(raw->w[2]->y * raw->w[2]->y + raw->w[2]->z * raw->w[2]->z);
+    if (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP && r->blockN == 0u) {
+        r->radial0 = radial; /* reference of block 0's sums, replaced by its mean at the end */
+    }
+    r->eLocal += hi + lo;
+    r->xLocal += raw->spinFromXHi + raw->spinFromXLo;
+    r->sumE += r->eLocal;
+    r->sumX += r->xLocal;
+    dr = radial - r->radial0;
+    r->sumR += dr;
+    r->sumR2 += dr * dr;
+    if (r->radialPrev >= CA_C(0.0)) {
+        const CA_REAL d = radial - r->radialPrev;
+        r->sumDR2 += d * d;
+    }
+    r->radialPrev = radial;
+    r->blockN++;
+    if (r->blockN >= r->blockSteps) {
+        CA_NAME(RobustBlockEnd)(st, r);
+    }
+}
+
+/* ∂α̂/∂κ (g) and half the second derivative (h) of the self-consistent nutation
+ * α̂(κ) = atan(R/(R cot α + B κ)), B = s·ωx: α̂(κ) ≈ α − g κ + h κ². */
+static void CA_NAME(RobustLibrationGain)(CA_REAL radial, CA_REAL cotAlpha, CA_REAL b, CA_REAL *g,
+                                         CA_REAL *h) {
+    const CA_REAL a = radial * cotAlpha;
+    const CA_REAL rho2 = a * a + radial * radial;
+    if (!(rho2 > CA_C(0.0))) {
+        *g = CA_C(0.0);
+        *h = CA_C(0.0);
+        return;
+    }
+    *g = radial * b / rho2;
+    *h = radial * b * b * a / (rho2 * rho2);
+}
+
+/* The initial libration, booked once block 0 has given R and ωx at the start. */
+static void CA_NAME(RobustBookStart)(CA_NAME(ConeattRobustState) *r, CA_REAL radial) {
+    CA_REAL g;
+    CA_REAL h;
+    CA_NAME(RobustLibrationGain)(radial, r->cotAlpha0, r->precessionSign * r->wx0, &g,
+                                 &h);
+    /* α − α̂(k) ≈ g k − h k², phased on δ1(0) */
+    r->m1Re += g * r->cosP0;
+    r->m1Im += g * r->sinP0;
+    r->m2Re += -h * r->cosP0;
+    r->m2Im += -h * r->sinP0;
+    if (r->revolution == 0u) {
+        /* the libration exists from t = 0: give the window integrals their share so far */
+        const CA_REAL u = r->phase;
+        const CA_REAL u2 = CA_C(0.5) * u * u;
+        r->mw[2] += g * r->cosP0 * u;
+        r->mw[3] += g * r->sinP0 * u;
+        r->mw[4] += -h * r->cosP0 * u;
+        r->mw[5] += -h * r->sinP0 * u;
+        r->mw[8] += g * r->cosP0 * u2;
+        r->mw[9] += g * r->sinP0 * u2;
+        r->mw[10] += -h * r->cosP0 * u2;
+        r->mw[11] += -h * r->sinP0 * u2;
+    }
+}
+
+/* Choose k̂ for this step and book a change of it in the centre model. */
+static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
+                                   const CA_NAME(StepSamples) *raw,
+                                   CA_NAME(ConeattRobustState) *r) {
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const bool staticGood = r->blocksCommitted >= 1u && r->kStaticSigma >= CA_C(0.0) &&
+                            r->kStaticSigma <= cfg->acceptRelSigma * CA_FABS(r->kStatic) &&
+                            CA_FABS(r->kStatic) <= cfg->maxScaleError;
+    CA_REAL k = CA_C(0.0);
+    ConeattRobustSource source = CONEATT_ROBUST_SOURCE_NONE;
+    if (r->startBooked == 0u && r->startSteps >= r->blockSteps) {
+        /* ωx and the precession rate δ1' over the first block: at the start the estimate still
+         * has the true nutation and phase, so δ1' is the true coning rate Ω (the radial rate
+         * |ω_r| would also carry the nutation rate) */
+        const CA_REAL span = (CA_REAL)r->startSteps * CA_C(2.0) * st->sampleIntervalS;
+        const CA_REAL omega0 = CA_FABS(r->startPrecession) / span;
+        r->wx0 = r->startX / span;
+        CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(st->settings.initial.nutation));
+        r->startBooked = 1u;
+    }
+    if (staticGood && r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
+        k = r->kStatic;
+        source = CONEATT_ROBUST_SOURCE_STATIC;
+    } else if (r->centreTrusted != 0u && (r->centreCount >= 2u || !staticGood)) {
+        /* the first centre is a box mean, biased by a drifting radius: it may replace nothing
+         * better than 0 */
+        k = r->kCentre;
+        source = CONEATT_ROBUST_SOURCE_CENTRE;
+    } else if (staticGood) {
+        k = r->kStatic;
+        source = CONEATT_ROBUST_SOURCE_FROZEN;
+    }
+    r->source = (uint32_t)source;
+    if (k != r->kApplied && r->precessionSign != CA_C(0.0)) {
+        /* book the libration this change starts: amplitude α̂(κ_old) − α̂(κ_new), phased on δ1 */
+        const CA_REAL delta = k - r->kApplied;
+        const CA_REAL radial = r->radialLp > CA_C(0.0) ? r->radialLp : r->radial0;
+        CA_REAL radialUsed = radial;
+        const CA_REAL b = r->precessionSign * raw->w[0]->x;
+        const CA_REAL cosNow = CA_COS(st->precession.angle + st->precession.angleLow);
+        const CA_REAL sinNow = CA_SIN(st->precession.angle + st->precession.angleLow);
+        CA_REAL cotAlpha = r->cotAlpha0;
+        CA_REAL g;
+        CA_REAL h;
+        CA_REAL c0;
+        CA_REAL c1;
+        if (r->revolution >= 1u && r->radialEnd > CA_C(0.0)) {
+            /* the equilibrium nutation and in-phase radial rate at the last revolution's end
+             * (means over the revolution, so a nutation ripple averages out; extrapolated from
+             * its halves, so a ramp does not lag); cot α = cot α̂ − B κ/R, κ = k − k̂_old */
+            const CA_REAL sinE = CA_SIN(r->nutationEnd);
+            radialUsed = r->radialEnd;
+            if (sinE > CA_C(0.0)) {
+                cotAlpha = CA_COS(r->nutationEnd) / sinE - b * delta / radialUsed;
+            }
+        } else if (radial > CA_C(0.0)) {
+            /* the true nutation now: δ2 less the libration the model predicts at this phase,
+             * Re(M(k)·e^{−iδ1}), is the equilibrium under κ = k − k̂_old; then
+             * cot α = cot α̂ − B κ/R */
+            const CA_REAL libration =
+                (r->m0Re + (r->m1Re + r->m2Re * k) * k) * cosNow +
+                (r->m0Im + (r->m1Im + r->m2Im * k) * k) * sinNow;
+            const CA_REAL equilibrium = st->nutation - libration;
+            const CA_REAL sinE = CA_SIN(equilibrium);
+            if (sinE > CA_C(0.0)) {
+                cotAlpha = CA_COS(equilibrium) / sinE - b * delta / radial;
+            }
+        }
+        CA_NAME(RobustLibrationGain)(radialUsed, cotAlpha, b, &g, &h);
+        c0 = -g * delta - h * delta * (r->kApplied + k);
+        c1 = CA_C(2.0) * h * delta;
+        r->m0Re += c0 * cosNow;
+        r->m0Im += c0 * sinNow;
+        r->m1Re += c1 * cosNow;
+        r->m1Im += c1 * sinNow;
+        r->kApplied = k;
+    } else if (r->precessionSign != CA_C(0.0)) {
+        r->kApplied = k;
+    }
+}
+
+/* The centre estimate at the end of a precession revolution. */
+static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
+                                         CA_NAME(ConeattRobustState) *r, const CA_REAL mw[6],
+                                         const CA_REAL mwPrev[6]) {
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const CA_REAL twoPi = CA_TWO_PI_HI;
+    CA_REAL cRe;
+    CA_REAL cIm;
+    CA_REAL w[6]; /* window means of m0, m1, m2 (re, im) */
+    CA_REAL scale;
+    CA_REAL k;
+    CA_REAL rRe = CA_C(0.0);
+    CA_REAL rIm = CA_C(0.0);
+    CA_REAL jRe = CA_C(0.0);
+    CA_REAL jIm = CA_C(0.0);
+    CA_REAL j2 = CA_C(0.0);
+    uint32_t i;
+    r->nutationMean = r->nutationSum / twoPi;
+    if (r->revolution == 0u) {
+        cRe = r->aRe / twoPi;
+        cIm = r->aIm / twoPi;
+        for (i = 0u; i < 6u; i++) {
+            w[i] = mw[i] / twoPi;
+        }
+    } else {
+        /* triangle over the last two revolutions: rising on the previous, falling on this one */
+        const CA_REAL norm = CA_C(1.0) / (twoPi * twoPi);
+        cRe = (r->bPrevRe + twoPi * r->aRe - r->bRe) * norm;
+        cIm = (r->bPrevIm + twoPi * r->aIm - r->bIm) * norm;
+        for (i = 0u; i < 6u; i++) {
+            w[i] = (mwPrev[i + 6u] + twoPi * mw[i] - mw[i + 6u]) * norm;
+        }
+    }
+    /* p-plane centre = ½·cos α̂·(libration amplitude) */
+    scale = CA_C(0.5) * CA_COS(r->nutationMean);
+    cRe /= scale;
+    cIm /= scale;
+    k = r->kApplied;
+    for (i = 0u; i < CA_ROBUST_GN_ITERATIONS; i++) {
+        const CA_REAL mRe = w[0] + (w[2] + w[4] * k) * k;
+        const CA_REAL mIm = w[1] + (w[3] + w[5] * k) * k;
+        rRe = cRe - mRe;
+        rIm = cIm - mIm;
+        jRe = w[2] + CA_C(2.0) * w[4] * k;
+        jIm = w[3] + CA_C(2.0) * w[5] * k;
+        j2 = jRe * jRe + jIm * jIm;
+        if (!(j2 > CA_C(0.0))) {
+            break;
+        }
+        k += (jRe * rRe + jIm * rIm) / j2;
+    }
+    {
+        const CA_REAL mRe = w[0] + (w[2] + w[4] * k) * k;
+        const CA_REAL mIm = w[1] + (w[3] + w[5] * k) * k;
+        rRe = cRe - mRe;
+        rIm = cIm - mIm;
+    }
+    {
+        /* equilibrium nutation and in-phase radial rate at the end of this revolution */
+        const CA_REAL m1n = r->eqHalf[0] / CA_PI_HI;
+        const CA_REAL m2n = r->eqHalf[1] / CA_PI_HI;
+        const CA_REAL m1r = r->eqHalf[2] / CA_PI_HI;
+        const CA_REAL m2r = r->eqHalf[3] / CA_PI_HI;
+        r->nutationEnd = CA_C(0.5) * (CA_C(3.0) * m2n - m1n);
+        r->radialEnd = CA_C(0.5) * (CA_C(3.0) * m2r - m1r);
+    }
+    if (r->centreFrozen != 0u) {
+        return;
+    }
+    r->kCentrePrev = r->kCentre;
+    if (j2 > CA_C(0.0) && CA_NAME(IsFinite)(k)) {
+        const CA_REAL resid = CA_SQRT((rRe * rRe + rIm * rIm) / j2);
+        const CA_REAL tol = cfg->centreResidRel * CA_FABS(k) + cfg->centreResidAbs;
+        const CA_REAL agree = cfg->centreAgreeRel * CA_FABS(k) + cfg->centreResidAbs;
+        /* the radial-rate noise walks the estimated axis by σ·sqrt(Δt·t) (p-plane), i.e. by
+         * that over |∂(centre)/∂k| = scale·|J| in k */
+        const CA_REAL walk = CA_SQRT(r->noiseVar * st->sampleIntervalS * r->elapsedS) /
+                             (scale * CA_SQRT(j2));
+        r->kCentre = k;
+        r->centreResidK = resid;
+        r->centreCount++;
+        r->centreTrusted = (resid <= tol && CA_FABS(k) <= cfg->maxScaleError &&
+                            CA_FABS(k) >= cfg->centreSigmas * walk &&
+                            (r->centreCount == 1u || CA_FABS(k - r->kCentrePrev) <= agree))
+                               ? 1u
+                               : 0u;
+        if (r->centreTrusted != 0u) {
+            r->centreTrustedCount++;
+            if (r->centreTrustedCount >= cfg->centreRevolutions) {
+                r->centreFrozen = 1u;
+            }
+        }
+    } else {
+        r->centreTrusted = 0u;
+    }
+}
+
+/* The centre estimator's share of one step: accumulate p = sin δ2·e^{iδ1} (new attitude) over the
+ * precession travelled in this step, trapezoid in the phase u. */
+static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
+                                      CA_NAME(ConeattRobustState) *r,
+                                      const CA_NAME(ConeattAngle) *precession, CA_REAL nutation,
+                                      CA_REAL precessionInc, CA_REAL xInc, CA_REAL radial) {
+    const CA_REAL twoPi = CA_TWO_PI_HI;
+    const CA_REAL sinN = CA_SIN(nutation);
+    const CA_REAL pRe = sinN * CA_COS(precession->angle + precession->angleLow);
+    const CA_REAL pIm = sinN * CA_SIN(precession->angle + precession->angleLow);
+    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / st->settings.robust.radialLowPassS;
+    CA_REAL du;
+    CA_REAL uMid;
+    CA_REAL midRe;
+    CA_REAL midIm;
+    CA_REAL m[6];
+    uint32_t i;
+    /* the in-phase radial rate |δ1'|·sin δ2 = Ω sin α: unlike |ω_r| it holds no nutation rate */
+    const CA_REAL inPhase = CA_FABS(precessionInc) / (CA_C(2.0) * st->sampleIntervalS) * sinN;
+    (void)radial;
+    if (r->precessionSign == CA_C(0.0)) {
+        r->precessionSign = precessionInc >= CA_C(0.0) ? CA_C(1.0) : CA_C(-1.0);
+        r->radialLp = inPhase;
+    } else {
+        r->radialLp += (lpGain < CA_C(1.0) ? lpGain : CA_C(1.0)) * (inPhase - r->radialLp);
+    }
+    if (r->startSteps < r->blockSteps) {
+        r->startPrecession += precessionInc;
+        r->startX += xInc;
+        r->startSteps++;
+    }
+    du = r->precessionSign * precessionInc;
+    uMid = r->phase + CA_C(0.5) * du;
+    midRe = CA_C(0.5) * (pRe + r->pRe);
+    midIm = CA_C(0.5) * (pIm + r->pIm);
+    CA_NAME(KahanAdd)(&r->aRe, &r->accLow[0], midRe * du);
+    CA_NAME(KahanAdd)(&r->aIm, &r->accLow[1], midIm * du);
+    CA_NAME(KahanAdd)(&r->bRe, &r->accLow[2], midRe * uMid * du);
+    CA_NAME(KahanAdd)(&r->bIm, &r->accLow[3], midIm * uMid * du);
+    r->nutationSum += nutation * du;
+    r->elapsedS += CA_C(2.0) * st->sampleIntervalS;
+    {
+        /* δ2 less the libration the centre model predicts here, Re(M(k̂)·e^{−iδ1}) */
+        const CA_REAL kRef = r->centreCount > 0u ? r->kCentre : r->kApplied;
+        const CA_REAL cosD = pRe / sinN;
+        const CA_REAL sinD = pIm / sinN;
+        const CA_REAL libration = (r->m0Re + (r->m1Re + r->m2Re * kRef) * kRef) * cosD +
+                                  (r->m0Im + (r->m1Im + r->m2Im * kRef) * kRef) * sinD;
+        const uint32_t half = (uMid < CA_PI_HI) ? 0u : 1u;
+        r->eqHalf[half] += (nutation - libration) * du;
+        r->eqHalf[half + 2u] += inPhase * du;
+    }
+    m[0] = r->m0Re;
+    m[1] = r->m0Im;
+    m[2] = r->m1Re;
+    m[3] = r->m1Im;
+    m[4] = r->m2Re;
+    m[5] = r->m2Im;
+    for (i = 0u; i < 6u; i++) {
+        CA_NAME(KahanAdd)(&r->mw[i], &r->mwLow[i], m[i] * du);
+        CA_NAME(KahanAdd)(&r->mw[i + 6u], &r->mwLow[i + 6u], m[i] * uMid * du);
+    }
+    r->pRe = pRe;
+    r->pIm = pIm;
+    r->phase += du;
+    if (r->phase >= twoPi) {
+        CA_NAME(RobustRevolutionEnd)(st, r, r->mw, r->mwPrev);
+        r->bPrevRe = r->bRe;
+        r->bPrevIm = r->bIm;
+        for (i = 0u; i < 12u; i++) {
+            r->mwPrev[i] = r->mw[i];
+            r->mw[i] = CA_C(0.0);
+            r->mwLow[i] = CA_C(0.0);
+        }
+        r->aRe = CA_C(0.0);
+        r->aIm = CA_C(0.0);
+        r->bRe = CA_C(0.0);
+        r->bIm = CA_C(0.0);
+        r->nutationSum = CA_C(0.0);
+        for (i = 0u; i < 4u; i++) {
+            r->eqHalf[i] = CA_C(0.0);
+            r->accLow[i] = CA_C(0.0);
+        }
+        r->phase -= twoPi;
+        r->revolution++;
+    } else if (r->phase < CA_C(0.0)) {
+        r->phase = CA_C(0.0); /* a backward step at the very start: stay in this revolution */
+    }
+}
+
+ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *state,
+                                                CA_NAME(ConeattRobustEstimate) *estimate) {
+    const CA_NAME(ConeattRobustState) *r;
+    CA_NAME(ConeattRobustEstimate) e;
+    if (state == NULL || estimate == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (state->settings.correction != CONEATT_CORRECTION_ROBUST) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    r = &state->robust;
+    e.kApplied = r->kApplied;
+    e.kStatic = r->kStatic;
+    e.kStaticSigma = r->kStaticSigma;
+    e.kCentre = r->kCentre;
+    e.centreResidK = r->centreResidK;
+    switch (r->source) {
+    case (uint32_t)CONEATT_ROBUST_SOURCE_STATIC:
+    case (uint32_t)CONEATT_ROBUST_SOURCE_FROZEN:
+        e.kVariance = r->kStaticSigma * r->kStaticSigma;
+        break;
+    case (uint32_t)CONEATT_ROBUST_SOURCE_CENTRE:
+        e.kVariance = r->centreResidK * r->centreResidK;
+        break;
+    default:
+        e.kVariance = CA_C(-1.0);
+        break;
+    }
+    e.gate = (ConeattRobustGate)r->gate;
+    e.source = (ConeattRobustSource)r->source;
+    e.blocksCommitted = r->blocksCommitted;
+    e.centreEstimates = r->centreCount;
+    e.radialOffsetY = CA_C(0.0);
+    e.radialOffsetZ = CA_C(0.0);
+    *estimate = e;
+    return CONEATT_OK;
+}
