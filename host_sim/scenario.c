@@ -834,6 +834,42 @@ static ConeattStatus libRollCorrection(const LibBox *box, double *totalRad, uint
 }
 
 /* estimate − truth of a total angle (rad): whole turns subtracted apart, no cancellation */
+/* The robust estimator's read-out at the end of the run, into the result. */
+static ConeattStatus libRobust(const LibBox *box, SimResult *r)
+{
+    ConeattStatus st;
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattRobustEstimate_f64 e;
+        st = ConeattGetRobustEstimate_f64(&box->s64, &e);
+        if (st == CONEATT_OK) {
+            r->robustK[0] = e.kApplied;
+            r->robustK[1] = e.kStatic;
+            r->robustK[2] = e.kStaticSigma;
+            r->robustK[3] = e.kCentre;
+            r->robustK[4] = e.centreResidK;
+            r->robustGate = (uint32_t)e.gate;
+            r->robustSource = (uint32_t)e.source;
+            r->robustBlocks = e.blocksCommitted;
+            r->robustCentres = e.centreEstimates;
+        }
+    } else {
+        ConeattRobustEstimate_f32 e;
+        st = ConeattGetRobustEstimate_f32(&box->s32, &e);
+        if (st == CONEATT_OK) {
+            r->robustK[0] = (double)e.kApplied;
+            r->robustK[1] = (double)e.kStatic;
+            r->robustK[2] = (double)e.kStaticSigma;
+            r->robustK[3] = (double)e.kCentre;
+            r->robustK[4] = (double)e.centreResidK;
+            r->robustGate = (uint32_t)e.gate;
+            r->robustSource = (uint32_t)e.source;
+            r->robustBlocks = e.blocksCommitted;
+            r->robustCentres = e.centreEstimates;
+        }
+    }
+    return st;
+}
+
 static double totalDiffRad(int32_t rev, double wrapped, const SimTurns *truth)
 {
     return TWO_PI * ((double)rev - (double)truth->turns) + (wrapped - TWO_PI * truth->frac);
@@ -945,29 +981,6 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             r.filledSamples += 1u;
         }
         r.samples += 1u;
-        if (getenv("CONEATT_ROBUST_TRACE") != NULL && cfg->correction == CONEATT_CORRECTION_ROBUST) {
-            static uint32_t lastCount = 0u;
-            static int lastSource = -1;
-            ConeattRobustEstimate_f64 e;
-            ConeattStatus gs;
-            if (cfg->precision == SIM_PRECISION_F64) {
-                gs = ConeattGetRobustEstimate_f64(&box.s64, &e);
-            } else {
-                ConeattRobustEstimate_f32 e32;
-                gs = ConeattGetRobustEstimate_f32(&box.s32, &e32);
-                e.kApplied = e32.kApplied; e.kStatic = e32.kStatic; e.kStaticSigma = e32.kStaticSigma;
-                e.kCentre = e32.kCentre; e.centreResidK = e32.centreResidK; e.gate = e32.gate;
-                e.source = e32.source; e.centreEstimates = e32.centreEstimates;
-            }
-            if (gs == CONEATT_OK &&
-                (e.centreEstimates != lastCount || (int)e.source != lastSource)) {
-                lastCount = e.centreEstimates;
-                lastSource = (int)e.source;
-                (void)fprintf(stderr, "trace t %.4f kApplied %.6g kStatic %.6g sd %.3g kCentre %.6g resid %.3g gate %d source %d n %u\n",
-                              (double)index / cfg->rateHz, e.kApplied, e.kStatic, e.kStaticSigma,
-                              e.kCentre, e.centreResidK, (int)e.gate, (int)e.source, (unsigned)e.centreEstimates);
-            }
-        }
         if (libAttitude(&box, &att) != CONEATT_OK) {
             r.aborted = 1u;
             break;
@@ -1013,21 +1026,8 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             r.correctionSkips = skips;
         }
     }
-    if (getenv("CONEATT_ROBUST_DEBUG") != NULL && cfg->correction == CONEATT_CORRECTION_ROBUST) {
-        ConeattRobustEstimate_f64 e;
-        if (cfg->precision == SIM_PRECISION_F64) {
-            (void)ConeattGetRobustEstimate_f64(&box.s64, &e);
-        } else {
-            ConeattRobustEstimate_f32 e32;
-            (void)ConeattGetRobustEstimate_f32(&box.s32, &e32);
-            e.kApplied = e32.kApplied; e.kStatic = e32.kStatic; e.kStaticSigma = e32.kStaticSigma;
-            e.kCentre = e32.kCentre; e.centreResidK = e32.centreResidK; e.gate = e32.gate;
-            e.source = e32.source; e.blocksCommitted = e32.blocksCommitted;
-            e.centreEstimates = e32.centreEstimates;
-        }
-        (void)fprintf(stderr, "robust: kApplied %.6g kStatic %.6g sd %.3g kCentre %.6g resid %.3g gate %d source %d blocks %u centres %u\n",
-                      e.kApplied, e.kStatic, e.kStaticSigma, e.kCentre, e.centreResidK, (int)e.gate, (int)e.source,
-                      (unsigned)e.blocksCommitted, (unsigned)e.centreEstimates);
+    if (cfg->correction == CONEATT_CORRECTION_ROBUST) {
+        r.robustValid = (libRobust(&box, &r) == CONEATT_OK) ? 1u : 0u;
     }
     *result = r;
     return (r.aborted != 0u) ? SIM_ERR_LIBRARY : SIM_OK;

@@ -154,6 +154,12 @@ typedef struct {
     double finalTimeS;
     double rollCorrectionDeg;     /* Σ Δε applied by the library (paper correction) */
     uint32_t correctionSkips;
+    uint32_t robustValid;         /* 1: correction robust and the read-out below was taken */
+    double robustK[5];            /* k̂ applied, static k̂, its σ, centre k̂, centre residual */
+    uint32_t robustGate;          /* ConeattRobustGate */
+    uint32_t robustSource;        /* ConeattRobustSource */
+    uint32_t robustBlocks;        /* static blocks committed */
+    uint32_t robustCentres;       /* centre estimates made */
     uint64_t statusCounts[SIM_STATUS_SLOTS]; /* per ConeattUpdate return value */
     uint64_t filledSamples;       /* rejected samples replaced by the last accepted one */
     uint64_t saturatedSamples;

@@ -270,6 +270,23 @@ static int writeJson(const char *path, const SimConfig *cfg, const SimResult *r,
     (void)fprintf(f, "  \"roll_correction_deg\": ");
     jnum(f, r->rollCorrectionDeg);
     (void)fprintf(f, ",\n  \"correction_skips\": %lu,\n", (unsigned long)r->correctionSkips);
+    if (r->robustValid != 0u) {
+        static const char *const GATES[4] = {"warmup", "open", "closed", "refused"};
+        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        (void)fprintf(f, "  \"robust\": {\"k_applied\": ");
+        jnum(f, r->robustK[0]);
+        (void)fprintf(f, ", \"k_static\": ");
+        jnum(f, r->robustK[1]);
+        (void)fprintf(f, ", \"k_static_sigma\": ");
+        jnum(f, r->robustK[2]);
+        (void)fprintf(f, ", \"k_centre\": ");
+        jnum(f, r->robustK[3]);
+        (void)fprintf(f, ", \"centre_residual\": ");
+        jnum(f, r->robustK[4]);
+        (void)fprintf(f, ", \"gate\": \"%s\", \"source\": \"%s\", \"blocks\": %lu, \"centres\": %lu},\n",
+                      GATES[r->robustGate & 3u], SOURCES[r->robustSource & 3u],
+                      (unsigned long)r->robustBlocks, (unsigned long)r->robustCentres);
+    }
     (void)fprintf(f, "  \"status\": {\"name\": \"%s\", \"run\": \"%s\", \"counts\": {", statusName,
                   (runStatus == SIM_OK) ? "ok" : "failed");
     for (i = 0u; i < SIM_STATUS_SLOTS; ++i) {
@@ -379,5 +396,13 @@ int main(int argc, char **argv)
                  (unsigned long long)res.samples, (unsigned long long)res.updates,
                  (unsigned long long)nonOkCount(&res),
                  (unsigned long long)res.saturatedSamples);
+    if (res.robustValid != 0u) {
+        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        (void)printf("  robust: k fed back %.6g (%s), static %.6g (sd %.3g), centre %.6g "
+                     "(residual %.3g), %lu static blocks, %lu centre estimates\n",
+                     res.robustK[0], SOURCES[res.robustSource & 3u], res.robustK[1], res.robustK[2],
+                     res.robustK[3], res.robustK[4], (unsigned long)res.robustBlocks,
+                     (unsigned long)res.robustCentres);
+    }
     return exitCode;
 }

@@ -24,3 +24,7 @@ HOST_BINS += $(CONEATT_HOST_LIB)
 # Unity tests of the library
 UNIT_TESTS += test_coneatt
 test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
+
+# Unity tests of the robust correction (gate, rollback, fallback, bad input)
+UNIT_TESTS += test_coneatt_robustmode
+test_coneatt_robustmode_OBJS := $(CONEATT_HOST_OBJS)
