@@ -229,6 +229,7 @@ int main(void) {
     BenchMotion motion;
     ConeattSettings_f32 none;
     ConeattSettings_f32 paper;
+    ConeattSettings_f32 robust;
     ConeattAttitude_f32 att;
     uint32_t bad = 0u;
     uint32_t pass;
@@ -238,6 +239,7 @@ int main(void) {
     BenchFillInput_f32(&motion, 0u, BENCH_N, benchRates);
     none = Settings(&motion, CONEATT_CORRECTION_NONE);
     paper = Settings(&motion, CONEATT_CORRECTION_PAPER);
+    robust = Settings(&motion, CONEATT_CORRECTION_ROBUST);
     PutU64("n_samples", BENCH_N);
     PutU64("n_init", BENCH_N_INIT);
     PutU64("sizeof_state_f32", sizeof(ConeattState_f32));
@@ -255,6 +257,7 @@ int main(void) {
         PutPass(p, "loop_null_ticks", LoopTicks_f32(benchNull, &none, &bad));
         PutPass(p, "loop_none_ticks", LoopTicks_f32(benchUpdate, &none, &bad));
         PutPass(p, "loop_paper_ticks", LoopTicks_f32(benchUpdate, &paper, &bad));
+        PutPass(p, "loop_robust_ticks", LoopTicks_f32(benchUpdate, &robust, &bad));
         PutPass(p, "init_null_ticks", InitLoopTicks_f32(benchNull, &none, &bad));
         PutPass(p, "init_update_ticks", InitLoopTicks_f32(benchUpdate, &none, &bad));
         PutPass(p, "quat_null_ticks", LoopTicksQuat(benchQuatNull, &motion, &bad));

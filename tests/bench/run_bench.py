@@ -287,7 +287,8 @@ class Bench:
             scale = round(expected / block_ticks)
             measured_block = block_ticks * scale
             pass_diff = max(abs(i["p0_" + k] - i["p1_" + k]) for k in (
-                "loop_null_ticks", "loop_none_ticks", "loop_paper_ticks", "init_null_ticks",
+                "loop_null_ticks", "loop_none_ticks", "loop_paper_ticks", "loop_robust_ticks",
+                "init_null_ticks",
                 "init_update_ticks", "quat_null_ticks", "quat_update_ticks"))
             repeat_passes = pass_diff <= 1
             null32 = self.null_body_instr(elf, "BenchNullUpdate_f32")
@@ -316,7 +317,7 @@ class Bench:
                 "stack_high_water_update_bytes": i["stack_update_bytes"],
             }
             store = (i["p0_init_update_ticks"] - i["p0_init_null_ticks"]) * scale / n_init + null32
-            for corr in ("none", "paper"):
+            for corr in ("none", "paper", "robust"):
                 per = ((i["p0_loop_%s_ticks" % corr] - i["p0_loop_null_ticks"]) * scale / n
                        + null32)
                 step_call = (per * n - stores * store) / steps
@@ -345,7 +346,7 @@ class Bench:
                 "machine", "variant", "instr/samp", "instr/step", "step call", "store call",
                 "+-/samp"))
             for machine, core, r in table:
-                for key in ("f32_none", "f32_paper", "baseline_quat_f32"):
+                for key in ("f32_none", "f32_paper", "f32_robust", "baseline_quat_f32"):
                     e = r[key]
                     self.say("  %-12s %-9s %11.1f %12.1f %11s %11s %9s" % (
                         machine, key.replace("_f32", "").replace("f32_", ""),
@@ -354,6 +355,9 @@ class Bench:
                         "%.1f" % e["instr_store_call"] if "instr_store_call" in e else "-",
                         "%.2f" % e.get("uncertainty_instr_per_sample", r["f32_none"][
                             "uncertainty_instr_per_sample"])))
+            self.say("  robust / paper instructions per RK4 step (goal <= 1.5): " + ", ".join(
+                "%s %.2f" % (m, r["f32_robust"]["instr_per_rk4_step"] /
+                             r["f32_paper"]["instr_per_rk4_step"]) for m, _, r in table))
             self.say("  stack high-water of one ConeattUpdate_f32 call (libm included): " + ", ".join(
                 "%s %d B" % (m, r["stack_high_water_update_bytes"]) for m, _, r in table))
         res["method"] = (
