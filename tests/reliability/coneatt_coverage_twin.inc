@@ -40,7 +40,7 @@ static void CT(SettingsRanges)(void)
         case 3: c.initial.spin = inf; break;
         case 4: c.initial.precession = CT_C(1.5e6); break;
         case 5: c.initial.spin = CT_C(-1.5e6); break;
-        case 6: c.correction = (ConeattCorrection)2; break;
+        case 6: c.correction = (ConeattCorrection)3; break; /* 2 is ROBUST */
         case 7: c.nutationLimitRad = nan; break;
         case 8: c.nutationLimitRad = CT_C(-0.01); break;
         case 9: c.nutationLimitRad = CT_C(0.8); break;               /* > pi/4 */
