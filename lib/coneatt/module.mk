@@ -28,3 +28,5 @@ test_coneatt_OBJS := $(CONEATT_HOST_OBJS)
 # Unity tests of the robust correction (gate, rollback, fallback, bad input)
 UNIT_TESTS += test_coneatt_robustmode
 test_coneatt_robustmode_OBJS := $(CONEATT_HOST_OBJS)
+
+include lib/coneatt/dist.mk
