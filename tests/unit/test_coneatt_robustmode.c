@@ -29,6 +29,7 @@ typedef struct {
     double rateHz, durationS, k, noiseDps; /* noiseDps: per-sample σ on every axis (°/s) */
     int f32;                               /* 1: the float32 twin */
     double phaseChangeS;                   /* > 0: α' is 0 before this time, alphaRateDps after */
+    uint32_t seed;                         /* noise seed */
 } Case;
 
 typedef struct {
@@ -93,7 +94,7 @@ static Outcome Run(const Case *c, ConeattCorrection correction) {
     const uint32_t n = (uint32_t)(c->durationS * c->rateHz) + 1u;
     uint32_t i;
     memset(&out, 0, sizeof(out));
-    rngState = 12345u;
+    rngState = 12345u + 7919u * c->seed;
     Truth(c, 0.0, ang, w);
     if (c->f32 != 0) {
         ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
@@ -277,6 +278,25 @@ void test_no_estimate_before_first_revolution(void) {
     TEST_ASSERT_EQUAL_DOUBLE(-1.0, rob.est.kVariance);
 }
 
+/* A 3 Hz nutation ripple from the start, 12 noise seeds: no seed may feed back a static k̂ more
+ * than 10 % off (in coneatt-sim, seed 2 of such a case once passed the |ω_r| tests with a k̂ 20×
+ * too large; the block-slope test of the gate was added for it). */
+void test_ripple_with_steady_radial_rate_is_not_static(void) {
+    Case c = Base();
+    uint32_t seed;
+    c.rippleDeg = 0.2;
+    c.rippleHz = 3.0;
+    c.noiseDps = 0.1;
+    c.durationS = 0.4;
+    for (seed = 0u; seed < 12u; seed++) {
+        Outcome rob;
+        c.seed = seed;
+        rob = Run(&c, CONEATT_CORRECTION_ROBUST);
+        TEST_ASSERT_TRUE(rob.est.source == CONEATT_ROBUST_SOURCE_NONE ||
+                         fabs(rob.est.kApplied - c.k) < 0.1 * c.k);
+    }
+}
+
 /* ---- noise only: nothing is fed back, the error stays that of no correction ----------------- */
 
 void test_noise_only_feeds_nothing_back(void) {
@@ -302,7 +322,7 @@ void test_bad_robust_settings_refused(void) {
     size_t i;
     good.correction = CONEATT_CORRECTION_ROBUST;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&s, &good));
-    for (i = 0u; i < 22u; i++) {
+    for (i = 0u; i < 24u; i++) {
         ConeattSettings_f64 bad = good;
         ConeattRobustSettings_f64 *r = &bad.robust;
         switch (i) {
@@ -327,6 +347,8 @@ void test_bad_robust_settings_refused(void) {
         case 18: r->radialLowPassS = -INFINITY; break;
         case 19: r->gateDriftK = 2.0; break;
         case 20: r->centreResidAbs = 2.0; break;
+        case 21: r->maxRateShare = 0.0; break;
+        case 22: r->maxRateShare = 1.5; break;
         default: bad.correction = (ConeattCorrection)3; break;
         }
         memcpy(&before, &s, sizeof(s));

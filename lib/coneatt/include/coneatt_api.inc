@@ -34,7 +34,7 @@ typedef struct {
     CONEATT_REAL acceptRelSigma;        /* the static k̂ is fed back once its standard deviation is
                                          * below this fraction of |k̂| (1), (0, 1]; default 0.1 */
     CONEATT_REAL maxScaleError;         /* |k̂| above this is never fed back (fraction), (0, 0.5];
-                                         * default 0.05 */
+                                         * default 0.02 */
     CONEATT_REAL centreResidRel;        /* centre estimate trusted if the part of the measured centre
                                          * the model cannot explain, in k, is below
                                          * centreResidRel·|k̂c| + centreResidAbs: relative part (1),
@@ -46,6 +46,10 @@ typedef struct {
                                          * default 0.2 */
     CONEATT_REAL radialLowPassS;        /* time constant of the |ω_r| low-pass used by the centre
                                          * model (s), [1e-4, 10]; default 0.01 */
+    CONEATT_REAL maxRateShare;          /* a k̂ is never fed back if |k̂·ωx| exceeds this share of
+                                         * the coning part of the radial phase rate, |Ω cos α|:
+                                         * beyond it the library's cone turns over (1), (0, 1];
+                                         * default 0.25 */
     CONEATT_REAL centreSigmas;          /* a centre estimate is trusted only if |k̂c| exceeds this
                                          * many standard deviations of the attitude random walk
                                          * the radial-rate noise causes by then (1), [0, 100];
@@ -104,6 +108,8 @@ typedef struct {
     uint32_t blocksCommitted;           /* blocks committed after block 0 */
     CONEATT_REAL eLocal, xLocal;        /* E, X since the current block began (rad) */
     CONEATT_REAL sumE, sumX;            /* Σ over the block's steps of eLocal, xLocal (rad) */
+    CONEATT_REAL sumXX, sumXE;          /* Σ xLocal², Σ xLocal·eLocal (rad²): the block's slope */
+    CONEATT_REAL kRef, kRefVar;         /* slope of the last committed block and its variance */
     CONEATT_REAL sumR, sumR2, sumDR2;   /* Σ(R − R0), Σ(R − R0)², Σ(ΔR)² of the block (rad/s) */
     CONEATT_REAL radialPrev;            /* R = |ω_r| of the previous step (rad/s); < 0: none */
     CONEATT_REAL spanEHi, spanELo;      /* E from block 0's start to the current block's (rad) */

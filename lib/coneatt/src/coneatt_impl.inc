@@ -369,11 +369,12 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
         CA_C(5.0),                                       /* gateSigmas */
         CA_C(2.0e-7),                                    /* gateDriftK */
         CA_C(0.1),                                       /* acceptRelSigma */
-        CA_C(0.05),                                      /* maxScaleError */
+        CA_C(0.02),                                      /* maxScaleError */
         CA_C(0.25),                                      /* centreResidRel */
         CA_C(5.0e-7),                                    /* centreResidAbs */
         CA_C(0.2),                                       /* centreAgreeRel */
         CA_C(0.01),                                      /* radialLowPassS (s) */
+        CA_C(0.25),                                      /* maxRateShare */
         CA_C(3.0),                                       /* centreSigmas */
         4u                                               /* centreRevolutions */
     }

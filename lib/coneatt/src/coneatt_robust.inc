@@ -48,16 +48,19 @@ static void CA_NAME(KahanAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL x) {
 }
 
 static bool CA_NAME(RobustSettingsValid)(const CA_NAME(ConeattRobustSettings) *r) {
-    const CA_REAL v[10] = {r->blockS,          r->gateSigmas,     r->gateDriftK,
+    const CA_REAL v[11] = {r->blockS,          r->gateSigmas,     r->gateDriftK,
                            r->acceptRelSigma,  r->maxScaleError,  r->centreResidRel,
                            r->centreResidAbs,  r->centreAgreeRel, r->radialLowPassS,
-                           r->centreSigmas};
+                           r->centreSigmas,    r->maxRateShare};
     uint32_t i;
     if (r->centreRevolutions < 1u || r->centreRevolutions > 1000u || !(r->centreSigmas >= CA_C(0.0)) ||
         !(r->centreSigmas <= CA_C(100.0))) {
         return false;
     }
-    for (i = 0u; i < 10u; i++) {
+    if (!(r->maxRateShare > CA_C(0.0)) || !(r->maxRateShare <= CA_C(1.0))) {
+        return false;
+    }
+    for (i = 0u; i < 11u; i++) {
         if (!CA_NAME(IsFinite)(v[i])) {
             return false;
         }
@@ -79,6 +82,8 @@ static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) *r) {
     r->xLocal = CA_C(0.0);
     r->sumE = CA_C(0.0);
     r->sumX = CA_C(0.0);
+    r->sumXX = CA_C(0.0);
+    r->sumXE = CA_C(0.0);
     r->sumR = CA_C(0.0);
     r->sumR2 = CA_C(0.0);
     r->sumDR2 = CA_C(0.0);
@@ -137,11 +142,26 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
                               CA_C(0.5) * wxBlock;
     const bool steady =
         var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) + biasDrift * biasDrift;
+    /* the block's own slope of E on X: in a static cone every block has the same one (k); a
+     * nutation ripple changes the innovation rate by R·Δcot α within a fraction of its period */
+    const CA_REAL sxx = r->sumXX - r->sumX * (r->sumX / n);
+    const CA_REAL sxe = r->sumXE - r->sumX * (r->sumE / n);
+    const CA_REAL radialNow = (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) ? r->radial0 + meanDr
+                                                                               : r->radial0;
+    const CA_REAL phaseVar = noiseVar / (radialNow > CA_C(0.0) ? radialNow * radialNow : CA_C(1.0));
+    const CA_REAL kBlock = sxx > CA_C(0.0) ? sxe / sxx : CA_C(0.0);
+    const CA_REAL kBlockVar = sxx > CA_C(0.0) ? phaseVar / sxx : CA_C(0.0);
+    const CA_REAL slopeTol2 = cfg->gateSigmas * cfg->gateSigmas * (kBlockVar + r->kRefVar) +
+                              cfg->gateDriftK * cfg->gateDriftK;
+    const bool sameSlope = (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) ||
+                           ((kBlock - r->kRef) * (kBlock - r->kRef) <= slopeTol2);
     if (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) {
         /* the block's reference R was its first sample (radial0 holds it) */
         r->radial0 += meanDr;
         r->noiseVar = noiseVar;
         if (steady) {
+            r->kRef = kBlock;
+            r->kRefVar = kBlockVar;
             r->meanE0 = r->sumE / n;
             r->meanX0 = r->sumX / n;
             r->noiseVar0 = noiseVar;
@@ -159,7 +179,9 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
         const CA_REAL noiseDrift =
             cfg->gateSigmas * CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n));
         const CA_REAL tol = noiseDrift > biasDrift ? noiseDrift : biasDrift;
-        if (steady && CA_FABS(meanDr) <= tol) {
+        if (steady && sameSlope && CA_FABS(meanDr) <= tol) {
+            r->kRef = kBlock;
+            r->kRefVar = kBlockVar;
             const CA_REAL dE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
             const CA_REAL dX = (r->spanXHi - r->meanX0) + r->spanXLo + r->sumX / n;
             CA_REAL e;
@@ -210,6 +232,8 @@ static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
     r->xLocal += raw->spinFromXHi + raw->spinFromXLo;
     r->sumE += r->eLocal;
     r->sumX += r->xLocal;
+    r->sumXX += r->xLocal * r->xLocal;
+    r->sumXE += r->xLocal * r->eLocal;
     dr = radial - r->radial0;
     r->sumR += dr;
     r->sumR2 += dr * dr;
@@ -270,9 +294,14 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
                                    const CA_NAME(StepSamples) *raw,
                                    CA_NAME(ConeattRobustState) *r) {
     const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
+    const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
+    const CA_REAL wxAbs = CA_FABS(raw->w[0]->x);
     const bool staticGood = r->blocksCommitted >= 1u && r->kStaticSigma >= CA_C(0.0) &&
                             r->kStaticSigma <= cfg->acceptRelSigma * CA_FABS(r->kStatic) &&
-                            CA_FABS(r->kStatic) <= cfg->maxScaleError;
+                            CA_FABS(r->kStatic) <= cfg->maxScaleError &&
+                            CA_FABS(r->kStatic) * wxAbs <= coningShare;
+    const bool centreGood = r->centreTrusted != 0u && CA_FABS(r->kCentre) * wxAbs <= coningShare;
     CA_REAL k = CA_C(0.0);
     ConeattRobustSource source = CONEATT_ROBUST_SOURCE_NONE;
     if (r->startBooked == 0u && r->startSteps >= r->blockSteps) {
@@ -288,7 +317,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
     if (staticGood && r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
         k = r->kStatic;
         source = CONEATT_ROBUST_SOURCE_STATIC;
-    } else if (r->centreTrusted != 0u && (r->centreCount >= 2u || !staticGood)) {
+    } else if (centreGood && (r->centreCount >= 2u || !staticGood)) {
         /* the first centre is a box mean, biased by a drifting radius: it may replace nothing
          * better than 0 */
         k = r->kCentre;
