@@ -22,35 +22,35 @@ typedef struct {
  * its unit. k is the longitudinal gyro's scale error (measured ωx = (1 + k)·true ωx, a fraction).
  * Defaults in coneattSettingsDefault, chosen from the physics in docs/ROBUST.md, not per case. */
 typedef struct {
-    CA_REAL      blockS;                /* static estimator block length (s), [1e-3, 10]; default
+    CA_REAL blockS;                     /* static estimator block length (s), [1e-3, 10]; default
                                          * 0.05. A block is committed only if it passes the gate,
                                          * else rolled back and the estimate frozen */
-    CA_REAL      gateSigmas;            /* gate thresholds in standard deviations of the measured
+    CA_REAL gateSigmas;                 /* gate thresholds in standard deviations of the measured
                                          * radial-rate noise (σ from first differences) (1),
                                          * [1, 100]; default 5 */
-    CA_REAL      gateDriftK;            /* drift of |ω_r| allowed beyond noise, as the bias in k it
+    CA_REAL gateDriftK;                 /* drift of |ω_r| allowed beyond noise, as the bias in k it
                                          * would cause if it were a nutation change (fraction),
                                          * [0, 1]; default 2e-7 */
-    CA_REAL      acceptRelSigma;        /* the static k̂ is fed back once its standard deviation is
+    CA_REAL acceptRelSigma;             /* the static k̂ is fed back once its standard deviation is
                                          * below this fraction of |k̂| (1), (0, 1]; default 0.1 */
-    CA_REAL      maxScaleError;         /* |k̂| above this is never fed back (fraction), (0, 0.5];
+    CA_REAL maxScaleError;              /* |k̂| above this is never fed back (fraction), (0, 0.5];
                                          * default 0.02 */
-    CA_REAL      centreResidRel;        /* centre estimate trusted if the part of the measured centre
+    CA_REAL centreResidRel;             /* centre estimate trusted if the part of the measured centre
                                          * the model cannot explain, in k, is below
                                          * centreResidRel·|k̂c| + centreResidAbs: relative part (1),
                                          * [0, 10]; default 0.25 */
-    CA_REAL      centreResidAbs;        /* absolute part of that bound (fraction), [0, 1]; default
+    CA_REAL centreResidAbs;             /* absolute part of that bound (fraction), [0, 1]; default
                                          * 5e-7 */
-    CA_REAL      centreAgreeRel;        /* two consecutive centre estimates must agree within
+    CA_REAL centreAgreeRel;             /* two consecutive centre estimates must agree within
                                          * centreAgreeRel·|k̂c| + centreResidAbs (1), [0, 10];
                                          * default 0.2 */
-    CA_REAL      radialLowPassS;        /* time constant of the |ω_r| low-pass used by the centre
+    CA_REAL radialLowPassS;             /* time constant of the |ω_r| low-pass used by the centre
                                          * model (s), [1e-4, 10]; default 0.01 */
-    CA_REAL      maxRateShare;          /* a k̂ is never fed back if |k̂·ωx| exceeds this share of
+    CA_REAL maxRateShare;               /* a k̂ is never fed back if |k̂·ωx| exceeds this share of
                                          * the coning part of the radial phase rate, |Ω cos α|:
                                          * beyond it the library's cone turns over (1), (0, 1];
                                          * default 0.25 */
-    CA_REAL      centreSigmas;          /* a centre estimate is trusted only if |k̂c| exceeds this
+    CA_REAL centreSigmas;               /* a centre estimate is trusted only if |k̂c| exceeds this
                                          * many standard deviations of the attitude random walk
                                          * the radial-rate noise causes by then (1), [0, 100];
                                          * default 3 */
@@ -101,75 +101,98 @@ typedef struct {
     uint32_t blockSteps;                /* steps per block */
     uint32_t blockN;                    /* steps in the current block */
     uint32_t blocksCommitted;           /* blocks committed after block 0 */
-    CA_REAL      eLocal, xLocal;        /* E, X since the current block began (rad) */
-    CA_REAL      sumE, sumX;            /* Σ over the block's steps of eLocal, xLocal (rad) */
-    CA_REAL      sumXX, sumXE;          /* Σ xLocal², Σ xLocal·eLocal (rad²): the block's slope */
-    CA_REAL      kRef, kRefVar;         /* slope of the last committed block and its variance */
-    CA_REAL      sumR, sumR2, sumDR2;   /* Σ(R − R0), Σ(R − R0)², Σ(ΔR)² of the block (rad/s) */
-    CA_REAL      radialPrev;            /* R = |ω_r| of the previous step (rad/s); < 0: none */
-    CA_REAL      spanEHi, spanELo;      /* E from block 0's start to the current block's (rad) */
-    CA_REAL      spanXHi, spanXLo;      /* X likewise (rad) */
-    CA_REAL      meanE0, meanX0;        /* block 0 means (rad) */
-    CA_REAL      radial0;               /* block 0 mean of |ω_r| (rad/s) */
-    CA_REAL      noiseVar0;             /* block 0 variance of the radial-rate noise ((rad/s)²) */
+    CA_REAL eLocal;                     /* E, X since the current block began (rad) */
+    CA_REAL xLocal;
+    CA_REAL sumE;                       /* Σ over the block's steps of eLocal, xLocal (rad) */
+    CA_REAL sumX;
+    CA_REAL sumXX;                      /* Σ xLocal², Σ xLocal·eLocal (rad²): the block's slope */
+    CA_REAL sumXE;
+    CA_REAL kRef;                       /* slope of the last committed block and its variance */
+    CA_REAL kRefVar;
+    CA_REAL sumR;                       /* Σ(R − R0), Σ(R − R0)², Σ(ΔR)² of the block (rad/s) */
+    CA_REAL sumR2;
+    CA_REAL sumDR2;
+    CA_REAL radialPrev;                 /* R = |ω_r| of the previous step (rad/s); < 0: none */
+    CA_REAL spanEHi;                    /* E from block 0's start to the current block's (rad) */
+    CA_REAL spanELo;
+    CA_REAL spanXHi;                    /* X likewise (rad) */
+    CA_REAL spanXLo;
+    CA_REAL meanE0;                     /* block 0 means (rad) */
+    CA_REAL meanX0;
+    CA_REAL radial0;                    /* block 0 mean of |ω_r| (rad/s) */
+    CA_REAL noiseVar0;                  /* block 0 variance of the radial-rate noise ((rad/s)²) */
     uint32_t n0;                        /* steps in block 0 */
-    CA_REAL      kStatic, kStaticSigma; /* static estimate of k and its standard deviation */
+    CA_REAL kStatic;                    /* static estimate of k and its standard deviation */
+    CA_REAL kStaticSigma;
     /* cone-centre estimator: the estimated body-axis trace p = sin δ2·e^{iδ1} circles a centre
      * offset from the reference axis by a known function of k (libration from the start and
      * from every change of k̂, booked in m0 + m1 k + m2 k²) */
-    CA_REAL      cosP0, sinP0;          /* e^{iδ1(0)} */
-    CA_REAL      precessionSign;        /* sign of δ1' (1 or −1; 0: not known yet) */
-    CA_REAL      radialLp;              /* |ω_r| low-pass (rad/s) */
-    CA_REAL      phase;                 /* precession travelled since start, |δ1 − δ1(0)| (rad) */
+    CA_REAL cosP0;                      /* e^{iδ1(0)} */
+    CA_REAL sinP0;
+    CA_REAL precessionSign;             /* sign of δ1' (1 or −1; 0: not known yet) */
+    CA_REAL radialLp;                   /* |ω_r| low-pass (rad/s) */
+    CA_REAL phase;                      /* precession travelled since start, |δ1 − δ1(0)| (rad) */
     uint32_t revolution;                /* index of the revolution being accumulated */
-    CA_REAL      pRe, pIm;              /* p at the previous step */
-    CA_REAL      aRe, aIm, bRe, bIm;    /* this revolution: ∫p du, ∫p·(u − 2πj) du */
-    CA_REAL      bPrevRe, bPrevIm;      /* the previous revolution's ∫p·(u − 2πj) du */
-    CA_REAL      accLow[4];             /* compensation terms of aRe, aIm, bRe, bIm (Kahan) */
-    CA_REAL      mwLow[12];             /* compensation terms of mw */
-    CA_REAL      mw[12], mwPrev[12];    /* the same integrals of the centre model's coefficients
+    CA_REAL pRe;                        /* p at the previous step */
+    CA_REAL pIm;
+    CA_REAL aRe;                        /* this revolution: ∫p du, ∫p·(u − 2πj) du */
+    CA_REAL aIm;
+    CA_REAL bRe;
+    CA_REAL bIm;
+    CA_REAL bPrevRe;                    /* the previous revolution's ∫p·(u − 2πj) du */
+    CA_REAL bPrevIm;
+    CA_REAL accLow[4];                  /* compensation terms of aRe, aIm, bRe, bIm (Kahan) */
+    CA_REAL mwLow[12];                  /* compensation terms of mw */
+    CA_REAL mw[12];                     /* the same integrals of the centre model's coefficients
                                          * (m0, m1, m2 re/im: ∫m du, then ∫m·(u − 2πj) du) */
-    CA_REAL      cotAlpha0;             /* cot of the initial nutation */
-    CA_REAL      wx0;                   /* ωx over the first block (rad/s) */
-    CA_REAL      startPrecession;       /* Σ Δδ1 over the first block's steps (rad) */
-    CA_REAL      startX;                /* Σ ∫ωx dt over them (rad) */
+    CA_REAL mwPrev[12];
+    CA_REAL cotAlpha0;                  /* cot of the initial nutation */
+    CA_REAL wx0;                        /* ωx over the first block (rad/s) */
+    CA_REAL startPrecession;            /* Σ Δδ1 over the first block's steps (rad) */
+    CA_REAL startX;                     /* Σ ∫ωx dt over them (rad) */
     uint32_t startSteps;                /* steps summed there */
     uint32_t startBooked;               /* 1 once the initial libration is in the model */
-    CA_REAL      nutationSum;           /* this revolution's ∫δ2 du (rad²) */
-    CA_REAL      nutationMean;          /* last complete revolution's mean δ2 (rad) */
-    CA_REAL      eqHalf[4];             /* this revolution's ∫(δ2 − modelled libration) du and
+    CA_REAL nutationSum;                /* this revolution's ∫δ2 du (rad²) */
+    CA_REAL nutationMean;               /* last complete revolution's mean δ2 (rad) */
+    CA_REAL eqHalf[4];                  /* this revolution's ∫(δ2 − modelled libration) du and
                                          * ∫(in-phase radial rate) du, first half then second */
-    CA_REAL      nutationEnd;           /* equilibrium nutation at the last revolution's end,
+    CA_REAL nutationEnd;                /* equilibrium nutation at the last revolution's end,
                                          * extrapolated from its two halves (rad) */
-    CA_REAL      radialEnd;             /* in-phase radial rate there, likewise (rad/s) */
-    CA_REAL      noiseVar;              /* radial-rate noise variance per sample ((rad/s)²) */
-    CA_REAL      elapsedS;              /* time since the first sample (s) */
-    CA_REAL      m0Re, m0Im, m1Re, m1Im, m2Re, m2Im; /* centre model in nutation units (rad) */
-    CA_REAL      kCentre, kCentrePrev;  /* centre estimates (last, previous) */
-    CA_REAL      centreResidK;          /* unexplained part of the last centre, in k */
+    CA_REAL radialEnd;                  /* in-phase radial rate there, likewise (rad/s) */
+    CA_REAL noiseVar;                   /* radial-rate noise variance per sample ((rad/s)²) */
+    CA_REAL elapsedS;                   /* time since the first sample (s) */
+    CA_REAL m0Re;                       /* centre model in nutation units (rad) */
+    CA_REAL m0Im;
+    CA_REAL m1Re;
+    CA_REAL m1Im;
+    CA_REAL m2Re;
+    CA_REAL m2Im;
+    CA_REAL kCentre;                    /* centre estimates (last, previous) */
+    CA_REAL kCentrePrev;
+    CA_REAL centreResidK;               /* unexplained part of the last centre, in k */
     uint32_t centreCount;               /* centre estimates made */
     uint32_t centreTrusted;             /* 1 if the last centre estimate passed its checks */
     uint32_t centreFrozen;              /* 1 once centreRevolutions trusted estimates were made */
     uint32_t centreTrustedCount;        /* trusted centre estimates made */
-    CA_REAL      kApplied;              /* k̂ fed back: ωx/(1 + k̂) */
+    CA_REAL kApplied;                   /* k̂ fed back: ωx/(1 + k̂) */
 } CA_NAME(ConeattRobustState);
 
 /* Robust-mode read-out (ConeattGetRobustEstimate). */
 typedef struct {
-    CA_REAL      kApplied;              /* k̂ fed back now (fraction) */
-    CA_REAL      kVariance;             /* its variance where known (static source), else the
+    CA_REAL kApplied;                   /* k̂ fed back now (fraction) */
+    CA_REAL kVariance;                  /* its variance where known (static source), else the
                                          * square of the centre's unexplained part; −1 if none */
-    CA_REAL      kStatic;               /* static-cone estimate (fraction; 0 until 2 blocks) */
-    CA_REAL      kStaticSigma;          /* its standard deviation (fraction; −1 until 2 blocks) */
-    CA_REAL      kCentre;               /* last cone-centre estimate (fraction; 0 until 1 rev) */
-    CA_REAL      centreResidK;          /* its unexplained part (fraction) */
+    CA_REAL kStatic;                    /* static-cone estimate (fraction; 0 until 2 blocks) */
+    CA_REAL kStaticSigma;               /* its standard deviation (fraction; −1 until 2 blocks) */
+    CA_REAL kCentre;                    /* last cone-centre estimate (fraction; 0 until 1 rev) */
+    CA_REAL centreResidK;               /* its unexplained part (fraction) */
     ConeattRobustGate gate;
     ConeattRobustSource source;
     uint32_t blocksCommitted;           /* static blocks committed after the first */
     uint32_t centreEstimates;           /* centre estimates made (one per precession revolution) */
-    CA_REAL      radialOffsetY;         /* radial offsets removed by the prefilter (rad/s); 0
+    CA_REAL radialOffsetY;              /* radial offsets removed by the prefilter (rad/s); 0
                                          * while no prefilter runs */
-    CA_REAL      radialOffsetZ;
+    CA_REAL radialOffsetZ;
 } CA_NAME(ConeattRobustEstimate);
 
 /* The state. Caller-allocated; treat the fields as private. */

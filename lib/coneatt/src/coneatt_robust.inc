@@ -325,6 +325,8 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
     } else if (staticGood) {
         k = r->kStatic;
         source = CONEATT_ROBUST_SOURCE_FROZEN;
+    } else {
+        /* nothing trusted: k̂ = 0, the mode is exactly CONEATT_CORRECTION_NONE */
     }
     r->source = (uint32_t)source;
     if (k != r->kApplied && r->precessionSign != CA_C(0.0)) {
@@ -361,6 +363,8 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
             if (sinE > CA_C(0.0)) {
                 cotAlpha = CA_COS(equilibrium) / sinE - b * delta / radial;
             }
+        } else {
+            /* no radial rate yet: the initial nutation */
         }
         CA_NAME(RobustLibrationGain)(radialUsed, cotAlpha, b, &g, &h);
         c0 = -g * delta - h * delta * (r->kApplied + k);
@@ -372,13 +376,15 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
         r->kApplied = k;
     } else if (r->precessionSign != CA_C(0.0)) {
         r->kApplied = k;
+    } else {
+        /* before the first step: nothing to feed back yet */
     }
 }
 
 /* The centre estimate at the end of a precession revolution. */
 static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
-                                         CA_NAME(ConeattRobustState) *r, const CA_REAL mw[6],
-                                         const CA_REAL mwPrev[6]) {
+                                         CA_NAME(ConeattRobustState) *r, const CA_REAL mw[12],
+                                         const CA_REAL mwPrev[12]) {
     const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
     const CA_REAL twoPi = CA_TWO_PI_HI;
     CA_REAL cRe;
@@ -386,10 +392,8 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
     CA_REAL w[6]; /* window means of m0, m1, m2 (re, im) */
     CA_REAL scale;
     CA_REAL k;
-    CA_REAL rRe = CA_C(0.0);
-    CA_REAL rIm = CA_C(0.0);
-    CA_REAL jRe = CA_C(0.0);
-    CA_REAL jIm = CA_C(0.0);
+    CA_REAL rRe;
+    CA_REAL rIm;
     CA_REAL j2 = CA_C(0.0);
     uint32_t i;
     r->nutationMean = r->nutationSum / twoPi;
@@ -416,10 +420,10 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
     for (i = 0u; i < CA_ROBUST_GN_ITERATIONS; i++) {
         const CA_REAL mRe = w[0] + (w[2] + w[4] * k) * k;
         const CA_REAL mIm = w[1] + (w[3] + w[5] * k) * k;
+        const CA_REAL jRe = w[2] + CA_C(2.0) * w[4] * k;
+        const CA_REAL jIm = w[3] + CA_C(2.0) * w[5] * k;
         rRe = cRe - mRe;
         rIm = cIm - mIm;
-        jRe = w[2] + CA_C(2.0) * w[4] * k;
-        jIm = w[3] + CA_C(2.0) * w[5] * k;
         j2 = jRe * jRe + jIm * jIm;
         if (!(j2 > CA_C(0.0))) {
             break;
@@ -456,11 +460,12 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
         r->kCentre = k;
         r->centreResidK = resid;
         r->centreCount++;
-        r->centreTrusted = (resid <= tol && CA_FABS(k) <= cfg->maxScaleError &&
-                            CA_FABS(k) >= cfg->centreSigmas * walk &&
-                            (r->centreCount == 1u || CA_FABS(k - r->kCentrePrev) <= agree))
-                               ? 1u
-                               : 0u;
+        r->centreTrusted = 0u;
+        if (resid <= tol && CA_FABS(k) <= cfg->maxScaleError &&
+            CA_FABS(k) >= cfg->centreSigmas * walk &&
+            (r->centreCount == 1u || CA_FABS(k - r->kCentrePrev) <= agree)) {
+            r->centreTrusted = 1u;
+        }
         if (r->centreTrusted != 0u) {
             r->centreTrustedCount++;
             if (r->centreTrustedCount >= cfg->centreRevolutions) {
@@ -520,7 +525,10 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
         const CA_REAL sinD = pIm / sinN;
         const CA_REAL libration = (r->m0Re + (r->m1Re + r->m2Re * kRef) * kRef) * cosD +
                                   (r->m0Im + (r->m1Im + r->m2Im * kRef) * kRef) * sinD;
-        const uint32_t half = (uMid < CA_PI_HI) ? 0u : 1u;
+        uint32_t half = 0u;
+        if (uMid >= CA_PI_HI) {
+            half = 1u;
+        }
         r->eqHalf[half] += (nutation - libration) * du;
         r->eqHalf[half + 2u] += inPhase * du;
     }
@@ -559,6 +567,8 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
         r->revolution++;
     } else if (r->phase < CA_C(0.0)) {
         r->phase = CA_C(0.0); /* a backward step at the very start: stay in this revolution */
+    } else {
+        /* inside the revolution */
     }
 }
 
