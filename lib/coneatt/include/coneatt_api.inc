@@ -122,6 +122,13 @@ typedef struct {
     CA_REAL radial0;                    /* block 0 mean of |ω_r| (rad/s) */
     CA_REAL noiseVar0;                  /* block 0 variance of the radial-rate noise ((rad/s)²) */
     uint32_t n0;                        /* steps in block 0 */
+    CA_REAL pendingDE;                  /* the block held before commit: Ē − Ē0 (rad) */
+    CA_REAL pendingDX;                  /* and X̄ − X̄0 (rad) */
+    uint32_t pendingN;                  /* its steps; 0: none held */
+    CA_REAL pendingK;                   /* k̂ with the held block (fed back provisionally) */
+    CA_REAL pendingSigma;               /* its standard deviation */
+    CA_REAL kCommitted;                 /* k̂ of the committed blocks only */
+    CA_REAL kCommittedSigma;            /* its standard deviation; −1: none */
     CA_REAL kStatic;                    /* static estimate of k and its standard deviation */
     CA_REAL kStaticSigma;
     /* cone-centre estimator: the estimated body-axis trace p = sin δ2·e^{iδ1} circles a centre
@@ -170,8 +177,12 @@ typedef struct {
     CA_REAL kCentre;                    /* centre estimates (last, previous) */
     CA_REAL kCentrePrev;
     CA_REAL centreResidK;               /* unexplained part of the last centre, in k */
+    CA_REAL centreSigma;                /* its standard deviation: the attitude random walk and
+                                         * the unexplained part, in quadrature (fraction) */
     uint32_t centreCount;               /* centre estimates made */
-    uint32_t centreTrusted;             /* 1 if the last centre estimate passed its checks */
+    uint32_t centreTrusted;             /* 1 once a centre estimate passed its checks */
+    CA_REAL kCentreTrusted;             /* the last centre estimate that passed them */
+    CA_REAL centreTrustedSigma;         /* its standard deviation */
     uint32_t centreFrozen;              /* 1 once centreRevolutions trusted estimates were made */
     uint32_t centreTrustedCount;        /* trusted centre estimates made */
     CA_REAL kApplied;                   /* k̂ fed back: ωx/(1 + k̂) */

@@ -364,20 +364,19 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
     CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
     CA_C(1.0e-3),                                        /* minRadialRateRadps */
     CA_C(2000.0),                                        /* maxRateRadps */
-    {                                                    /* robust (see coneatt_api.inc) */
-        CA_C(0.05),                                      /* blockS (s) */
-        CA_C(5.0),                                       /* gateSigmas */
-        CA_C(2.0e-7),                                    /* gateDriftK */
-        CA_C(0.1),                                       /* acceptRelSigma */
-        CA_C(0.02),                                      /* maxScaleError */
-        CA_C(0.25),                                      /* centreResidRel */
-        CA_C(5.0e-7),                                    /* centreResidAbs */
-        CA_C(0.2),                                       /* centreAgreeRel */
-        CA_C(0.01),                                      /* radialLowPassS (s) */
-        CA_C(0.25),                                      /* maxRateShare */
-        CA_C(3.0),                                       /* centreSigmas */
-        4u                                               /* centreRevolutions */
-    }
+    /* robust (see coneatt_api.inc); designated */
+    .robust = {.blockS = CA_C(0.05),           /* s */
+               .gateSigmas = CA_C(5.0),
+               .gateDriftK = CA_C(2.0e-7),
+               .acceptRelSigma = CA_C(0.1),
+               .maxScaleError = CA_C(0.02),
+               .centreResidRel = CA_C(0.25),
+               .centreResidAbs = CA_C(5.0e-7),
+               .centreAgreeRel = CA_C(0.2),
+               .radialLowPassS = CA_C(0.01),   /* s */
+               .maxRateShare = CA_C(0.25),
+               .centreSigmas = CA_C(3.0),
+               .centreRevolutions = 4u}
 };
 
 static bool CA_NAME(IsFinite)(CA_REAL x) {

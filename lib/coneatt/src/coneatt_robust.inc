@@ -101,6 +101,7 @@ static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
     CA_NAME(RobustBlockReset)(r);
     r->radialPrev = CA_C(-1.0);
     r->kStaticSigma = CA_C(-1.0);
+    r->kCommittedSigma = CA_C(-1.0);
     r->cosP0 = CA_COS(c->initial.precession);
     r->sinP0 = CA_SIN(c->initial.precession);
     r->pRe = CA_SIN(c->initial.nutation) * r->cosP0;
@@ -180,25 +181,46 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
             cfg->gateSigmas * CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n));
         const CA_REAL tol = noiseDrift > biasDrift ? noiseDrift : biasDrift;
         if (steady && sameSlope && CA_FABS(meanDr) <= tol) {
+            /* a passing block is held one block before it is committed: the onset of a change
+             * may pass the gate in the block where it begins (a nutation rate steps the radial
+             * phase by atan(α'/(Ω sin α)) at once), and is then rolled back with the next */
+            CA_REAL e;
             r->kRef = kBlock;
             r->kRefVar = kBlockVar;
-            const CA_REAL dE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
-            const CA_REAL dX = (r->spanXHi - r->meanX0) + r->spanXLo + r->sumX / n;
-            CA_REAL e;
-            if (CA_FABS(dX) > CA_C(0.0) && r->radial0 > CA_C(0.0) && wxBlock > CA_C(0.0)) {
+            if (r->pendingN > 0u && CA_FABS(r->pendingDX) > CA_C(0.0)) {
+                /* the held block is confirmed by this one: commit it */
+                r->kCommitted = r->pendingK;
+                r->kCommittedSigma = r->pendingSigma;
+                r->blocksCommitted++;
+            }
+            r->pendingDE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
+            r->pendingDX = (r->spanXHi - r->meanX0) + r->spanXLo + r->sumX / n;
+            r->pendingN = r->blockN;
+            if (CA_FABS(r->pendingDX) > CA_C(0.0) && r->radial0 > CA_C(0.0) && wxBlock > CA_C(0.0)) {
                 /* noise makes |ω_r| read high by σ²/(2|ω_r|) (two axes), which eq. (22) turns
                  * into a k bias of −σ²·cot α0/(2|ω_r|·|ωx|): add it back */
-                r->kStatic = dE / dX + r->noiseVar0 * r->cotAlpha0 / (CA_C(2.0) * r->radial0 * wxBlock);
-                r->kStaticSigma = CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
-                                  (r->radial0 * CA_FABS(dX));
-                r->blocksCommitted++;
+                r->pendingK = r->pendingDE / r->pendingDX +
+                              r->noiseVar0 * r->cotAlpha0 / (CA_C(2.0) * r->radial0 * wxBlock);
+                r->pendingSigma =
+                    CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
+                    (r->radial0 * CA_FABS(r->pendingDX));
+                /* fed back provisionally, taken back if the next block fails */
+                r->kStatic = r->pendingK;
+                r->kStaticSigma = r->pendingSigma;
+            } else {
+                r->pendingN = 0u;
             }
             CA_NAME(TwoSum)(r->spanEHi, r->eLocal, &r->spanEHi, &e);
             r->spanELo += e;
             CA_NAME(TwoSum)(r->spanXHi, r->xLocal, &r->spanXHi, &e);
             r->spanXLo += e;
         } else {
-            r->gate = (uint32_t)CONEATT_ROBUST_GATE_CLOSED; /* roll back: the block is dropped */
+            /* roll back: this block and the one held are dropped, the estimate frozen at the
+             * last committed one (none: no static estimate) */
+            r->pendingN = 0u;
+            r->kStatic = r->kCommitted;
+            r->kStaticSigma = r->kCommittedSigma;
+            r->gate = (uint32_t)CONEATT_ROBUST_GATE_CLOSED;
         }
     }
     CA_NAME(RobustBlockReset)(r);
@@ -297,11 +319,11 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
     /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
     const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
     const CA_REAL wxAbs = CA_FABS(raw->w[0]->x);
-    const bool staticGood = r->blocksCommitted >= 1u && r->kStaticSigma >= CA_C(0.0) &&
+    const bool staticGood = r->kStaticSigma > CA_C(0.0) &&
                             r->kStaticSigma <= cfg->acceptRelSigma * CA_FABS(r->kStatic) &&
                             CA_FABS(r->kStatic) <= cfg->maxScaleError &&
                             CA_FABS(r->kStatic) * wxAbs <= coningShare;
-    const bool centreGood = r->centreTrusted != 0u && CA_FABS(r->kCentre) * wxAbs <= coningShare;
+    const bool centreGood = r->centreTrusted != 0u && CA_FABS(r->kCentreTrusted) * wxAbs <= coningShare;
     CA_REAL k = CA_C(0.0);
     ConeattRobustSource source = CONEATT_ROBUST_SOURCE_NONE;
     if (r->startBooked == 0u && r->startSteps >= r->blockSteps) {
@@ -317,10 +339,15 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
     if (staticGood && r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
         k = r->kStatic;
         source = CONEATT_ROBUST_SOURCE_STATIC;
-    } else if (centreGood && (r->centreCount >= 2u || !staticGood)) {
-        /* the first centre is a box mean, biased by a drifting radius: it may replace nothing
-         * better than 0 */
-        k = r->kCentre;
+    } else if (centreGood && !staticGood) {
+        k = r->kCentreTrusted;
+        source = CONEATT_ROBUST_SOURCE_CENTRE;
+    } else if (centreGood && r->centreCount >= 2u) {
+        /* a frozen static estimate and a centre one (not the first, box, estimate: a drifting
+         * radius biases it): weighted by their inverse variances */
+        const CA_REAL ws = CA_C(1.0) / (r->kStaticSigma * r->kStaticSigma + CA_C(1.0e-30));
+        const CA_REAL wc = CA_C(1.0) / (r->centreTrustedSigma * r->centreTrustedSigma + CA_C(1.0e-30));
+        k = (ws * r->kStatic + wc * r->kCentreTrusted) / (ws + wc);
         source = CONEATT_ROBUST_SOURCE_CENTRE;
     } else if (staticGood) {
         k = r->kStatic;
@@ -413,7 +440,7 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
         }
     }
     /* p-plane centre = ½·cos α̂·(libration amplitude) */
-    scale = CA_C(0.5) * CA_COS(r->nutationMean);
+    scale = CA_COS(r->nutationMean);
     cRe /= scale;
     cIm /= scale;
     k = r->kApplied;
@@ -459,12 +486,15 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
                              (scale * CA_SQRT(j2));
         r->kCentre = k;
         r->centreResidK = resid;
+        r->centreSigma = CA_SQRT(walk * walk + resid * resid);
         r->centreCount++;
-        r->centreTrusted = 0u;
         if (resid <= tol && CA_FABS(k) <= cfg->maxScaleError &&
             CA_FABS(k) >= cfg->centreSigmas * walk &&
             (r->centreCount == 1u || CA_FABS(k - r->kCentrePrev) <= agree)) {
+            /* fed back until a better-trusted one comes; an untrusted estimate changes nothing */
             r->centreTrusted = 1u;
+            r->kCentreTrusted = k;
+            r->centreTrustedSigma = r->centreSigma;
         }
         if (r->centreTrusted != 0u) {
             r->centreTrustedCount++;
@@ -532,12 +562,23 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
         r->eqHalf[half] += (nutation - libration) * du;
         r->eqHalf[half + 2u] += inPhase * du;
     }
-    m[0] = r->m0Re;
-    m[1] = r->m0Im;
-    m[2] = r->m1Re;
-    m[3] = r->m1Im;
-    m[4] = r->m2Re;
-    m[5] = r->m2Im;
+    {
+        /* the model's share of p at this step: a libration of complex amplitude m (Σ A_j e^{iδ1_j})
+         * moves δ2 by Re(m·e^{−iδ1}), i.e. p by Re(m·e^{−iδ1})·e^{iδ1} (·cos δ2, applied to the
+         * measured centre). Over a whole revolution that averages to m/2; inside a window that
+         * does not hold whole libration cycles (a change of k̂ in it) its e^{2iδ1} half counts */
+        const CA_REAL cosD = pRe / sinN;
+        const CA_REAL sinD = pIm / sinN;
+        const CA_REAL a0 = r->m0Re * cosD + r->m0Im * sinD;
+        const CA_REAL a1 = r->m1Re * cosD + r->m1Im * sinD;
+        const CA_REAL a2 = r->m2Re * cosD + r->m2Im * sinD;
+        m[0] = a0 * cosD;
+        m[1] = a0 * sinD;
+        m[2] = a1 * cosD;
+        m[3] = a1 * sinD;
+        m[4] = a2 * cosD;
+        m[5] = a2 * sinD;
+    }
     for (i = 0u; i < 6u; i++) {
         CA_NAME(KahanAdd)(&r->mw[i], &r->mwLow[i], m[i] * du);
         CA_NAME(KahanAdd)(&r->mw[i + 6u], &r->mwLow[i + 6u], m[i] * uMid * du);
@@ -597,7 +638,7 @@ ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *sta
         e.kVariance = r->kStaticSigma * r->kStaticSigma;
         break;
     case (uint32_t)CONEATT_ROBUST_SOURCE_CENTRE:
-        e.kVariance = r->centreResidK * r->centreResidK;
+        e.kVariance = r->centreSigma * r->centreSigma;
         break;
     default:
         e.kVariance = CA_C(-1.0);
