@@ -125,10 +125,8 @@ typedef struct {
     CA_REAL pendingDE;                  /* the block held before commit: Ē − Ē0 (rad) */
     CA_REAL pendingDX;                  /* and X̄ − X̄0 (rad) */
     uint32_t pendingN;                  /* its steps; 0: none held */
-    CA_REAL pendingK;                   /* k̂ with the held block (fed back provisionally) */
+    CA_REAL pendingK;                   /* k̂ with the held block (fed back once confirmed) */
     CA_REAL pendingSigma;               /* its standard deviation */
-    CA_REAL kCommitted;                 /* k̂ of the committed blocks only */
-    CA_REAL kCommittedSigma;            /* its standard deviation; −1: none */
     CA_REAL kStatic;                    /* static estimate of k and its standard deviation */
     CA_REAL kStaticSigma;
     /* cone-centre estimator: the estimated body-axis trace p = sin δ2·e^{iδ1} circles a centre

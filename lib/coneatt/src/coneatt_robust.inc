@@ -101,7 +101,6 @@ static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
     CA_NAME(RobustBlockReset)(r);
     r->radialPrev = CA_C(-1.0);
     r->kStaticSigma = CA_C(-1.0);
-    r->kCommittedSigma = CA_C(-1.0);
     r->cosP0 = CA_COS(c->initial.precession);
     r->sinP0 = CA_SIN(c->initial.precession);
     r->pRe = CA_SIN(c->initial.nutation) * r->cosP0;
@@ -188,9 +187,9 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
             r->kRef = kBlock;
             r->kRefVar = kBlockVar;
             if (r->pendingN > 0u && CA_FABS(r->pendingDX) > CA_C(0.0)) {
-                /* the held block is confirmed by this one: commit it */
-                r->kCommitted = r->pendingK;
-                r->kCommittedSigma = r->pendingSigma;
+                /* the held block is confirmed by this one: commit it, and feed it back */
+                r->kStatic = r->pendingK;
+                r->kStaticSigma = r->pendingSigma;
                 r->blocksCommitted++;
             }
             r->pendingDE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
@@ -204,9 +203,6 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
                 r->pendingSigma =
                     CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
                     (r->radial0 * CA_FABS(r->pendingDX));
-                /* fed back provisionally, taken back if the next block fails */
-                r->kStatic = r->pendingK;
-                r->kStaticSigma = r->pendingSigma;
             } else {
                 r->pendingN = 0u;
             }
@@ -218,8 +214,6 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
             /* roll back: this block and the one held are dropped, the estimate frozen at the
              * last committed one (none: no static estimate) */
             r->pendingN = 0u;
-            r->kStatic = r->kCommitted;
-            r->kStaticSigma = r->kCommittedSigma;
             r->gate = (uint32_t)CONEATT_ROBUST_GATE_CLOSED;
         }
     }
@@ -336,9 +330,16 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
         CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(st->settings.initial.nutation));
         r->startBooked = 1u;
     }
-    if (staticGood && r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
-        k = r->kStatic;
-        source = CONEATT_ROBUST_SOURCE_STATIC;
+    const bool gateOpen = r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN ||
+                          r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP;
+    if (gateOpen) {
+        /* while every block is static the static estimator is far better than the centre (its
+         * noise enters at two ends only; the centre's grows with the attitude random walk): the
+         * centre is not used, and until the static k̂ is significant nothing is fed back */
+        if (staticGood) {
+            k = r->kStatic;
+            source = CONEATT_ROBUST_SOURCE_STATIC;
+        }
     } else if (centreGood && !staticGood) {
         k = r->kCentreTrusted;
         source = CONEATT_ROBUST_SOURCE_CENTRE;
