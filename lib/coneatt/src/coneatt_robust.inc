@@ -318,6 +318,10 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
                             CA_FABS(r->kStatic) <= cfg->maxScaleError &&
                             CA_FABS(r->kStatic) * wxAbs <= coningShare;
     const bool centreGood = r->centreTrusted != 0u && CA_FABS(r->kCentreTrusted) * wxAbs <= coningShare;
+    /* a committed static estimate exists (committed blocks give σ > 0) */
+    const bool staticKnown = r->kStaticSigma > CA_C(0.0);
+    const CA_REAL ss2 = r->kStaticSigma * r->kStaticSigma;
+    const CA_REAL sc2 = r->centreTrustedSigma * r->centreTrustedSigma;
     CA_REAL k = CA_C(0.0);
     ConeattRobustSource source = CONEATT_ROBUST_SOURCE_NONE;
     if (r->startBooked == 0u && r->startSteps >= r->blockSteps) {
@@ -340,16 +344,22 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
             k = r->kStatic;
             source = CONEATT_ROBUST_SOURCE_STATIC;
         }
-    } else if (centreGood && !staticGood) {
+    } else if (centreGood && !staticKnown) {
         k = r->kCentreTrusted;
         source = CONEATT_ROBUST_SOURCE_CENTRE;
-    } else if (centreGood && r->centreCount >= 2u) {
-        /* a frozen static estimate and a centre one (not the first, box, estimate: a drifting
-         * radius biases it): weighted by their inverse variances */
-        const CA_REAL ws = CA_C(1.0) / (r->kStaticSigma * r->kStaticSigma + CA_C(1.0e-30));
-        const CA_REAL wc = CA_C(1.0) / (r->centreTrustedSigma * r->centreTrustedSigma + CA_C(1.0e-30));
-        k = (ws * r->kStatic + wc * r->kCentreTrusted) / (ws + wc);
-        source = CONEATT_ROBUST_SOURCE_CENTRE;
+    } else if (centreGood && r->centreCount >= 2u &&
+               (r->kCentreTrusted - r->kStatic) * (r->kCentreTrusted - r->kStatic) <=
+                   cfg->gateSigmas * cfg->gateSigmas * (sc2 + ss2)) {
+        /* a frozen static estimate (significant or not: k̂ ≈ 0 ± σ is information too) and a
+         * centre one that agrees with it (not the first, box, estimate: a drifting radius biases
+         * it): weighted by their inverse variances; one that disagrees is not used */
+        const CA_REAL ws = CA_C(1.0) / (ss2 + CA_C(1.0e-30));
+        const CA_REAL wc = CA_C(1.0) / (sc2 + CA_C(1.0e-30));
+        const CA_REAL fused = (ws * r->kStatic + wc * r->kCentreTrusted) / (ws + wc);
+        if (CA_FABS(fused) * CA_SQRT(ws + wc) >= cfg->centreSigmas) {
+            k = fused;
+            source = CONEATT_ROBUST_SOURCE_CENTRE;
+        }
     } else if (staticGood) {
         k = r->kStatic;
         source = CONEATT_ROBUST_SOURCE_FROZEN;
