@@ -39,10 +39,12 @@ set_target_properties(coneatt PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_
 # What the library's own objects rely on. -ffp-contract=off keeps float32 reproducible (no fused
 # multiply-adds the source did not write); it is PRIVATE because it matters where the algorithm is
 # compiled, and coneatt.h has no inline code for a consumer to compile.
-target_compile_options(coneatt PRIVATE -ffp-contract=off)
+# -fno-math-errno: the library reads no errno, and sqrtf is then one instruction (vsqrt.f32).
+target_compile_options(coneatt PRIVATE -ffp-contract=off -fno-math-errno)
 # What a consumer must see too: coneatt.h declares the f64 twin only under CONEATT_ENABLE_F64.
 if(CONEATT_ENABLE_F64)
     target_compile_definitions(coneatt PUBLIC CONEATT_ENABLE_F64)
 endif()
-# sinf/cosf/atan2f/sqrtf/fmaf come from libm (newlib's on arm-none-eabi).
+# The update's sin/cos/atan2 are the library's own (src/coneatt_math.inc); sqrtf/fmaf (inline on
+# an FPU that has them) and the eq. (3)/(4) helpers' sinf/cosf come from libm.
 target_link_libraries(coneatt PUBLIC m)

@@ -107,6 +107,8 @@ static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
     r->pIm = CA_SIN(c->initial.nutation) * r->sinP0;
     r->nutationMean = c->initial.nutation;
     r->cotAlpha0 = CA_COS(c->initial.nutation) / CA_SIN(c->initial.nutation);
+    r->alpha0 = c->initial.nutation;
+    r->settings = c->robust;
     r->kApplied = CA_C(0.0);
 }
 
@@ -129,7 +131,7 @@ static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) *r) {
 /* End of a static block: the gate, then commit or roll back. */
 static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
                                     CA_NAME(ConeattRobustState) *r) {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     const CA_REAL n = (CA_REAL)r->blockN;
     const CA_REAL meanDr = r->sumR / n;
     const CA_REAL var = r->sumR2 / n - meanDr * meanDr;
@@ -138,7 +140,7 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
     const CA_REAL noiseVar = r->sumDR2 / (CA_C(2.0) * (nDiff > CA_C(1.0) ? nDiff : CA_C(1.0)));
     /* the |ω_r| change that would bias k by gateDriftK if it were a nutation change */
     const CA_REAL wxBlock = CA_FABS(r->xLocal) / (n * CA_C(2.0) * st->sampleIntervalS);
-    const CA_REAL biasDrift = cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->settings.initial.nutation)) *
+    const CA_REAL biasDrift = cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->robust.alpha0)) *
                               CA_C(0.5) * wxBlock;
     const bool steady =
         var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) + biasDrift * biasDrift;
@@ -309,7 +311,7 @@ static void CA_NAME(RobustBookStart)(CA_NAME(ConeattRobustState) *r, CA_REAL rad
 static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
                                    const CA_NAME(StepSamples) *raw,
                                    CA_NAME(ConeattRobustState) *r) {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
     const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
     const CA_REAL wxAbs = CA_FABS(raw->w[0]->x);
@@ -331,7 +333,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
         const CA_REAL span = (CA_REAL)r->startSteps * CA_C(2.0) * st->sampleIntervalS;
         const CA_REAL omega0 = CA_FABS(r->startPrecession) / span;
         r->wx0 = r->startX / span;
-        CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(st->settings.initial.nutation));
+        CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(st->robust.alpha0));
         r->startBooked = 1u;
     }
     const bool gateOpen = r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN ||
@@ -423,7 +425,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
 static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
                                          CA_NAME(ConeattRobustState) *r, const CA_REAL mw[12],
                                          const CA_REAL mwPrev[12]) {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->settings.robust;
+    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     const CA_REAL twoPi = CA_TWO_PI_HI;
     CA_REAL cRe;
     CA_REAL cIm;
@@ -528,7 +530,7 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
     const CA_REAL sinN = CA_SIN(nutation);
     const CA_REAL pRe = sinN * CA_COS(precession->angle + precession->angleLow);
     const CA_REAL pIm = sinN * CA_SIN(precession->angle + precession->angleLow);
-    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / st->settings.robust.radialLowPassS;
+    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / st->robust.settings.radialLowPassS;
     CA_REAL du;
     CA_REAL uMid;
     CA_REAL midRe;
@@ -634,7 +636,7 @@ ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *sta
     if (!CA_NAME(StateValid)(state)) {
         return CONEATT_ERR_NOT_INITIALISED;
     }
-    if (state->settings.correction != CONEATT_CORRECTION_ROBUST) {
+    if (state->correction != CONEATT_CORRECTION_ROBUST) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
     r = &state->robust;
