@@ -35,6 +35,9 @@
  *                ConeattStatus and ConeattCorrection (coneatt_version.h: CONEATT_VERSION)
  * Code written once for both twins (the library, its twin tests, the fuzz harness) uses the one
  * vocabulary of coneatt_twin.h (CA_REAL, CA_NAME(name), ...); include coneatt.h first.
+ * The measurement pre-processing (radial offsets, known sensor filter, rest biases): its types
+ * come with this header (coneatt_prefilter_types.inc, through coneatt_api.inc), its functions
+ * with coneatt_prefilter.h.
  */
 #ifndef CONEATT_H
 #define CONEATT_H
@@ -55,9 +58,11 @@ typedef enum {
     CONEATT_ERR_NON_FINITE_INPUT = 4,   /* a rate was NaN or ±Inf: sample dropped */
     CONEATT_ERR_SINGULAR_NUTATION = 5,  /* sin δ2 fell below the limit during the step: precession
                                          * undefined (eq. 4 divides by sin δ2); step dropped */
-    CONEATT_ERR_INPUT_RANGE = 6         /* |rate| above settings.maxRateRadps, or the step would take
+    CONEATT_ERR_INPUT_RANGE = 6,        /* |rate| above settings.maxRateRadps, or the step would take
                                          * an angle beyond what the state can hold (non-finite, or
                                          * more revolutions than int32): sample dropped */
+    CONEATT_ERR_TOO_FEW_SAMPLES = 7,    /* rest-bias window shorter than its settings' minimum */
+    CONEATT_ERR_NOT_AT_REST = 8         /* rest-bias window holds a rate above its settings' limit */
 } ConeattStatus;
 
 /* Roll-correction mode. */
@@ -85,6 +90,12 @@ typedef enum {
     CONEATT_ROBUST_SOURCE_CENTRE = 2,   /* cone-centre estimator */
     CONEATT_ROBUST_SOURCE_FROZEN = 3    /* the static estimate frozen when the gate closed */
 } ConeattRobustSource;
+
+/* Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
+typedef enum {
+    CONEATT_GYRO_FILTER_NONE = 0,       /* no filter to compensate */
+    CONEATT_GYRO_FILTER_BUTTERWORTH2 = 1 /* 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
+} ConeattGyroFilterType;
 
 /* Human-readable name of a status (static string, never NULL). */
 const char *ConeattStatusName(ConeattStatus status);
@@ -124,7 +135,8 @@ ConeattStatus ConeattInitialise_f32(ConeattState_f32 *state, const ConeattSettin
 
 /* Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of 2/fs and
  * moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the sample is
- * then not counted: the caller decides how to fill the gap). */
+ * then not counted: the caller decides how to fill the gap). After 2^32 - 2 samples the sample
+ * index would wrap: the step is refused with CONEATT_ERR_INPUT_RANGE (re-initialise to go on). */
 ConeattStatus ConeattUpdate_f32(ConeattState_f32 *state, const ConeattVector3_f32 *rates);
 
 /* Copies the current attitude out. */
@@ -141,12 +153,17 @@ ConeattStatus ConeattGetRobustEstimate_f32(const ConeattState_f32 *state,
                                            ConeattRobustEstimate_f32 *estimate);
 
 /* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
+
+/* Eq. (3): body rates from the cone attitude and its rates. Pure function. NON_FINITE_INPUT for a
+ * NaN/Inf input, INPUT_RANGE when finite inputs overflow; output untouched on error. */
 ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
                                            const ConeattCone_f32 *coneRates,
                                            ConeattVector3_f32 *bodyRates);
 
 /* Eq. (4): cone-attitude rates from body rates. Fails with CONEATT_ERR_SINGULAR_NUTATION when
- * |sin δ2| < sinNutationLimit (pass e.g. sin of the settings' limit); output untouched then. */
+ * sin δ2 < sinNutationLimit (the signed sine: δ2 in (0, π) gives a positive one; pass e.g. sin of
+ * the settings' limit), NON_FINITE_INPUT for a NaN/Inf input, INPUT_RANGE when finite inputs
+ * overflow; the output is untouched on every error. */
 ConeattStatus ConeattConeRatesFromBody_f32(const ConeattCone_f32 *angles,
                                            const ConeattVector3_f32 *bodyRates,
                                            float sinNutationLimit, ConeattCone_f32 *coneRates);

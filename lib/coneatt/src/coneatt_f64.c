@@ -5,6 +5,7 @@
 #include <string.h> /* memset */
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 
 #if !defined(CONEATT_ENABLE_F64)
 #error "coneatt_f64.c needs CONEATT_ENABLE_F64 (host builds only)"
@@ -20,3 +21,5 @@
 #endif
 
 #include "coneatt_impl.inc"
+
+#include "coneatt_prefilter.inc"
