@@ -86,7 +86,8 @@ static const FlagDef FLAGS[] = {
      "the library's measurement pre-processing (coneatt_prefilter.h) in front of the update, for "
      "any --correction: the rest biases (the model's constant biases, as a pre-launch rest "
      "estimate would give them) subtracted, the known gyro filter (--assumed-bandwidth-hz) "
-     "compensated, the radial offsets (bias, misalignment coupling) removed spin-synchronously"},
+     "compensated, the radial offsets (bias, misalignment coupling) removed spin-synchronously; on by "
+     "default in the robust correction mode"},
     {"--assumed-bandwidth-hz", F_ASSUMED_BANDWIDTH, K_NUMBER, -1.0, 5.0e5, 0, "F",
      "the gyro filter cutoff the pre-processing is told: -1 = the model's own (--bandwidth-hz), "
      "0 = none; mis-state it to see the sensitivity (1 % of fc moves the amplitude at 277 Hz of a "
@@ -548,6 +549,11 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
     }
     if ((haveScale != 0u) || (haveAxis[0] != 0u) || (haveAxis[1] != 0u) || (haveAxis[2] != 0u)) {
         cfg->scaleFromPaper = 0u;
+    }
+    /* the robust mode is meant for real sensors: the measurement pre-processing runs in front of
+     * it unless --prefilter says otherwise */
+    if ((cfg->correction == CONEATT_CORRECTION_ROBUST) && (seen[F_PREFILTER] == 0u)) {
+        cfg->prefilter = 1u;
     }
     if (SimConfigCheck(cfg, err, errLen) != 0) {
         return SIM_ARGS_ERROR;

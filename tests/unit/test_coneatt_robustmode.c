@@ -105,6 +105,7 @@ static Outcome Run(const Case *c, ConeattCorrection correction) {
         cfg.initial.spin = 0.0f;
         cfg.referenceNutationRad = (float)ang[1];
         cfg.correction = correction;
+        cfg.robust.usePrefilter = c->rawSamples != 0 ? 0u : 1u;
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s32, &cfg));
     } else {
         ConeattSettings_f64 cfg = coneattSettingsDefault_f64;
@@ -114,6 +115,7 @@ static Outcome Run(const Case *c, ConeattCorrection correction) {
         cfg.initial.spin = 0.0;
         cfg.referenceNutationRad = ang[1];
         cfg.correction = correction;
+        cfg.robust.usePrefilter = c->rawSamples != 0 ? 0u : 1u;
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&s64, &cfg));
     }
     for (i = 0u; i < n; i++) {
@@ -202,9 +204,9 @@ static void StaticConeOpensGateAndEstimatesK(int f32) {
     TEST_ASSERT_EQUAL_DOUBLE(rob.est.kStatic, rob.est.kApplied);
     TEST_ASSERT_TRUE(rob.est.kStaticSigma > 0.0 && rob.est.kStaticSigma < 5.0e-7);
     TEST_ASSERT_DOUBLE_WITHIN(1e-20, rob.est.kStaticSigma * rob.est.kStaticSigma, rob.est.kVariance);
-    /* uncorrected: k·ωx·t ≈ 10° after 1 s; robust: the first 0.1 s only (≈ 1°) */
+    /* uncorrected: k·ωx·t ≈ 10° after 1 s; robust: the first 0.15 s only (≈ 1.5°) */
     TEST_ASSERT_TRUE(fabs(none.finalRollErrDeg) > 9.0);
-    TEST_ASSERT_TRUE(fabs(rob.maxRollErrDeg) < 1.5);
+    TEST_ASSERT_TRUE(fabs(rob.maxRollErrDeg) < 2.0); /* 3 blocks before the first commit */
     TEST_ASSERT_TRUE(fabs(rob.finalRollErrDeg) < 1.5);
 }
 void test_static_cone_gate_open_f64(void) { StaticConeOpensGateAndEstimatesK(0); }

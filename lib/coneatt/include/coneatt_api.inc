@@ -60,6 +60,18 @@ typedef struct {
     uint32_t centreRevolutions;         /* trusted centre estimates after which k̂c is frozen: the
                                          * centre's information is the start transient, the
                                          * random walk only grows (count), [1, 1000]; default 4 */
+    uint32_t usePrefilter;              /* 1: the measurement prefilter (coneatt_prefilter.h: rest
+                                         * biases, spin-synchronous radial offset removal, known
+                                         * sensor-filter compensation) runs inside the update, in
+                                         * front of the estimator and the integration, from the
+                                         * first sample; 0 (default): the caller runs it in front,
+                                         * warmed up before the attitude starts (its fit needs
+                                         * ~0.3 s at 100,000 °/s, ~5 s at 1,440 °/s), or none */
+    CA_NAME(ConeattPrefilterSettings) prefilter; /* its settings when usePrefilter = 1: what the
+                                         * flight computer knows about its gyros (filter type and
+                                         * cutoff per axis, biases at rest). sampleRateHz and
+                                         * maxRateRadps are taken from the settings above; all
+                                         * zero means coneattPrefilterSettingsDefault */
 } CA_NAME(ConeattRobustSettings);
 
 typedef struct {
@@ -189,6 +201,7 @@ typedef struct {
     uint32_t centreFrozen;              /* 1 once centreRevolutions trusted estimates were made */
     uint32_t centreTrustedCount;        /* trusted centre estimates made */
     CA_REAL kApplied;                   /* k̂ fed back: ωx/(1 + k̂) */
+    CA_NAME(ConeattPrefilterState) prefilter; /* usePrefilter == 1 only */
     CA_REAL alpha0;                     /* the initial nutation (rad) */
     CA_NAME(ConeattRobustSettings) settings; /* settings.robust, kept for the estimator */
 } CA_NAME(ConeattRobustState);

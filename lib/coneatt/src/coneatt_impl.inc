@@ -408,7 +408,8 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
     CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
     CA_C(1.0e-3),                                        /* minRadialRateRadps */
     CA_C(2000.0),                                        /* maxRateRadps */
-    /* robust (see coneatt_api.inc); designated */
+    /* robust (see coneatt_api.inc); designated, so that the prefilter settings left out are
+     * zero: "the prefilter's defaults" */
     .robust = {.blockS = CA_C(0.05),           /* s */
                .gateSigmas = CA_C(5.0),
                .gateDriftK = CA_C(2.0e-7),
@@ -420,7 +421,8 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
                .radialLowPassS = CA_C(0.01),   /* s */
                .maxRateShare = CA_C(0.25),
                .centreSigmas = CA_C(3.0),
-               .centreRevolutions = 4u}
+               .centreRevolutions = 4u,
+               .usePrefilter = 0u}
 };
 
 static bool CA_NAME(IsFinite)(CA_REAL x) {
@@ -518,6 +520,17 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
     CA_NAME(RobustInit)(&st.robust, settings);
+    if (settings->correction == CONEATT_CORRECTION_ROBUST && settings->robust.usePrefilter != 0u) {
+        CA_NAME(ConeattPrefilterSettings) pf = settings->robust.prefilter;
+        if (pf.sampleRateHz == CA_C(0.0)) {
+            pf = CA_NAME(coneattPrefilterSettingsDefault);
+        }
+        pf.sampleRateHz = settings->sampleRateHz;
+        pf.maxRateRadps = settings->maxRateRadps;
+        if (CA_NAME(ConeattPrefilterInitialise)(&st.robust.prefilter, &pf) != CONEATT_OK) {
+            return CONEATT_ERR_INVALID_SETTINGS;
+        }
+    }
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -583,6 +596,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     CA_NAME(StepSamples) samples;
     CA_NAME(StepSamples) integrated;   /* what the RK4 integrates (robust: ωx fed back) */
     CA_NAME(ConeattVector3) corrected[3];
+    CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
+    bool restorePrefilter = false;
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
     CA_NAME(ConeattAngle) precession;
@@ -609,6 +624,20 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
             return CONEATT_ERR_NON_FINITE_INPUT;
         }
         return CONEATT_ERR_INPUT_RANGE;
+    }
+    if (state->correction == CONEATT_CORRECTION_ROBUST && state->robust.settings.usePrefilter != 0u) {
+        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
+         * restores its state, so every error leaves the whole state unchanged */
+        CA_NAME(ConeattVector3) clean;
+        if (state->samplesInStep == 2u) {
+            prefilterBefore = state->robust.prefilter;
+        }
+        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust.prefilter, &w, &clean);
+        if (status != CONEATT_OK) {
+            return status;
+        }
+        w = clean;
+        restorePrefilter = true;
     }
     if (state->samplesInStep == 0u) {
         state->sampleK = w;
@@ -653,6 +682,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     }
     status = CA_NAME(Rk4Step)(state, &integrated, errHi / (CA_C(2.0) * state->sampleIntervalS), &inc);
     if (status != CONEATT_OK) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
@@ -670,6 +702,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     if (!CA_NAME(AngleAdd)(&correction, errHi, errLo) ||
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return CONEATT_ERR_INPUT_RANGE;
     }
 

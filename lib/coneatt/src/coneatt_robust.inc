@@ -663,6 +663,13 @@ ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *sta
     e.centreEstimates = r->centreCount;
     e.radialOffsetY = CA_C(0.0);
     e.radialOffsetZ = CA_C(0.0);
+    if (r->settings.usePrefilter != 0u) {
+        CA_NAME(ConeattPrefilterEstimates) pf;
+        if (CA_NAME(ConeattPrefilterGetEstimates)(&r->prefilter, &pf) == CONEATT_OK) {
+            e.radialOffsetY = pf.offsetRadps[0];
+            e.radialOffsetZ = pf.offsetRadps[1];
+        }
+    }
     *estimate = e;
     return CONEATT_OK;
 }
