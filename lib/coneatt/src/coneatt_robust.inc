@@ -226,6 +226,7 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
 static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
                                       const CA_NAME(StepSamples) *raw,
                                       CA_NAME(ConeattRobustState) *r) {
+    CA_NAME(RadialEnd) radialEnd; /* the phase at sample k+2 is not kept in robust mode */
     CA_REAL hi;
     CA_REAL lo;
     CA_REAL radial;
@@ -234,7 +235,9 @@ static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
         r->gate != (uint32_t)CONEATT_ROBUST_GATE_OPEN) {
         return;
     }
-    if (!CA_NAME(RollErrorStep)(st, raw, &hi, &lo)) {
+    radialEnd.phaseEnd = CA_C(0.0);
+    radialEnd.phaseEndSet = false;
+    if (!CA_NAME(RollErrorStep)(st, raw, &radialEnd, &hi, &lo)) {
         /* radial phase lost: not a static cone */
         r->gate = (uint32_t)(r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP
                                  ? CONEATT_ROBUST_GATE_REFUSED
@@ -242,7 +245,7 @@ static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
         CA_NAME(RobustBlockReset)(r);
         return;
     }
-    radial = CA_SQRT(raw->w[2]->y * raw->w[2]->y + raw->w[2]->z * raw->w[2]->z);
+    radial = CA_SQRT(raw->w2->y * raw->w2->y + raw->w2->z * raw->w2->z);
     if (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP && r->blockN == 0u) {
         r->radial0 = radial; /* reference of block 0's sums, replaced by its mean at the end */
     }
@@ -314,7 +317,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
     const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
     const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
-    const CA_REAL wxAbs = CA_FABS(raw->w[0]->x);
+    const CA_REAL wxAbs = CA_FABS(raw->w0->x);
     const bool staticGood = r->kStaticSigma > CA_C(0.0) &&
                             r->kStaticSigma <= cfg->acceptRelSigma * CA_FABS(r->kStatic) &&
                             CA_FABS(r->kStatic) <= cfg->maxScaleError &&
@@ -374,7 +377,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
         const CA_REAL delta = k - r->kApplied;
         const CA_REAL radial = r->radialLp > CA_C(0.0) ? r->radialLp : r->radial0;
         CA_REAL radialUsed = radial;
-        const CA_REAL b = r->precessionSign * raw->w[0]->x;
+        const CA_REAL b = r->precessionSign * raw->w0->x;
         const CA_REAL cosNow = CA_COS(st->precession.angle + st->precession.angleLow);
         const CA_REAL sinNow = CA_SIN(st->precession.angle + st->precession.angleLow);
         CA_REAL cotAlpha = r->cotAlpha0;
