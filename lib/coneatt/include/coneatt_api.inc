@@ -249,7 +249,8 @@ typedef struct {
     CA_NAME(ConeattAngle) rollCorrection;      /* Σ Δε applied to δ3 so far, eqs. (25)–(26) */
     CA_NAME(ConeattVector3) sampleK;           /* sample k: start of the current RK4 step */
     CA_NAME(ConeattVector3) sampleMid;         /* sample k+1 */
-    CA_NAME(ConeattRobustState) robust;        /* correction == ROBUST only */
     CA_REAL radialPhaseK;                      /* eq. (15) at sample k, from the previous step */
+    /* last: the M4F state check reads the reals above as runs of consecutive words */
+    CA_NAME(ConeattRobustState) robust;        /* correction == ROBUST only */
 } CA_NAME(ConeattState);
 
