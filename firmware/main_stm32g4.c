@@ -35,22 +35,19 @@ static App app;
 static bool StartCan(const AppSettings *settings)
 {
     HalCanFilter filters[FILTER_COUNT];
+    uint8_t count = 0u;
     HalCanStatus status;
 
-    filters[0].id = PROTOCOL_ID_COMMAND;
-    filters[0].mask = HAL_CAN_STD_ID_MAX;
-    filters[0].extended = false;
-    filters[0].matchExtended = true;
-    filters[1].id = PROTOCOL_ID_END_OF_RUN;
-    filters[1].mask = HAL_CAN_STD_ID_MAX;
-    filters[1].extended = false;
-    filters[1].matchExtended = true;
-
+    if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                               PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                               filters, (uint8_t)FILTER_COUNT, &count) != PROTOCOL_OK) {
+        return false;
+    }
     status = HalCanOpen(settings->canChannel, &halCanSettingsDefault);
     if ((status != HAL_CAN_OK) && (status != HAL_CAN_ERR_ALREADY_OPEN)) {
         return false;
     }
-    return HalCanSetFilters(settings->canChannel, filters, (uint8_t)FILTER_COUNT) == HAL_CAN_OK;
+    return HalCanSetFilters(settings->canChannel, filters, count) == HAL_CAN_OK;
 }
 
 static bool StartGyro(uint32_t sampleRateHz)
@@ -74,7 +71,7 @@ static bool StartApp(uint32_t *gyroRateHz)
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
         return false;
     }
-    if (AppInit(&app, &appSettingsDefault, nowUs) != APP_RUNNING) {
+    if (AppInit(&app, &appSettingsDefault, nowUs) != APP_OK) {
         return false;
     }
     if (!StartGyro(appSettingsDefault.sampleRateHz)) {
@@ -105,6 +102,7 @@ static void StartUp(uint32_t *gyroRateHz)
 int main(void)
 {
     uint32_t gyroRateHz = 0u;
+    uint32_t appRateHz = 0u;
 
     StartUp(&gyroRateHz);
     for (;;) {
@@ -123,15 +121,14 @@ int main(void)
             }
             continue;
         }
-        if (status != APP_RUNNING) {
+        if (status != APP_OK) {
             StartUp(&gyroRateHz);
             continue;
         }
-        /* A CONFIGURE command changed the sample rate: retune the sampling hardware.
-         * (App fields are private; app.h has no hook for this, see the port's report.) */
-        if (app.settings.sampleRateHz != gyroRateHz) {
-            if (StartGyro(app.settings.sampleRateHz)) {
-                gyroRateHz = app.settings.sampleRateHz;
+        /* A CONFIGURE command changed the sample rate: retune the sampling hardware. */
+        if ((AppGetSampleRateHz(&app, &appRateHz) == APP_OK) && (appRateHz != gyroRateHz)) {
+            if (StartGyro(appRateHz)) {
+                gyroRateHz = appRateHz;
             } else {
                 /* A rate the sampler cannot make exactly (10^6/fs an integer, 15..2000 Hz) or a
                  * sensor failure: the library must not integrate at a rate the hardware does not

@@ -18,27 +18,18 @@
 
 #include "app.h"
 #include "fw_test_frames.h"
+#include "fw_test_pools.h"
 
 static App app;
 static AppSettings cfg;
 
-/* ReturnThruPtr copies at call time: the sources must outlive the expectation. */
-static HalGyroSample samplePool[1024];
-static uint32_t sampleUsed;
-static HalCanFrame framePool[64];
-static uint32_t frameUsed;
-static HalGyroDiagnostics diagPool[32];
-static HalCanBusStatus busPool[32];
-static uint32_t statusUsed;
 
 void setUp(void)
 {
     cfg = appSettingsDefault;
     cfg.statusPeriodMs = 0u;
     cfg.commandPollPeriodUs = 1000000000u;
-    sampleUsed = 0u;
-    frameUsed = 0u;
-    statusUsed = 0u;
+    FwPoolsReset();
     memset(&app, 0, sizeof(app));
 }
 
@@ -46,41 +37,42 @@ void tearDown(void) {}
 
 static void Init(void)
 {
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
 
 static float RateX(uint32_t seq) { return 10.0f + 0.001f * (float)(seq % 1000u); }
 static float RateY(uint32_t seq) { return 0.2f * cosf(0.01f * (float)(seq % 1000u)); }
 static float RateZ(uint32_t seq) { return 0.2f * sinf(0.01f * (float)(seq % 1000u)); }
 
+static void ExpectReadQuality(HalGyroStatus status, HalGyroQuality quality, uint32_t seq,
+                              uint8_t satMask)
+{
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = RateX(seq);
+    s.yRadps = RateY(seq);
+    s.zRadps = RateZ(seq);
+    s.sequence = seq;
+    s.timestampUs = (uint64_t)seq * 1000u;
+    s.saturatedMask = satMask;
+    s.quality = quality;
+    FwExpectSample(status, &s);
+}
+
 static void ExpectRead(HalGyroStatus status, uint32_t seq, uint8_t satMask)
 {
-    HalGyroSample *s;
-    TEST_ASSERT_TRUE(sampleUsed < sizeof(samplePool) / sizeof(samplePool[0]));
-    s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = RateX(seq);
-    s->yRadps = RateY(seq);
-    s->zRadps = RateZ(seq);
-    s->sequence = seq;
-    s->timestampUs = (uint64_t)seq * 1000u;
-    s->saturatedMask = satMask;
-    HalGyroRead_ExpectAnyArgsAndReturn(status);
-    if ((status == HAL_GYRO_OK) || (status == HAL_GYRO_SATURATED) || (status == HAL_GYRO_FAULT)) {
-        HalGyroRead_ReturnThruPtr_sample(s);
-    }
+    ExpectReadQuality(status, HAL_GYRO_QUALITY_OK, seq, satMask);
 }
 
 static void ExpectReadRates(uint32_t seq, float x, float y, float z)
 {
-    HalGyroSample *s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = x;
-    s->yRadps = y;
-    s->zRadps = z;
-    s->sequence = seq;
-    HalGyroRead_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroRead_ReturnThruPtr_sample(s);
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = x;
+    s.yRadps = y;
+    s.zRadps = z;
+    s.sequence = seq;
+    FwExpectSample(HAL_GYRO_OK, &s);
 }
 
 static void ExpectNoCommand(void)
@@ -90,10 +82,7 @@ static void ExpectNoCommand(void)
 
 static void ExpectCommandFrame(const HalCanFrame *frame)
 {
-    HalCanFrame *f = &framePool[frameUsed++];
-    *f = *frame;
-    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanReceive_ReturnThruPtr_frame(f);
+    FwExpectCommandFrame(frame);
 }
 
 static void ExpectSend(HalCanStatus status)
@@ -103,27 +92,12 @@ static void ExpectSend(HalCanStatus status)
 
 static void ExpectStatusFrame(const HalGyroDiagnostics *diag, const HalCanBusStatus *bus)
 {
-    HalGyroDiagnostics *d = &diagPool[statusUsed];
-    HalCanBusStatus *b = &busPool[statusUsed];
-    statusUsed++;
-    memset(d, 0, sizeof(*d));
-    memset(b, 0, sizeof(*b));
-    if (diag != NULL) {
-        *d = *diag;
-    }
-    if (bus != NULL) {
-        *b = *bus;
-    }
-    HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroGetDiagnostics_ReturnThruPtr_diagnostics(d);
-    HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanGetBusStatus_ReturnThruPtr_status(b);
-    ExpectSend(HAL_CAN_OK);
+    FwExpectStatusFrame(diag, bus);
 }
 
 static void Step(void)
 {
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 0u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 0u, 5u));
 }
 
 /* Feeds samples first..last (all OK) with the sends the 100 Hz / 1 kHz default implies:
@@ -185,7 +159,7 @@ void test_publishes_initial_attitude_and_then_at_100hz(void)
     FeedRun(1u, 30u, false);
     a = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(30u, a.sampleIndex);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppGetCounters(&app, &c));
+    TEST_ASSERT_EQUAL(APP_OK, AppGetCounters(&app, &c));
     TEST_ASSERT_EQUAL_UINT32(31u, c.samplesReceived);
     TEST_ASSERT_EQUAL_UINT32(31u, c.samplesProcessed);
     TEST_ASSERT_EQUAL_UINT32(15u, c.attitudeUpdates);
@@ -221,7 +195,7 @@ void test_no_data_polls_commands_when_idle(void)
     Step();                                          /* polled already at this time */
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();                               /* idle at a new time: poll again */
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 7u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 7u, 5u));
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.samplesReceived);
 }
 
@@ -258,7 +232,7 @@ void test_saturated_sample_is_used_counted_and_flagged(void)
     ProtocolAttitude a;
     Init();
     FeedRun(0u, 4u, true);
-    ExpectRead(HAL_GYRO_SATURATED, 5u, HAL_GYRO_AXIS_X);
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_SATURATED, 5u, HAL_GYRO_AXIS_X);
     Step();
     FeedRun(6u, 10u, false);
     a = LastAttitude();
@@ -276,7 +250,7 @@ void test_fault_sample_is_substituted_not_lost(void)
 {
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_FAULT, 1u, 0u);
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 1u, 0u);
     Step();
     ExpectRead(HAL_GYRO_OK, 2u, 0u);
     Step();
@@ -284,7 +258,7 @@ void test_fault_sample_is_substituted_not_lost(void)
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.samplesProcessed);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
 }
 
 void test_non_finite_sample_rejected_by_library_then_filled(void)
@@ -294,7 +268,7 @@ void test_non_finite_sample_rejected_by_library_then_filled(void)
     ExpectReadRates(3u, NAN, 0.0f, 0.0f);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.libraryErrors);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     ExpectRead(HAL_GYRO_OK, 4u, 0u);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
@@ -368,10 +342,10 @@ void test_heartbeat_period_and_counters_from_hal(void)
     Init();
     ExpectNoCommand();
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 0u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 0u, 5u));
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 99999u, 5u));   /* not yet */
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 99999u, 5u));   /* not yet */
     memset(&d, 0, sizeof(d));
     memset(&b, 0, sizeof(b));
     d.integrityErrors = 3u;
@@ -387,7 +361,7 @@ void test_heartbeat_period_and_counters_from_hal(void)
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();
     ExpectStatusFrame(&d, &b);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 100000u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 100000u, 5u));
     s = LastStatus();
     TEST_ASSERT_EQUAL_UINT32(100u, s.uptimeMs);
     TEST_ASSERT_EQUAL_UINT32(3u, s.crcErrors);
@@ -409,7 +383,7 @@ void test_status_hal_errors_are_counted(void)
     HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_ERR_NOT_INITIALISED);
     HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_ERR_NOT_OPEN);
     ExpectSend(HAL_CAN_OK);
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, 1000u, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 1000u, 5u));
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.gyroErrors);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.rxErrors);
 }
@@ -510,7 +484,7 @@ void test_restarted_stream_resyncs_after_backward_run(void)
     Step();
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.sequenceResyncs);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     TEST_ASSERT_TRUE(app.timeBaseBroken);
     for (i = 3u; i <= 8u; ++i) {
         ExpectRead(HAL_GYRO_OK, i, 0u);
@@ -539,7 +513,7 @@ void test_large_gap_is_flagged_not_filled(void)
     Step();
     ExpectRead(HAL_GYRO_OK, 10u, 0u);
     Step();
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppGetAttitude(&app, &a));
+    TEST_ASSERT_EQUAL(APP_OK, AppGetAttitude(&app, &a));
     TEST_ASSERT_TRUE((a.flags & PROTOCOL_ATT_LARGE_GAP) != 0u);
     TEST_ASSERT_FALSE((a.flags & PROTOCOL_ATT_VALID) != 0u);
     TEST_ASSERT_EQUAL_UINT8(PROTOCOL_HEALTH_FAULT, a.health);
@@ -549,7 +523,7 @@ void test_gap_with_a_fault_inside_is_not_double_counted(void)
 {
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_FAULT, 2u, 0u);              /* 1 lost, 2 faulty */
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 2u, 0u);              /* 1 lost, 2 faulty */
     Step();
     ExpectRead(HAL_GYRO_OK, 4u, 0u);                 /* 3 lost too */
     Step();
@@ -571,7 +545,7 @@ void test_sequence_wraps_without_loss(void)
         ExpectRead(HAL_GYRO_OK, 0xFFFFFFFFu + i, 0u);
         Step();
     }
-    TEST_ASSERT_EQUAL_UINT32(2u, app.lastSequence);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples + app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(5u, app.counters.samplesProcessed);
 }

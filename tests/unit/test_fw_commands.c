@@ -15,18 +15,12 @@
 
 #include "app.h"
 #include "fw_test_frames.h"
+#include "fw_test_pools.h"
 
 static App app;
 static AppSettings cfg;
 static ProtocolTxState host;
 
-static HalGyroSample samplePool[512];
-static uint32_t sampleUsed;
-static HalCanFrame framePool[64];
-static uint32_t frameUsed;
-static HalGyroDiagnostics diagPool[32];
-static HalCanBusStatus busPool[32];
-static uint32_t statusUsed;
 static uint64_t now;
 
 void setUp(void)
@@ -34,37 +28,29 @@ void setUp(void)
     cfg = appSettingsDefault;
     cfg.statusPeriodMs = 0u;
     cfg.commandPollPeriodUs = 1000u;
-    sampleUsed = 0u;
-    frameUsed = 0u;
-    statusUsed = 0u;
+    FwPoolsReset();
     now = 0u;
     memset(&app, 0, sizeof(app));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
 
 void tearDown(void) {}
 
 static void ExpectRead(HalGyroStatus status, uint32_t seq)
 {
-    HalGyroSample *s = &samplePool[sampleUsed++];
-    memset(s, 0, sizeof(*s));
-    s->xRadps = 20.0f;
-    s->yRadps = 0.3f * cosf(0.02f * (float)seq);
-    s->zRadps = 0.3f * sinf(0.02f * (float)seq);
-    s->sequence = seq;
-    HalGyroRead_ExpectAnyArgsAndReturn(status);
-    if (status == HAL_GYRO_OK) {
-        HalGyroRead_ReturnThruPtr_sample(s);
-    }
+    HalGyroSample s;
+    memset(&s, 0, sizeof(s));
+    s.xRadps = 20.0f;
+    s.yRadps = 0.3f * cosf(0.02f * (float)seq);
+    s.zRadps = 0.3f * sinf(0.02f * (float)seq);
+    s.sequence = seq;
+    FwExpectSample(status, &s);
 }
 
 static void ExpectFrame(const HalCanFrame *frame)
 {
-    HalCanFrame *f = &framePool[frameUsed++];
-    *f = *frame;
-    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanReceive_ReturnThruPtr_frame(f);
+    FwExpectCommandFrame(frame);
 }
 
 static void ExpectNoCommand(void)
@@ -74,16 +60,7 @@ static void ExpectNoCommand(void)
 
 static void ExpectStatusFrame(void)
 {
-    HalGyroDiagnostics *d = &diagPool[statusUsed];
-    HalCanBusStatus *b = &busPool[statusUsed];
-    statusUsed++;
-    memset(d, 0, sizeof(*d));
-    memset(b, 0, sizeof(*b));
-    HalGyroGetDiagnostics_ExpectAnyArgsAndReturn(HAL_GYRO_OK);
-    HalGyroGetDiagnostics_ReturnThruPtr_diagnostics(d);
-    HalCanGetBusStatus_ExpectAnyArgsAndReturn(HAL_CAN_OK);
-    HalCanGetBusStatus_ReturnThruPtr_status(b);
-    HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK);
+    FwExpectStatusFrame(NULL, NULL);
 }
 
 static ProtocolStatusFrame LastStatus(void) { return SentStatus(&app); }
@@ -103,7 +80,7 @@ static void StepWithCommand(const HalCanFrame *frame, bool expectStatus)
     if (expectStatus) {
         ExpectStatusFrame();
     }
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
 }
 
 static HalCanFrame Encode(const ProtocolCommand *cmd)
@@ -138,7 +115,7 @@ static void Feed(uint32_t first, uint32_t last, uint32_t every, uint32_t indexOf
         if ((every > 0u) && ((idx % every) == 0u) && ((idx % 2u) == 0u)) {
             HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK);
         }
-        TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+        TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     }
 }
 
@@ -218,6 +195,16 @@ void test_set_output_rate(void)
     TEST_ASSERT_EQUAL_UINT32(6u, app.counters.attitudeFrames);   /* + 14, 16 */
 }
 
+/* The library's mode of the step in progress and from its next step boundary on. */
+static void ExpectLibraryModes(ConeattCorrection current, ConeattCorrection next)
+{
+    ConeattCorrection c = (ConeattCorrection)9;
+    ConeattCorrection n = (ConeattCorrection)9;
+    TEST_ASSERT_EQUAL(CONEATT_OK, ConeattGetCorrection_f32(&app.library, &c, &n));
+    TEST_ASSERT_EQUAL(current, c);
+    TEST_ASSERT_EQUAL(next, n);
+}
+
 void test_set_correction_before_data_applies_at_once(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
@@ -226,7 +213,7 @@ void test_set_correction_before_data_applies_at_once(void)
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
-    TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     TEST_ASSERT_EQUAL_UINT8(0u, LastStatus().correctionMode);
 }
 
@@ -250,7 +237,7 @@ void test_set_correction_while_running_is_continuous(void)
     uint32_t seq;
 
     cfg.outputRateHz = 0u;
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
     ref = app.library;
     now = 0u;
     ExpectNoCommand();
@@ -261,10 +248,9 @@ void test_set_correction_while_running_is_continuous(void)
     f = Encode(&c);
     StepWithCommand(&f, true);                     /* pending until the next step boundary */
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
-    TEST_ASSERT_TRUE(app.modeChangePending);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_NONE);
     Feed(11u, 12u, 2u, 0u);                        /* boundary at sample 12: applied */
-    TEST_ASSERT_FALSE(app.modeChangePending);
-    TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     b = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(12u, b.sampleIndex);
     TEST_ASSERT_EQUAL_UINT8(0u, b.correctionMode);
@@ -457,6 +443,6 @@ void test_command_polls_are_bounded_per_step(void)
     }
     ExpectRead(HAL_GYRO_NO_DATA, 0u);
     ExpectStatusFrame();                          /* one status answers the batch */
-    TEST_ASSERT_EQUAL(APP_RUNNING, AppStep(&app, now, 5u));
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     TEST_ASSERT_EQUAL_UINT32(4u, app.counters.commandsAccepted);
 }

@@ -29,6 +29,7 @@
  *                ConeattState                                                     (each _f32/_f64)
  *     constant   coneattSettingsDefault
  *     functions  ConeattInitialise, ConeattUpdate, ConeattGetAttitude, ConeattGetRollCorrection,
+ *                ConeattSetCorrection, ConeattGetCorrection,
  *                ConeattBodyRatesFromCone (eq. 3), ConeattConeRatesFromBody (eq. 4),
  *                ConeattAngleToDouble
  *     one only   ConeattStatusName, ConeattVersion, ConeattVersionString, the enums
@@ -146,6 +147,17 @@ ConeattStatus ConeattGetAttitude_f32(const ConeattState_f32 *state, ConeattAttit
 ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
                                            ConeattAngle_f32 *correction, uint32_t *skippedSteps);
 
+/* Switches the roll-correction mode at the next RK4 step boundary: the step in progress (the one
+ * the held samples belong to) finishes with the current mode, every later step uses `mode`; with
+ * no sample fed yet, from the first step. The attitude, its revolutions and the sample index
+ * carry on. CONEATT_ERR_INVALID_SETTINGS for an unknown mode; on any error the state is unchanged.
+ * A later call before the boundary replaces the pending mode. */
+ConeattStatus ConeattSetCorrection_f32(ConeattState_f32 *state, ConeattCorrection mode);
+
+/* The mode of the step in progress (*current) and the mode from the next boundary on (*next). */
+ConeattStatus ConeattGetCorrection_f32(const ConeattState_f32 *state, ConeattCorrection *current,
+                                       ConeattCorrection *next);
+
 /* Robust mode: the estimator's read-out (k̂ fed back, the static and centre estimates, gate,
  * source). CONEATT_ERR_INVALID_SETTINGS when the state's correction is not ROBUST; the output is
  * then not written. */
@@ -180,6 +192,10 @@ ConeattStatus ConeattUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f6
 ConeattStatus ConeattGetAttitude_f64(const ConeattState_f64 *state, ConeattAttitude_f64 *attitude);
 ConeattStatus ConeattGetRollCorrection_f64(const ConeattState_f64 *state,
                                            ConeattAngle_f64 *correction, uint32_t *skippedSteps);
+ConeattStatus ConeattSetCorrection_f64(ConeattState_f64 *state, ConeattCorrection mode);
+ConeattStatus ConeattGetCorrection_f64(const ConeattState_f64 *state, ConeattCorrection *current,
+                                       ConeattCorrection *next);
+
 ConeattStatus ConeattGetRobustEstimate_f64(const ConeattState_f64 *state,
                                            ConeattRobustEstimate_f64 *estimate);
 ConeattStatus ConeattBodyRatesFromCone_f64(const ConeattCone_f64 *angles,

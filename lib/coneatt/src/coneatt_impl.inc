@@ -526,6 +526,11 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
     return isfinite(x) != 0;
 }
 
+static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
+    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER ||
+           mode == CONEATT_CORRECTION_ROBUST;
+}
+
 CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
@@ -540,8 +545,7 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         CA_FABS(c->initial.spin) > CA_C(1.0e6)) {
         return false;
     }
-    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER &&
-        c->correction != CONEATT_CORRECTION_ROBUST) {
+    if (!CA_NAME(CorrectionValid)(c->correction)) {
         return false;
     }
     if (c->correction == CONEATT_CORRECTION_ROBUST && !CA_NAME(RobustSettingsValid)(&c->robust)) {
@@ -630,6 +634,7 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
             return CONEATT_ERR_INVALID_SETTINGS;
         }
     }
+    st.nextCorrection = settings->correction;
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -749,7 +754,8 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
 static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
-           (state->radialPhaseKSet <= 1u) && CA_NAME(StateRealsFinite)(state) &&
+           (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
+           CA_NAME(StateRealsFinite)(state) &&
            ((state->correction != CONEATT_CORRECTION_ROBUST) ||
             CA_NAME(RobustStateValid)(&state->robust));
 }
@@ -907,6 +913,42 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
+    state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, ConeattCorrection mode) {
+    if (state == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (!CA_NAME(CorrectionValid)(mode)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    if (mode == CONEATT_CORRECTION_ROBUST && state->correction != CONEATT_CORRECTION_ROBUST) {
+        /* the robust estimators start with the attitude (the centre model is the start's
+         * libration): choose ROBUST at ConeattInitialise */
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    state->nextCorrection = mode;
+    if (state->samplesInStep == 0u) {
+        state->correction = mode; /* no step begun yet: the first one uses it */
+    }
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
+                                            ConeattCorrection *current, ConeattCorrection *next) {
+    if (state == NULL || current == NULL || next == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    *current = state->correction;
+    *next = state->nextCorrection;
     return CONEATT_OK;
 }
 
