@@ -80,6 +80,7 @@ typedef struct {
 static const SimCorrectionEntry CORRECTIONS[] = {
     {"none", CONEATT_CORRECTION_NONE},
     {"paper", CONEATT_CORRECTION_PAPER},
+    {"robust", CONEATT_CORRECTION_ROBUST},
 };
 #define CORRECTION_COUNT ((uint32_t)(sizeof CORRECTIONS / sizeof CORRECTIONS[0]))
 

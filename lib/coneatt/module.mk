@@ -63,3 +63,7 @@ include lib/coneatt/dist.mk
 # surviving; docs/MUTATION.md)
 UNIT_TESTS += test_coneatt_limits
 test_coneatt_limits_OBJS := $(CONEATT_HOST_OBJS)
+
+# Unity tests of the robust correction (gate, rollback, fallback, bad input)
+UNIT_TESTS += test_coneatt_robustmode
+test_coneatt_robustmode_OBJS := $(CONEATT_HOST_OBJS)

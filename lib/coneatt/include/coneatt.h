@@ -69,8 +69,28 @@ typedef enum {
 /* Roll-correction mode. */
 typedef enum {
     CONEATT_CORRECTION_NONE = 0,        /* plain RK4 on the gyro rates */
-    CONEATT_CORRECTION_PAPER = 1        /* radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_PAPER = 1,       /* radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_ROBUST = 2       /* estimate the longitudinal scale error k and feed ωx/(1+k̂)
+                                         * back: static-cone-gated estimator on the paper's
+                                         * innovation, cone-centre estimator otherwise
+                                         * (coneatt_robust.inc, docs/ROBUST.md) */
 } ConeattCorrection;
+
+/* Robust mode: state of the static-cone gate (the monitor on the radial rate |ω_r|). */
+typedef enum {
+    CONEATT_ROBUST_GATE_WARMUP = 0,     /* first block not complete yet */
+    CONEATT_ROBUST_GATE_OPEN = 1,       /* every block so far static: the static estimator runs */
+    CONEATT_ROBUST_GATE_CLOSED = 2,     /* a block failed after >= 1 static block: estimate frozen */
+    CONEATT_ROBUST_GATE_REFUSED = 3     /* the first block already failed: no static estimate */
+} ConeattRobustGate;
+
+/* Robust mode: which estimate of k is fed back. */
+typedef enum {
+    CONEATT_ROBUST_SOURCE_NONE = 0,     /* no estimate trusted yet: k̂ = 0 (uncorrected) */
+    CONEATT_ROBUST_SOURCE_STATIC = 1,   /* static-cone estimator, gate open */
+    CONEATT_ROBUST_SOURCE_CENTRE = 2,   /* cone-centre estimator */
+    CONEATT_ROBUST_SOURCE_FROZEN = 3    /* the static estimate frozen when the gate closed */
+} ConeattRobustSource;
 
 /* Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
 typedef enum {
@@ -106,7 +126,8 @@ const char *ConeattVersionString(void);
 
 /* Defaults: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0; correction PAPER with reference nutation 5°;
  * nutation limit 0.05° (sin = 8.7e-4); min radial rate 1e-3 rad/s; max rate 2000 rad/s
- * (≈ 114,600 °/s, above the ±100,000 °/s frame range). The same for the _f64 twin. */
+ * (≈ 114,600 °/s, above the ±100,000 °/s frame range); the robust settings as documented in
+ * coneatt_api.inc. The same for the _f64 twin. */
 extern const ConeattSettings_f32 coneattSettingsDefault_f32;
 
 /* Checks the settings and sets the state to the initial attitude. On error the state is not
@@ -137,6 +158,14 @@ ConeattStatus ConeattSetCorrection_f32(ConeattState_f32 *state, ConeattCorrectio
 ConeattStatus ConeattGetCorrection_f32(const ConeattState_f32 *state, ConeattCorrection *current,
                                        ConeattCorrection *next);
 
+/* Robust mode: the estimator's read-out (k̂ fed back, the static and centre estimates, gate,
+ * source). CONEATT_ERR_INVALID_SETTINGS when the state's correction is not ROBUST; the output is
+ * then not written. */
+ConeattStatus ConeattGetRobustEstimate_f32(const ConeattState_f32 *state,
+                                           ConeattRobustEstimate_f32 *estimate);
+
+/* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
+
 /* Eq. (3): body rates from the cone attitude and its rates. Pure function. NON_FINITE_INPUT for a
  * NaN/Inf input, INPUT_RANGE when finite inputs overflow; output untouched on error. */
 ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
@@ -166,6 +195,9 @@ ConeattStatus ConeattGetRollCorrection_f64(const ConeattState_f64 *state,
 ConeattStatus ConeattSetCorrection_f64(ConeattState_f64 *state, ConeattCorrection mode);
 ConeattStatus ConeattGetCorrection_f64(const ConeattState_f64 *state, ConeattCorrection *current,
                                        ConeattCorrection *next);
+
+ConeattStatus ConeattGetRobustEstimate_f64(const ConeattState_f64 *state,
+                                           ConeattRobustEstimate_f64 *estimate);
 ConeattStatus ConeattBodyRatesFromCone_f64(const ConeattCone_f64 *angles,
                                            const ConeattCone_f64 *coneRates,
                                            ConeattVector3_f64 *bodyRates);

@@ -489,6 +489,12 @@ static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAM
     return true;
 }
 
+static bool CA_NAME(IsFinite)(CA_REAL x);
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
+
+/* ---- the robust correction (CONEATT_CORRECTION_ROBUST) ------------------------------------- */
+#include "coneatt_robust.inc"
+
 /* ---- settings, state ----------------------------------------------------------------------- */
 
 const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
@@ -498,7 +504,22 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
     CA_C(5.0) * CA_DEG,                                  /* referenceNutationRad */
     CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
     CA_C(1.0e-3),                                        /* minRadialRateRadps */
-    CA_C(2000.0)                                         /* maxRateRadps */
+    CA_C(2000.0),                                        /* maxRateRadps */
+    /* robust (see coneatt_api.inc); designated, so that the prefilter settings left out are
+     * zero: "the prefilter's defaults" */
+    .robust = {.blockS = CA_C(0.05),           /* s */
+               .gateSigmas = CA_C(5.0),
+               .gateDriftK = CA_C(2.0e-7),
+               .acceptRelSigma = CA_C(0.1),
+               .maxScaleError = CA_C(0.02),
+               .centreResidRel = CA_C(0.25),
+               .centreResidAbs = CA_C(5.0e-7),
+               .centreAgreeRel = CA_C(0.2),
+               .radialLowPassS = CA_C(0.01),   /* s */
+               .maxRateShare = CA_C(0.25),
+               .centreSigmas = CA_C(3.0),
+               .centreRevolutions = 4u,
+               .usePrefilter = 0u}
 };
 
 static bool CA_NAME(IsFinite)(CA_REAL x) {
@@ -506,7 +527,8 @@ static bool CA_NAME(IsFinite)(CA_REAL x) {
 }
 
 static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
-    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER;
+    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER ||
+           mode == CONEATT_CORRECTION_ROBUST;
 }
 
 CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
@@ -524,6 +546,9 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         return false;
     }
     if (!CA_NAME(CorrectionValid)(c->correction)) {
+        return false;
+    }
+    if (c->correction == CONEATT_CORRECTION_ROBUST && !CA_NAME(RobustSettingsValid)(&c->robust)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->nutationLimitRad) || !(c->nutationLimitRad > CA_C(0.0)) ||
@@ -551,8 +576,6 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     }
     return true;
 }
-
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
 
 CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
                                          const CA_NAME(ConeattSettings) *settings) {
@@ -599,6 +622,18 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
+    CA_NAME(RobustInit)(&st.robust, settings);
+    if (settings->correction == CONEATT_CORRECTION_ROBUST && settings->robust.usePrefilter != 0u) {
+        CA_NAME(ConeattPrefilterSettings) pf = settings->robust.prefilter;
+        if (pf.sampleRateHz == CA_C(0.0)) {
+            pf = CA_NAME(coneattPrefilterSettingsDefault);
+        }
+        pf.sampleRateHz = settings->sampleRateHz;
+        pf.maxRateRadps = settings->maxRateRadps;
+        if (CA_NAME(ConeattPrefilterInitialise)(&st.robust.prefilter, &pf) != CONEATT_OK) {
+            return CONEATT_ERR_INVALID_SETTINGS;
+        }
+    }
     st.nextCorrection = settings->correction;
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
@@ -720,7 +755,9 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
 static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
-           CA_NAME(StateRealsFinite)(state);
+           CA_NAME(StateRealsFinite)(state) &&
+           ((state->correction != CONEATT_CORRECTION_ROBUST) ||
+            CA_NAME(RobustStateValid)(&state->robust));
 }
 
 /* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
@@ -732,6 +769,10 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
                                      const CA_NAME(ConeattVector3) *rates) {
     CA_NAME(ConeattVector3) w;
     CA_NAME(StepSamples) samples;
+    CA_NAME(StepSamples) integrated;   /* what the RK4 integrates (robust: ωx fed back) */
+    CA_NAME(ConeattVector3) fedBack[3];
+    CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
+    bool restorePrefilter = false;
     CA_NAME(RadialEnd) radialEnd;
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
@@ -761,6 +802,20 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         }
         return CONEATT_ERR_INPUT_RANGE;
     }
+    if (state->correction == CONEATT_CORRECTION_ROBUST && state->robust.settings.usePrefilter != 0u) {
+        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
+         * restores its state, so every error leaves the whole state unchanged */
+        CA_NAME(ConeattVector3) clean;
+        if (state->samplesInStep == 2u) {
+            prefilterBefore = state->robust.prefilter;
+        }
+        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust.prefilter, &w, &clean);
+        if (status != CONEATT_OK) {
+            return status;
+        }
+        w = clean;
+        restorePrefilter = true;
+    }
     if (state->samplesInStep == 0u) {
         state->sampleK = w;
         state->samplesInStep = 1u;
@@ -787,15 +842,33 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         corrected = CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo);
         skipped = !corrected; /* radial phase not observable: no correction this step */
     }
-    status = CA_NAME(Rk4Step)(state, &samples,
+    integrated = samples;
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
+        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust.kApplied);
+        fedBack[0] = state->sampleK;
+        fedBack[1] = state->sampleMid;
+        fedBack[2] = w;
+        fedBack[0].x *= gain;
+        fedBack[1].x *= gain;
+        fedBack[2].x *= gain;
+        integrated.w0 = &fedBack[0];
+        integrated.w1 = &fedBack[1];
+        integrated.w2 = &fedBack[2];
+        CA_NAME(SimpsonX)(state, &integrated);
+    }
+    status = CA_NAME(Rk4Step)(state, &integrated,
                               corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
                               &inc);
     if (status != CONEATT_OK) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
-    CA_NAME(TwoSum)(samples.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
-    spinIncLo += samples.spinFromXLo;
+    CA_NAME(TwoSum)(integrated.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
+    spinIncLo += integrated.spinFromXLo;
     precession = state->precession;
     spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
@@ -810,6 +883,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return CONEATT_ERR_INPUT_RANGE;
     }
 
@@ -822,6 +898,15 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     }
     if (skipped && (state->correctionSkips < UINT32_MAX)) {
         state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
+    }
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        /* the estimators cannot fail: they run on the committed step, in place */
+        CA_NAME(ConeattRobustState) *rob = &state->robust;
+        CA_NAME(RobustStaticStep)(state, &samples, rob);
+        CA_NAME(RobustCentreStep)(state, rob, &precession, nutation, inc.precessionInc,
+                                  samples.spinFromXHi + samples.spinFromXLo,
+                                  CA_SQRT(w.y * w.y + w.z * w.z));
+        CA_NAME(RobustChooseK)(state, &samples, rob);
     }
     state->sampleK = w;
     state->radialPhaseK = radialEnd.phaseEnd;
@@ -840,6 +925,11 @@ ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, Coneat
         return CONEATT_ERR_NOT_INITIALISED;
     }
     if (!CA_NAME(CorrectionValid)(mode)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    if (mode == CONEATT_CORRECTION_ROBUST && state->correction != CONEATT_CORRECTION_ROBUST) {
+        /* the robust estimators start with the attitude (the centre model is the start's
+         * libration): choose ROBUST at ConeattInitialise */
         return CONEATT_ERR_INVALID_SETTINGS;
     }
     state->nextCorrection = mode;
