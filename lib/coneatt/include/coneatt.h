@@ -1,5 +1,6 @@
-/*
- * coneatt.h — cone-attitude update and radial-gyro roll correction for spinning bodies.
+/**
+ * @file coneatt.h
+ * @brief Cone-attitude update and radial-gyro roll correction for spinning bodies.
  *
  * Method: S. Zhang, X. Li, J. Yu, "Attitude correction method of spinning bodies based on radial
  * gyroscopes", Journal of Computers 31(5), 2020 (the "paper" below).
@@ -48,67 +49,72 @@
 
 #include "coneatt_version.h"
 
-/* One status enum for the whole library. Every error leaves the state exactly as it was. */
+/** One status enum for the whole library. Every error leaves the state exactly as it was. */
 typedef enum {
-    CONEATT_OK = 0,
-    CONEATT_ERR_NULL_POINTER = 1,       /* a pointer argument was NULL */
-    CONEATT_ERR_NOT_INITIALISED = 2,    /* state never initialised, or corrupted (guard word wrong,
+    CONEATT_OK = 0,                     /**< success */
+    CONEATT_ERR_NULL_POINTER = 1,       /**< a pointer argument was NULL */
+    CONEATT_ERR_NOT_INITIALISED = 2,    /**< state never initialised, or corrupted (guard word wrong,
                                          * a field out of range, NaN or ±Inf) */
-    CONEATT_ERR_INVALID_SETTINGS = 3,   /* a settings field out of range or non-finite, or a derived
+    CONEATT_ERR_INVALID_SETTINGS = 3,   /**< a settings field out of range or non-finite, or a derived
                                          * value (e.g. cot of the reference nutation) overflows */
-    CONEATT_ERR_NON_FINITE_INPUT = 4,   /* a rate was NaN or ±Inf: sample dropped */
-    CONEATT_ERR_SINGULAR_NUTATION = 5,  /* sin δ2 fell below the limit during the step: precession
+    CONEATT_ERR_NON_FINITE_INPUT = 4,   /**< a rate was NaN or ±Inf: sample dropped */
+    CONEATT_ERR_SINGULAR_NUTATION = 5,  /**< sin δ2 fell below the limit during the step: precession
                                          * undefined (eq. 4 divides by sin δ2); step dropped */
-    CONEATT_ERR_INPUT_RANGE = 6,        /* |rate| above settings.maxRateRadps, or the step would take
+    CONEATT_ERR_INPUT_RANGE = 6,        /**< |rate| above settings.maxRateRadps, or the step would take
                                          * an angle beyond what the state can hold (non-finite, or
                                          * more revolutions than int32): sample dropped */
-    CONEATT_ERR_TOO_FEW_SAMPLES = 7,    /* rest-bias window shorter than its settings' minimum */
-    CONEATT_ERR_NOT_AT_REST = 8         /* rest-bias window holds a rate above its settings' limit */
+    CONEATT_ERR_TOO_FEW_SAMPLES = 7,    /**< rest-bias window shorter than its settings' minimum */
+    CONEATT_ERR_NOT_AT_REST = 8         /**< rest-bias window holds a rate above its settings' limit */
 } ConeattStatus;
 
-/* Roll-correction mode. */
+/** Roll-correction mode. */
 typedef enum {
-    CONEATT_CORRECTION_NONE = 0,        /* plain RK4 on the gyro rates */
-    CONEATT_CORRECTION_PAPER = 1,       /* radial-gyro roll correction, paper eqs. (15)–(26) */
-    CONEATT_CORRECTION_ROBUST = 2       /* estimate the longitudinal scale error k and feed ωx/(1+k̂)
+    CONEATT_CORRECTION_NONE = 0,        /**< plain RK4 on the gyro rates */
+    CONEATT_CORRECTION_PAPER = 1,       /**< radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_ROBUST = 2       /**< estimate the longitudinal scale error k and feed ωx/(1+k̂)
                                          * back: static-cone-gated estimator on the paper's
                                          * innovation, cone-centre estimator otherwise
                                          * (coneatt_robust.inc, docs/ROBUST.md) */
 } ConeattCorrection;
 
-/* Robust mode: state of the static-cone gate (the monitor on the radial rate |ω_r|). */
+/** Robust mode: state of the static-cone gate (the monitor on the radial rate |ω_r|). */
 typedef enum {
-    CONEATT_ROBUST_GATE_WARMUP = 0,     /* first block not complete yet */
-    CONEATT_ROBUST_GATE_OPEN = 1,       /* every block so far static: the static estimator runs */
-    CONEATT_ROBUST_GATE_CLOSED = 2,     /* a block failed after >= 1 static block: estimate frozen */
-    CONEATT_ROBUST_GATE_REFUSED = 3     /* the first block already failed: no static estimate */
+    CONEATT_ROBUST_GATE_WARMUP = 0,     /**< first block not complete yet */
+    CONEATT_ROBUST_GATE_OPEN = 1,       /**< every block so far static: the static estimator runs */
+    CONEATT_ROBUST_GATE_CLOSED = 2,     /**< a block failed after >= 1 static block: estimate frozen */
+    CONEATT_ROBUST_GATE_REFUSED = 3     /**< the first block already failed: no static estimate */
 } ConeattRobustGate;
 
-/* Robust mode: which estimate of k is fed back. */
+/** Robust mode: which estimate of k is fed back. */
 typedef enum {
-    CONEATT_ROBUST_SOURCE_NONE = 0,     /* no estimate trusted yet: k̂ = 0 (uncorrected) */
-    CONEATT_ROBUST_SOURCE_STATIC = 1,   /* static-cone estimator, gate open */
-    CONEATT_ROBUST_SOURCE_CENTRE = 2,   /* cone-centre estimator */
-    CONEATT_ROBUST_SOURCE_FROZEN = 3    /* the static estimate frozen when the gate closed */
+    CONEATT_ROBUST_SOURCE_NONE = 0,     /**< no estimate trusted yet: k̂ = 0 (uncorrected) */
+    CONEATT_ROBUST_SOURCE_STATIC = 1,   /**< static-cone estimator, gate open */
+    CONEATT_ROBUST_SOURCE_CENTRE = 2,   /**< cone-centre estimator */
+    CONEATT_ROBUST_SOURCE_FROZEN = 3    /**< the static estimate frozen when the gate closed */
 } ConeattRobustSource;
 
-/* Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
+/** Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
 typedef enum {
-    CONEATT_GYRO_FILTER_NONE = 0,       /* no filter to compensate */
-    CONEATT_GYRO_FILTER_BUTTERWORTH2 = 1 /* 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
+    CONEATT_GYRO_FILTER_NONE = 0,       /**< no filter to compensate */
+    CONEATT_GYRO_FILTER_BUTTERWORTH2 = 1 /**< 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
 } ConeattGyroFilterType;
 
-/* Human-readable name of a status (static string, never NULL). */
+/** @brief Human-readable name of a status.
+ * @param status any value; one outside the enum gets "unknown_status"
+ * @return a static string, never NULL */
 const char *ConeattStatusName(ConeattStatus status);
 
-/* The version of the linked library as CONEATT_VERSION (0x00MMmmpp): compare it with the
- * header's CONEATT_VERSION to catch a header/library mismatch. */
+/** @brief The version of the linked library as CONEATT_VERSION (0x00MMmmpp): compare it with the
+ * header's CONEATT_VERSION to catch a header/library mismatch.
+ * @return the library's version number */
 uint32_t ConeattVersion(void);
 
-/* The version of the linked library as "MAJOR.MINOR.PATCH" (static string, never NULL). */
+/** @brief The version of the linked library as "MAJOR.MINOR.PATCH".
+ * @return a static string, never NULL */
 const char *ConeattVersionString(void);
 
 /* ---- the types of each twin (coneatt_api.inc, generated per precision) ------------------------ */
+/** @cond INTERNAL */
 #undef CA_TWIN
 #define CA_TWIN 32
 #include "coneatt_twin.h"
@@ -121,89 +127,144 @@ const char *ConeattVersionString(void);
 #endif
 #undef CA_TWIN
 #include "coneatt_twin.h" /* CA_TWIN undefined: removes the CA_ names again */
+/** @endcond */
 
 /* ---- functions and constants, float32 twin ------------------------------------------------------ */
 
-/* Defaults: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0; correction PAPER with reference nutation 5°;
+/** Defaults: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0; correction PAPER with reference nutation 5°;
  * nutation limit 0.05° (sin = 8.7e-4); min radial rate 1e-3 rad/s; max rate 2000 rad/s
  * (≈ 114,600 °/s, above the ±100,000 °/s frame range); the robust settings as documented in
  * coneatt_api.inc. The same for the _f64 twin. */
 extern const ConeattSettings_f32 coneattSettingsDefault_f32;
 
-/* Checks the settings and sets the state to the initial attitude. On error the state is not
- * touched. */
+/** @brief Checks the settings and sets the state to the initial attitude. On error the state is not
+ * touched.
+ * @param state    caller-allocated state to initialise
+ * @param settings the settings (start from coneattSettingsDefault_f32); only read, not kept
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_INVALID_SETTINGS
+ *         (a field out of range or non-finite, the embedded prefilter settings refused, or a
+ *         derived value, e.g. the cot of the reference nutation, overflows) */
 ConeattStatus ConeattInitialise_f32(ConeattState_f32 *state, const ConeattSettings_f32 *settings);
 
-/* Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of 2/fs and
- * moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the sample is
- * then not counted: the caller decides how to fill the gap). After 2^32 - 2 samples the sample
- * index would wrap: the step is refused with CONEATT_ERR_INPUT_RANGE (re-initialise to go on). */
+/** @brief Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of
+ * 2/fs and moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the
+ * sample is then not counted: the caller decides how to fill the gap). After 2^32 - 2 samples the
+ * sample index would wrap: the step is refused with CONEATT_ERR_INPUT_RANGE (re-initialise to go on).
+ * @param state an initialised state
+ * @param rates the body rates ωx, ωy, ωz of this sample (rad/s)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED
+ *         (state never initialised or corrupted); CONEATT_ERR_NON_FINITE_INPUT (a rate NaN/±Inf);
+ *         CONEATT_ERR_INPUT_RANGE (|rate| above settings.maxRateRadps, the step would take an
+ *         angle beyond what the state holds, or the sample index would wrap);
+ *         CONEATT_ERR_SINGULAR_NUTATION (sin δ2 fell below the limit during the step); in ROBUST
+ *         mode with usePrefilter = 1 also any status of ConeattPrefilterUpdate_f32 */
 ConeattStatus ConeattUpdate_f32(ConeattState_f32 *state, const ConeattVector3_f32 *rates);
 
-/* Copies the current attitude out. */
+/** @brief Copies the current attitude out.
+ * @param state    an initialised state
+ * @param attitude receives the attitude and the sample index it belongs to (written on CONEATT_OK)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED */
 ConeattStatus ConeattGetAttitude_f32(const ConeattState_f32 *state, ConeattAttitude_f32 *attitude);
 
-/* Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction steps. */
+/** @brief Total roll correction applied so far (Σ Δε, eq. 25) and the count of skipped correction
+ * steps.
+ * @param state        an initialised state
+ * @param correction   receives Σ Δε (rad, with revolutions)
+ * @param skippedSteps receives the steps whose radial phase was unobservable (stops at UINT32_MAX)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED */
 ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
                                            ConeattAngle_f32 *correction, uint32_t *skippedSteps);
 
-/* Switches the roll-correction mode at the next RK4 step boundary: the step in progress (the one
- * the held samples belong to) finishes with the current mode, every later step uses `mode`; with
- * no sample fed yet, from the first step. The attitude, its revolutions and the sample index
- * carry on. CONEATT_ERR_INVALID_SETTINGS for an unknown mode; on any error the state is unchanged.
- * A later call before the boundary replaces the pending mode. */
+/** @brief Switches the roll-correction mode at the next RK4 step boundary: the step in progress (the
+ * one the held samples belong to) finishes with the current mode, every later step uses `mode`;
+ * with no sample fed yet, from the first step. The attitude, its revolutions and the sample index
+ * carry on. On any error the state is unchanged. A later call before the boundary replaces the
+ * pending mode.
+ * @param state an initialised state
+ * @param mode  the mode from the next step boundary on
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (state NULL); CONEATT_ERR_NOT_INITIALISED;
+ *         CONEATT_ERR_INVALID_SETTINGS (an unknown mode, or ROBUST when the state was not
+ *         initialised with ROBUST: its estimators start with the attitude) */
 ConeattStatus ConeattSetCorrection_f32(ConeattState_f32 *state, ConeattCorrection mode);
 
-/* The mode of the step in progress (*current) and the mode from the next boundary on (*next). */
+/** @brief The mode of the step in progress (*current) and the mode from the next boundary on (*next).
+ * @param state   an initialised state
+ * @param current receives the mode of the step in progress
+ * @param next    receives the mode from the next step boundary on
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED */
 ConeattStatus ConeattGetCorrection_f32(const ConeattState_f32 *state, ConeattCorrection *current,
                                        ConeattCorrection *next);
 
-/* Robust mode: the estimator's read-out (k̂ fed back, the static and centre estimates, gate,
- * source). CONEATT_ERR_INVALID_SETTINGS when the state's correction is not ROBUST; the output is
- * then not written. */
+/** @brief Robust mode: the estimator's read-out (k̂ fed back, the static and centre estimates, gate,
+ * source). On error the output is not written.
+ * @param state    an initialised state
+ * @param estimate receives the read-out
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NOT_INITIALISED;
+ *         CONEATT_ERR_INVALID_SETTINGS (the state's correction is not ROBUST) */
 ConeattStatus ConeattGetRobustEstimate_f32(const ConeattState_f32 *state,
                                            ConeattRobustEstimate_f32 *estimate);
 
-/* Eq. (3): body rates from the cone attitude and its rates. Pure function. */
-
-/* Eq. (3): body rates from the cone attitude and its rates. Pure function. NON_FINITE_INPUT for a
- * NaN/Inf input, INPUT_RANGE when finite inputs overflow; output untouched on error. */
+/** @brief Eq. (3): body rates from the cone attitude and its rates. Pure function; output untouched
+ * on error.
+ * @param angles    cone angles δ1, δ2, δ3 (rad)
+ * @param coneRates their rates δ1', δ2', δ3' (rad/s)
+ * @param bodyRates receives ωx, ωy, ωz (rad/s)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NON_FINITE_INPUT (a
+ *         NaN/Inf input); CONEATT_ERR_INPUT_RANGE (finite inputs, overflowing result) */
 ConeattStatus ConeattBodyRatesFromCone_f32(const ConeattCone_f32 *angles,
                                            const ConeattCone_f32 *coneRates,
                                            ConeattVector3_f32 *bodyRates);
 
-/* Eq. (4): cone-attitude rates from body rates. Fails with CONEATT_ERR_SINGULAR_NUTATION when
- * sin δ2 < sinNutationLimit (the signed sine: δ2 in (0, π) gives a positive one; pass e.g. sin of
- * the settings' limit), NON_FINITE_INPUT for a NaN/Inf input, INPUT_RANGE when finite inputs
- * overflow; the output is untouched on every error. */
+/** @brief Eq. (4): cone-attitude rates from body rates. Pure function; the output is untouched on
+ * every error.
+ * @param angles           cone angles δ1, δ2, δ3 (rad)
+ * @param bodyRates        body rates ωx, ωy, ωz (rad/s)
+ * @param sinNutationLimit smallest sin δ2 accepted (the signed sine: δ2 in (0, π) gives a positive
+ *                         one; pass e.g. sin of the settings' limit)
+ * @param coneRates        receives δ1', δ2', δ3' (rad/s)
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_NON_FINITE_INPUT (a
+ *         NaN/Inf input); CONEATT_ERR_SINGULAR_NUTATION (sin δ2 < sinNutationLimit);
+ *         CONEATT_ERR_INPUT_RANGE (finite inputs, overflowing result) */
 ConeattStatus ConeattConeRatesFromBody_f32(const ConeattCone_f32 *angles,
                                            const ConeattVector3_f32 *bodyRates,
                                            float sinNutationLimit, ConeattCone_f32 *coneRates);
 
-/* Total value of a ConeattAngle in rad, in double (host/test use; on the target this pulls in
- * soft-double arithmetic, so firmware uses the fields). */
+/** @brief Total value of a ConeattAngle in rad, in double (host/test use; on the target this pulls
+ * in soft-double arithmetic, so firmware uses the fields).
+ * @param angle the angle
+ * @return 2π·revolutions + angle + angleLow (rad); 0.0 when angle is NULL */
 double ConeattAngleToDouble_f32(const ConeattAngle_f32 *angle);
 
 /* ---- functions and constants, float64 twin (host builds: CONEATT_ENABLE_F64), as above --------- */
 #if defined(CONEATT_ENABLE_F64)
+/** @copydoc coneattSettingsDefault_f32 */
 extern const ConeattSettings_f64 coneattSettingsDefault_f64;
+/** @copydoc ConeattInitialise_f32 */
 ConeattStatus ConeattInitialise_f64(ConeattState_f64 *state, const ConeattSettings_f64 *settings);
+/** @copydoc ConeattUpdate_f32 */
 ConeattStatus ConeattUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f64 *rates);
+/** @copydoc ConeattGetAttitude_f32 */
 ConeattStatus ConeattGetAttitude_f64(const ConeattState_f64 *state, ConeattAttitude_f64 *attitude);
+/** @copydoc ConeattGetRollCorrection_f32 */
 ConeattStatus ConeattGetRollCorrection_f64(const ConeattState_f64 *state,
                                            ConeattAngle_f64 *correction, uint32_t *skippedSteps);
+/** @copydoc ConeattSetCorrection_f32 */
 ConeattStatus ConeattSetCorrection_f64(ConeattState_f64 *state, ConeattCorrection mode);
+/** @copydoc ConeattGetCorrection_f32 */
 ConeattStatus ConeattGetCorrection_f64(const ConeattState_f64 *state, ConeattCorrection *current,
                                        ConeattCorrection *next);
-
+/** @copydoc ConeattGetRobustEstimate_f32 */
 ConeattStatus ConeattGetRobustEstimate_f64(const ConeattState_f64 *state,
                                            ConeattRobustEstimate_f64 *estimate);
+/** @copydoc ConeattBodyRatesFromCone_f32 */
 ConeattStatus ConeattBodyRatesFromCone_f64(const ConeattCone_f64 *angles,
                                            const ConeattCone_f64 *coneRates,
                                            ConeattVector3_f64 *bodyRates);
+/** @copydoc ConeattConeRatesFromBody_f32 */
 ConeattStatus ConeattConeRatesFromBody_f64(const ConeattCone_f64 *angles,
                                            const ConeattVector3_f64 *bodyRates,
                                            double sinNutationLimit, ConeattCone_f64 *coneRates);
+/** @copydoc ConeattAngleToDouble_f32 */
 double ConeattAngleToDouble_f64(const ConeattAngle_f64 *angle);
 #endif
 
