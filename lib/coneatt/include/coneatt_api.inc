@@ -81,7 +81,7 @@ typedef struct {
     CA_REAL sampleRateHz;          /**< gyro sample rate fs (Hz), in [1, 1e6] */
     CA_NAME(ConeattCone) initial;  /**< cone attitude at the first sample (rad): |δ1|, |δ3| <= 1e6,
                                     * δ2 in (0, π) with sin δ2 >= sin(nutationLimitRad) */
-    ConeattCorrection correction;       /**< NONE or PAPER */
+    ConeattCorrection correction;       /**< NONE, PAPER or ROBUST (ConeattCorrection) */
     CA_REAL referenceNutationRad;  /**< δ2 used in tan δ2 of eq. (22) (rad). The correction rests
                                          * on the static cone of eq. (14): give the initial nutation
                                          * here, not a live estimate (the live δ2 makes the loop drift);
