@@ -12,8 +12,9 @@ attacker, phase after phase, each marked with the guest's wall clock (the log's 
   replay   the handshake's own CONFIGURE and RESET frames, byte for byte, again;
   forged   CRC-valid Command frames with counters forged (the next counter after the last one
            seen) but out-of-range values;
-  flood    up to config["flood"] random frames within config["flood_s"] seconds (random ids
-           among the coneatt ones and others, random lengths and bytes), in bursts.
+  flood    up to config["flood"] random frames within config["flood_s"] seconds (half of them
+           on the Command id, the rest random ids among the coneatt ones and others; random
+           lengths and bytes), in bursts.
 WORKDIR/results.json: the marks and what was sent; WORKDIR/session.json: processes.
 """
 import json
@@ -170,7 +171,9 @@ def main():
         for k in range(cfg["flood"]):
             if time.monotonic() > flood_until:
                 break
-            can_id = rng.choice(ids) if rng.random() < 0.8 else rng.randrange(0x800)
+            u = rng.random()           # half of it Command frames: the answers are what is rated
+            can_id = ID_COMMAND if u < 0.5 else (rng.choice(ids) if u < 0.9 else
+                                                 rng.randrange(0x800))
             fd = rng.random() < 0.7
             length = rng.choice(FD_LENGTHS) if fd else rng.randrange(9)
             data = bytes(rng.randrange(256) for _ in range(length))

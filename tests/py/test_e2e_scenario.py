@@ -79,7 +79,7 @@ def e2e():
     # in-process reference of run A
     ref_json, ref_csv = WORK / "ref.json", WORK / "ref.csv"
     r = subprocess.run([str(HOST_BUILD / "coneatt-sim")] + SCENARIO +
-                       ["--json", str(ref_json), "--csv", str(ref_csv)],
+                       ["--json", str(ref_json), "--csv", str(ref_csv), "--force", "yes"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
                        timeout=120)
     assert r.returncode == 0, r.stderr

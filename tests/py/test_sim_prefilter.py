@@ -25,7 +25,7 @@ def sim(*args):
 
 def roll(tmp_path, *args):
     out = tmp_path / "run.json"
-    r = sim(*args, "--json", str(out))
+    r = sim(*args, "--json", str(out), "--force", "yes")
     assert r.returncode == 0, r.stderr
     with open(str(out)) as f:
         return json.load(f)

@@ -258,7 +258,8 @@ def run_sim(spec, params, precision, mode):
     fd, path = tempfile.mkstemp(prefix="coneatt-mc-", suffix=".json")
     os.close(fd)
     try:
-        args += ["--correction", mode, "--precision", precision, "--json", path]
+        # the temporary file exists (mkstemp): coneatt-sim replaces it only with --force
+        args += ["--correction", mode, "--precision", precision, "--json", path, "--force", "yes"]
         try:
             r = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                universal_newlines=True, timeout=spec["timeout_s"])
