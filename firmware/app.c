@@ -573,9 +573,9 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
 
     /* flight-phase interlock: once a gyro sample was used, nothing may re-initialise or change
      * the estimator (an unauthenticated node could reset the attitude in flight) */
-    if (app->inFlight && ((cmd->code == (uint8_t)PROTOCOL_CMD_RESET) ||
-                          (cmd->code == (uint8_t)PROTOCOL_CMD_CONFIGURE) ||
-                          (cmd->code == (uint8_t)PROTOCOL_CMD_SET_CORRECTION))) {
+    if (app->inFlight && ((cmd->code == PROTOCOL_CMD_RESET) ||
+                          (cmd->code == PROTOCOL_CMD_CONFIGURE) ||
+                          (cmd->code == PROTOCOL_CMD_SET_CORRECTION))) {
         return PROTOCOL_CMD_RESULT_REJECTED_LOCKED;
     }
     switch (cmd->code) {
