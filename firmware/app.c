@@ -29,8 +29,7 @@ const AppSettings appSettingsDefault = {
     16u,                       /* resyncAfterOutOfOrder */
     0u,                        /* canChannel */
     1000u,                     /* commandPollPeriodUs */
-    4u,                        /* maxCommandsPerPoll */
-    100u                       /* rejectAnswerPeriodMs */
+    4u                         /* maxCommandsPerPoll */
 };
 
 /* ---- small helpers ------------------------------------------------------------------------ */
@@ -121,7 +120,6 @@ static bool StartLibrary(App *app, const AppSettings *s)
     app->substitutedSincePublish = 0u;
     app->timeBaseBroken = false;
     app->libraryFault = false;
-    app->inFlight = false;         /* only reachable before flight (the interlock) */
     return true;
 }
 
@@ -285,11 +283,8 @@ static void SendStatus(App *app)
     st.outOfOrderSamples = c->outOfOrderSamples;
     st.saturations = c->saturations;
     st.gyroFaults = SatAdd(c->gyroFaults, c->gyroErrors);
-    /* bus errors incl. bus-off recoveries and error frames that were not our controller's own
-     * (spoofed: ignored for the state, counted here so they are seen) */
-    st.busErrors = SatAdd(SatAdd(SatAdd(SatAdd(bus.errorReports, bus.rxOverflowDrops),
-                                        SatAdd(bus.busOffEvents, gyro.overruns)), c->rxErrors),
-                          SatAdd(bus.busOffRecoveries, bus.ignoredErrorFrames));
+    st.busErrors = SatAdd(SatAdd(SatAdd(bus.errorReports, bus.rxOverflowDrops),
+                                 SatAdd(bus.busOffEvents, gyro.overruns)), c->rxErrors);
     st.rejectedCommands = SatAdd(c->commandsRejected, c->commandsFailed);
     st.libraryErrors = c->libraryErrors;
     st.txErrors = c->txErrors;
@@ -308,7 +303,6 @@ static void SendStatus(App *app)
     app->lastStatusUs = app->nowUs;
     app->eventsSinceStatus = false;
     app->statusRequested = false;
-    app->answerDeferred = false;       /* this Status reports the last result too */
 }
 
 /* ---- feeding the library ------------------------------------------------------------------ */
@@ -406,7 +400,6 @@ static bool Feed(App *app, const ConeattVector3_f32 *rates)
     app->libraryFault = false;
     Inc(&app->counters.samplesProcessed);
     app->samplesFed++;
-    app->inFlight = true;
     AfterFeed(app, rates);
     return true;
 }
@@ -476,12 +469,13 @@ static void ProcessSample(App *app, HalGyroStatus status, const HalGyroSample *s
         Inc(&app->counters.outOfOrderSamples);
         NoteEvent(app, 0u);
         app->backwardRun++;
-        if (app->backwardRun == app->settings.resyncAfterOutOfOrder) {
-            /* a restarted source or old frames replayed: the two look alike, so the stream is
-             * never taken from here (a replay would rewind the roll for good); it is reported,
-             * and a real restart is announced by CONFIGURE/RESET */
+        if (app->backwardRun >= app->settings.resyncAfterOutOfOrder) {
+            /* the source restarted its numbering: take the stream from here, time base lost */
             Inc(&app->counters.sequenceResyncs);
             NoteEvent(app, PROTOCOL_ATT_LARGE_GAP);
+            app->timeBaseBroken = true;
+            app->haveLast = false;
+            FeedFirst(app, sample->sequence, &rates);
         }
         return;
     }
@@ -530,36 +524,16 @@ static void ProcessSample(App *app, HalGyroStatus status, const HalGyroSample *s
 }
 
 /* ---- commands ------------------------------------------------------------------------------ */
-/* The result of one command frame. A valid command is always answered at once (a Status frame
- * follows). A rejected frame is answered at once only if no rejected frame was answered within
- * rejectAnswerPeriodMs; otherwise its answer is deferred to the end of that period (counted in
- * answersSuppressed), where one Status frame answers all the rejections of the period (the last
- * one's result; every rejection counted): a flood of garbage costs at most one Status frame per
- * period on the bus. */
 static void CommandResult(App *app, uint8_t code, ProtocolCommandResult result)
 {
     app->lastCommand = (code <= (uint8_t)PROTOCOL_CMD_CONFIGURE) ? code : 0u;
     app->lastCommandResult = (uint8_t)result;
-    if ((result == PROTOCOL_CMD_RESULT_ACCEPTED) || (result == PROTOCOL_CMD_RESULT_FAILED)) {
-        app->statusRequested = true;
-    } else if (!app->rejectAnswered ||
-               ((app->nowUs - app->lastRejectAnswerUs) >=
-                (uint64_t)app->settings.rejectAnswerPeriodMs * 1000u)) {
-        app->statusRequested = true;
-        app->rejectAnswered = true;
-        app->lastRejectAnswerUs = app->nowUs;
-    } else {
-        app->answerDeferred = true;
-        Inc(&app->counters.answersSuppressed);
-    }
+    app->statusRequested = true;
     if (result == PROTOCOL_CMD_RESULT_ACCEPTED) {
         Inc(&app->counters.commandsAccepted);
     } else if (result == PROTOCOL_CMD_RESULT_FAILED) {
         Inc(&app->counters.commandsFailed);
     } else {
-        if (result == PROTOCOL_CMD_RESULT_REJECTED_LOCKED) {
-            Inc(&app->counters.commandsLocked);
-        }
         Inc(&app->counters.commandsRejected);
     }
 }
@@ -571,13 +545,6 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
     float b = 0.0f;
     float c = 0.0f;
 
-    /* flight-phase interlock: once a gyro sample was used, nothing may re-initialise or change
-     * the estimator (an unauthenticated node could reset the attitude in flight) */
-    if (app->inFlight && ((cmd->code == PROTOCOL_CMD_RESET) ||
-                          (cmd->code == PROTOCOL_CMD_CONFIGURE) ||
-                          (cmd->code == PROTOCOL_CMD_SET_CORRECTION))) {
-        return PROTOCOL_CMD_RESULT_REJECTED_LOCKED;
-    }
     switch (cmd->code) {
     case PROTOCOL_CMD_RESET:
         if ((ProtocolRadFFromAngle32(cmd->initialPrecession, &a) != PROTOCOL_OK) ||
@@ -654,7 +621,7 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
     ProtocolCounterCheck verdict;
     ProtocolStatus status;
 
-    message.counter = E2E_P05_CHECK_ERROR;     /* written by the decode on success or RANGE */
+    message.counter = E2E_P05_CHECK_ERROR;     /* written by the decode on success only */
     status = ProtocolDecode(&app->rx, frame,
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN), &message);
@@ -665,24 +632,22 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
         return;
     }
     if (message.kind == PROTOCOL_FRAME_COMMAND) {
-        if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
+        if (status == PROTOCOL_ERR_RANGE) {
+            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+            return;
+        }
+        if (status != PROTOCOL_OK) {
             CountFrameError(app, status);
             CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
             return;
         }
-        /* one rule (AUTOSAR Profile 5): a CRC-valid frame's counter is judged first, whatever
-         * its content, then its values (in the decoder or in ExecuteCommand alike) */
         if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
             Inc(&app->counters.counterErrors);
-            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+            CommandResult(app, message.payload.command.code, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
             return;
         }
         if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
             Inc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
-        }
-        if (status == PROTOCOL_ERR_RANGE) {
-            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
-            return;
         }
         CommandResult(app, message.payload.command.code,
                       ExecuteCommand(app, &message.payload.command));
@@ -803,12 +768,6 @@ AppStatus AppStep(App *app, uint64_t nowUs, uint32_t gyroTimeoutMs)
         Inc(&app->counters.gyroErrors);
         app->eventsSinceStatus = true;
         break;
-    }
-    if (app->answerDeferred &&
-        ((nowUs - app->lastRejectAnswerUs) >= (uint64_t)app->settings.rejectAnswerPeriodMs * 1000u)) {
-        app->answerDeferred = false;       /* the deferred answer to the period's rejections */
-        app->statusRequested = true;
-        app->lastRejectAnswerUs = nowUs;
     }
     if (app->statusRequested ||
         ((app->settings.statusPeriodMs > 0u) &&

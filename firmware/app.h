@@ -13,25 +13,14 @@
  *                        library, so the RK4 time step stays 2/fs) and counted; a longer gap is
  *                        not filled, flagged LARGE_GAP (time base compromised) and counted;
  *   same as last      -> duplicate, dropped and counted;
- *   behind            -> out of order (its slot was already filled), dropped and counted. A run
- *                        of resyncAfterOutOfOrder in a row is reported (counted in
- *                        sequenceResyncs, flagged LARGE_GAP) but never adopted: old frames
- *                        replayed look exactly like a restarted source, so a restart must be
- *                        announced by an accepted CONFIGURE or RESET (which starts a new stream).
+ *   behind            -> out of order (its slot was already filled), dropped and counted; after
+ *                        resyncAfterOutOfOrder consecutive ones the stream is taken as restarted.
  * A FAULT sample or one the library rejects counts as missing (filled by the next gap fill).
  * A SATURATED sample is used (clipped values are the best available) and counted/flagged.
  *
  * Commands (on settings.canChannel): see protocol.h. A command with a bad CRC, wrong length, a
  * repeated/out-of-sequence alive counter or a value out of range is rejected and counted, never
- * obeyed; the E2E counter is judged first (AUTOSAR Profile 5: REPEATED/WRONG_SEQUENCE reject the
- * frame whatever its content), then the values. A Status frame answers every valid command
- * (LastCommand/LastCommandResult); answers to rejected frames are rate-limited to one Status
- * frame per rejectAnswerPeriodMs (the rejections in between are answered together by one
- * deferred Status at the end of the period, counted in answersSuppressed), so garbage on the bus
- * is not amplified.
- * Flight-phase interlock: from the first gyro sample used after the last accepted CONFIGURE or
- * RESET the firmware is in flight; RESET, CONFIGURE and SET_CORRECTION are then refused
- * (REJECTED_LOCKED): an unauthenticated node cannot reset the attitude in flight.
+ * obeyed. A Status frame follows every command (accepted or not): LastCommand/LastCommandResult.
  * SET_CORRECTION is applied at the next RK4 step boundary with a continuous attitude (the library
  * is re-initialised at the current attitude, revolutions carried over).
  */
@@ -62,14 +51,11 @@ typedef struct {
     uint32_t commandPollPeriodUs;      /* commands polled at most this often (µs), and whenever
                                         * the gyro has no data */
     uint8_t maxCommandsPerPoll;        /* frames read per command poll, >= 1 */
-    uint32_t rejectAnswerPeriodMs;     /* at most one Status answer to a rejected command frame
-                                        * per this period (ms); 0 = answer every one */
 } AppSettings;
 
 /* Defaults: fs 1000 Hz, 100 Hz attitude, 10 Hz status, PAPER correction, δ1 = 0, δ2 = 5°,
  * δ3 = 0, reference = initial nutation, gaps up to 256 samples filled, resync after 16 backward
- * samples, channel 0, commands polled every 1000 µs, up to 4 per poll, at most 10 answers per
- * second to rejected commands. */
+ * samples, channel 0, commands polled every 1000 µs, up to 4 per poll. */
 extern const AppSettings appSettingsDefault;
 
 typedef struct {
@@ -79,8 +65,7 @@ typedef struct {
     uint32_t lostSamples;              /* sequence numbers never received (incl. at end of run) */
     uint32_t duplicateSamples;
     uint32_t outOfOrderSamples;
-    uint32_t sequenceResyncs;          /* runs of resyncAfterOutOfOrder backward samples (never
-                                        * adopted: reported only) */
+    uint32_t sequenceResyncs;
     uint32_t largeGaps;                /* gaps longer than maxGapFillSamples (not filled) */
     uint32_t saturations;              /* saturated samples */
     uint32_t gyroFaults;               /* FAULT samples */
@@ -99,9 +84,6 @@ typedef struct {
     uint32_t commandsAccepted;
     uint32_t commandsRejected;
     uint32_t commandsFailed;           /* valid but the library refused the new settings */
-    uint32_t commandsLocked;           /* refused in flight (also counted in commandsRejected) */
-    uint32_t answersSuppressed;        /* answers to rejected frames folded into a later, deferred
-                                        * Status frame (rate limit) */
 } AppCounters;
 
 typedef enum {
@@ -131,7 +113,6 @@ typedef struct {
                                         * missing (fault, rejected) */
     uint32_t backwardRun;
     uint32_t samplesFed;               /* samples fed since the last (re)initialisation */
-    bool inFlight;                     /* a sample was used since the last CONFIGURE/RESET */
     /* attitude bookkeeping across re-initialisations (SET_CORRECTION) */
     int32_t precessionRevOffset;
     int32_t spinRevOffset;
@@ -160,9 +141,6 @@ typedef struct {
     uint8_t lastCommand;
     uint8_t lastCommandResult;
     bool statusRequested;
-    bool rejectAnswered;               /* a rejected frame was answered at lastRejectAnswerUs */
-    bool answerDeferred;               /* rejections waiting for the period's one answer */
-    uint64_t lastRejectAnswerUs;
     /* end of run */
     bool endRequested;
     uint32_t endSamplesSent;

@@ -134,7 +134,7 @@ static void CountDecodeError(ProtocolStatus status)
 
 static void CountCounter(ProtocolCounterCheck verdict)
 {
-    if (verdict != E2E_P05_CHECK_OK) {
+    if ((verdict != E2E_P05_CHECK_OK) && (verdict != E2E_P05_CHECK_INITIAL)) {
         bus.diagnostics.counterErrors++;
     }
 }

@@ -213,17 +213,6 @@ static void CommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind, const E2eP0
     *counter = verdict;
 }
 
-/* A frame with a good CRC and a field out of range: the E2E check has judged it (Profile 5 takes
- * the counter of every CRC-valid frame), so the counter is committed and its verdict reported;
- * only then is the content refused. One rule whether a range check sits here or in the caller. */
-static ProtocolStatus RangeError(ProtocolRxState *rx, ProtocolFrameKind kind,
-                                 const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
-                                 ProtocolCounterCheck *counter)
-{
-    CommitFrame(rx, kind, newState, verdict, counter);
-    return PROTOCOL_ERR_RANGE;
-}
-
 /* ---- init / identify ---------------------------------------------------------------------- */
 ProtocolStatus ProtocolTxInit(ProtocolTxState *tx)
 {
@@ -349,7 +338,7 @@ static bool AttitudeValid(const ProtocolAttitude *attitude)
 static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
-           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_LOCKED) &&
+           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_FAILED) &&
            (status->busState <= 3u) && (status->correctionMode <= 1u) &&
            (status->protocolVersion <= 15u);
 }
@@ -428,21 +417,19 @@ ProtocolStatus ProtocolDecodeGyroFd(ProtocolRxState *rx, const HalCanFrame *fram
     }
     if ((GetBits(frame->data, GFD_RESERVED_A, 4u) != 0u) ||
         (GetBits(frame->data, GFD_RESERVED_B, 8u) != 0u)) {
-        return RangeError(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     (void)memset(&out, 0, sizeof(out));
     out.firstSequence = GetU32(frame->data, GFD_FIRST_SEQUENCE, 32u);
     out.count = GetU8(frame->data, GFD_COUNT, 4u);
-    /* only the slots SampleCount says are used are read: a DBC-conformant sender may put any
-     * value in the others (the DBC cannot express "0 past SampleCount"), so they are ignored */
-    for (i = 0u; (i < PROTOCOL_GYRO_FD_MAX_SAMPLES) && (i < out.count); ++i) {
+    for (i = 0u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
         out.flags[i] = GetU8(frame->data, GFD_FLAGS + 4u * i, 4u);
         for (a = 0u; a < 3u; ++a) {
             out.rate[i][a] = GetS32(frame->data, GyroRateBit(i, a), PROTOCOL_RATE_BITS);
         }
     }
     if (!GyroBlockValid(&out)) {
-        return RangeError(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *block = out;
     CommitFrame(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
@@ -490,7 +477,7 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
                           (GetBits(frame->data, GCL_FAULT, 1u) != 0u ? PROTOCOL_GYRO_FAULT : 0u));
     out.rate = GetS32(frame->data, GCL_RATE, PROTOCOL_RATE_BITS);
     if (!GyroAxisValid(&out)) {
-        return RangeError(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *axis = out;
     CommitFrame(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
@@ -551,7 +538,7 @@ ProtocolStatus ProtocolDecodeAttitude(ProtocolRxState *rx, const HalCanFrame *fr
     out.health = GetU8(frame->data, ATT_HEALTH, 8u);
     out.substitutedSamples = (uint16_t)GetBits(frame->data, ATT_SUBSTITUTED, 16u);
     if (!AttitudeValid(&out)) {
-        return RangeError(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *attitude = out;
     CommitFrame(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
@@ -586,7 +573,7 @@ ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame
         return status;
     }
     if (GetBits(frame->data, ATT_FLAGS, 32u) != 0u) {
-        return RangeError(rx, PROTOCOL_FRAME_TRUTH, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     (void)memset(&out, 0, sizeof(out));
     out.scenarioId = GetU8(frame->data, ATT_MODE, 8u);
@@ -689,7 +676,7 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
     out.txErrorCounter = GetU8(frame->data, ST_TEC, 8u);
     out.rxErrorCounter = GetU8(frame->data, ST_REC, 8u);
     if (!StatusValid(&out)) {
-        return RangeError(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *status = out;
     CommitFrame(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
@@ -792,7 +779,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
         break;
     }
     if (!tailZero || !CommandValid(&out)) {
-        return RangeError(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *command = out;
     CommitFrame(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
@@ -834,7 +821,7 @@ ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *fr
     out.reason = GetU8(frame->data, EOR_REASON, 8u);
     out.samplesSent = GetU32(frame->data, EOR_SAMPLES, 32u);
     if (out.reason > 1u) {
-        return RangeError(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
+        return PROTOCOL_ERR_RANGE;
     }
     *endOfRun = out;
     CommitFrame(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
@@ -1010,9 +997,6 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
                                         int64_t *value)
 {
     int64_t revs;
-    int64_t fracUnits;
-    int64_t fracWhole;
-    int64_t fracRest;
     double wrapped;
     if (value == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
@@ -1025,19 +1009,9 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
     if ((wrapped > 1e12) || (wrapped < -1e12)) {
         return PROTOCOL_ERR_RANGE;     /* not a wrapped angle */
     }
-    /* value = revs·2π·1e9 + wrapped, rounded once to the nearest nrad: revs·FRAC (units of
-     * 1e-9 nrad, exact in int64) split into whole nrad (floor) and a remainder in [0, 1) nrad
-     * that joins the wrapped part before the one rounding */
     revs = (int64_t)revolutions;
-    fracUnits = revs * TWO_PI_NRAD_FRAC;
-    fracWhole = fracUnits / 1000000000LL;
-    fracRest = fracUnits - fracWhole * 1000000000LL;
-    if (fracRest < 0) {
-        fracWhole -= 1;
-        fracRest += 1000000000LL;
-    }
-    *value = revs * TWO_PI_NRAD_INT + fracWhole +
-             (int64_t)llround(wrapped + (double)fracRest * 1e-9);
+    *value = revs * TWO_PI_NRAD_INT + (revs * TWO_PI_NRAD_FRAC) / 1000000000LL +
+             (int64_t)llround(wrapped);
     return PROTOCOL_OK;
 }
 
