@@ -484,7 +484,8 @@ SIM_SETTINGS_KEYS = (
     "scale_from_paper", "paper_reading", "arw_dps_rthz", "noise_sigma_dps", "bias_dps",
     "saturation_dps", "quant_dps", "seed", "correction", "precision", "truth_model",
     "noise_choice", "saturation_x_dps", "saturation_r_dps", "rrw_dps_rts", "misalign_deg",
-    "bandwidth_hz", "oversample", "axis_rate_dps", "dynamic_start_s")
+    "bandwidth_hz", "oversample", "axis_rate_dps", "dynamic_start_s", "prefilter",
+    "assumed_bandwidth_hz", "rest_bias_error_dps", "prefilter_warmup_s")
 
 ATTITUDE_ERROR_CONVENTION = (
     "E = C_true^T C_est (body frame, C = Rx(d1) Rz(d2) Rx(d3 - d1)); attitude error = angle of E "
