@@ -288,6 +288,42 @@ static ConeattStatus libRollCorrection(const LibBox *box, double *totalRad, uint
     return st;
 }
 
+/* The robust estimator's read-out at the end of the run, into the result. */
+static ConeattStatus libRobust(const LibBox *box, SimResult *r)
+{
+    ConeattStatus st;
+    if (box->precision == SIM_PRECISION_F64) {
+        ConeattRobustEstimate_f64 e;
+        st = ConeattGetRobustEstimate_f64(&box->s64, &e);
+        if (st == CONEATT_OK) {
+            r->robustK[0] = e.kApplied;
+            r->robustK[1] = e.kStatic;
+            r->robustK[2] = e.kStaticSigma;
+            r->robustK[3] = e.kCentre;
+            r->robustK[4] = e.centreResidK;
+            r->robustGate = (uint32_t)e.gate;
+            r->robustSource = (uint32_t)e.source;
+            r->robustBlocks = e.blocksCommitted;
+            r->robustCentres = e.centreEstimates;
+        }
+    } else {
+        ConeattRobustEstimate_f32 e;
+        st = ConeattGetRobustEstimate_f32(&box->s32, &e);
+        if (st == CONEATT_OK) {
+            r->robustK[0] = (double)e.kApplied;
+            r->robustK[1] = (double)e.kStatic;
+            r->robustK[2] = (double)e.kStaticSigma;
+            r->robustK[3] = (double)e.kCentre;
+            r->robustK[4] = (double)e.centreResidK;
+            r->robustGate = (uint32_t)e.gate;
+            r->robustSource = (uint32_t)e.source;
+            r->robustBlocks = e.blocksCommitted;
+            r->robustCentres = e.centreEstimates;
+        }
+    }
+    return st;
+}
+
 /* estimate − truth of a total angle (rad): whole turns subtracted apart, no cancellation */
 static double totalDiffRad(int32_t rev, double wrapped, const SimTurns *truth)
 {
@@ -484,6 +520,9 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
             r.rollCorrectionDeg = corr * SIM_RAD_TO_DEG;
             r.correctionSkips = skips;
         }
+    }
+    if (cfg->correction == CONEATT_CORRECTION_ROBUST) {
+        r.robustValid = (libRobust(&box, &r) == CONEATT_OK) ? 1u : 0u;
     }
     *result = r;
     return (r.aborted != 0u) ? SIM_ERR_LIBRARY : SIM_OK;

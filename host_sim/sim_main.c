@@ -255,12 +255,14 @@ static void printHelp(void)
     SimPrintFlagsHelp(stdout);
     (void)printf(
         "  %-34s write results and every setting used as JSON\n"
-        "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, deg),\n"
+        "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, attitude\n"
+        "  %-34s and roll error, deg),\n"
         "  %-34s decimated to at most %u rows\n"
         "  %-34s replace existing --json/--csv files (without it they are refused);\n"
         "  %-34s outputs are checked before the run and written atomically\n"
         "  %-34s this text\n\n",
-        "--json FILE", "--csv FILE", "", (unsigned)CSV_MAX_ROWS, "--force yes|no", "", "--help");
+        "--json FILE", "--csv FILE", "", "", (unsigned)CSV_MAX_ROWS, "--force yes|no", "",
+        "--help");
     (void)printf(
         "precedence: defaults < --scenario preset < any other explicit flag, wherever it stands on\n"
         "  the line (so --scenario S9 --seed 7 and --seed 7 --scenario S9 are the same run).\n"
@@ -320,9 +322,10 @@ static int csvCallback(void *ctx, const SimUpdateRecord *rec)
     if (((k % s->stride) != 0u) && (rec->sampleIndex != s->lastIndex)) {
         return 0;
     }
-    n = fprintf(s->f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g\n", rec->tS,
-                rec->truthDeg[0], rec->truthDeg[1], rec->truthDeg[2], rec->estDeg[0],
-                rec->estDeg[1], rec->estDeg[2], rec->errDeg[0], rec->errDeg[1], rec->errDeg[2]);
+    n = fprintf(s->f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                rec->tS, rec->truthDeg[0], rec->truthDeg[1], rec->truthDeg[2], rec->estDeg[0],
+                rec->estDeg[1], rec->estDeg[2], rec->errDeg[0], rec->errDeg[1], rec->errDeg[2],
+                rec->attitudeErrDeg, rec->rollErrDeg);
     if (n < 0) {
         s->ioError = 1u;
         return 1;
@@ -494,6 +497,23 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
     (void)fprintf(f, ",\n  \"roll_correction_deg\": ");
     jnum(f, r->rollCorrectionDeg);
     (void)fprintf(f, ",\n  \"correction_skips\": %lu,\n", (unsigned long)r->correctionSkips);
+    if (r->robustValid != 0u) {
+        static const char *const GATES[4] = {"warmup", "open", "closed", "refused"};
+        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        (void)fprintf(f, "  \"robust\": {\"k_applied\": ");
+        jnum(f, r->robustK[0]);
+        (void)fprintf(f, ", \"k_static\": ");
+        jnum(f, r->robustK[1]);
+        (void)fprintf(f, ", \"k_static_sigma\": ");
+        jnum(f, r->robustK[2]);
+        (void)fprintf(f, ", \"k_centre\": ");
+        jnum(f, r->robustK[3]);
+        (void)fprintf(f, ", \"centre_residual\": ");
+        jnum(f, r->robustK[4]);
+        (void)fprintf(f, ", \"gate\": \"%s\", \"source\": \"%s\", \"blocks\": %lu, \"centres\": %lu},\n",
+                      GATES[r->robustGate & 3u], SOURCES[r->robustSource & 3u],
+                      (unsigned long)r->robustBlocks, (unsigned long)r->robustCentres);
+    }
     (void)fprintf(f, "  \"status\": {\"name\": \"%s\", \"run\": \"%s\", \"counts\": {", statusName,
                   (runStatus == SIM_OK) ? "ok" : "failed");
     for (i = 0u; i < SIM_STATUS_SLOTS; ++i) {
@@ -572,7 +592,8 @@ int main(int argc, char **argv)
         sink.f = csvOut.f;
         if (fprintf(sink.f, "t_s,truth_precession_deg,truth_nutation_deg,truth_spin_deg,"
                             "est_precession_deg,est_nutation_deg,est_spin_deg,"
-                            "err_precession_deg,err_nutation_deg,err_spin_deg\n") < 0) {
+                            "err_precession_deg,err_nutation_deg,err_spin_deg,"
+                            "attitude_err_deg,roll_err_deg\n") < 0) {
             sink.ioError = 1u;
         }
     }
@@ -627,5 +648,13 @@ int main(int argc, char **argv)
                  (unsigned long long)res.samples, (unsigned long long)res.updates,
                  (unsigned long long)nonOkCount(&res),
                  (unsigned long long)res.saturatedSamples);
+    if (res.robustValid != 0u) {
+        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        (void)printf("  robust: k fed back %.6g (%s), static %.6g (sd %.3g), centre %.6g "
+                     "(residual %.3g), %lu static blocks, %lu centre estimates\n",
+                     res.robustK[0], SOURCES[res.robustSource & 3u], res.robustK[1], res.robustK[2],
+                     res.robustK[3], res.robustK[4], (unsigned long)res.robustBlocks,
+                     (unsigned long)res.robustCentres);
+    }
     return exitCode;
 }

@@ -23,7 +23,6 @@
 #define HAL_CAN_MAX_DATA          64u   /* bytes, CAN FD */
 #define HAL_CAN_CLASSIC_MAX_DATA  8u    /* bytes, classic CAN */
 #define HAL_CAN_MAX_FILTERS       16u   /* acceptance filters per channel */
-#define HAL_CAN_MAX_INTERFACE_NAME 16u  /* bytes incl. the terminating NUL (Linux IFNAMSIZ) */
 
 #define HAL_CAN_STD_ID_MAX        0x7FFu
 #define HAL_CAN_EXT_ID_MAX        0x1FFFFFFFu
@@ -36,11 +35,11 @@
 
 typedef enum {
     HAL_CAN_OK = 0,
-    HAL_CAN_NO_DATA = 1,                 /* receive: nothing arrived within the timeout */
-    HAL_CAN_BUSY = 2,                    /* send: transmit queue full (ENOBUFS/EAGAIN, Tx FIFO
+    HAL_CAN_ERR_NULL_POINTER = 1,
+    HAL_CAN_NO_DATA = 2,                 /* receive: nothing arrived within the timeout */
+    HAL_CAN_BUSY = 3,                    /* send: transmit queue full (ENOBUFS/EAGAIN, Tx FIFO
                                           * full); nothing was sent, retry after HalCanWaitTx */
-    HAL_CAN_TIMEOUT = 3,                 /* HalCanWaitTx: still no room after the timeout */
-    HAL_CAN_ERR_NULL_POINTER = 4,
+    HAL_CAN_TIMEOUT = 4,                 /* HalCanWaitTx: still no room after the timeout */
     HAL_CAN_ERR_PARAM = 5,               /* bad channel, length, identifier, flags or settings */
     HAL_CAN_ERR_NOT_OPEN = 6,            /* channel not open */
     HAL_CAN_ERR_ALREADY_OPEN = 7,
@@ -56,6 +55,9 @@ typedef enum {
     HAL_CAN_ERR_IO = 15                  /* any other driver/OS error */
 } HalCanStatus;
 
+/* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */
+const char *HalCanStatusName(HalCanStatus status);
+
 typedef enum {
     HAL_CAN_BUS_ERROR_ACTIVE = 0,        /* TEC and REC < 96 */
     HAL_CAN_BUS_ERROR_WARNING = 1,       /* TEC or REC >= 96 */
@@ -63,10 +65,9 @@ typedef enum {
     HAL_CAN_BUS_OFF = 3                  /* TEC > 255: no transmission until recovery */
 } HalCanBusState;
 
+/* Portable settings only: what a port needs beyond them (the Linux port's interface name) is in
+ * that port's own header (hal/linux/hal_linux.h). */
 typedef struct {
-    /* Linux: interface name ("vcan0"); NUL-terminated, shorter than HAL_CAN_MAX_INTERFACE_NAME.
-     * Microcontroller ports ignore it (the channel index selects the controller). */
-    char interfaceName[HAL_CAN_MAX_INTERFACE_NAME];
     bool fdEnabled;                      /* accept and send CAN FD frames */
     uint32_t nominalBitrate;             /* bit/s, arbitration phase (ignored on Linux: set with
                                           * `ip link`) */
@@ -76,8 +77,8 @@ typedef struct {
                                           * microcontroller ports ignore it */
 } HalCanSettings;
 
-/* Defaults: interface "vcan0", FD on, 1 Mbit/s nominal, 5 Mbit/s data, error reports on,
- * OS default receive queue. */
+/* Defaults (hal/common/hal_settings.c, one definition for every port): FD on, 1 Mbit/s nominal,
+ * 5 Mbit/s data, error reports on, OS default receive queue. */
 extern const HalCanSettings halCanSettingsDefault;
 
 typedef struct {

@@ -30,8 +30,9 @@ $(CONEATT_HOST_OBJS) $(CONEATT_M4F_OBJS): lib/coneatt/module.mk
 
 # Unity tests of the library (sources in tests/unit; the bodies of the bad-input and branch-coverage
 # tests are written once for both twins in tests/reliability/coneatt_*_twin.inc)
-UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust
+UNIT_TESTS += test_coneatt test_coneatt_coverage test_coneatt_robust test_coneatt_correction
 test_coneatt_OBJS          := $(CONEATT_HOST_OBJS)
+test_coneatt_correction_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_robust_OBJS   := $(CONEATT_HOST_OBJS)
 test_coneatt_coverage_CPPFLAGS := -Itests/reliability
@@ -57,3 +58,12 @@ $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 UNIT_TESTS += test_coneatt_prefilter
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk
+
+# Unity test of the edges of the settings' ranges (written for mutants tools/mutate found
+# surviving; docs/MUTATION.md)
+UNIT_TESTS += test_coneatt_limits
+test_coneatt_limits_OBJS := $(CONEATT_HOST_OBJS)
+
+# Unity tests of the robust correction (gate, rollback, fallback, bad input)
+UNIT_TESTS += test_coneatt_robustmode
+test_coneatt_robustmode_OBJS := $(CONEATT_HOST_OBJS)

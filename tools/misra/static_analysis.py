@@ -64,8 +64,10 @@ def glob(pattern):
 
 
 def units():
-    can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/e2e_p05.c"]
-    fw_core = ["firmware/app.c"] + can
+    can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/protocol_classic.c",
+           "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/e2e_p05.c"]
+    fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
+               "firmware/sample_sequencer.c"] + can
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
@@ -78,16 +80,18 @@ def units():
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
          "files": ["host_sim/programs/main_linux.c", "host_sim/programs/status_text.c"] +
-                  fw_core + glob("hal/linux/*.c"),
-         "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
+                  fw_core + glob("hal/linux/*.c") + glob("hal/common/*.c"),
+         "inc": HOST_PROG_INC + ["hal/linux"], "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-blank", "target": "host",
-         "files": ["firmware/main_blank.c"] + fw_core + glob("hal/blank/*.c"),
+         "files": ["firmware/main_blank.c"] + fw_core + glob("hal/blank/*.c") +
+                  glob("hal/common/*.c"),
          "inc": COMMON_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "frametool", "target": "host",
          "files": ["host_sim/programs/frametool_main.c"] + can,
          "inc": HOST_PROG_INC, "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "fw-stm32g4", "target": "m4f",
-         "files": glob("hal/stm32g4/*.c") + ["firmware/main_stm32g4.c"] + fw_core,
+         "files": glob("hal/stm32g4/*.c") + glob("hal/common/*.c") + ["firmware/main_stm32g4.c"] +
+                  fw_core,
          "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},
         {"name": "mps2-an386", "target": "m4f",
          "files": glob("hal/mps2_an386/*.c"),

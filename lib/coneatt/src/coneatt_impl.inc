@@ -29,7 +29,7 @@
 /* ---- error-free transformations ------------------------------------------------------------- */
 
 /* s + e == a + b exactly (Knuth's TwoSum, valid for any magnitudes). */
-static void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e) {
+static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e) {
     const CA_REAL sum = a + b;
     const CA_REAL bVirtual = sum - a;
     const CA_REAL aVirtual = sum - bVirtual;
@@ -62,7 +62,7 @@ static bool CA_NAME(NearestTurns)(CA_REAL x, int32_t *n) {
 }
 
 /* hi + lo − n·2π, exactly up to the last rounding of lo. */
-static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
+CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL nReal = (CA_REAL)n;
     const CA_REAL turnsHi = nReal * CA_TWO_PI_HI;
     const CA_REAL turnsErr = CA_FMA(nReal, CA_TWO_PI_HI, -turnsHi);
@@ -73,20 +73,12 @@ static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
     *lo = *lo + e - turnsErr - nReal * CA_TWO_PI_LO;
 }
 
-/* angle += incHi + incLo, keeping the wrapped part near [-π, π) and counting revolutions. False,
- * with *angle untouched, when the sum is not finite, too large to wrap (NearestTurns) or would
- * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
- * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
- * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
-static bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_REAL incLo) {
-    CA_REAL s;
-    CA_REAL e;
-    CA_REAL lo;
+/* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
+CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL sum, CA_REAL sumLow) {
     int64_t revolutions = (int64_t)angle->revolutions;
+    CA_REAL s = sum;
+    CA_REAL lo = sumLow;
     uint32_t pass;
-    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
-    lo = angle->angleLow + e + incLo;
-    CA_NAME(TwoSum)(s, lo, &s, &lo);
     for (pass = 0u; pass < 2u; ++pass) {
         int32_t turns;
         if (!CA_NAME(NearestTurns)(s, &turns)) {
@@ -108,7 +100,33 @@ static bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_RE
     return true;
 }
 
-static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
+/* angle += incHi + incLo, keeping the wrapped part near [-π, π) and counting revolutions. False,
+ * with *angle untouched, when the sum is not finite, too large to wrap (NearestTurns) or would
+ * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
+ * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
+ * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
+static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_REAL incLo) {
+    CA_REAL s;
+    CA_REAL e;
+    CA_REAL lo;
+    CA_REAL t;
+    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
+    lo = angle->angleLow + e + incLo;
+    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
+     * is exact anyway): Fast2Sum */
+    t = s + lo;
+    lo = lo - (t - s);
+    s = t;
+    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
+        /* no wrap (the usual case): NearestTurns would find 0 turns */
+        angle->angle = s;
+        angle->angleLow = lo;
+        return true;
+    }
+    return CA_NAME(AngleAddWrap)(angle, s, lo);
+}
+
+CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
     angle->revolutions = 0;
     angle->angle = CA_C(0.0);
     angle->angleLow = CA_C(0.0);
@@ -162,20 +180,20 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
 /* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 − δ3 and the nutation δ2
  * given by their cosines and sines. The spin rate is returned WITHOUT its ωx term (spinRateLessX = δ3' − ωx) so the caller can
  * integrate the large ωx term in extended precision. Fails when sin δ2 < sinNutationLimit. */
-static ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
+static inline ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
                                                      CA_REAL cosNutation, CA_REAL sinNutation,
                                                      const CA_NAME(ConeattVector3) *w,
                                                      CA_REAL sinNutationLimit,
                                                      CA_NAME(ConeattCone) *rates) {
-    CA_REAL inPlane; /* cos φ·ωy + sin φ·ωz */
+    CA_REAL minusInPlane; /* −(cos φ·ωy + sin φ·ωz) */
     if (!(sinNutation >= sinNutationLimit)) {
         return CONEATT_ERR_SINGULAR_NUTATION;
     }
-    inPlane = cosPhase * w->y + sinPhase * w->z;
-    rates->precession = -inPlane / sinNutation;
-    rates->nutation = -sinPhase * w->y + cosPhase * w->z;
+    minusInPlane = CA_FMA(-cosPhase, w->y, -(sinPhase * w->z));
+    rates->precession = minusInPlane / sinNutation;
+    rates->nutation = CA_FMA(cosPhase, w->z, -(sinPhase * w->y));
     /* tan(δ2/2) = sin δ2/(1 + cos δ2): no cancellation at small nutation */
-    rates->spin = -inPlane * (sinNutation / (CA_C(1.0) + cosNutation));
+    rates->spin = minusInPlane * (sinNutation / (CA_C(1.0) + cosNutation));
     return CONEATT_OK;
 }
 
@@ -213,32 +231,48 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
 /* Eq. (15): the radial phase δ1 − δ3 seen by the radial gyros, atan(ωz/ωy), taken with atan2 so
  * the quadrant is kept. The true phase is this plus π when δ1' > 0 (eq. 14: (ωy, ωz) =
  * −δ1' sin δ2 (cos φ, sin φ)); the constant offset cancels in the increments eq. (16) sums. */
-static CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
+static CA_INLINE CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
     return CA_NAME(Atan2)(w->z, w->y);
 }
 
+/* RadialPhase out of line: sample k's phase when the previous step did not leave it (the first
+ * step, or after an uncorrected one). */
+CA_COLD static CA_REAL CA_NAME(RadialPhaseCold)(const CA_NAME(ConeattVector3) *w) {
+    return CA_NAME(RadialPhase)(w);
+}
+
 /* Eqs. (20)–(22): the integrand of Sum 2, δ3' − δ1' = ωx − δ1'cos δ2, with
- * δ1'cos δ2 = ±sqrt(ωy² + ωz²)/tan δ2 and the sign of ωx (eq. 20), δ2 the reference nutation. */
-static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(const CA_NAME(ConeattVector3) *w,
+ * δ1'cos δ2 = ±sqrt(ωy² + ωz²)/tan δ2 and the sign of ωx (eq. 20), δ2 the reference nutation;
+ * radialSq = ωy² + ωz². */
+static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(CA_REAL radialSq, CA_REAL wx,
                                                 CA_REAL cotReferenceNutation) {
-    const CA_REAL radial = CA_SQRT(w->y * w->y + w->z * w->z);
-    const CA_REAL precessionCosNutation = radial * cotReferenceNutation;
-    return w->x >= CA_C(0.0) ? -precessionCosNutation : precessionCosNutation;
+    const CA_REAL precessionCosNutation = CA_SQRT(radialSq) * cotReferenceNutation;
+    return wx >= CA_C(0.0) ? -precessionCosNutation : precessionCosNutation;
 }
 
 /* Eq. (16): increment of the radial phase from phase a to phase b (eq. 15 values), as hi + lo.
  * The raw difference is exact (TwoSum), so summed increments telescope and never accumulate
  * round-off; the 2π ambiguity is resolved with the increment predicted from the gyro integral of
- * eq. (22), predicted = −(Sum 2 integrand)·Δt, so the unwrap holds even past π per sample.
- * False when the predicted increment is beyond the turn arithmetic (NearestTurns): no unwrap. */
-static bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
+ * eq. (22), predicted = −(Sum 2 integrand) integrated over the interval, so the unwrap holds even
+ * past π per sample. False when the predicted increment is beyond the turn arithmetic
+ * (NearestTurns): no unwrap. */
+static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
                                           CA_REAL *hi, CA_REAL *lo) {
     CA_REAL d;
     CA_REAL e;
     int32_t turns;
     CA_NAME(TwoSum)(phaseB, -phaseA, &d, &e);
-    if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
-        return false;
+    {
+        /* the usual case, a few turns at most: rounded by the float magic number */
+        const CA_REAL t = (d - predicted) * CA_INV_TWO_PI;
+        if (CA_FABS(t) < CA_C(1048576.0)) {
+            const CA_REAL nearest = (t + CA_ROUND_TURNS) - CA_ROUND_TURNS;
+            turns = (int32_t)nearest;
+        } else if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
+            return false;
+        } else {
+            /* turns set by NearestTurns */
+        }
     }
     if (turns != 0) {
         CA_NAME(SubtractTurns)(turns, &d, &e);
@@ -251,7 +285,9 @@ static bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REA
 /* The three samples of one RK4 step and the Simpson sum of their ωx, h/6·(ωx_k + 4ωx_k+1 + ωx_k+2),
  * as hi + lo: RK4 weights the middle sample 4/6 (K2 and K3) and the ends 1/6. */
 typedef struct {
-    const CA_NAME(ConeattVector3) *w[3];
+    const CA_NAME(ConeattVector3) *w0; /* sample k */
+    const CA_NAME(ConeattVector3) *w1; /* sample k+1 */
+    const CA_NAME(ConeattVector3) *w2; /* sample k+2 */
     CA_REAL spinFromXHi;
     CA_REAL spinFromXLo;
 } CA_NAME(StepSamples);
@@ -261,8 +297,8 @@ static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) *st, CA_NAME(StepSampl
     CA_REAL ea;
     CA_REAL sumHi;
     CA_REAL eb;
-    CA_NAME(TwoSum)(s->w[0]->x, s->w[2]->x, &a, &ea);
-    CA_NAME(TwoSum)(a, CA_C(4.0) * s->w[1]->x, &sumHi, &eb);
+    CA_NAME(TwoSum)(s->w0->x, s->w2->x, &a, &ea);
+    CA_NAME(TwoSum)(a, CA_C(4.0) * s->w1->x, &sumHi, &eb);
     CA_NAME(TwoProd)(st->stepSixthHi, st->stepSixthLo, sumHi, ea + eb, &s->spinFromXHi,
                      &s->spinFromXLo);
 }
@@ -272,67 +308,101 @@ static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) *st, CA_NAME(StepSampl
  * δ1 and δ3 get their increments at the end. The ωx part of δ3' is the Simpson sum above.
  * spinCorrectionRate is the roll correction of this step spread over it (Δε/h, eq. 26): the stages
  * then see the corrected phase, so the correction does not kick the precession (without it δ1
- * would oscillate with an amplitude of one step's roll error, k·ωx·h). */
+ * would oscillate with an amplitude of one step's roll error, k·ωx·h).
+ * The stage angles are the step start's plus a small offset (h/2 or h times the previous stage's
+ * rate): sin and cos are taken once at the step start (SinCos) and turned by each offset
+ * (Rotate: a short polynomial and a complex multiply), which is the same value to float32
+ * rounding, so RK4 stays RK4. */
 typedef struct {
     CA_REAL precessionInc; /* Δδ1 (rad) */
     CA_REAL nutationInc;   /* Δδ2 (rad) */
     CA_REAL spinIncLessX;  /* Δδ3 without the ωx part (rad) */
 } CA_NAME(Rk4Increment);
 
+/* One RK4 stage: (cos, sin) of φ and δ2 in from[] turned by the offsets dPhase, dNutation into
+ * at[], then eq. (4) on sample w; *phaseRate = φ' = δ1' − δ3' at the stage, the correction
+ * included. */
+static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL from[4], CA_REAL dPhase,
+                                                 CA_REAL dNutation, const CA_NAME(ConeattVector3) *w,
+                                                 CA_REAL sinNutationLimit,
+                                                 CA_REAL spinCorrectionRate, CA_REAL at[4],
+                                                 CA_NAME(ConeattCone) *k, CA_REAL *phaseRate,
+                                                 bool phaseTurnSmall) {
+    ConeattStatus status;
+    bool turned;
+    at[0] = from[0];
+    at[1] = from[1];
+    at[2] = from[2];
+    at[3] = from[3];
+    /* the inline case of the turn: the series for the nutation (its stage offsets are tiny) and
+     * for stage 3's phase, the kernel for stages 2 and 4's phase (h/2·φ', h·φ') */
+    turned = phaseTurnSmall ? CA_NAME(RotateSmall)(dPhase, &at[0], &at[1])
+                            : CA_NAME(RotateMid)(dPhase, &at[0], &at[1]);
+    if (!turned || !CA_NAME(RotateSmall)(dNutation, &at[2], &at[3])) {
+        return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
+    }
+    status = CA_NAME(ConeRatesFromBodySplit)(at[0], at[1], at[2], at[3], w, sinNutationLimit, k);
+    *phaseRate = k->precession - (k->spin + (w->x - spinCorrectionRate));
+    return status;
+}
+
 static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
                                       const CA_NAME(StepSamples) *s, CA_REAL spinCorrectionRate,
                                       CA_NAME(Rk4Increment) *inc) {
-    static const CA_REAL stageOffset[4] = {CA_C(0.0), CA_C(0.5), CA_C(0.5), CA_C(1.0)};
-    static const CA_REAL stageWeight[4] = {CA_C(1.0), CA_C(2.0), CA_C(2.0), CA_C(1.0)};
-    static const uint32_t stageSample[4] = {0u, 1u, 1u, 2u};
-    const CA_REAL h = CA_C(2.0) * st->sampleIntervalS;
+    const CA_REAL halfStep = st->sampleIntervalS; /* h/2 */
+    const CA_REAL step = CA_C(2.0) * halfStep;
     const CA_REAL phase0 = (st->precession.angle - st->spin.angle) +
                            (st->precession.angleLow - st->spin.angleLow);
-    CA_REAL cosPhase0;
-    CA_REAL sinPhase0;
-    CA_REAL cosNutation0;
-    CA_REAL sinNutation0;
-    CA_REAL phaseRate = CA_C(0.0);  /* φ' of the previous stage */
-    CA_REAL nutationRate = CA_C(0.0);
-    CA_REAL sumPrecession = CA_C(0.0);
-    CA_REAL sumNutation = CA_C(0.0);
-    CA_REAL sumSpin = CA_C(0.0);
-    uint32_t i;
-    /* the stage angles are the step start's turned by a small offset: one SinCos each, then a
-     * rotation (Rotate) per stage instead of a fresh sin/cos */
-    if (!CA_NAME(SinCos)(phase0, &sinPhase0, &cosPhase0) ||
-        !CA_NAME(SinCos)(st->nutation, &sinNutation0, &cosNutation0)) {
+    CA_REAL start[4]; /* cos φ, sin φ, cos δ2, sin δ2 at the step start */
+    CA_REAL at2[4];   /* the same at stage 2 */
+    CA_REAL at[4];    /* at stages 3, 4 */
+    CA_NAME(ConeattCone) k1;
+    CA_NAME(ConeattCone) k2;
+    CA_NAME(ConeattCone) k3;
+    CA_NAME(ConeattCone) k4;
+    CA_REAL rate1;
+    CA_REAL rate2;
+    CA_REAL rate3;
+    CA_REAL rate4;
+    CA_REAL sum;
+    ConeattStatus status;
+    if (!CA_NAME(SinCosPair)(phase0, &start[1], &start[0], st->nutation, &start[3], &start[2])) {
         return CONEATT_ERR_INPUT_RANGE; /* a nutation beyond any sensible value */
     }
-    for (i = 0u; i < 4u; i++) {
-        const CA_NAME(ConeattVector3) *w = s->w[stageSample[i]];
-        CA_NAME(ConeattCone) k;
-        CA_REAL cosPhase = cosPhase0;
-        CA_REAL sinPhase = sinPhase0;
-        CA_REAL cosNutation = cosNutation0;
-        CA_REAL sinNutation = sinNutation0;
-        ConeattStatus status;
-        if (i != 0u) {
-            if (!CA_NAME(Rotate)(stageOffset[i] * h * phaseRate, &cosPhase, &sinPhase) ||
-                !CA_NAME(Rotate)(stageOffset[i] * h * nutationRate, &cosNutation, &sinNutation)) {
-                return CONEATT_ERR_INPUT_RANGE; /* a stage angle beyond any sensible step */
-            }
-        }
-        status = CA_NAME(ConeRatesFromBodySplit)(cosPhase, sinPhase, cosNutation, sinNutation, w,
-                                                 st->sinNutationLimit, &k);
-        if (status != CONEATT_OK) {
-            return status;
-        }
-        phaseRate = k.precession - (k.spin + (w->x - spinCorrectionRate));
-        nutationRate = k.nutation;
-        sumPrecession += stageWeight[i] * k.precession;
-        sumNutation += stageWeight[i] * k.nutation;
-        sumSpin += stageWeight[i] * k.spin;
+    /* K1 at sample k (no offset: Rotate by 0 is the identity) */
+    status = CA_NAME(ConeRatesFromBodySplit)(start[0], start[1], start[2], start[3], s->w0,
+                                             st->sinNutationLimit, &k1);
+    if (status != CONEATT_OK) {
+        return status;
     }
-    /* h/6 with its low part: the head alone is a constant relative bias (1e-8 at 1 kHz) */
-    inc->precessionInc = CA_FMA(st->stepSixthLo, sumPrecession, st->stepSixthHi * sumPrecession);
-    inc->nutationInc = CA_FMA(st->stepSixthLo, sumNutation, st->stepSixthHi * sumNutation);
-    inc->spinIncLessX = CA_FMA(st->stepSixthLo, sumSpin, st->stepSixthHi * sumSpin);
+    rate1 = k1.precession - (k1.spin + (s->w0->x - spinCorrectionRate));
+    /* K2, K3 at sample k+1 (h/2 along K1, then K2); K4 at sample k+2 (h along K3). Stage 3's
+     * angles are stage 2's turned by the difference of the offsets, h/2·(K2 − K1), which is
+     * tiny (the series path of Rotate) */
+    status = CA_NAME(Rk4Stage)(start, halfStep * rate1, halfStep * k1.nutation, s->w1,
+                               st->sinNutationLimit, spinCorrectionRate, at2, &k2, &rate2, false);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    status = CA_NAME(Rk4Stage)(at2, halfStep * (rate2 - rate1), halfStep * (k2.nutation - k1.nutation),
+                               s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3, true);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2,
+                               st->sinNutationLimit, spinCorrectionRate, at, &k4, &rate4, false);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    (void)rate4;
+    /* h/6·(K1 + 2 K2 + 2 K3 + K4), h/6 with its low part (the head alone is a constant relative
+     * bias, 1e-8 at 1 kHz) */
+    sum = CA_FMA(CA_C(2.0), k2.precession + k3.precession, k1.precession + k4.precession);
+    inc->precessionInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
+    sum = CA_FMA(CA_C(2.0), k2.nutation + k3.nutation, k1.nutation + k4.nutation);
+    inc->nutationInc = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
+    sum = CA_FMA(CA_C(2.0), k2.spin + k3.spin, k1.spin + k4.spin);
+    inc->spinIncLessX = CA_FMA(st->stepSixthLo, sum, st->stepSixthHi * sum);
     return CONEATT_OK;
 }
 
@@ -348,49 +418,82 @@ static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(Ste
     *lo = s->spinFromXLo + radialLo + e;
 }
 
+/* What RollErrorStep found about the radial phase of sample k+2 (kept for the next step, whose
+ * sample k it is). */
+typedef struct {
+    CA_REAL phaseEnd;  /* eq. (15) at sample k+2 */
+    bool phaseEndSet;  /* false: not computed (correction off, or |ω_r| too small) */
+} CA_NAME(RadialEnd);
+
 /* Eqs. (25)–(26): the roll error of this step, Δε = ΔSum1 + ΔSum2, with ΔSum1 the unwrapped radial
  * phase increment over the step (eq. 16) and ΔSum2 the gyro-integrated δ3 − δ1 (eq. 22). Without
  * gyro error ΔSum1 = −ΔSum2 (eq. 24); what remains is attributed to δ3 (eq. 26). Returns false
- * when the radial phase is not observable (|ω_r| below the settings' minimum) or cannot be
- * unwrapped (RadialPhaseIncrement). */
+ * when the radial phase is not observable (|ω_r| below the settings' minimum at any of the three
+ * samples) or cannot be unwrapped (RadialPhaseIncrement).
+ * ΔSum1 telescopes over the step's samples, so it is the phase at k+2 minus the phase at k,
+ * unwrapped once with the gyro-predicted increment over both intervals (trapezoids): the same
+ * sum as two unwrapped increments whenever each is within π of its prediction. The phase at k is
+ * the previous step's phase at k+2, kept in the state: one atan2 per step. */
 static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAME(StepSamples) *s,
-                                   CA_REAL *hi, CA_REAL *lo) {
+                                   CA_NAME(RadialEnd) *end, CA_REAL *hi, CA_REAL *lo) {
     const CA_REAL minSq = st->minRadialRateSq;
+    const CA_REAL r0 = s->w0->y * s->w0->y + s->w0->z * s->w0->z;
+    const CA_REAL r1 = s->w1->y * s->w1->y + s->w1->z * s->w1->z;
+    const CA_REAL r2 = s->w2->y * s->w2->y + s->w2->z * s->w2->z;
     CA_REAL lessX[3];
-    CA_REAL phase[3];
+    CA_REAL phaseK;
+    CA_REAL predictedA;
+    CA_REAL predictedB;
     CA_REAL sum2Hi;
     CA_REAL sum2Lo;
-    CA_REAL dHi[2];
-    CA_REAL dLo[2];
+    CA_REAL dHi;
+    CA_REAL dLo;
     CA_REAL accHi;
     CA_REAL accLo;
-    CA_REAL e;
-    uint32_t i;
-    for (i = 0u; i < 3u; i++) {
-        const CA_NAME(ConeattVector3) *w = s->w[i];
-        if (!(w->y * w->y + w->z * w->z > minSq)) {
-            return false;
-        }
-        lessX[i] = CA_NAME(PhaseRateIntegrandLessX)(w, st->cotReferenceNutation);
-        phase[i] = CA_NAME(RadialPhase)(w);
+    end->phaseEnd = CA_C(0.0);
+    end->phaseEndSet = false;
+    if (!(r0 > minSq) || !(r1 > minSq) || !(r2 > minSq)) {
+        return false;
     }
-    for (i = 0u; i < 2u; i++) {
-        /* predicted phase increment over one sample interval: −(g_i + g_i+1)/2·Δt (trapezoid) */
-        const CA_REAL gSum = (s->w[i]->x + lessX[i]) + (s->w[i + 1u]->x + lessX[i + 1u]);
-        const CA_REAL predicted = -CA_C(0.5) * gSum * st->sampleIntervalS;
-        if (!CA_NAME(RadialPhaseIncrement)(phase[i], phase[i + 1u], predicted, &dHi[i], &dLo[i])) {
+    lessX[0] = CA_NAME(PhaseRateIntegrandLessX)(r0, s->w0->x, st->cotReferenceNutation);
+    lessX[1] = CA_NAME(PhaseRateIntegrandLessX)(r1, s->w1->x, st->cotReferenceNutation);
+    lessX[2] = CA_NAME(PhaseRateIntegrandLessX)(r2, s->w2->x, st->cotReferenceNutation);
+    end->phaseEnd = CA_NAME(RadialPhase)(s->w2);
+    end->phaseEndSet = true;
+    phaseK = (st->radialPhaseKSet != 0u) ? st->radialPhaseK : CA_NAME(RadialPhaseCold)(s->w0);
+    /* predicted increments over the two intervals (trapezoids of the Sum 2 integrand g):
+     * −Δt/2·(g_k + g_k+1) and −Δt/2·(g_k+1 + g_k+2) */
+    predictedA = -CA_C(0.5) * st->sampleIntervalS * ((s->w0->x + lessX[0]) + (s->w1->x + lessX[1]));
+    predictedB = -CA_C(0.5) * st->sampleIntervalS * ((s->w1->x + lessX[1]) + (s->w2->x + lessX[2]));
+    if (!CA_NAME(RadialPhaseIncrement)(phaseK, end->phaseEnd, predictedA + predictedB, &dHi,
+                                       &dLo)) {
+        /* more than 2^30 turns over the step (only with extreme settings, e.g. a reference
+         * nutation of 1e-13 rad): each interval unwrapped on its own, with half the raw phase
+         * difference each, as far as each still fits the turn arithmetic */
+        CA_REAL bHi;
+        CA_REAL bLo;
+        if (!CA_NAME(RadialPhaseIncrement)(CA_C(0.5) * phaseK, CA_C(0.5) * end->phaseEnd,
+                                           predictedA, &dHi, &dLo) ||
+            !CA_NAME(RadialPhaseIncrement)(CA_C(0.5) * phaseK, CA_C(0.5) * end->phaseEnd,
+                                           predictedB, &bHi, &bLo)) {
             return false;
         }
+        CA_NAME(TwoSum)(dHi, bHi, &dHi, &accLo);
+        dLo += bLo + accLo;
     }
     CA_NAME(Sum2Step)(st, s, lessX, &sum2Hi, &sum2Lo);
     /* Sum1 and Sum2 are large and nearly opposite: add the heads exactly first. */
-    CA_NAME(TwoSum)(dHi[0], dHi[1], &accHi, &accLo);
-    accLo += dLo[0] + dLo[1];
-    CA_NAME(TwoSum)(accHi, sum2Hi, &accHi, &e);
-    accLo += e + sum2Lo;
+    CA_NAME(TwoSum)(dHi, sum2Hi, &accHi, &accLo);
+    accLo += dLo + sum2Lo;
     CA_NAME(TwoSum)(accHi, accLo, hi, lo);
     return true;
 }
+
+static bool CA_NAME(IsFinite)(CA_REAL x);
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
+
+/* ---- the robust correction (CONEATT_CORRECTION_ROBUST) ------------------------------------- */
+#include "coneatt_robust.inc"
 
 /* ---- settings, state ----------------------------------------------------------------------- */
 
@@ -401,14 +504,34 @@ const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
     CA_C(5.0) * CA_DEG,                                  /* referenceNutationRad */
     CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
     CA_C(1.0e-3),                                        /* minRadialRateRadps */
-    CA_C(2000.0)                                         /* maxRateRadps */
+    CA_C(2000.0),                                        /* maxRateRadps */
+    /* robust (see coneatt_api.inc); designated, so that the prefilter settings left out are
+     * zero: "the prefilter's defaults" */
+    .robust = {.blockS = CA_C(0.05),           /* s */
+               .gateSigmas = CA_C(5.0),
+               .gateDriftK = CA_C(2.0e-7),
+               .acceptRelSigma = CA_C(0.1),
+               .maxScaleError = CA_C(0.02),
+               .centreResidRel = CA_C(0.25),
+               .centreResidAbs = CA_C(5.0e-7),
+               .centreAgreeRel = CA_C(0.2),
+               .radialLowPassS = CA_C(0.01),   /* s */
+               .maxRateShare = CA_C(0.25),
+               .centreSigmas = CA_C(3.0),
+               .centreRevolutions = 4u,
+               .usePrefilter = 0u}
 };
 
 static bool CA_NAME(IsFinite)(CA_REAL x) {
     return isfinite(x) != 0;
 }
 
-static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
+static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
+    return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER ||
+           mode == CONEATT_CORRECTION_ROBUST;
+}
+
+CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
     CA_REAL sinX;
@@ -422,7 +545,10 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
         CA_FABS(c->initial.spin) > CA_C(1.0e6)) {
         return false;
     }
-    if (c->correction != CONEATT_CORRECTION_NONE && c->correction != CONEATT_CORRECTION_PAPER) {
+    if (!CA_NAME(CorrectionValid)(c->correction)) {
+        return false;
+    }
+    if (c->correction == CONEATT_CORRECTION_ROBUST && !CA_NAME(RobustSettingsValid)(&c->robust)) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->nutationLimitRad) || !(c->nutationLimitRad > CA_C(0.0)) ||
@@ -451,9 +577,7 @@ static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     return true;
 }
 
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
-
-ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
+CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
                                          const CA_NAME(ConeattSettings) *settings) {
     CA_NAME(ConeattState) st;
     CA_REAL threeFs;
@@ -492,10 +616,25 @@ ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.sampleK.y = CA_C(0.0);
     st.sampleK.z = CA_C(0.0);
     st.sampleMid = st.sampleK;
+    st.radialPhaseK = CA_C(0.0);
+    st.radialPhaseKSet = 0u;
     st.samplesInStep = 0u;
     st.sampleIndex = 0u;
     CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
     st.correctionSkips = 0u;
+    CA_NAME(RobustInit)(&st.robust, settings);
+    if (settings->correction == CONEATT_CORRECTION_ROBUST && settings->robust.usePrefilter != 0u) {
+        CA_NAME(ConeattPrefilterSettings) pf = settings->robust.prefilter;
+        if (pf.sampleRateHz == CA_C(0.0)) {
+            pf = CA_NAME(coneattPrefilterSettingsDefault);
+        }
+        pf.sampleRateHz = settings->sampleRateHz;
+        pf.maxRateRadps = settings->maxRateRadps;
+        if (CA_NAME(ConeattPrefilterInitialise)(&st.robust.prefilter, &pf) != CONEATT_OK) {
+            return CONEATT_ERR_INVALID_SETTINGS;
+        }
+    }
+    st.nextCorrection = settings->correction;
     /* settings in range can still make a derived value overflow (the cot of a subnormal
      * reference nutation is +Inf): such a state would be refused by every later call */
     if (!CA_NAME(StateValid)(&st)) {
@@ -523,12 +662,65 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c) {
            CA_NAME(IsFinite)(c->spin);
 }
 
-/* The guard word and the step phase, then every real an update computes with or a getter reports:
- * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
- * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
- * values cannot be told from right ones here; a step they drive out of range is refused by
- * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with four
+ * vldmia (one instruction each, the four runs of consecutive reals between the int32 revolution
+ * counters) instead of one vldr per field; 21 vfma then fold them as in the C version below.
+ * The run lengths are pinned by the layout of ConeattState_f32 (coneatt_api.inc): stepSixthHi ..
+ * maxRateRadps (7), precession.angle .. nutation (3), spin.angle .. angleLow (2),
+ * rollCorrection.angle .. radialPhaseK (10). tests/target/target_test.c corrupts each of them on
+ * the target and expects the state refused. */
+#if CA_OWN_MATH && CA_FAST_FMA && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_FP)
+#define CA_STATE_ASM 1
+#else
+#define CA_STATE_ASM 0
+#endif
+
+#if CA_STATE_ASM
+static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
+    uint32_t finite;
+    __asm__("vmov     s14, %[zero]\n\t"
+            "vmov     s15, %[zero]\n\t"
+            "vldmia   %[a], {s0-s6}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vfma.f32 s15, s3, s14\n\t"
+            "vfma.f32 s15, s4, s14\n\t"
+            "vfma.f32 s15, s5, s14\n\t"
+            "vfma.f32 s15, s6, s14\n\t"
+            "vldmia   %[b], {s0-s2}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vldmia   %[c], {s0-s1}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vldmia   %[d], {s0-s9}\n\t"
+            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s1, s14\n\t"
+            "vfma.f32 s15, s2, s14\n\t"
+            "vfma.f32 s15, s3, s14\n\t"
+            "vfma.f32 s15, s4, s14\n\t"
+            "vfma.f32 s15, s5, s14\n\t"
+            "vfma.f32 s15, s6, s14\n\t"
+            "vfma.f32 s15, s7, s14\n\t"
+            "vfma.f32 s15, s8, s14\n\t"
+            "vfma.f32 s15, s9, s14\n\t"
+            "vcmp.f32 s15, #0\n\t"
+            "vmrs     APSR_nzcv, fpscr\n\t"
+            "ite      eq\n\t"
+            "moveq    %[ok], #1\n\t"
+            "movne    %[ok], #0"
+            : [ok] "=r"(finite)
+            : [a] "r"(&state->stepSixthHi), [b] "r"(&state->precession.angle),
+              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle),
+              [zero] "r"(0u)
+            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s14", "s15", "cc",
+              "memory");
+    return finite != 0u;
+}
+#else
+static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
     CA_REAL acc = CA_C(0.0);
     CA_FINITE_ACC(acc, state->stepSixthHi);
     CA_FINITE_ACC(acc, state->stepSixthLo);
@@ -550,13 +742,38 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
     CA_FINITE_ACC(acc, state->sampleMid.x);
     CA_FINITE_ACC(acc, state->sampleMid.y);
     CA_FINITE_ACC(acc, state->sampleMid.z);
-    return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) && (acc == CA_C(0.0));
+    CA_FINITE_ACC(acc, state->radialPhaseK);
+    return acc == CA_C(0.0);
+}
+#endif
+
+/* The guard word and the step phase, then every real an update computes with or a getter reports:
+ * a state corrupted after ConeattInitialise (a stray write, a bit flip) that holds a NaN or an
+ * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
+ * values cannot be told from right ones here; a step they drive out of range is refused by
+ * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
+static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
+    return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
+           (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
+           CA_NAME(StateRealsFinite)(state) &&
+           ((state->correction != CONEATT_CORRECTION_ROBUST) ||
+            CA_NAME(RobustStateValid)(&state->robust));
+}
+
+/* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+    return CA_NAME(StateValidInline)(state);
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
                                      const CA_NAME(ConeattVector3) *rates) {
     CA_NAME(ConeattVector3) w;
     CA_NAME(StepSamples) samples;
+    CA_NAME(StepSamples) integrated;   /* what the RK4 integrates (robust: ωx fed back) */
+    CA_NAME(ConeattVector3) fedBack[3];
+    CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
+    bool restorePrefilter = false;
+    CA_NAME(RadialEnd) radialEnd;
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
     CA_NAME(ConeattAngle) precession;
@@ -569,10 +786,11 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     CA_REAL nutation;
     ConeattStatus status;
     bool skipped = false;
+    bool corrected = false; /* the roll correction Δε of this step is applied */
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
-    if (!CA_NAME(StateValid)(state)) {
+    if (!CA_NAME(StateValidInline)(state)) {
         return CONEATT_ERR_NOT_INITIALISED;
     }
     w = *rates;
@@ -583,6 +801,20 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
             return CONEATT_ERR_NON_FINITE_INPUT;
         }
         return CONEATT_ERR_INPUT_RANGE;
+    }
+    if (state->correction == CONEATT_CORRECTION_ROBUST && state->robust.settings.usePrefilter != 0u) {
+        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
+         * restores its state, so every error leaves the whole state unchanged */
+        CA_NAME(ConeattVector3) clean;
+        if (state->samplesInStep == 2u) {
+            prefilterBefore = state->robust.prefilter;
+        }
+        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust.prefilter, &w, &clean);
+        if (status != CONEATT_OK) {
+            return status;
+        }
+        w = clean;
+        restorePrefilter = true;
     }
     if (state->samplesInStep == 0u) {
         state->sampleK = w;
@@ -598,37 +830,62 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
     }
 
-    samples.w[0] = &state->sampleK;
-    samples.w[1] = &state->sampleMid;
-    samples.w[2] = &w;
+    samples.w0 = &state->sampleK;
+    samples.w1 = &state->sampleMid;
+    samples.w2 = &w;
     CA_NAME(SimpsonX)(state, &samples);
     errHi = CA_C(0.0);
     errLo = CA_C(0.0);
-    if (state->correction == CONEATT_CORRECTION_PAPER &&
-        !CA_NAME(RollErrorStep)(state, &samples, &errHi, &errLo)) {
-        skipped = true; /* radial phase not observable: no correction this step */
-        errHi = CA_C(0.0);
-        errLo = CA_C(0.0);
+    radialEnd.phaseEnd = CA_C(0.0);
+    radialEnd.phaseEndSet = false;
+    if (state->correction == CONEATT_CORRECTION_PAPER) {
+        corrected = CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo);
+        skipped = !corrected; /* radial phase not observable: no correction this step */
     }
-    status = CA_NAME(Rk4Step)(state, &samples, errHi / (CA_C(2.0) * state->sampleIntervalS), &inc);
+    integrated = samples;
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
+        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust.kApplied);
+        fedBack[0] = state->sampleK;
+        fedBack[1] = state->sampleMid;
+        fedBack[2] = w;
+        fedBack[0].x *= gain;
+        fedBack[1].x *= gain;
+        fedBack[2].x *= gain;
+        integrated.w0 = &fedBack[0];
+        integrated.w1 = &fedBack[1];
+        integrated.w2 = &fedBack[2];
+        CA_NAME(SimpsonX)(state, &integrated);
+    }
+    status = CA_NAME(Rk4Step)(state, &integrated,
+                              corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
+                              &inc);
     if (status != CONEATT_OK) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
-    CA_NAME(TwoSum)(samples.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
-    spinIncLo += samples.spinFromXLo;
-    CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
-    spinIncLo += e - errLo;
-    correction = state->rollCorrection;
+    CA_NAME(TwoSum)(integrated.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
+    spinIncLo += integrated.spinFromXLo;
     precession = state->precession;
     spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
+    if (corrected) {
+        CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
+        spinIncLo += e - errLo;
+        correction = state->rollCorrection;
+    }
     /* a step whose angles leave the representable range (non-finite, or more turns than the
      * counters hold: possible only with extreme settings, e.g. a nutation limit near 0) is
      * refused like an out-of-range sample, the state untouched */
-    if (!CA_NAME(AngleAdd)(&correction, errHi, errLo) ||
+    if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
+        if (restorePrefilter) {
+            state->robust.prefilter = prefilterBefore;
+        }
         return CONEATT_ERR_INPUT_RANGE;
     }
 
@@ -636,17 +893,66 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     state->precession = precession;
     state->nutation = nutation;
     state->spin = spin;
-    state->rollCorrection = correction;
+    if (corrected) {
+        state->rollCorrection = correction;
+    }
     if (skipped && (state->correctionSkips < UINT32_MAX)) {
         state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
     }
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        /* the estimators cannot fail: they run on the committed step, in place */
+        CA_NAME(ConeattRobustState) *rob = &state->robust;
+        CA_NAME(RobustStaticStep)(state, &samples, rob);
+        CA_NAME(RobustCentreStep)(state, rob, &precession, nutation, inc.precessionInc,
+                                  samples.spinFromXHi + samples.spinFromXLo,
+                                  CA_SQRT(w.y * w.y + w.z * w.z));
+        CA_NAME(RobustChooseK)(state, &samples, rob);
+    }
     state->sampleK = w;
+    state->radialPhaseK = radialEnd.phaseEnd;
+    state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
+    state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
+ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, ConeattCorrection mode) {
+    if (state == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (!CA_NAME(CorrectionValid)(mode)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    if (mode == CONEATT_CORRECTION_ROBUST && state->correction != CONEATT_CORRECTION_ROBUST) {
+        /* the robust estimators start with the attitude (the centre model is the start's
+         * libration): choose ROBUST at ConeattInitialise */
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    state->nextCorrection = mode;
+    if (state->samplesInStep == 0u) {
+        state->correction = mode; /* no step begun yet: the first one uses it */
+    }
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
+                                            ConeattCorrection *current, ConeattCorrection *next) {
+    if (state == NULL || current == NULL || next == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    *current = state->correction;
+    *next = state->nextCorrection;
+    return CONEATT_OK;
+}
+
+CA_COLD ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
                                           CA_NAME(ConeattAttitude) *attitude) {
     if (state == NULL || attitude == NULL) {
         return CONEATT_ERR_NULL_POINTER;
@@ -661,7 +967,7 @@ ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) *state,
+CA_COLD ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) *state,
                                                 CA_NAME(ConeattAngle) *correction,
                                                 uint32_t *skippedSteps) {
     if (state == NULL || correction == NULL || skippedSteps == NULL) {

@@ -141,3 +141,11 @@ E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state,
     state->synchronised = true;
     return E2E_P05_OK;
 }
+
+const char *E2eP05StatusName(E2eP05Status status)
+{
+    static const char *const names[] = { "ok", "null pointer",
+                                         "invalid parameter (length or maxDeltaCounter)" };
+    const uint32_t i = (uint32_t)status;
+    return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown E2E status";
+}
