@@ -317,6 +317,11 @@ def test_every_version_statement_agrees(reference):
     first = re.search(r"^## (\d+\.\d+\.\d+)", changelog, re.M).group(1)
     assert first == version, "CHANGELOG's newest entry is %s, the header says %s" % (first, version)
     assert json.loads((LIB / "library.json").read_text())["version"] == version
+    # the Python package of tools/python wraps this library: the same version
+    pyproject = (REPO / "tools" / "python" / "pyproject.toml").read_text()
+    assert re.search(r'^version = "([^"]*)"$', pyproject, re.M).group(1) == version
+    init = (REPO / "tools" / "python" / "coneatt" / "__init__.py").read_text()
+    assert re.search(r'^__version__ = "([^"]*)"$', init, re.M).group(1) == version
 
 
 def test_make_docs_has_no_warning():

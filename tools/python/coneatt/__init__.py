@@ -23,7 +23,7 @@ import numpy as np
 
 from . import _coneatt
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 __all__ = ["Coneatt", "Attitudes", "ConeattError", "ClosedError", "status_name", "status_text",
            "STATUS",
            "FLAGS", "settings_default", "body_rates_from_cone", "cone_rates_from_body",
