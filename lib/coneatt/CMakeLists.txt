@@ -7,13 +7,9 @@
 cmake_minimum_required(VERSION 3.13)
 
 # The version comes from include/coneatt_version.h, the one place that defines it.
-file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/coneatt_version.h" _coneatt_version_lines
-     REGEX "^#define CONEATT_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
-foreach(_line IN LISTS _coneatt_version_lines)
-    string(REGEX MATCH "CONEATT_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _m "${_line}")
-    set(_coneatt_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
-endforeach()
-project(coneatt VERSION ${_coneatt_MAJOR}.${_coneatt_MINOR}.${_coneatt_PATCH} LANGUAGES C)
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/coneatt_version.cmake")
+coneatt_read_version(_coneatt_version)
+project(coneatt VERSION ${_coneatt_version} LANGUAGES C)
 
 option(CONEATT_ENABLE_F64 "Build the float64 twin (host reference)" OFF)
 option(CONEATT_ENABLE_Q31 "Build the fixed-point q31 twin" OFF)

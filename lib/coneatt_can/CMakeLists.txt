@@ -6,13 +6,9 @@
 # lib/coneatt_can/module.mk compiles (tests/py/test_consumer.py checks it).
 cmake_minimum_required(VERSION 3.13)
 
-file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../coneatt/include/coneatt_version.h" _cc_version_lines
-     REGEX "^#define CONEATT_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
-foreach(_line IN LISTS _cc_version_lines)
-    string(REGEX MATCH "CONEATT_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _m "${_line}")
-    set(_cc_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
-endforeach()
-project(coneatt_can VERSION ${_cc_MAJOR}.${_cc_MINOR}.${_cc_PATCH} LANGUAGES C)
+include("${CMAKE_CURRENT_LIST_DIR}/../coneatt/cmake/coneatt_version.cmake")
+coneatt_read_version(_coneatt_version)
+project(coneatt_can VERSION ${_coneatt_version} LANGUAGES C)
 
 set(CONEATT_CAN_SOURCES src/protocol.c src/protocol_classic.c src/protocol_units.c src/e2e_p05.c)
 add_library(coneatt_can STATIC ${CONEATT_CAN_SOURCES})
