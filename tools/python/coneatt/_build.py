@@ -29,6 +29,7 @@ typedef struct {
     REAL nutationLimitRad;
     REAL minRadialRateRadps;
     REAL maxRateRadps;
+    ...;  /* the rest (the robust mode's settings) laid out by the C compiler */
 } ConeattSettings_SFX;
 extern const ConeattSettings_SFX coneattSettingsDefault_SFX;
 typedef struct { int32_t revolutions; REAL angle; REAL angleLow; } ConeattAngle_SFX;
