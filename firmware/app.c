@@ -11,26 +11,26 @@
 
 #include "app_internal.h"
 
-#define MAX_GAP_FILL_LIMIT   100000u
-#define MAX_COMMANDS_LIMIT   16u
-#define PI_F                 3.14159265f
-#define HALF_PI_F            1.57079633f
-#define DEG_TO_RAD_F         0.0174532925f
+#define MAX_GAP_FILL_LIMIT 100000u
+#define MAX_COMMANDS_LIMIT 16u
+#define PI_F               3.14159265f
+#define HALF_PI_F          1.57079633f
+#define DEG_TO_RAD_F       0.0174532925f
 
 const AppSettings appSettingsDefault = {
-    1000u,                     /* sampleRateHz */
-    100u,                      /* outputRateHz */
-    100u,                      /* statusPeriodMs */
-    CONEATT_CORRECTION_PAPER,  /* correction */
-    0.0f,                      /* initialPrecessionRad */
-    5.0f * DEG_TO_RAD_F,       /* initialNutationRad */
-    0.0f,                      /* initialSpinRad */
-    0.0f,                      /* referenceNutationRad: = initial */
-    256u,                      /* maxGapFillSamples */
-    16u,                       /* resyncAfterOutOfOrder */
-    0u,                        /* canChannel */
-    1000u,                     /* commandPollPeriodUs */
-    4u                         /* maxCommandsPerPoll */
+    1000u,                    /* sampleRateHz */
+    100u,                     /* outputRateHz */
+    100u,                     /* statusPeriodMs */
+    CONEATT_CORRECTION_PAPER, /* correction */
+    0.0f,                     /* initialPrecessionRad */
+    5.0f * DEG_TO_RAD_F,      /* initialNutationRad */
+    0.0f,                     /* initialSpinRad */
+    0.0f,                     /* referenceNutationRad: = initial */
+    256u,                     /* maxGapFillSamples */
+    16u,                      /* resyncAfterOutOfOrder */
+    0u,                       /* canChannel */
+    1000u,                    /* commandPollPeriodUs */
+    4u                        /* maxCommandsPerPoll */
 };
 
 /* ---- small helpers ------------------------------------------------------------------------ */
@@ -79,8 +79,8 @@ static ConeattSettings_f32 LibrarySettingsFor(const AppSettings *s, const Coneat
     ls.sampleRateHz = (float)s->sampleRateHz;
     ls.initial = *initial;
     ls.correction = mode;
-    ls.referenceNutationRad = (s->referenceNutationRad > 0.0f) ? s->referenceNutationRad
-                                                               : s->initialNutationRad;
+    ls.referenceNutationRad =
+        (s->referenceNutationRad > 0.0f) ? s->referenceNutationRad : s->initialNutationRad;
     return ls;
 }
 
@@ -229,7 +229,7 @@ static void FinishRun(App *app)
     if (app->endRequested) {
         /* samples the source sent after the last one we saw never arrived */
         AppAdd(&app->counters.lostSamples,
-            SequencerTailLost(&app->sequencer, app->endSamplesSent, app->samplesFed != 0u));
+               SequencerTailLost(&app->sequencer, app->endSamplesSent, app->samplesFed != 0u));
     }
     AppPublishAttitude(app, true);
     AppSendStatus(app);
@@ -282,16 +282,14 @@ AppStatus AppStep(App *app, uint64_t nowUs, uint32_t gyroTimeoutMs)
     (void)memset(&sample, 0, sizeof(sample));
     gyro = HalGyroRead(&sample, app->endRequested ? 0u : gyroTimeoutMs);
     switch (gyro) {
-    case HAL_GYRO_OK:
-        ProcessSample(app, &sample);
-        break;
+    case HAL_GYRO_OK: ProcessSample(app, &sample); break;
     case HAL_GYRO_NO_DATA:
         if (app->endRequested) {
             FinishRun(app);
             return APP_FINISHED;
         }
         if (app->polledOnce && (app->lastCommandPollUs != nowUs)) {
-            AppPollCommands(app);             /* idle: look for commands now */
+            AppPollCommands(app); /* idle: look for commands now */
         }
         break;
     default:

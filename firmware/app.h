@@ -34,21 +34,21 @@
 #include "sample_sequencer.h"
 
 typedef struct {
-    uint32_t sampleRateHz;             /* gyro sample rate fs (Hz), 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
-    uint16_t outputRateHz;             /* attitude frames per second (Hz), 0 = every update;
+    uint32_t sampleRateHz;   /* gyro sample rate fs (Hz), 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
+    uint16_t outputRateHz;   /* attitude frames per second (Hz), 0 = every update;
                                         * otherwise <= fs/2 */
-    uint32_t statusPeriodMs;           /* heartbeat period (ms), 0 = on request/command only */
+    uint32_t statusPeriodMs; /* heartbeat period (ms), 0 = on request/command only */
     ConeattCorrection correction;
-    float initialPrecessionRad;        /* δ1 at sample 0 (rad) */
-    float initialNutationRad;          /* δ2 at sample 0 (rad), (0, π) */
-    float initialSpinRad;              /* δ3 at sample 0 (rad) */
-    float referenceNutationRad;        /* eq. (22) reference δ2 (rad); 0 = the initial nutation */
-    uint32_t maxGapFillSamples;        /* longest gap filled by interpolation (samples) */
-    uint32_t resyncAfterOutOfOrder;    /* consecutive backward samples before a resync */
-    uint8_t canChannel;                /* HAL CAN channel for commands and published frames */
-    uint32_t commandPollPeriodUs;      /* commands polled at most this often (µs), and whenever
+    float initialPrecessionRad;     /* δ1 at sample 0 (rad) */
+    float initialNutationRad;       /* δ2 at sample 0 (rad), (0, π) */
+    float initialSpinRad;           /* δ3 at sample 0 (rad) */
+    float referenceNutationRad;     /* eq. (22) reference δ2 (rad); 0 = the initial nutation */
+    uint32_t maxGapFillSamples;     /* longest gap filled by interpolation (samples) */
+    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples before a resync */
+    uint8_t canChannel;             /* HAL CAN channel for commands and published frames */
+    uint32_t commandPollPeriodUs;   /* commands polled at most this often (µs), and whenever
                                         * the gyro has no data */
-    uint8_t maxCommandsPerPoll;        /* frames read per command poll, >= 1 */
+    uint8_t maxCommandsPerPoll;     /* frames read per command poll, >= 1 */
 } AppSettings;
 
 /* Defaults: fs 1000 Hz, 100 Hz attitude, 10 Hz status, PAPER correction, δ1 = 0, δ2 = 5°,
@@ -57,45 +57,45 @@ typedef struct {
 extern const AppSettings appSettingsDefault;
 
 typedef struct {
-    uint32_t samplesReceived;          /* samples from the gyro HAL (any status) */
-    uint32_t samplesProcessed;         /* samples fed to the library successfully (incl. fills) */
-    uint32_t substitutedSamples;       /* interpolated fills fed */
-    uint32_t lostSamples;              /* sequence numbers never received (incl. at end of run) */
+    uint32_t samplesReceived;    /* samples from the gyro HAL (any status) */
+    uint32_t samplesProcessed;   /* samples fed to the library successfully (incl. fills) */
+    uint32_t substitutedSamples; /* interpolated fills fed */
+    uint32_t lostSamples;        /* sequence numbers never received (incl. at end of run) */
     uint32_t duplicateSamples;
     uint32_t outOfOrderSamples;
     uint32_t sequenceResyncs;
-    uint32_t largeGaps;                /* gaps longer than maxGapFillSamples (not filled) */
-    uint32_t saturations;              /* saturated samples */
-    uint32_t gyroFaults;               /* FAULT samples */
-    uint32_t gyroErrors;               /* HalGyroRead/GetDiagnostics errors */
-    uint32_t libraryErrors;            /* coneatt calls returning an error */
-    uint32_t attitudeUpdates;          /* RK4 updates seen */
-    uint32_t attitudeFrames;           /* attitude frames sent */
-    uint32_t statusFrames;             /* status frames sent */
-    uint32_t txErrors;                 /* sends that failed or hit a full queue */
-    uint32_t txRetries;                /* queued frames sent on a later step */
-    uint32_t txDropped;                /* queued frames replaced by a newer one before sending */
-    uint32_t rxErrors;                 /* HalCanReceive/GetBusStatus errors */
-    uint32_t crcErrors;                /* command-channel frames with a bad CRC */
-    uint32_t frameErrors;              /* command-channel frames: wrong length/format/unknown id */
-    uint32_t counterErrors;            /* command-channel E2E counter jumps/repeats */
+    uint32_t largeGaps;       /* gaps longer than maxGapFillSamples (not filled) */
+    uint32_t saturations;     /* saturated samples */
+    uint32_t gyroFaults;      /* FAULT samples */
+    uint32_t gyroErrors;      /* HalGyroRead/GetDiagnostics errors */
+    uint32_t libraryErrors;   /* coneatt calls returning an error */
+    uint32_t attitudeUpdates; /* RK4 updates seen */
+    uint32_t attitudeFrames;  /* attitude frames sent */
+    uint32_t statusFrames;    /* status frames sent */
+    uint32_t txErrors;        /* sends that failed or hit a full queue */
+    uint32_t txRetries;       /* queued frames sent on a later step */
+    uint32_t txDropped;       /* queued frames replaced by a newer one before sending */
+    uint32_t rxErrors;        /* HalCanReceive/GetBusStatus errors */
+    uint32_t crcErrors;       /* command-channel frames with a bad CRC */
+    uint32_t frameErrors;     /* command-channel frames: wrong length/format/unknown id */
+    uint32_t counterErrors;   /* command-channel E2E counter jumps/repeats */
     uint32_t commandsAccepted;
     uint32_t commandsRejected;
-    uint32_t commandsFailed;           /* valid but the library refused the new settings */
+    uint32_t commandsFailed; /* valid but the library refused the new settings */
 } AppCounters;
 
 typedef enum {
-    APP_OK = 0,                        /* done; for AppStep: running */
+    APP_OK = 0, /* done; for AppStep: running */
     APP_ERR_NULL_POINTER = 1,
-    APP_FINISHED = 2,                  /* AppStep/AppFinish: end of run handled, final frames sent */
-    APP_ERR_SETTINGS = 3,              /* invalid AppSettings (or the library refused them) */
+    APP_FINISHED = 2,     /* AppStep/AppFinish: end of run handled, final frames sent */
+    APP_ERR_SETTINGS = 3, /* invalid AppSettings (or the library refused them) */
     APP_ERR_NOT_INITIALISED = 4
 } AppStatus;
 
 /* Human-readable name of a status (static string, never NULL). */
 const char *AppStatusName(AppStatus status);
 
-#define APP_TX_SLOTS 2u                /* queued frames: [0] attitude, [1] status */
+#define APP_TX_SLOTS 2u /* queued frames: [0] attitude, [1] status */
 
 /* The state. Caller-allocated; treat the fields as private (tests read some). */
 typedef struct {
@@ -106,20 +106,20 @@ typedef struct {
     ProtocolTxState tx;
     ProtocolRxState rx;
     AppCounters counters;
-    Sequencer sequencer;               /* the sample sequence (sample_sequencer.h) */
-    uint32_t samplesFed;               /* samples fed since the last (re)initialisation */
+    Sequencer sequencer; /* the sample sequence (sample_sequencer.h) */
+    uint32_t samplesFed; /* samples fed since the last (re)initialisation */
     bool haveAttitudeIndex;
-    uint32_t lastAttitudeIndex;        /* sample index of the last attitude seen */
+    uint32_t lastAttitudeIndex; /* sample index of the last attitude seen */
     /* publishing */
-    uint64_t publishCount;             /* attitude frames due so far since reset */
-    uint8_t flagsSincePublish;         /* PROTOCOL_ATT_* accumulated */
+    uint64_t publishCount;     /* attitude frames due so far since reset */
+    uint8_t flagsSincePublish; /* PROTOCOL_ATT_* accumulated */
     uint16_t substitutedSincePublish;
-    bool eventsSinceStatus;            /* anything abnormal since the previous status frame */
-    bool timeBaseBroken;               /* large gap or resync since the last reset (sticky) */
-    bool libraryFault;                 /* the last library call failed fatally (singular, ...) */
+    bool eventsSinceStatus; /* anything abnormal since the previous status frame */
+    bool timeBaseBroken;    /* large gap or resync since the last reset (sticky) */
+    bool libraryFault;      /* the last library call failed fatally (singular, ...) */
     HalCanFrame pending[APP_TX_SLOTS];
     bool pendingValid[APP_TX_SLOTS];
-    HalCanFrame lastSent[APP_TX_SLOTS];/* last frame handed to HalCanSend successfully */
+    HalCanFrame lastSent[APP_TX_SLOTS]; /* last frame handed to HalCanSend successfully */
     /* time */
     uint64_t nowUs;
     uint64_t startUs;

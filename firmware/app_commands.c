@@ -65,12 +65,12 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
         /* the next frame is due one output period after the current attitude (or at once if
          * there is none yet) */
         app->publishCount = app->haveAttitudeIndex
-            ? ((uint64_t)app->lastAttitudeIndex * cmd->outputRateHz) /
-                  app->settings.sampleRateHz + 1u
-            : 0u;
+                                ? ((uint64_t)app->lastAttitudeIndex * cmd->outputRateHz) /
+                                          app->settings.sampleRateHz +
+                                      1u
+                                : 0u;
         return PROTOCOL_CMD_RESULT_ACCEPTED;
-    case PROTOCOL_CMD_REQUEST_STATUS:
-        return PROTOCOL_CMD_RESULT_ACCEPTED;
+    case PROTOCOL_CMD_REQUEST_STATUS: return PROTOCOL_CMD_RESULT_ACCEPTED;
     case PROTOCOL_CMD_CONFIGURE:
         s.sampleRateHz = cmd->sampleRateHz;
         if (ProtocolRadFFromAngle32(cmd->referenceNutation, &a) != PROTOCOL_OK) {
@@ -78,14 +78,13 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
         }
         s.referenceNutationRad = a;
         s.outputRateHz = cmd->outputRateHz;
-        s.correction = (cmd->correctionMode == 0u) ? CONEATT_CORRECTION_NONE
-                                                    : CONEATT_CORRECTION_PAPER;
+        s.correction =
+            (cmd->correctionMode == 0u) ? CONEATT_CORRECTION_NONE : CONEATT_CORRECTION_PAPER;
         if ((cmd->correctionMode > 1u) || !AppSettingsValid(&s)) {
             return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
         }
         return AppStartLibrary(app, &s) ? PROTOCOL_CMD_RESULT_ACCEPTED : PROTOCOL_CMD_RESULT_FAILED;
-    default:
-        return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+    default: return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
     }
 }
 
@@ -107,14 +106,15 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
     ProtocolCounterCheck verdict;
     ProtocolStatus status;
 
-    message.counter = E2E_P05_CHECK_ERROR;     /* written by the decode on success only */
+    message.counter = E2E_P05_CHECK_ERROR; /* written by the decode on success only */
     status = ProtocolDecode(&app->rx, frame,
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
-                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN), &message);
+                                PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                            &message);
     verdict = message.counter;
 
     if ((status == PROTOCOL_ERR_UNKNOWN_ID) || (status == PROTOCOL_ERR_WRONG_KIND)) {
-        AppInc(&app->counters.frameErrors);       /* not a coneatt frame, or one that is not for us */
+        AppInc(&app->counters.frameErrors); /* not a coneatt frame, or one that is not for us */
         return;
     }
     if (message.kind == PROTOCOL_FRAME_COMMAND) {
@@ -137,7 +137,7 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
         }
         CommandResult(app, message.payload.command.code,
                       ExecuteCommand(app, &message.payload.command));
-    } else {                                   /* PROTOCOL_FRAME_END_OF_RUN */
+    } else { /* PROTOCOL_FRAME_END_OF_RUN */
         if (status != PROTOCOL_OK) {
             CountFrameError(app, status);
             if (status == PROTOCOL_ERR_RANGE) {
@@ -172,4 +172,3 @@ void AppPollCommands(App *app)
         HandleCommandFrame(app, &frame);
     }
 }
-

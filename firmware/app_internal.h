@@ -10,8 +10,8 @@
 
 #include "app.h"
 
-#define APP_GUARD         0x41505031u  /* "APP1" */
-#define APP_SLOT_ATTITUDE 0u           /* App.pending[] slots */
+#define APP_GUARD         0x41505031u /* "APP1" */
+#define APP_SLOT_ATTITUDE 0u          /* App.pending[] slots */
 #define APP_SLOT_STATUS   1u
 
 /* app.c: saturating counters, settings, the library */
@@ -20,8 +20,8 @@ void AppAdd(uint32_t *counter, uint32_t amount);
 uint32_t AppSatAdd(uint32_t a, uint32_t b);
 bool AppOutputRateValid(uint16_t outputRateHz, uint32_t sampleRateHz);
 bool AppSettingsValid(const AppSettings *s);
-bool AppStartLibrary(App *app, const AppSettings *s);   /* (re)initialise at s's initial cone */
-void AppNoteEvent(App *app, uint8_t attitudeFlag);      /* abnormal: health, attitude flags */
+bool AppStartLibrary(App *app, const AppSettings *s); /* (re)initialise at s's initial cone */
+void AppNoteEvent(App *app, uint8_t attitudeFlag);    /* abnormal: health, attitude flags */
 
 /* app_publish.c */
 void AppRetryPending(App *app);

@@ -22,7 +22,7 @@ static void SendSlot(App *app, uint32_t slot, const HalCanFrame *frame)
 {
     HalCanStatus status;
     if (app->pendingValid[slot]) {
-        AppInc(&app->counters.txDropped);   /* the queued older frame is superseded */
+        AppInc(&app->counters.txDropped); /* the queued older frame is superseded */
         app->pendingValid[slot] = false;
     }
     status = HalCanSend(app->settings.canChannel, frame);
@@ -33,7 +33,7 @@ static void SendSlot(App *app, uint32_t slot, const HalCanFrame *frame)
     }
     AppInc(&app->counters.txErrors);
     if (status == HAL_CAN_BUSY) {
-        app->pending[slot] = *frame;     /* retried on the next step */
+        app->pending[slot] = *frame; /* retried on the next step */
         app->pendingValid[slot] = true;
     }
 }
@@ -175,7 +175,8 @@ void AppSendStatus(App *app)
     st.saturations = c->saturations;
     st.gyroFaults = AppSatAdd(c->gyroFaults, c->gyroErrors);
     st.busErrors = AppSatAdd(AppSatAdd(AppSatAdd(bus.errorReports, bus.rxOverflowDrops),
-                                 AppSatAdd(bus.busOffEvents, gyro.overruns)), c->rxErrors);
+                                       AppSatAdd(bus.busOffEvents, gyro.overruns)),
+                             c->rxErrors);
     st.rejectedCommands = AppSatAdd(c->commandsRejected, c->commandsFailed);
     st.libraryErrors = c->libraryErrors;
     st.txErrors = c->txErrors;
@@ -211,4 +212,3 @@ bool AppPublishDue(App *app, uint32_t index)
     }
     return false;
 }
-

@@ -26,8 +26,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#define STARTUP_RETRY_US   100000u   /* 100 ms between start-up attempts */
-#define FILTER_COUNT       2u
+#define STARTUP_RETRY_US 100000u /* 100 ms between start-up attempts */
+#define FILTER_COUNT     2u
 
 /* The app state is large (library state, frame queues): static, in .bss. */
 static App app;
@@ -39,7 +39,7 @@ static bool StartCan(const AppSettings *settings)
     HalCanStatus status;
 
     if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
-                               PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                                   PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
                                filters, (uint8_t)FILTER_COUNT, &count) != PROTOCOL_OK) {
         return false;
     }
@@ -86,8 +86,7 @@ static void StartUp(uint32_t *gyroRateHz)
 {
     for (;;) {
         bool ok = (Stm32g4ClockGetStatus() == STM32G4_CLOCK_OK) &&
-                  (HalClockInit() == HAL_CLOCK_OK) &&
-                  StartCan(&appSettingsDefault) &&
+                  (HalClockInit() == HAL_CLOCK_OK) && StartCan(&appSettingsDefault) &&
                   StartApp(gyroRateHz);
         if (ok) {
             return;

@@ -6,7 +6,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#define HALF_RANGE 0x7FFFFFFFu         /* sequence differences above this are "behind" */
+#define HALF_RANGE 0x7FFFFFFFu /* sequence differences above this are "behind" */
 
 void SequencerInit(Sequencer *s, const SequencerSettings *settings)
 {
@@ -45,7 +45,7 @@ SequencerPlan SequencerPush(Sequencer *s, uint32_t sequence, bool fault,
         if (s->haveLast && (diff >= 1u) && (diff <= HALF_RANGE)) {
             plan.lost = NewlyLost(s, diff);
             if (diff > s->accountedAhead) {
-                s->accountedAhead = diff;      /* will be filled like a lost sample */
+                s->accountedAhead = diff; /* will be filled like a lost sample */
             }
         }
         return plan;

@@ -26,40 +26,40 @@
 #include "coneatt.h"
 
 typedef struct {
-    uint32_t maxGapFillSamples;        /* longest gap filled by interpolation (samples) */
-    uint32_t resyncAfterOutOfOrder;    /* consecutive backward samples before a resync, >= 1 */
+    uint32_t maxGapFillSamples;     /* longest gap filled by interpolation (samples) */
+    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples before a resync, >= 1 */
 } SequencerSettings;
 
 /* What one pushed sample means. */
 typedef struct {
-    uint32_t lost;                     /* sequence numbers newly known lost (not yet counted) */
-    uint32_t fills;                    /* substitutes that will be offered before the sample */
+    uint32_t lost;  /* sequence numbers newly known lost (not yet counted) */
+    uint32_t fills; /* substitutes that will be offered before the sample */
     bool duplicate;
     bool outOfOrder;
-    bool resync;                       /* the source restarted its numbering (also outOfOrder) */
-    bool largeGap;                     /* a gap too long to fill: not filled */
-    bool feed;                         /* the sample itself will be offered (after the fills) */
+    bool resync;   /* the source restarted its numbering (also outOfOrder) */
+    bool largeGap; /* a gap too long to fill: not filled */
+    bool feed;     /* the sample itself will be offered (after the fills) */
 } SequencerPlan;
 
 /* Caller-allocated; treat the fields as private (the firmware reads haveLast). */
 typedef struct {
     SequencerSettings settings;
-    bool haveLast;                     /* a sample has been fed since the (re)start */
-    uint32_t lastSequence;             /* sequence of the last sample fed (or substituted) */
-    ConeattVector3_f32 lastRates;      /* its rates (rad/s) */
-    uint32_t accountedAhead;           /* offsets after lastSequence already counted as missing */
-    uint32_t backwardRun;              /* consecutive out-of-order samples */
+    bool haveLast;                /* a sample has been fed since the (re)start */
+    uint32_t lastSequence;        /* sequence of the last sample fed (or substituted) */
+    ConeattVector3_f32 lastRates; /* its rates (rad/s) */
+    uint32_t accountedAhead;      /* offsets after lastSequence already counted as missing */
+    uint32_t backwardRun;         /* consecutive out-of-order samples */
     /* the sample being offered */
     bool active;
-    bool first;                        /* fed as the first sample of a stream */
-    bool offeredFill;                  /* the last offer was a substitute */
+    bool first;       /* fed as the first sample of a stream */
+    bool offeredFill; /* the last offer was a substitute */
     uint32_t sequence;
     ConeattVector3_f32 rates;
-    ConeattVector3_f32 from;           /* interpolation start: lastRates at the push */
-    ConeattVector3_f32 offered;        /* the last substitute offered */
+    ConeattVector3_f32 from;    /* interpolation start: lastRates at the push */
+    ConeattVector3_f32 offered; /* the last substitute offered */
     uint32_t fillsLeft;
-    uint32_t fillIndex;                /* 1 .. fills */
-    uint32_t intervals;                /* fills + 1 */
+    uint32_t fillIndex; /* 1 .. fills */
+    uint32_t intervals; /* fills + 1 */
 } Sequencer;
 
 void SequencerInit(Sequencer *s, const SequencerSettings *settings);

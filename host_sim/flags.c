@@ -10,19 +10,56 @@
 
 #include "sim_internal.h"
 
-#define SIM_MAX_ARGS 128u
+#define SIM_MAX_ARGS      128u
 #define SIM_FLAG_NAME_LEN 40u
 
 /* ---------------------------------------------------------------------------------------------
  * flags
  * ------------------------------------------------------------------------------------------- */
 typedef enum {
-    F_SCENARIO, F_READING, F_SPIN, F_CONING, F_ALPHA, F_RATE, F_DURATION, F_SCALE, F_SCALE_X,
-    F_SCALE_Y, F_SCALE_Z, F_ARW, F_BIAS, F_SEED, F_CORRECTION, F_PRECISION, F_ALPHA_RATE,
-    F_CONING_ACCEL, F_SPIN_ACCEL, F_RIPPLE, F_RIPPLE_HZ, F_RIPPLE_PHASE, F_PRECESSION0, F_SPIN0,
-    F_SATURATION, F_QUANT, F_BIAS_X, F_BIAS_Y, F_BIAS_Z, F_RRW, F_MISALIGN_X, F_MISALIGN_Y,
-    F_MISALIGN_Z, F_BANDWIDTH, F_SATURATION_X, F_SATURATION_R, F_AXIS_RATE, F_DYNAMIC_START,
-    F_PREFILTER, F_ASSUMED_BANDWIDTH, F_REST_BIAS_ERROR, F_PREFILTER_WARMUP, F_COUNT
+    F_SCENARIO,
+    F_READING,
+    F_SPIN,
+    F_CONING,
+    F_ALPHA,
+    F_RATE,
+    F_DURATION,
+    F_SCALE,
+    F_SCALE_X,
+    F_SCALE_Y,
+    F_SCALE_Z,
+    F_ARW,
+    F_BIAS,
+    F_SEED,
+    F_CORRECTION,
+    F_PRECISION,
+    F_ALPHA_RATE,
+    F_CONING_ACCEL,
+    F_SPIN_ACCEL,
+    F_RIPPLE,
+    F_RIPPLE_HZ,
+    F_RIPPLE_PHASE,
+    F_PRECESSION0,
+    F_SPIN0,
+    F_SATURATION,
+    F_QUANT,
+    F_BIAS_X,
+    F_BIAS_Y,
+    F_BIAS_Z,
+    F_RRW,
+    F_MISALIGN_X,
+    F_MISALIGN_Y,
+    F_MISALIGN_Z,
+    F_BANDWIDTH,
+    F_SATURATION_X,
+    F_SATURATION_R,
+    F_AXIS_RATE,
+    F_DYNAMIC_START,
+    F_PREFILTER,
+    F_ASSUMED_BANDWIDTH,
+    F_REST_BIAS_ERROR,
+    F_PREFILTER_WARMUP,
+    F_COUNT
 } FlagId;
 
 typedef enum { K_NUMBER, K_WORD, K_U64 } FlagKind;
@@ -31,110 +68,116 @@ typedef struct {
     const char *name;
     FlagId id;
     FlagKind kind;
-    double min;            /* numbers: range */
+    double min; /* numbers: range */
     double max;
-    uint32_t minOpen;      /* 1: min excluded */
+    uint32_t minOpen; /* 1: min excluded */
     const char *meta;
     const char *help;
 } FlagDef;
 
 static const FlagDef FLAGS[] = {
-    {"--scenario", F_SCENARIO, K_WORD, 0, 0, 0, "NAME",
-     "preset: the paper's S1..S20 (or S5K..S8K: Table 4 as a k-sweep at 720 deg/s), or the flight "
-     "envelope F1..F9 (physics only; list below); default: none"},
-    {"--paper-reading", F_READING, K_WORD, 0, 0, 0, "fraction|percent",
-     "how the paper's 'proportional error (%)' becomes k: fraction = the number itself (0.001 -> "
-     "k = 1e-3, reproduces Tables 4 and 6), percent = number/100 (k = 1e-5)"},
-    {"--spin-dps", F_SPIN, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "W0",
-     "spin rate w0 at t = 0 (deg/s; the library takes up to 114,592 deg/s, GyroFd frames 134,217)"},
-    {"--coning-dps", F_CONING, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "OMEGA",
-     "coning (precession) rate at t = 0 (deg/s)"},
-    {"--alpha-deg", F_ALPHA, K_NUMBER, SIM_MIN_NUTATION_DEG, SIM_MAX_NUTATION_DEG, 0, "ALPHA",
-     "half cone angle = nutation at t = 0 (deg)"},
-    {"--rate-hz", F_RATE, K_NUMBER, 10.0, 1.0e6, 0, "FS", "gyro sample rate (Hz)"},
-    {"--duration-s", F_DURATION, K_NUMBER, 0.0, 3600.0, 1, "T", "simulated time (s)"},
-    {"--scale", F_SCALE, K_NUMBER, -0.5, 0.5, 0, "K",
-     "scale-factor error k on all three axes, measured = (1+k) true (fraction)"},
-    {"--scale-x", F_SCALE_X, K_NUMBER, -0.5, 0.5, 0, "K", "k of the x (longitudinal) gyro only"},
-    {"--scale-y", F_SCALE_Y, K_NUMBER, -0.5, 0.5, 0, "K", "k of the y (radial) gyro only"},
-    {"--scale-z", F_SCALE_Z, K_NUMBER, -0.5, 0.5, 0, "K", "k of the z (radial) gyro only"},
-    {"--arw-dps-rthz", F_ARW, K_NUMBER, 0.0, 10.0, 0, "N",
-     "angle random walk density (deg/sqrt(s) = deg/s/sqrt(Hz)); per-sample sigma = N sqrt(fs)"},
-    {"--bias-dps", F_BIAS, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias, all axes (deg/s)"},
-    {"--bias-x-dps", F_BIAS_X, K_NUMBER, -1000.0, 1000.0, 0, "B",
-     "constant bias of the x gyro (overrides --bias-dps for x)"},
-    {"--bias-y-dps", F_BIAS_Y, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the y gyro"},
-    {"--bias-z-dps", F_BIAS_Z, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the z gyro"},
-    {"--rrw-dps-rts", F_RRW, K_NUMBER, 0.0, 1.0, 0, "R",
-     "bias instability as rate random walk, every axis (deg/s per sqrt(s)): the bias moves by "
-     "R sqrt(1/fs) N(0,1) per sample from 0 at t = 0, variance R^2 t; own random stream, so the "
-     "white noise stays the same"},
-    {"--misalign-x-deg", F_MISALIGN_X, K_NUMBER, -5.0, 5.0, 0, "M",
-     "x sense axis tilted toward +y by M (exact rotation): x reads cos M wx + sin M wy"},
-    {"--misalign-y-deg", F_MISALIGN_Y, K_NUMBER, -5.0, 5.0, 0, "M",
-     "y sense axis tilted toward +x: y reads sin M wx + cos M wy (0.1 deg at 100,000 deg/s: "
-     "175 deg/s of spin on y)"},
-    {"--misalign-z-deg", F_MISALIGN_Z, K_NUMBER, -5.0, 5.0, 0, "M",
-     "z sense axis tilted toward +x: z reads sin M wx + cos M wz"},
-    {"--bandwidth-hz", F_BANDWIDTH, K_NUMBER, 0.0, 5.0e5, 0, "F",
-     "gyro bandwidth: 2nd-order Butterworth low-pass at F on every axis (0 = none; else 1 Hz to "
-     "below fs/2), run on the true rate oversampled M = max(8, ceil(64 F/fs)) times and then "
-     "sampled. Gain 1/sqrt(1+u^4), phase lag atan2(sqrt(2) u, 1-u^2) at u = f/F; the radial "
-     "signal is at f = |w0 - coning|/360 Hz (w0 = --spin-dps; = |wx - coning cos(alpha)|/360 with "
-     "the x rate wx): F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
-     "and lags 48.5 deg; the x rate is delayed by sqrt(2)/(2 pi F) = 0.45 ms"},
-    {"--prefilter", F_PREFILTER, K_WORD, 0, 0, 0, "off|on",
-     "the library's measurement pre-processing (coneatt_prefilter.h) in front of the update, for "
-     "any --correction: the rest biases (the model's constant biases, as a pre-launch rest "
-     "estimate would give them) subtracted, the known gyro filter (--assumed-bandwidth-hz) "
-     "compensated, the radial offsets (bias, misalignment coupling) removed spin-synchronously; on by "
-     "default in the robust correction mode"},
-    {"--assumed-bandwidth-hz", F_ASSUMED_BANDWIDTH, K_NUMBER, -1.0, 5.0e5, 0, "F",
-     "the gyro filter cutoff the pre-processing is told: -1 = the model's own (--bandwidth-hz), "
-     "0 = none; mis-state it to see the sensitivity (1 % of fc moves the amplitude at 277 Hz of a "
-     "500 Hz filter by 0.17 %)"},
-    {"--rest-bias-error-dps", F_REST_BIAS_ERROR, K_NUMBER, -1000.0, 1000.0, 0, "E",
-     "error of the pre-launch rest-bias estimate given to the pre-processing, on every axis (deg/s)"},
-    {"--prefilter-warmup-s", F_PREFILTER_WARMUP, K_NUMBER, 0.0, 60.0, 0, "W",
-     "the pre-processing runs over W s of the (static) motion before t = 0, before the attitude "
-     "starts, as a flight computer powered up before it initialises the attitude (own noise draws); "
-     "it settles in ~0.3 s at 100,000 deg/s, ~5 s at 1,440 deg/s (F9 paper: 1 s gives 5.8 deg, "
-     "5 s 0.30 deg, off 0.30 deg)"},
-    {"--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)"},
-    {"--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
-     "roll correction mode of the library: none, paper (the paper's radial-gyro correction, eqs. "
-     "15-26), robust (k estimated and fed back, docs/ROBUST.md)"},
-    {"--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64|q31",
-     "library twin to run: f32 (flight), f64 (host reference) or q31 (fixed point, integer only; "
-     "corrections none and paper; rates rounded to Q20 rad/s)"},
-    {"--alpha-rate-dps", F_ALPHA_RATE, K_NUMBER, -100.0, 100.0, 0, "R",
-     "dynamic coning: half-cone-angle ramp (deg/s)"},
-    {"--coning-accel-dps2", F_CONING_ACCEL, K_NUMBER, -1.0e5, 1.0e5, 0, "A",
-     "dynamic coning: coning-rate ramp (deg/s^2)"},
-    {"--spin-accel-dps2", F_SPIN_ACCEL, K_NUMBER, -1.0e6, 1.0e6, 0, "A",
-     "dynamic coning: spin-rate ramp (deg/s^2; negative = spin decay)"},
-    {"--ripple-deg", F_RIPPLE, K_NUMBER, -45.0, 45.0, 0, "A",
-     "dynamic coning: nutation ripple amplitude (deg)"},
-    {"--ripple-hz", F_RIPPLE_HZ, K_NUMBER, 0.0, 2.5e5, 0, "F",
-     "dynamic coning: nutation ripple frequency (Hz), at most fs/4"},
-    {"--ripple-phase-deg", F_RIPPLE_PHASE, K_NUMBER, -360.0, 360.0, 0, "P",
-     "dynamic coning: nutation ripple phase (deg)"},
-    {"--precession0-deg", F_PRECESSION0, K_NUMBER, -360.0, 360.0, 0, "D1",
-     "initial precession angle (deg)"},
-    {"--spin0-deg", F_SPIN0, K_NUMBER, -360.0, 360.0, 0, "D3", "initial spin angle (deg)"},
-    {"--saturation-dps", F_SATURATION, K_NUMBER, 0.0, 1.0e6, 0, "L",
-     "gyro range: outputs clamped to +-L (deg/s); 0 = no limit"},
-    {"--saturation-x-dps", F_SATURATION_X, K_NUMBER, 0.0, 1.0e6, 0, "L",
-     "range of the x (longitudinal) gyro, e.g. 20000 (ADXRS649); 0 = as --saturation-dps"},
-    {"--saturation-r-dps", F_SATURATION_R, K_NUMBER, 0.0, 1.0e6, 0, "L",
-     "range of the y and z (radial) gyros, e.g. 2000 (BMI088); 0 = as --saturation-dps"},
-    {"--axis-rate-dps", F_AXIS_RATE, K_NUMBER, -30.0, 30.0, 0, "R",
-     "gravity turn: the cone axis turns at R about the inertial y axis (0.7 = a shell at 800 m/s); "
-     "truth angles are the library's cone angles relative to the launch frame"},
-    {"--dynamic-start-s", F_DYNAMIC_START, K_NUMBER, 0.0, 3600.0, 0, "T",
-     "ramps, ripple, spin decay and axis turn start at T (static cone before), at most the duration"},
-    {"--quant-dps", F_QUANT, K_NUMBER, 0.0, 100.0, 0, "Q",
-     "gyro quantisation step (deg/s per LSB), round to nearest; 0 = none"},
+    { "--scenario", F_SCENARIO, K_WORD, 0, 0, 0, "NAME",
+      "preset: the paper's S1..S20 (or S5K..S8K: Table 4 as a k-sweep at 720 deg/s), or the flight "
+      "envelope F1..F9 (physics only; list below); default: none" },
+    { "--paper-reading", F_READING, K_WORD, 0, 0, 0, "fraction|percent",
+      "how the paper's 'proportional error (%)' becomes k: fraction = the number itself (0.001 -> "
+      "k = 1e-3, reproduces Tables 4 and 6), percent = number/100 (k = 1e-5)" },
+    { "--spin-dps", F_SPIN, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "W0",
+      "spin rate w0 at t = 0 (deg/s; the library takes up to 114,592 deg/s, GyroFd frames "
+      "134,217)" },
+    { "--coning-dps", F_CONING, K_NUMBER, -SIM_MAX_RATE_DPS, SIM_MAX_RATE_DPS, 0, "OMEGA",
+      "coning (precession) rate at t = 0 (deg/s)" },
+    { "--alpha-deg", F_ALPHA, K_NUMBER, SIM_MIN_NUTATION_DEG, SIM_MAX_NUTATION_DEG, 0, "ALPHA",
+      "half cone angle = nutation at t = 0 (deg)" },
+    { "--rate-hz", F_RATE, K_NUMBER, 10.0, 1.0e6, 0, "FS", "gyro sample rate (Hz)" },
+    { "--duration-s", F_DURATION, K_NUMBER, 0.0, 3600.0, 1, "T", "simulated time (s)" },
+    { "--scale", F_SCALE, K_NUMBER, -0.5, 0.5, 0, "K",
+      "scale-factor error k on all three axes, measured = (1+k) true (fraction)" },
+    { "--scale-x", F_SCALE_X, K_NUMBER, -0.5, 0.5, 0, "K", "k of the x (longitudinal) gyro only" },
+    { "--scale-y", F_SCALE_Y, K_NUMBER, -0.5, 0.5, 0, "K", "k of the y (radial) gyro only" },
+    { "--scale-z", F_SCALE_Z, K_NUMBER, -0.5, 0.5, 0, "K", "k of the z (radial) gyro only" },
+    { "--arw-dps-rthz", F_ARW, K_NUMBER, 0.0, 10.0, 0, "N",
+      "angle random walk density (deg/sqrt(s) = deg/s/sqrt(Hz)); per-sample sigma = N sqrt(fs)" },
+    { "--bias-dps", F_BIAS, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias, all axes (deg/s)" },
+    { "--bias-x-dps", F_BIAS_X, K_NUMBER, -1000.0, 1000.0, 0, "B",
+      "constant bias of the x gyro (overrides --bias-dps for x)" },
+    { "--bias-y-dps", F_BIAS_Y, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the y gyro" },
+    { "--bias-z-dps", F_BIAS_Z, K_NUMBER, -1000.0, 1000.0, 0, "B", "constant bias of the z gyro" },
+    { "--rrw-dps-rts", F_RRW, K_NUMBER, 0.0, 1.0, 0, "R",
+      "bias instability as rate random walk, every axis (deg/s per sqrt(s)): the bias moves by "
+      "R sqrt(1/fs) N(0,1) per sample from 0 at t = 0, variance R^2 t; own random stream, so the "
+      "white noise stays the same" },
+    { "--misalign-x-deg", F_MISALIGN_X, K_NUMBER, -5.0, 5.0, 0, "M",
+      "x sense axis tilted toward +y by M (exact rotation): x reads cos M wx + sin M wy" },
+    { "--misalign-y-deg", F_MISALIGN_Y, K_NUMBER, -5.0, 5.0, 0, "M",
+      "y sense axis tilted toward +x: y reads sin M wx + cos M wy (0.1 deg at 100,000 deg/s: "
+      "175 deg/s of spin on y)" },
+    { "--misalign-z-deg", F_MISALIGN_Z, K_NUMBER, -5.0, 5.0, 0, "M",
+      "z sense axis tilted toward +x: z reads sin M wx + cos M wz" },
+    { "--bandwidth-hz", F_BANDWIDTH, K_NUMBER, 0.0, 5.0e5, 0, "F",
+      "gyro bandwidth: 2nd-order Butterworth low-pass at F on every axis (0 = none; else 1 Hz to "
+      "below fs/2), run on the true rate oversampled M = max(8, ceil(64 F/fs)) times and then "
+      "sampled. Gain 1/sqrt(1+u^4), phase lag atan2(sqrt(2) u, 1-u^2) at u = f/F; the radial "
+      "signal is at f = |w0 - coning|/360 Hz (w0 = --spin-dps; = |wx - coning cos(alpha)|/360 with "
+      "the x rate wx): F1 with 500 Hz (f = 277.3 Hz) loses 4.4 % "
+      "and lags 48.5 deg; the x rate is delayed by sqrt(2)/(2 pi F) = 0.45 ms" },
+    { "--prefilter", F_PREFILTER, K_WORD, 0, 0, 0, "off|on",
+      "the library's measurement pre-processing (coneatt_prefilter.h) in front of the update, for "
+      "any --correction: the rest biases (the model's constant biases, as a pre-launch rest "
+      "estimate would give them) subtracted, the known gyro filter (--assumed-bandwidth-hz) "
+      "compensated, the radial offsets (bias, misalignment coupling) removed spin-synchronously; "
+      "on by "
+      "default in the robust correction mode" },
+    { "--assumed-bandwidth-hz", F_ASSUMED_BANDWIDTH, K_NUMBER, -1.0, 5.0e5, 0, "F",
+      "the gyro filter cutoff the pre-processing is told: -1 = the model's own (--bandwidth-hz), "
+      "0 = none; mis-state it to see the sensitivity (1 % of fc moves the amplitude at 277 Hz of a "
+      "500 Hz filter by 0.17 %)" },
+    { "--rest-bias-error-dps", F_REST_BIAS_ERROR, K_NUMBER, -1000.0, 1000.0, 0, "E",
+      "error of the pre-launch rest-bias estimate given to the pre-processing, on every axis "
+      "(deg/s)" },
+    { "--prefilter-warmup-s", F_PREFILTER_WARMUP, K_NUMBER, 0.0, 60.0, 0, "W",
+      "the pre-processing runs over W s of the (static) motion before t = 0, before the attitude "
+      "starts, as a flight computer powered up before it initialises the attitude (own noise "
+      "draws); "
+      "it settles in ~0.3 s at 100,000 deg/s, ~5 s at 1,440 deg/s (F9 paper: 1 s gives 5.8 deg, "
+      "5 s 0.30 deg, off 0.30 deg)" },
+    { "--seed", F_SEED, K_U64, 0, 0, 0, "S", "noise seed (unsigned 64-bit decimal)" },
+    { "--correction", F_CORRECTION, K_WORD, 0, 0, 0, NULL,
+      "roll correction mode of the library: none, paper (the paper's radial-gyro correction, eqs. "
+      "15-26), robust (k estimated and fed back, docs/ROBUST.md)" },
+    { "--precision", F_PRECISION, K_WORD, 0, 0, 0, "f32|f64|q31",
+      "library twin to run: f32 (flight), f64 (host reference) or q31 (fixed point, integer only; "
+      "corrections none and paper; rates rounded to Q20 rad/s)" },
+    { "--alpha-rate-dps", F_ALPHA_RATE, K_NUMBER, -100.0, 100.0, 0, "R",
+      "dynamic coning: half-cone-angle ramp (deg/s)" },
+    { "--coning-accel-dps2", F_CONING_ACCEL, K_NUMBER, -1.0e5, 1.0e5, 0, "A",
+      "dynamic coning: coning-rate ramp (deg/s^2)" },
+    { "--spin-accel-dps2", F_SPIN_ACCEL, K_NUMBER, -1.0e6, 1.0e6, 0, "A",
+      "dynamic coning: spin-rate ramp (deg/s^2; negative = spin decay)" },
+    { "--ripple-deg", F_RIPPLE, K_NUMBER, -45.0, 45.0, 0, "A",
+      "dynamic coning: nutation ripple amplitude (deg)" },
+    { "--ripple-hz", F_RIPPLE_HZ, K_NUMBER, 0.0, 2.5e5, 0, "F",
+      "dynamic coning: nutation ripple frequency (Hz), at most fs/4" },
+    { "--ripple-phase-deg", F_RIPPLE_PHASE, K_NUMBER, -360.0, 360.0, 0, "P",
+      "dynamic coning: nutation ripple phase (deg)" },
+    { "--precession0-deg", F_PRECESSION0, K_NUMBER, -360.0, 360.0, 0, "D1",
+      "initial precession angle (deg)" },
+    { "--spin0-deg", F_SPIN0, K_NUMBER, -360.0, 360.0, 0, "D3", "initial spin angle (deg)" },
+    { "--saturation-dps", F_SATURATION, K_NUMBER, 0.0, 1.0e6, 0, "L",
+      "gyro range: outputs clamped to +-L (deg/s); 0 = no limit" },
+    { "--saturation-x-dps", F_SATURATION_X, K_NUMBER, 0.0, 1.0e6, 0, "L",
+      "range of the x (longitudinal) gyro, e.g. 20000 (ADXRS649); 0 = as --saturation-dps" },
+    { "--saturation-r-dps", F_SATURATION_R, K_NUMBER, 0.0, 1.0e6, 0, "L",
+      "range of the y and z (radial) gyros, e.g. 2000 (BMI088); 0 = as --saturation-dps" },
+    { "--axis-rate-dps", F_AXIS_RATE, K_NUMBER, -30.0, 30.0, 0, "R",
+      "gravity turn: the cone axis turns at R about the inertial y axis (0.7 = a shell at 800 "
+      "m/s); "
+      "truth angles are the library's cone angles relative to the launch frame" },
+    { "--dynamic-start-s", F_DYNAMIC_START, K_NUMBER, 0.0, 3600.0, 0, "T",
+      "ramps, ripple, spin decay and axis turn start at T (static cone before), at most the "
+      "duration" },
+    { "--quant-dps", F_QUANT, K_NUMBER, 0.0, 100.0, 0, "Q",
+      "gyro quantisation step (deg/s per LSB), round to nearest; 0 = none" },
 };
 #define FLAG_COUNT ((uint32_t)(sizeof FLAGS / sizeof FLAGS[0]))
 
@@ -269,7 +312,8 @@ void SimPrintFlagsHelp(FILE *out)
         } else if (f->id == F_READING) {
             (void)fprintf(out, ", default %s", SimReadingName(d.reading));
         } else if (f->id == F_CORRECTION) {
-            (void)fprintf(out, ", default %s (presets set their own)", SimCorrectionName(d.correction));
+            (void)fprintf(out, ", default %s (presets set their own)",
+                          SimCorrectionName(d.correction));
         } else if (f->id == F_PRECISION) {
             (void)fprintf(out, ", default %s", SimPrecisionName(d.precision));
         } else if (f->id == F_PREFILTER) {
@@ -360,13 +404,13 @@ SimArgsResult SimParseArgs(int argc, char **argv, SimConfig *cfg, SimExtraFlagFn
     int a;
     uint32_t seen[F_COUNT];
     uint32_t haveScale = 0u;
-    uint32_t haveAxis[3] = {0u, 0u, 0u};
+    uint32_t haveAxis[3] = { 0u, 0u, 0u };
     double scaleAll = 0.0;
-    double scaleAxis[3] = {0.0, 0.0, 0.0};
+    double scaleAxis[3] = { 0.0, 0.0, 0.0 };
     uint32_t haveBias = 0u;
-    uint32_t haveBiasAxis[3] = {0u, 0u, 0u};
+    uint32_t haveBiasAxis[3] = { 0u, 0u, 0u };
     double biasAll = 0.0;
-    double biasAxis[3] = {0.0, 0.0, 0.0};
+    double biasAxis[3] = { 0.0, 0.0, 0.0 };
     if ((cfg == NULL) || (err == NULL) || (errLen == 0u) || ((argc > 0) && (argv == NULL))) {
         return SIM_ARGS_ERROR;
     }

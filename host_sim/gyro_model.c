@@ -8,9 +8,9 @@
 #include <stddef.h>
 #include <string.h>
 
-#define PI_D 3.14159265358979323846
+#define PI_D            3.14159265358979323846
 #define DPS_TO_RADPS(x) ((x) * (PI_D / 180.0))
-#define SQRT2_D 1.41421356237309504880
+#define SQRT2_D         1.41421356237309504880
 
 double GyroNoiseSigmaDps(double arwDpsRtHz, double sampleRateHz)
 {
@@ -195,8 +195,8 @@ GyroStatus GyroModelFilterPush(GyroModel *model, const ConeattVector3_f64 *trueR
 static double measureAxis(const GyroModel *model, uint32_t axis, double sensed, double normal,
                           uint32_t *clamped)
 {
-    double v = (1.0 + model->scale[axis]) * sensed + model->biasRadps[axis] +
-               model->sigmaRadps * normal;
+    double v =
+        (1.0 + model->scale[axis]) * sensed + model->biasRadps[axis] + model->sigmaRadps * normal;
     const double lim = model->saturationRadps[axis];
     const double q = model->quantRadps;
     if (model->rrwStepRadps > 0.0) {

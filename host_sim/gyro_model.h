@@ -50,43 +50,43 @@
 
 /* Settings in user units. */
 typedef struct {
-    double scale[3];            /* k per axis (fraction: 1e-3 = 0.1 %) */
-    double biasDps[3];          /* bias per axis (°/s) */
-    double arwDpsRtHz;          /* angle random walk density N (°/√s), >= 0 */
-    double sampleRateHz;        /* fs (Hz), > 0 */
-    double saturationDps[3];    /* range limit L per axis (°/s); 0 = none */
-    double quantDps;            /* quantisation step q (°/s); 0 = none */
-    double rrwDpsRtS;           /* rate random walk R (°/s/√s), >= 0 */
-    double misalignDeg[3];      /* m_x, m_y, m_z (deg), |m| <= 45 */
-    double bandwidthHz;         /* F (Hz): Butterworth cutoff; 0 = no filter; else < fs/2 */
+    double scale[3];         /* k per axis (fraction: 1e-3 = 0.1 %) */
+    double biasDps[3];       /* bias per axis (°/s) */
+    double arwDpsRtHz;       /* angle random walk density N (°/√s), >= 0 */
+    double sampleRateHz;     /* fs (Hz), > 0 */
+    double saturationDps[3]; /* range limit L per axis (°/s); 0 = none */
+    double quantDps;         /* quantisation step q (°/s); 0 = none */
+    double rrwDpsRtS;        /* rate random walk R (°/s/√s), >= 0 */
+    double misalignDeg[3];   /* m_x, m_y, m_z (deg), |m| <= 45 */
+    double bandwidthHz;      /* F (Hz): Butterworth cutoff; 0 = no filter; else < fs/2 */
 } GyroModelConfig;
 
 /* One biquad section per axis (transposed direct form II). */
 typedef struct {
-    double b0, b1, b2, a1, a2;  /* y = b0 u + z1; z1 = b1 u − a1 y + z2; z2 = b2 u − a2 y */
+    double b0, b1, b2, a1, a2; /* y = b0 u + z1; z1 = b1 u − a1 y + z2; z2 = b2 u − a2 y */
     double z1[3];
     double z2[3];
-    double y[3];                /* last output */
+    double y[3]; /* last output */
 } GyroFilter;
 
 typedef struct {
     double scale[3];
     double biasRadps[3];
-    double sigmaRadps;          /* per-sample σ = N √fs (rad/s) */
-    double saturationRadps[3];  /* 0: none */
-    double quantRadps;          /* 0: none */
-    double rrwStepRadps;        /* R √(1/fs) (rad/s) */
-    double rrwRadps[3];         /* r_i at the last sample (rad/s) */
-    double sense[3][3];         /* sense axes s_i (rows) */
-    uint32_t misaligned;        /* 1: some m_i != 0 */
-    uint32_t filtered;          /* 1: bandwidth filter on */
-    uint32_t oversample;        /* M (1 without a filter) */
+    double sigmaRadps;         /* per-sample σ = N √fs (rad/s) */
+    double saturationRadps[3]; /* 0: none */
+    double quantRadps;         /* 0: none */
+    double rrwStepRadps;       /* R √(1/fs) (rad/s) */
+    double rrwRadps[3];        /* r_i at the last sample (rad/s) */
+    double sense[3][3];        /* sense axes s_i (rows) */
+    uint32_t misaligned;       /* 1: some m_i != 0 */
+    uint32_t filtered;         /* 1: bandwidth filter on */
+    uint32_t oversample;       /* M (1 without a filter) */
     GyroFilter filter;
-    SimRng rng;                 /* white noise */
-    SimRng rrwRng;              /* rate random walk (jumped stream) */
-    uint64_t measured;          /* samples measured so far */
-    uint64_t saturatedSamples;  /* samples with at least one axis clamped */
-    uint64_t saturatedAxes;     /* axis-samples clamped */
+    SimRng rng;                /* white noise */
+    SimRng rrwRng;             /* rate random walk (jumped stream) */
+    uint64_t measured;         /* samples measured so far */
+    uint64_t saturatedSamples; /* samples with at least one axis clamped */
+    uint64_t saturatedAxes;    /* axis-samples clamped */
 } GyroModel;
 
 /* One measured sample. */
@@ -99,9 +99,9 @@ typedef struct {
 typedef enum {
     GYRO_OK = 0,
     GYRO_ERR_NULL = 1,
-    GYRO_ERR_SETTINGS = 2,      /* non-finite or out-of-range setting */
-    GYRO_ERR_RNG = 3,           /* the RNG failed (polar method exhausted its tries) */
-    GYRO_ERR_INPUT = 4          /* a true rate was NaN/Inf */
+    GYRO_ERR_SETTINGS = 2, /* non-finite or out-of-range setting */
+    GYRO_ERR_RNG = 3,      /* the RNG failed (polar method exhausted its tries) */
+    GYRO_ERR_INPUT = 4     /* a true rate was NaN/Inf */
 } GyroStatus;
 
 /* Checks the settings and seeds the noise RNG (and the random-walk stream). */

@@ -33,15 +33,15 @@
 #include "scenario.h"
 #include "status_text.h"
 
-#define PROG "coneatt-gyrosim"
-#define CHANNEL 0u
-#define MAX_ARGS 128
+#define PROG                 "coneatt-gyrosim"
+#define CHANNEL              0u
+#define MAX_ARGS             128
 #define HANDSHAKE_TIMEOUT_MS 2000u
-#define HANDSHAKE_ATTEMPTS 3u
-#define SEND_WAIT_MS 100u
-#define SEND_MAX_WAITS 600u              /* 60 s of a blocked queue: give up */
-#define PROGRESS_TIMEOUT_MS 10000u       /* firmware made no progress for this long: give up */
-#define TWO_PI 6.283185307179586476925
+#define HANDSHAKE_ATTEMPTS   3u
+#define SEND_WAIT_MS         100u
+#define SEND_MAX_WAITS       600u   /* 60 s of a blocked queue: give up */
+#define PROGRESS_TIMEOUT_MS  10000u /* firmware made no progress for this long: give up */
+#define TWO_PI               6.283185307179586476925
 
 typedef enum { LAYOUT_FD = 0, LAYOUT_CLASSIC = 1 } Layout;
 
@@ -64,11 +64,11 @@ typedef struct {
     uint64_t gyroFrames;
     uint64_t truthFrames;
     uint64_t samplesSent;
-    uint64_t samplesDropped;             /* --drop-every: deliberately not sent */
-    uint64_t sendRetries;                /* sends repeated after a full queue */
+    uint64_t samplesDropped; /* --drop-every: deliberately not sent */
+    uint64_t sendRetries;    /* sends repeated after a full queue */
     uint64_t saturatedSamples;
-    uint32_t fwProcessedBase;            /* firmware SamplesProcessed at the start of the stream */
-    uint32_t fwProcessed;                /* latest SamplesProcessed seen */
+    uint32_t fwProcessedBase; /* firmware SamplesProcessed at the start of the stream */
+    uint32_t fwProcessed;     /* latest SamplesProcessed seen */
     bool haveFwProcessed;
     uint64_t lastProgressUs;
 } Sender;
@@ -82,23 +82,24 @@ static void OnSignal(int signo)
 
 static void PrintHelp(void)
 {
-    printf("usage: " PROG " --can IFACE [--realtime | --fast] [--layout fd|classic]\n"
-           "                       [--truth-rate HZ] [--output-rate HZ] [--window N]\n"
-           "                       [--drop-every N] [--no-handshake] [scenario flags]\n"
-           "Sends a host_sim scenario's gyro samples, its truth cone attitude and an end-of-run\n"
-           "frame on the SocketCAN interface IFACE for coneatt-fw (frames: tools/coneatt.dbc).\n"
-           "  --can IFACE       SocketCAN interface (CAN FD, mtu 72), e.g. vcan0 (required)\n"
-           "  --realtime        pace frames at the sample rate (default)\n"
-           "  --fast            as fast as the bus and the firmware take them (back-pressure)\n"
-           "  --layout L        fd: GyroFd, 5 samples per 64-byte FD frame (default);\n"
-           "                    classic: GyroClassic, one axis per 8-byte classic frame\n"
-           "  --truth-rate HZ   Truth frames per second, 0 = none (default 100)\n"
-           "  --output-rate HZ  attitude rate asked of the firmware, 0 = every update (default 100)\n"
-           "  --window N        --fast: samples in flight beyond the firmware's progress (default\n"
-           "                    8192; 0 = no limit)\n"
-           "  --drop-every N    leave out every N-th sample (tests gap handling; default 0 = none)\n"
-           "  --no-handshake    do not send CONFIGURE/RESET nor wait for the firmware's Status\n"
-           "scenario flags (as coneatt-sim):\n");
+    printf(
+        "usage: " PROG " --can IFACE [--realtime | --fast] [--layout fd|classic]\n"
+        "                       [--truth-rate HZ] [--output-rate HZ] [--window N]\n"
+        "                       [--drop-every N] [--no-handshake] [scenario flags]\n"
+        "Sends a host_sim scenario's gyro samples, its truth cone attitude and an end-of-run\n"
+        "frame on the SocketCAN interface IFACE for coneatt-fw (frames: tools/coneatt.dbc).\n"
+        "  --can IFACE       SocketCAN interface (CAN FD, mtu 72), e.g. vcan0 (required)\n"
+        "  --realtime        pace frames at the sample rate (default)\n"
+        "  --fast            as fast as the bus and the firmware take them (back-pressure)\n"
+        "  --layout L        fd: GyroFd, 5 samples per 64-byte FD frame (default);\n"
+        "                    classic: GyroClassic, one axis per 8-byte classic frame\n"
+        "  --truth-rate HZ   Truth frames per second, 0 = none (default 100)\n"
+        "  --output-rate HZ  attitude rate asked of the firmware, 0 = every update (default 100)\n"
+        "  --window N        --fast: samples in flight beyond the firmware's progress (default\n"
+        "                    8192; 0 = no limit)\n"
+        "  --drop-every N    leave out every N-th sample (tests gap handling; default 0 = none)\n"
+        "  --no-handshake    do not send CONFIGURE/RESET nor wait for the firmware's Status\n"
+        "scenario flags (as coneatt-sim):\n");
     SimPrintFlagsHelp(stdout);
     printf("Exit status: 0 done, 1 runtime error, 2 usage error or no CAN interface.\n");
 }
@@ -221,7 +222,8 @@ static int SendFrame(Sender *s, const HalCanFrame *frame)
         s->sendRetries++;
         st = HalCanWaitTx(CHANNEL, SEND_WAIT_MS);
         if ((st != HAL_CAN_OK) && (st != HAL_CAN_TIMEOUT)) {
-            fprintf(stderr, PROG ": waiting for the transmit queue failed: %s\n", StatusTextCan(st));
+            fprintf(stderr, PROG ": waiting for the transmit queue failed: %s\n",
+                    StatusTextCan(st));
             return -1;
         }
         if (stopSignal != 0) {
@@ -263,7 +265,7 @@ static int ReadStatus(Sender *s, uint32_t timeoutMs, ProtocolStatusFrame *out)
         }
         timeout = 0u;
         if (ProtocolDecodeStatus(&s->rx, &frame, &st, &verdict) != PROTOCOL_OK) {
-            continue;                  /* not a valid status frame: counted by nobody, harmless */
+            continue; /* not a valid status frame: counted by nobody, harmless */
         }
         if (!s->haveFwProcessed || (st.samplesProcessed != s->fwProcessed)) {
             s->lastProgressUs = NowUs();
@@ -275,7 +277,7 @@ static int ReadStatus(Sender *s, uint32_t timeoutMs, ProtocolStatusFrame *out)
         }
         seen = 1;
         if (out != NULL) {
-            break;                     /* the caller looks at each status frame */
+            break; /* the caller looks at each status frame */
         }
     }
     return seen;
@@ -312,7 +314,7 @@ static int Command(Sender *s, const ProtocolCommand *cmd, const char *what)
                     return 0;
                 }
                 if (st.lastCommandResult == (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_COUNTER) {
-                    break;             /* firmware remembered an older counter: send again */
+                    break; /* firmware remembered an older counter: send again */
                 }
                 fprintf(stderr, PROG ": the firmware refused %s (result %u)\n", what,
                         (unsigned)st.lastCommandResult);
@@ -432,7 +434,8 @@ static int WaitForWindow(Sender *s, const Flags *f)
             return -1;
         }
         if (NowUs() - s->lastProgressUs > (uint64_t)PROGRESS_TIMEOUT_MS * 1000u) {
-            fprintf(stderr, PROG ": the firmware made no progress for %u ms (%u samples in flight)\n",
+            fprintf(stderr,
+                    PROG ": the firmware made no progress for %u ms (%u samples in flight)\n",
                     (unsigned)PROGRESS_TIMEOUT_MS, (unsigned)inFlight);
             return -1;
         }
@@ -479,7 +482,7 @@ static int Stream(Sender *s, const Flags *f, const SimConfig *cfg, SimStream *st
         for (a = 0u; a < 3u; ++a) {
             const double r = (a == 0u) ? gs.rates64.x : ((a == 1u) ? gs.rates64.y : gs.rates64.z);
             if (ProtocolRateCountsFromRadps(r, &counts[a]) != PROTOCOL_OK) {
-                flags = (uint8_t)(flags | (1u << a));   /* beyond the frame range: clipped */
+                flags = (uint8_t)(flags | (1u << a)); /* beyond the frame range: clipped */
             }
         }
         if (flags != 0u) {
@@ -491,8 +494,8 @@ static int Stream(Sender *s, const Flags *f, const SimConfig *cfg, SimStream *st
             (void)memset(&t, 0, sizeof(t));
             t.scenarioId = scenarioId;
             t.sampleIndex = (uint32_t)index;
-            if ((ProtocolAngle64FromRad(RelativeRad(&truth.precession, precOffset), &t.precession) !=
-                 PROTOCOL_OK) ||
+            if ((ProtocolAngle64FromRad(RelativeRad(&truth.precession, precOffset),
+                                        &t.precession) != PROTOCOL_OK) ||
                 (ProtocolAngle32FromRad(truth.nutationRad, &t.nutation) != PROTOCOL_OK) ||
                 (ProtocolAngle64FromRad(RelativeRad(&truth.spin, spinOffset), &t.spin) !=
                  PROTOCOL_OK)) {
@@ -509,7 +512,7 @@ static int Stream(Sender *s, const Flags *f, const SimConfig *cfg, SimStream *st
         }
         if ((f->dropEvery > 0u) && (((index + 1u) % f->dropEvery) == 0u)) {
             s->samplesDropped++;
-            if (FlushBlock(s, &p) != 0) {   /* samples of a block must be consecutive */
+            if (FlushBlock(s, &p) != 0) { /* samples of a block must be consecutive */
                 return -1;
             }
             continue;
@@ -534,7 +537,8 @@ static int Stream(Sender *s, const Flags *f, const SimConfig *cfg, SimStream *st
             (p.truthCount >= PROTOCOL_GYRO_FD_MAX_SAMPLES)) {
             if (f->realtime) {
                 /* the block's last sample is due at (index + 1) / fs after the start */
-                uint64_t dueUs = startUs + (uint64_t)llround((double)(index + 1u) * 1e6 / cfg->rateHz);
+                uint64_t dueUs =
+                    startUs + (uint64_t)llround((double)(index + 1u) * 1e6 / cfg->rateHz);
                 uint64_t now = NowUs();
                 if ((dueUs > now) && (HalClockDelayUs((uint32_t)(dueUs - now)) != HAL_CLOCK_OK)) {
                     fprintf(stderr, PROG ": clock delay failed\n");
@@ -624,18 +628,14 @@ int main(int argc, char **argv)
     }
     SimConfigDefault(&cfg);
     switch (SimParseArgs(simArgc, simArgv, &cfg, NULL, NULL, err, sizeof(err))) {
-    case SIM_ARGS_OK:
-        break;
-    case SIM_ARGS_HELP:
-        PrintHelp();
-        return 0;
-    default:
-        fprintf(stderr, PROG ": %s\n", err);
-        return 2;
+    case SIM_ARGS_OK: break;
+    case SIM_ARGS_HELP: PrintHelp(); return 0;
+    default: fprintf(stderr, PROG ": %s\n", err); return 2;
     }
     if (cfg.prefilter != 0u) {
         /* the pre-processing runs in the library on the receiving side; the frames carry raw rates */
-        fprintf(stderr, PROG ": --prefilter on: the firmware has no switch for it (coneatt-sim only)\n");
+        fprintf(stderr,
+                PROG ": --prefilter on: the firmware has no switch for it (coneatt-sim only)\n");
         return 2;
     }
     if ((cfg.rateHz != floor(cfg.rateHz)) || (cfg.rateHz < 1.0) ||
@@ -670,7 +670,8 @@ int main(int argc, char **argv)
     can.receiveErrorFrames = false;
     cs = HalCanOpen(CHANNEL, &can);
     if (cs != HAL_CAN_OK) {
-        fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", flags.iface, StatusTextCan(cs));
+        fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", flags.iface,
+                StatusTextCan(cs));
         return 2;
     }
     if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_STATUS), &filter, 1u,
@@ -683,8 +684,8 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": cannot set the CAN filter: %s\n", StatusTextCan(cs));
         return 1;
     }
-    if ((ProtocolTxInit(&sender.tx) != PROTOCOL_OK) || (ProtocolRxInit(&sender.rx) != PROTOCOL_OK) ||
-        (InstallSignals() != 0)) {
+    if ((ProtocolTxInit(&sender.tx) != PROTOCOL_OK) ||
+        (ProtocolRxInit(&sender.rx) != PROTOCOL_OK) || (InstallSignals() != 0)) {
         fprintf(stderr, PROG ": initialisation failed\n");
         return 1;
     }
@@ -721,14 +722,15 @@ int main(int argc, char **argv)
         return 1;
     }
     startUs = NowUs();
-    if (Stream(&sender, &flags, &cfg, &stream, precOffset, spinOffset, ScenarioId(cfg.scenario)) != 0) {
+    if (Stream(&sender, &flags, &cfg, &stream, precOffset, spinOffset, ScenarioId(cfg.scenario)) !=
+        0) {
         exitCode = 1;
     }
     if (SendEndOfRun(&sender, (uint8_t)((exitCode == 0) ? 0u : 1u)) != 0) {
         exitCode = 1;
     }
     printf(PROG ": %s: samples sent=%llu dropped=%llu saturated=%llu gyroFrames=%llu "
-           "truthFrames=%llu frames=%llu sendRetries=%llu elapsed=%.3f s\n",
+                "truthFrames=%llu frames=%llu sendRetries=%llu elapsed=%.3f s\n",
            (stopSignal != 0) ? "stopped by signal" : ((exitCode == 0) ? "done" : "aborted"),
            (unsigned long long)sender.samplesSent, (unsigned long long)sender.samplesDropped,
            (unsigned long long)sender.saturatedSamples, (unsigned long long)sender.gyroFrames,

@@ -13,8 +13,8 @@
 typedef struct {
     const char *name;
     const char *table;
-    double spinDps;           /* ω0 */
-    double statedError;       /* the paper's "proportional error (%)" column; 0 = none */
+    double spinDps;     /* ω0 */
+    double statedError; /* the paper's "proportional error (%)" column; 0 = none */
     ConeattCorrection correction;
     const char *description;
 } SimPreset;
@@ -22,30 +22,33 @@ typedef struct {
 /* All presets: α = 5°, Ω = 180 °/s, 60 s, Gaussian white noise on the three gyros (the default
  * ARW, the same seed: "the same Gaussian white noise"), scale error on all three axes. */
 static const SimPreset PRESETS[] = {
-    {"S1", "2", 360.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 360 deg/s"},
-    {"S2", "2", 720.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 720 deg/s"},
-    {"S3", "2", 1440.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 1440 deg/s"},
-    {"S4", "2", 2880.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 2880 deg/s"},
-    {"S5", "4", 360.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 360, 0.001"},
-    {"S6", "4", 720.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 720, 0.001"},
-    {"S7", "4", 1440.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 1440, 0.001"},
-    {"S8", "4", 2880.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 2880, 0.001"},
-    {"S9", "6", 1440.0, 0.001, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.001"},
-    {"S10", "6", 1440.0, 0.002, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.002"},
-    {"S11", "6", 1440.0, 0.005, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.005"},
-    {"S12", "6", 1440.0, 0.01, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.01"},
-    {"S13", "7", 360.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S5 + correction"},
-    {"S14", "7", 720.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S6 + correction"},
-    {"S15", "7", 1440.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S7 + correction"},
-    {"S16", "7", 2880.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S8 + correction"},
-    {"S17", "8", 1440.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 8: S9 + correction"},
-    {"S18", "8", 1440.0, 0.002, CONEATT_CORRECTION_PAPER, "Table 8: S10 + correction"},
-    {"S19", "8", 1440.0, 0.005, CONEATT_CORRECTION_PAPER, "Table 8: S11 + correction"},
-    {"S20", "8", 1440.0, 0.01, CONEATT_CORRECTION_PAPER, "Table 8: S12 + correction"},
-    {"S5K", "4", 720.0, 0.001, CONEATT_CORRECTION_NONE, "Table 4 read as a k-sweep at 720: 0.001"},
-    {"S6K", "4", 720.0, 0.002, CONEATT_CORRECTION_NONE, "Table 4 read as a k-sweep at 720: 0.002"},
-    {"S7K", "4", 720.0, 0.005, CONEATT_CORRECTION_NONE, "Table 4 read as a k-sweep at 720: 0.005"},
-    {"S8K", "4", 720.0, 0.01, CONEATT_CORRECTION_NONE, "Table 4 read as a k-sweep at 720: 0.01"},
+    { "S1", "2", 360.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 360 deg/s" },
+    { "S2", "2", 720.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 720 deg/s" },
+    { "S3", "2", 1440.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 1440 deg/s" },
+    { "S4", "2", 2880.0, 0.0, CONEATT_CORRECTION_NONE, "Table 1/2: noise only, w0 = 2880 deg/s" },
+    { "S5", "4", 360.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 360, 0.001" },
+    { "S6", "4", 720.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 720, 0.001" },
+    { "S7", "4", 1440.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 1440, 0.001" },
+    { "S8", "4", 2880.0, 0.001, CONEATT_CORRECTION_NONE, "Table 3/4 as stated: w0 = 2880, 0.001" },
+    { "S9", "6", 1440.0, 0.001, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.001" },
+    { "S10", "6", 1440.0, 0.002, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.002" },
+    { "S11", "6", 1440.0, 0.005, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.005" },
+    { "S12", "6", 1440.0, 0.01, CONEATT_CORRECTION_NONE, "Table 5/6: w0 = 1440, 0.01" },
+    { "S13", "7", 360.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S5 + correction" },
+    { "S14", "7", 720.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S6 + correction" },
+    { "S15", "7", 1440.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S7 + correction" },
+    { "S16", "7", 2880.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 7: S8 + correction" },
+    { "S17", "8", 1440.0, 0.001, CONEATT_CORRECTION_PAPER, "Table 8: S9 + correction" },
+    { "S18", "8", 1440.0, 0.002, CONEATT_CORRECTION_PAPER, "Table 8: S10 + correction" },
+    { "S19", "8", 1440.0, 0.005, CONEATT_CORRECTION_PAPER, "Table 8: S11 + correction" },
+    { "S20", "8", 1440.0, 0.01, CONEATT_CORRECTION_PAPER, "Table 8: S12 + correction" },
+    { "S5K", "4", 720.0, 0.001, CONEATT_CORRECTION_NONE,
+      "Table 4 read as a k-sweep at 720: 0.001" },
+    { "S6K", "4", 720.0, 0.002, CONEATT_CORRECTION_NONE,
+      "Table 4 read as a k-sweep at 720: 0.002" },
+    { "S7K", "4", 720.0, 0.005, CONEATT_CORRECTION_NONE,
+      "Table 4 read as a k-sweep at 720: 0.005" },
+    { "S8K", "4", 720.0, 0.01, CONEATT_CORRECTION_NONE, "Table 4 read as a k-sweep at 720: 0.01" },
 };
 #define PRESET_COUNT ((uint32_t)(sizeof PRESETS / sizeof PRESETS[0]))
 
@@ -59,8 +62,8 @@ typedef struct {
     double rateHz;
     double arwDpsRtHz;
     double scale[3];
-    double alphaRateDps;      /* alpha 5 -> 2 deg over 60 s: -0.05 */
-    double coningAccelDps2;   /* coning 180 -> 120 deg/s over 60 s: -1 */
+    double alphaRateDps;    /* alpha 5 -> 2 deg over 60 s: -0.05 */
+    double coningAccelDps2; /* coning 180 -> 120 deg/s over 60 s: -1 */
     double rippleDeg;
     double rippleHz;
     double dynamicStartS;
@@ -73,34 +76,68 @@ typedef struct {
 } SimEnvelopePreset;
 
 #define F_ARW 7.0e-4
-#define F_KX {1.0e-4, 0.0, 0.0}
-#define F_ZERO3 {0.0, 0.0, 0.0}
+#define F_KX                                                                                       \
+    {                                                                                              \
+        1.0e-4, 0.0, 0.0                                                                           \
+    }
+#define F_ZERO3                                                                                    \
+    {                                                                                              \
+        0.0, 0.0, 0.0                                                                              \
+    }
 #define F_SPIN 100000.0
 #define F_RATE 20000.0
 
 static const SimEnvelopePreset ENVELOPE[] = {
-    {"F1", "high-spin static cone: 100,000 deg/s, 20 kHz, 60 s", F_SPIN, F_RATE, F_ARW, F_KX, 0.0,
-     0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0},
-    {"F2", "nutation damping: F1 + alpha 5 -> 2 deg, coning 180 -> 120 deg/s over 60 s", F_SPIN,
-     F_RATE, F_ARW, F_KX, -0.05, -1.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0},
-    {"F3", "damping + nutation ripple: F2 + 0.2 deg ripple at 3 Hz on d2", F_SPIN, F_RATE, F_ARW,
-     F_KX, -0.05, -1.0, 0.2, 3.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0},
-    {"F4", "static, then damping: F2 with the ramps starting at 3 s", F_SPIN, F_RATE, F_ARW, F_KX,
-     -0.05, -1.0, 0.0, 0.0, 3.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0},
-    {"F5", "real MEMS errors: F1 + bias 1, 0.5, -0.3 deg/s, misalignment 0.05, 0.1, -0.15 deg, "
-           "RRW 1e-3 deg/s/sqrt(s)",
-     F_SPIN, F_RATE, F_ARW, F_KX, 0.0, 0.0, 0.0, 0.0, 0.0, {1.0, 0.5, -0.3}, {0.05, 0.1, -0.15},
-     1.0e-3, 0.0, 0.0, 0.0},
-    {"F6", "gyro bandwidth + spin decay: F1 + 500 Hz Butterworth, spin -1,000 deg/s^2", F_SPIN,
-     F_RATE, F_ARW, F_KX, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 500.0, -1000.0, 0.0},
-    {"F7", "gravity turn: F1 + cone axis turning at 0.7 deg/s about the inertial y axis", F_SPIN,
-     F_RATE, F_ARW, F_KX, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.7},
-    {"F8", "the paper's S20 physics: 1440 deg/s, 1 kHz, k = 1e-2 on all axes, ARW 5e-4", 1440.0,
-     1000.0, SIM_DEFAULT_ARW_DPS_RTHZ, {1.0e-2, 1.0e-2, 1.0e-2}, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3,
-     F_ZERO3, 0.0, 0.0, 0.0, 0.0},
-    {"F9", "noise only: 1440 deg/s, 1 kHz, ARW 5e-4, no scale error", 1440.0, 1000.0,
-     SIM_DEFAULT_ARW_DPS_RTHZ, F_ZERO3, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0,
-     0.0},
+    { "F1", "high-spin static cone: 100,000 deg/s, 20 kHz, 60 s", F_SPIN, F_RATE, F_ARW, F_KX, 0.0,
+      0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0 },
+    { "F2", "nutation damping: F1 + alpha 5 -> 2 deg, coning 180 -> 120 deg/s over 60 s", F_SPIN,
+      F_RATE, F_ARW, F_KX, -0.05, -1.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0 },
+    { "F3", "damping + nutation ripple: F2 + 0.2 deg ripple at 3 Hz on d2", F_SPIN, F_RATE, F_ARW,
+      F_KX, -0.05, -1.0, 0.2, 3.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0 },
+    { "F4", "static, then damping: F2 with the ramps starting at 3 s", F_SPIN, F_RATE, F_ARW, F_KX,
+      -0.05, -1.0, 0.0, 0.0, 3.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.0 },
+    { "F5",
+      "real MEMS errors: F1 + bias 1, 0.5, -0.3 deg/s, misalignment 0.05, 0.1, -0.15 deg, "
+      "RRW 1e-3 deg/s/sqrt(s)",
+      F_SPIN,
+      F_RATE,
+      F_ARW,
+      F_KX,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      { 1.0, 0.5, -0.3 },
+      { 0.05, 0.1, -0.15 },
+      1.0e-3,
+      0.0,
+      0.0,
+      0.0 },
+    { "F6", "gyro bandwidth + spin decay: F1 + 500 Hz Butterworth, spin -1,000 deg/s^2", F_SPIN,
+      F_RATE, F_ARW, F_KX, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 500.0, -1000.0, 0.0 },
+    { "F7", "gravity turn: F1 + cone axis turning at 0.7 deg/s about the inertial y axis", F_SPIN,
+      F_RATE, F_ARW, F_KX, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0, 0.7 },
+    { "F8",
+      "the paper's S20 physics: 1440 deg/s, 1 kHz, k = 1e-2 on all axes, ARW 5e-4",
+      1440.0,
+      1000.0,
+      SIM_DEFAULT_ARW_DPS_RTHZ,
+      { 1.0e-2, 1.0e-2, 1.0e-2 },
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      F_ZERO3,
+      F_ZERO3,
+      0.0,
+      0.0,
+      0.0,
+      0.0 },
+    { "F9", "noise only: 1440 deg/s, 1 kHz, ARW 5e-4, no scale error", 1440.0, 1000.0,
+      SIM_DEFAULT_ARW_DPS_RTHZ, F_ZERO3, 0.0, 0.0, 0.0, 0.0, 0.0, F_ZERO3, F_ZERO3, 0.0, 0.0, 0.0,
+      0.0 },
 };
 #define ENVELOPE_COUNT ((uint32_t)(sizeof ENVELOPE / sizeof ENVELOPE[0]))
 
@@ -158,8 +195,8 @@ int SimScenarioApply(const char *name, SimConfig *cfg)
     for (i = 0u; i < PRESET_COUNT; ++i) {
         if (strcmp(name, PRESETS[i].name) == 0) {
             const SimPreset *p = &PRESETS[i];
-            const double k = (cfg->reading == SIM_READING_PERCENT) ? p->statedError / 100.0
-                                                                     : p->statedError;
+            const double k =
+                (cfg->reading == SIM_READING_PERCENT) ? p->statedError / 100.0 : p->statedError;
             SimCopyName(cfg->scenario, p->name);
             SimCopyName(cfg->paperTable, p->table);
             cfg->motion.precession0Deg = 0.0;

@@ -85,9 +85,9 @@ uint64_t SimRngNextU64(SimRng *rng)
 SimRngStatus SimRngJump(SimRng *rng)
 {
     /* the jump polynomial of xoshiro256 (Blackman & Vigna), bit i of word j = coefficient 64 j + i */
-    static const uint64_t JUMP[4] = {0x180ec6d33cfd0abau, 0xd5a61266f0c9392cu, 0xa9582618e03fc9aau,
-                                     0x39abdc4529b1661cu};
-    uint64_t acc[4] = {0u, 0u, 0u, 0u};
+    static const uint64_t JUMP[4] = { 0x180ec6d33cfd0abau, 0xd5a61266f0c9392cu, 0xa9582618e03fc9aau,
+                                      0x39abdc4529b1661cu };
+    uint64_t acc[4] = { 0u, 0u, 0u, 0u };
     uint32_t w;
     uint32_t b;
     uint32_t i;

@@ -16,15 +16,15 @@
 #include <stdint.h>
 
 typedef struct {
-    uint64_t s[4];          /* xoshiro256** state */
-    double spare;           /* second deviate of the last polar pair */
-    uint32_t hasSpare;      /* 1: spare holds an unused deviate */
+    uint64_t s[4];     /* xoshiro256** state */
+    double spare;      /* second deviate of the last polar pair */
+    uint32_t hasSpare; /* 1: spare holds an unused deviate */
 } SimRng;
 
 typedef enum {
     SIM_RNG_OK = 0,
-    SIM_RNG_ERR_NULL = 1,       /* a pointer argument was NULL */
-    SIM_RNG_ERR_REJECTS = 2     /* polar method rejected SIM_RNG_MAX_TRIES pairs in a row (p < 1e-40) */
+    SIM_RNG_ERR_NULL = 1,   /* a pointer argument was NULL */
+    SIM_RNG_ERR_REJECTS = 2 /* polar method rejected SIM_RNG_MAX_TRIES pairs in a row (p < 1e-40) */
 } SimRngStatus;
 
 /* Bound on the polar method's rejection loop: P(all rejected) = (1 - π/4)^64 ≈ 2e-43. */

@@ -45,7 +45,8 @@ static ConeattStatus prefilterInit(LibBox *box, const SimConfig *cfg)
         ConeattPrefilterSettings_f32 p = coneattPrefilterSettingsDefault_f32;
         p.sampleRateHz = (float)cfg->rateHz;
         for (i = 0u; i < 3u; ++i) {
-            p.restBiasRadps[i] = (float)((cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0));
+            p.restBiasRadps[i] =
+                (float)((cfg->biasDps[i] + cfg->restBiasErrorDps) * (SIM_TWO_PI / 360.0));
             if (fc > 0.0) {
                 p.filter[i].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
                 p.filter[i].cutoffHz = (float)fc;
@@ -57,8 +58,8 @@ static ConeattStatus prefilterInit(LibBox *box, const SimConfig *cfg)
 
 typedef struct {
     uint32_t sampleIndex;
-    int32_t rev[2];     /* precession, spin: whole revolutions */
-    double rad[2];      /* wrapped part (angle + angleLow) */
+    int32_t rev[2]; /* precession, spin: whole revolutions */
+    double rad[2];  /* wrapped part (angle + angleLow) */
     double nutationRad;
 } LibAttitude;
 
@@ -122,7 +123,8 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
             return SIM_ERR_TRUTH;
         }
         if (gyro.filtered != 0u) {
-            const GyroStatus gs = (k == n) ? GyroModelFilterSettle(&gyro, &w) : GyroModelFilterPush(&gyro, &w);
+            const GyroStatus gs =
+                (k == n) ? GyroModelFilterSettle(&gyro, &w) : GyroModelFilterPush(&gyro, &w);
             if (gs != GYRO_OK) {
                 return SIM_ERR_GYRO;
             }
@@ -375,8 +377,8 @@ static void scoreRecord(const LibAttitude *att, const TruthState *truth, SimUpda
 
 static void countStatus(SimResult *r, ConeattStatus st, uint64_t sampleIndex)
 {
-    const uint32_t slot = ((uint32_t)st < (SIM_STATUS_SLOTS - 1u)) ? (uint32_t)st
-                                                                    : (SIM_STATUS_SLOTS - 1u);
+    const uint32_t slot =
+        ((uint32_t)st < (SIM_STATUS_SLOTS - 1u)) ? (uint32_t)st : (SIM_STATUS_SLOTS - 1u);
     r->statusCounts[slot] += 1u;
     if ((st != CONEATT_OK) && (r->firstErrorStatus == 0)) {
         r->firstErrorStatus = (int32_t)st;

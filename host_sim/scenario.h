@@ -28,43 +28,44 @@
  * 0.0158 °/s at 1 kHz). Seed-averaged maxima then ≈ 0.075° (δ1), 0.0065° (δ2), 0.0044° (δ3)
  * against the paper's means 0.070°, 0.0061°, 0.0071°. */
 #define SIM_DEFAULT_ARW_DPS_RTHZ 5.0e-4
-#define SIM_DEFAULT_SEED 1u
-#define SIM_NAME_LEN 16u
+#define SIM_DEFAULT_SEED         1u
+#define SIM_NAME_LEN             16u
 
 /* Library twin: float32, float64, or the fixed-point q31 twin (modes none and paper only). */
 typedef enum { SIM_PRECISION_F32 = 0, SIM_PRECISION_F64 = 1, SIM_PRECISION_Q31 = 2 } SimPrecision;
 
 /* How the paper's "proportional error (%)" column becomes the scale factor k. */
 typedef enum {
-    SIM_READING_FRACTION = 0, /* k = the stated number (0.001 -> k = 1e-3); reproduces Tables 4, 6 */
-    SIM_READING_PERCENT = 1   /* k = stated / 100 (0.001 % -> k = 1e-5) */
+    SIM_READING_FRACTION =
+        0,                  /* k = the stated number (0.001 -> k = 1e-3); reproduces Tables 4, 6 */
+    SIM_READING_PERCENT = 1 /* k = stated / 100 (0.001 % -> k = 1e-5) */
 } SimPaperReading;
 
 typedef struct {
-    char scenario[SIM_NAME_LEN];     /* preset name, or "custom" */
-    char paperTable[SIM_NAME_LEN];   /* the paper's table of the preset ("" for custom) */
+    char scenario[SIM_NAME_LEN];   /* preset name, or "custom" */
+    char paperTable[SIM_NAME_LEN]; /* the paper's table of the preset ("" for custom) */
     TruthMotion motion;
-    double rateHz;                   /* fs */
+    double rateHz; /* fs */
     double durationS;
-    double scale[3];                 /* k per axis */
-    double paperStatedError;         /* the preset's "proportional error" column (NaN: none) */
-    uint32_t scaleFromPaper;         /* 1: scale[] came from paperStatedError via the reading */
+    double scale[3];         /* k per axis */
+    double paperStatedError; /* the preset's "proportional error" column (NaN: none) */
+    uint32_t scaleFromPaper; /* 1: scale[] came from paperStatedError via the reading */
     double arwDpsRtHz;
     double biasDps[3];
-    double saturationDps;            /* all axes; 0: none */
-    double saturationXDps;           /* x (longitudinal) only; 0: as saturationDps */
-    double saturationRDps;           /* y and z (radial); 0: as saturationDps */
-    double quantDps;                 /* 0: none */
-    double rrwDpsRtS;                /* rate random walk (°/s/√s), 0: none */
-    double misalignDeg[3];           /* sense-axis tilts x→+y, y→+x, z→+x (deg) */
-    double bandwidthHz;              /* gyro filter cutoff (Hz), 0: none */
-    uint32_t prefilter;              /* 1: the library's measurement pre-processing
+    double saturationDps;      /* all axes; 0: none */
+    double saturationXDps;     /* x (longitudinal) only; 0: as saturationDps */
+    double saturationRDps;     /* y and z (radial); 0: as saturationDps */
+    double quantDps;           /* 0: none */
+    double rrwDpsRtS;          /* rate random walk (°/s/√s), 0: none */
+    double misalignDeg[3];     /* sense-axis tilts x→+y, y→+x, z→+x (deg) */
+    double bandwidthHz;        /* gyro filter cutoff (Hz), 0: none */
+    uint32_t prefilter;        /* 1: the library's measurement pre-processing
                                       * (coneatt_prefilter.h) runs in front of the update */
-    double assumedBandwidthHz;       /* the gyro filter cutoff the pre-processing is told (Hz);
+    double assumedBandwidthHz; /* the gyro filter cutoff the pre-processing is told (Hz);
                                       * < 0: the model's own (bandwidthHz), 0: none */
-    double restBiasErrorDps;         /* error of the pre-launch rest-bias estimate given to the
+    double restBiasErrorDps;   /* error of the pre-launch rest-bias estimate given to the
                                       * pre-processing, added on every axis (°/s) */
-    double prefilterWarmupS;         /* the pre-processing runs this long before t = 0 (s) */
+    double prefilterWarmupS;   /* the pre-processing runs this long before t = 0 (s) */
     uint64_t seed;
     ConeattCorrection correction;
     SimPrecision precision;
@@ -93,8 +94,8 @@ typedef int (*SimExtraFlagFn)(void *ctx, const char *flag, const char *value, ch
 
 typedef enum {
     SIM_ARGS_OK = 0,
-    SIM_ARGS_HELP = 1,   /* --help given */
-    SIM_ARGS_ERROR = 2   /* message in err */
+    SIM_ARGS_HELP = 1, /* --help given */
+    SIM_ARGS_ERROR = 2 /* message in err */
 } SimArgsResult;
 
 /* Parses argv[1..argc-1]. Every flag takes one value, as "--flag VALUE" or "--flag=VALUE"; a flag
@@ -144,11 +145,11 @@ typedef struct {
 
 typedef enum {
     SIM_OK = 0,
-    SIM_END = 1,          /* stream exhausted */
-    SIM_ERR_SETUP = 2,    /* bad settings (truth or gyro model refused them) */
+    SIM_END = 1,       /* stream exhausted */
+    SIM_ERR_SETUP = 2, /* bad settings (truth or gyro model refused them) */
     SIM_ERR_TRUTH = 3,
     SIM_ERR_GYRO = 4,
-    SIM_ERR_LIBRARY = 5,  /* the library refused its settings or failed twice on one sample */
+    SIM_ERR_LIBRARY = 5, /* the library refused its settings or failed twice on one sample */
     SIM_ERR_CALLBACK = 6,
     SIM_ERR_NULL = 7
 } SimStatus;
@@ -158,7 +159,7 @@ SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg);
 SimStatus SimStreamNext(SimStream *stream, uint64_t *index, TruthState *truth, GyroSample *sample);
 
 /* ---- the run ---- */
-#define SIM_STATUS_SLOTS 8u  /* ConeattStatus values 0..6, slot 7 = any other value */
+#define SIM_STATUS_SLOTS 8u /* ConeattStatus values 0..6, slot 7 = any other value */
 
 /* One scored attitude update (angles and errors in degrees; δ1, δ3 totals with revolutions).
  * attitudeErrDeg and rollErrDeg are frame-independent (attitude.h): the angle of the rotation
@@ -167,9 +168,9 @@ SimStatus SimStreamNext(SimStream *stream, uint64_t *index, TruthState *truth, G
 typedef struct {
     uint32_t sampleIndex;
     double tS;
-    double truthDeg[3];   /* precession (total), nutation, spin (total) */
+    double truthDeg[3]; /* precession (total), nutation, spin (total) */
     double estDeg[3];
-    double errDeg[3];     /* estimate − truth, δ1 and δ3 as total-angle differences */
+    double errDeg[3]; /* estimate − truth, δ1 and δ3 as total-angle differences */
     double attitudeErrDeg;
     double rollErrDeg;
 } SimUpdateRecord;
@@ -177,32 +178,32 @@ typedef struct {
 typedef int (*SimUpdateFn)(void *ctx, const SimUpdateRecord *rec); /* 0 = go on */
 
 typedef struct {
-    uint64_t samples;             /* samples fed to the library (fills included) */
-    uint64_t updates;             /* attitude updates scored */
+    uint64_t samples; /* samples fed to the library (fills included) */
+    uint64_t updates; /* attitude updates scored */
     double maxAbsErrDeg[3];
-    double maxSignedErrDeg[3];    /* the signed error of largest magnitude */
-    double maxAbsErrTimeS[3];     /* when it happened */
+    double maxSignedErrDeg[3]; /* the signed error of largest magnitude */
+    double maxAbsErrTimeS[3];  /* when it happened */
     double finalErrDeg[3];
     double finalWrappedErrDeg[3]; /* final δ1, δ3 errors wrapped to (−180, 180] (δ2 as is) */
     double finalTimeS;
-    double maxAttitudeErrDeg;     /* largest attitude error angle (deg, 0..180) */
-    double maxRollErrDeg;         /* largest |roll error| (deg, continuous total) */
+    double maxAttitudeErrDeg; /* largest attitude error angle (deg, 0..180) */
+    double maxRollErrDeg;     /* largest |roll error| (deg, continuous total) */
     double finalAttitudeErrDeg;
-    double finalRollErrDeg;       /* signed */
-    double rollCorrectionDeg;     /* Σ Δε applied by the library (paper correction) */
+    double finalRollErrDeg;   /* signed */
+    double rollCorrectionDeg; /* Σ Δε applied by the library (paper correction) */
     uint32_t correctionSkips;
-    uint32_t robustValid;         /* 1: correction robust and the read-out below was taken */
-    double robustK[5];            /* k̂ applied, static k̂, its σ, centre k̂, centre residual */
-    uint32_t robustGate;          /* ConeattRobustGate */
-    uint32_t robustSource;        /* ConeattRobustSource */
-    uint32_t robustBlocks;        /* static blocks committed */
-    uint32_t robustCentres;       /* centre estimates made */
+    uint32_t robustValid;   /* 1: correction robust and the read-out below was taken */
+    double robustK[5];      /* k̂ applied, static k̂, its σ, centre k̂, centre residual */
+    uint32_t robustGate;    /* ConeattRobustGate */
+    uint32_t robustSource;  /* ConeattRobustSource */
+    uint32_t robustBlocks;  /* static blocks committed */
+    uint32_t robustCentres; /* centre estimates made */
     uint64_t statusCounts[SIM_STATUS_SLOTS]; /* per ConeattUpdate return value */
-    uint64_t filledSamples;       /* rejected samples replaced by the last accepted one */
+    uint64_t filledSamples; /* rejected samples replaced by the last accepted one */
     uint64_t saturatedSamples;
-    int32_t firstErrorStatus;     /* first non-OK ConeattStatus, or 0 */
+    int32_t firstErrorStatus; /* first non-OK ConeattStatus, or 0 */
     uint64_t firstErrorSample;
-    uint32_t aborted;             /* 1: run stopped early (library failed twice on one sample) */
+    uint32_t aborted; /* 1: run stopped early (library failed twice on one sample) */
 } SimResult;
 
 /* Runs the whole scenario: stream -> library (f32 or f64) -> scored against the truth at every

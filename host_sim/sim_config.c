@@ -78,9 +78,9 @@ typedef struct {
 } SimCorrectionEntry;
 
 static const SimCorrectionEntry CORRECTIONS[] = {
-    {"none", CONEATT_CORRECTION_NONE},
-    {"paper", CONEATT_CORRECTION_PAPER},
-    {"robust", CONEATT_CORRECTION_ROBUST},
+    { "none", CONEATT_CORRECTION_NONE },
+    { "paper", CONEATT_CORRECTION_PAPER },
+    { "robust", CONEATT_CORRECTION_ROBUST },
 };
 #define CORRECTION_COUNT ((uint32_t)(sizeof CORRECTIONS / sizeof CORRECTIONS[0]))
 
@@ -171,7 +171,8 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
         (void)snprintf(err, errLen, "cannot bound the nutation");
         return -1;
     }
-    if ((nMin * SIM_RAD_TO_DEG < SIM_MIN_NUTATION_DEG) || (nMax * SIM_RAD_TO_DEG > SIM_MAX_NUTATION_DEG)) {
+    if ((nMin * SIM_RAD_TO_DEG < SIM_MIN_NUTATION_DEG) ||
+        (nMax * SIM_RAD_TO_DEG > SIM_MAX_NUTATION_DEG)) {
         (void)snprintf(err, errLen,
                        "nutation ranges over [%g, %g] deg during the run: must stay within "
                        "[%g, %g] deg (alpha, alpha ramp, ripple)",
@@ -187,10 +188,11 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
     if (nMax * SIM_RAD_TO_DEG +
             fabs(cfg->motion.axisRateDps) * (cfg->durationS - cfg->motion.dynamicStartS) >
         SIM_MAX_NUTATION_DEG) {
-        (void)snprintf(err, errLen,
-                       "--axis-rate-dps %g turns the cone axis so far that the nutation seen from the "
-                       "launch frame can pass %g deg during the run",
-                       cfg->motion.axisRateDps, SIM_MAX_NUTATION_DEG);
+        (void)snprintf(
+            err, errLen,
+            "--axis-rate-dps %g turns the cone axis so far that the nutation seen from the "
+            "launch frame can pass %g deg during the run",
+            cfg->motion.axisRateDps, SIM_MAX_NUTATION_DEG);
         return -1;
     }
     if ((cfg->bandwidthHz != 0.0) &&
@@ -209,8 +211,9 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
         return -1;
     }
     if ((cfg->prefilter != 0u) && (cfg->precision == SIM_PRECISION_Q31)) {
-        (void)snprintf(err, errLen, "--prefilter on needs --precision f32 or f64 (the "
-                                    "pre-processing has no q31 twin)");
+        (void)snprintf(err, errLen,
+                       "--prefilter on needs --precision f32 or f64 (the "
+                       "pre-processing has no q31 twin)");
         return -1;
     }
     if (!isfinite(cfg->prefilterWarmupS) || (cfg->prefilterWarmupS < 0.0) ||
@@ -218,17 +221,20 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
         (void)snprintf(err, errLen, "--prefilter-warmup-s must be in [0, 60] s");
         return -1;
     }
-    if ((cfg->prefilter == 0u) && ((cfg->assumedBandwidthHz != -1.0) || (cfg->restBiasErrorDps != 0.0) ||
-                                   (cfg->prefilterWarmupS != 5.0))) {
-        (void)snprintf(err, errLen, "--assumed-bandwidth-hz, --rest-bias-error-dps and "
-                                    "--prefilter-warmup-s need --prefilter on");
+    if ((cfg->prefilter == 0u) &&
+        ((cfg->assumedBandwidthHz != -1.0) || (cfg->restBiasErrorDps != 0.0) ||
+         (cfg->prefilterWarmupS != 5.0))) {
+        (void)snprintf(err, errLen,
+                       "--assumed-bandwidth-hz, --rest-bias-error-dps and "
+                       "--prefilter-warmup-s need --prefilter on");
         return -1;
     }
     for (i = 0u; i < 3u; ++i) {
         if (!isfinite(cfg->misalignDeg[i]) || (fabs(cfg->misalignDeg[i]) > 5.0) ||
             !isfinite(cfg->biasDps[i]) || (fabs(cfg->biasDps[i]) > 1000.0)) {
-            (void)snprintf(err, errLen, "misalignment (|m| <= 5 deg) or bias (|b| <= 1000 deg/s) "
-                                        "out of range");
+            (void)snprintf(err, errLen,
+                           "misalignment (|m| <= 5 deg) or bias (|b| <= 1000 deg/s) "
+                           "out of range");
             return -1;
         }
     }

@@ -8,11 +8,12 @@
 #include "scenario.h"
 
 #define SIM_RAD_TO_DEG (180.0 / 3.14159265358979323846)
-#define SIM_TWO_PI 6.28318530717958647692
+#define SIM_TWO_PI     6.28318530717958647692
 
 /* Frame rate range (°/s) and the largest run (the library counts samples in uint32). */
-#define SIM_MAX_RATE_DPS 114000.0 /* the library takes 2000 rad/s = 114,592 deg/s, GyroFd frames 134,217 */
-#define SIM_MAX_SAMPLES 2000000000u
+#define SIM_MAX_RATE_DPS                                                                           \
+    114000.0 /* the library takes 2000 rad/s = 114,592 deg/s, GyroFd frames 134,217 */
+#define SIM_MAX_SAMPLES      2000000000u
 #define SIM_MIN_NUTATION_DEG 0.1
 #define SIM_MAX_NUTATION_DEG 90.0
 

@@ -22,9 +22,9 @@
 #include "coneatt.h"
 #include "scenario.h"
 
-#define PROG "coneatt-sim"
+#define PROG         "coneatt-sim"
 #define CSV_MAX_ROWS 5000u
-#define PATH_LEN 1024u
+#define PATH_LEN     1024u
 
 typedef struct {
     char jsonPath[PATH_LEN];
@@ -44,9 +44,9 @@ typedef struct {
 
 typedef struct {
     FILE *f;
-    uint64_t stride;      /* write every stride-th record */
-    uint64_t seen;        /* records seen */
-    uint32_t lastIndex;   /* sample index of the run's last attitude */
+    uint64_t stride;    /* write every stride-th record */
+    uint64_t seen;      /* records seen */
+    uint32_t lastIndex; /* sample index of the run's last attitude */
     uint32_t ioError;
 } CsvSink;
 
@@ -93,8 +93,7 @@ static int extraFlag(void *ctx, const char *flag, const char *value, char *err, 
         }
         if ((value != NULL) && ((strcmp(value, "yes") == 0) || (strcmp(value, "1") == 0))) {
             m->force = 1u;
-        } else if ((value == NULL) ||
-                   ((strcmp(value, "no") != 0) && (strcmp(value, "0") != 0))) {
+        } else if ((value == NULL) || ((strcmp(value, "no") != 0) && (strcmp(value, "0") != 0))) {
             (void)snprintf(err, errLen, "--force: '%s' is not yes/1 or no/0",
                            (value != NULL) ? value : "");
             return -1;
@@ -253,18 +252,18 @@ static void printHelp(void)
         "correction, Zhang, Li, Yu, J. Computers 31(5) 2020) and reports its attitude error.\n\n"
         "flags (every flag takes one value: --flag VALUE or --flag=VALUE; each at most once):\n");
     SimPrintFlagsHelp(stdout);
+    (void)printf("  %-34s write results and every setting used as JSON\n"
+                 "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, attitude\n"
+                 "  %-34s and roll error, deg),\n"
+                 "  %-34s decimated to at most %u rows\n"
+                 "  %-34s replace existing --json/--csv files (without it they are refused);\n"
+                 "  %-34s outputs are checked before the run and written atomically\n"
+                 "  %-34s this text\n\n",
+                 "--json FILE", "--csv FILE", "", "", (unsigned)CSV_MAX_ROWS, "--force yes|no", "",
+                 "--help");
     (void)printf(
-        "  %-34s write results and every setting used as JSON\n"
-        "  %-34s write the time series (t, truth/estimate/error of d1 d2 d3, attitude\n"
-        "  %-34s and roll error, deg),\n"
-        "  %-34s decimated to at most %u rows\n"
-        "  %-34s replace existing --json/--csv files (without it they are refused);\n"
-        "  %-34s outputs are checked before the run and written atomically\n"
-        "  %-34s this text\n\n",
-        "--json FILE", "--csv FILE", "", "", (unsigned)CSV_MAX_ROWS, "--force yes|no", "",
-        "--help");
-    (void)printf(
-        "precedence: defaults < --scenario preset < any other explicit flag, wherever it stands on\n"
+        "precedence: defaults < --scenario preset < any other explicit flag, wherever it stands "
+        "on\n"
         "  the line (so --scenario S9 --seed 7 and --seed 7 --scenario S9 are the same run).\n"
         "  --paper-reading is applied to the preset's 'proportional error' before anything else.\n"
         "  --scale sets k on the three axes; --scale-x/-y/-z then override one axis.\n\n"
@@ -273,9 +272,11 @@ static void printHelp(void)
         "  spin d3 are compared as TOTAL angles, revolutions included (an uncorrected spin error\n"
         "  reaches 861 deg in the paper's Table 6), and reported as the true total difference;\n"
         "  the JSON also gives the final errors wrapped to (-180, 180]. Nutation d2 is compared\n"
-        "  directly. max_signed = the signed error of largest magnitude (as the paper's tables).\n\n"
+        "  directly. max_signed = the signed error of largest magnitude (as the paper's "
+        "tables).\n\n"
         "defaults chosen here (the paper states no sample rate and no noise level):\n"
-        "  fs = %g Hz (noise-free results are the same from 50 Hz to 4 kHz). ARW N = %g deg/sqrt(s)\n"
+        "  fs = %g Hz (noise-free results are the same from 50 Hz to 4 kHz). ARW N = %g "
+        "deg/sqrt(s)\n"
         "  (per-sample sigma = N sqrt(fs) = %.4g deg/s at %g Hz): in the pure-noise runs S1-S4\n"
         "  every maximum scales with N; a least-squares fit of log(ours/paper) over the 12\n"
         "  entries of Table 2 (our maxima averaged over 30 seeds) gives 5.1e-4, rounded to 5e-4.\n"
@@ -294,10 +295,12 @@ static void printHelp(void)
     (void)printf(
         "  The stated 'proportional error (%%)' becomes k by --paper-reading: fraction (default,\n"
         "  k = 0.001 for '0.001 %%': reproduces Tables 4 and 6) or percent (k = 1e-5).\n\n"
-        "truth: static cone -> body rates by the closed form of eq. (2); dynamic cone (any ramp or\n"
+        "truth: static cone -> body rates by the closed form of eq. (2); dynamic cone (any ramp "
+        "or\n"
         "  ripple) -> eq. (3) through the library. Truth angles in whole turns + fraction,\n"
         "  double-double time: < 1e-15 rad at any run length. With --axis-rate-dps the body\n"
-        "  attitude is Ry(theta) C_cone and the truth angles are the library's cone angles of that\n"
+        "  attitude is Ry(theta) C_cone and the truth angles are the library's cone angles of "
+        "that\n"
         "  rotation relative to the launch frame (d2 seen from the launch frame passes near 0\n"
         "  when theta reaches alpha: the d1/d3 split is ill-conditioned there).\n"
         "scores: besides the d1/d2/d3 errors, the attitude error = the angle of the rotation\n"
@@ -367,9 +370,14 @@ static void jtriple(FILE *f, const char *key, const double v[3], const char *n0,
 
 static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStatus runStatus)
 {
-    static const char *const STATUS_NAMES[SIM_STATUS_SLOTS] = {
-        "ok", "null_pointer", "not_initialised", "invalid_settings", "non_finite_input",
-        "singular_nutation", "input_range", "other"};
+    static const char *const STATUS_NAMES[SIM_STATUS_SLOTS] = { "ok",
+                                                                "null_pointer",
+                                                                "not_initialised",
+                                                                "invalid_settings",
+                                                                "non_finite_input",
+                                                                "singular_nutation",
+                                                                "input_range",
+                                                                "other" };
     uint32_t i;
     uint32_t first = 1u;
     TruthModel tm;
@@ -418,7 +426,8 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
     jnum(f, cfg->scale[2]);
     (void)fprintf(f, "},\n    \"paper_stated_proportional_error\": ");
     jnum(f, cfg->paperStatedError);
-    (void)fprintf(f, ",\n    \"scale_from_paper\": %s", (cfg->scaleFromPaper != 0u) ? "true" : "false");
+    (void)fprintf(f, ",\n    \"scale_from_paper\": %s",
+                  (cfg->scaleFromPaper != 0u) ? "true" : "false");
     (void)fprintf(f, ",\n    \"paper_reading\": \"%s\"", SimReadingName(cfg->reading));
     (void)fprintf(f, ",\n    \"arw_dps_rthz\": ");
     jnum(f, cfg->arwDpsRtHz);
@@ -465,11 +474,12 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
     jnum(f, cfg->prefilterWarmupS);
     (void)fprintf(f, ",\n    \"precision\": \"%s\"", SimPrecisionName(cfg->precision));
     (void)fprintf(f, ",\n    \"truth_model\": \"%s\"", truthModel);
-    (void)fprintf(f,
-                  ",\n    \"noise_choice\": \"the paper gives no sample rate or noise: default fs = %g "
-                  "Hz; default ARW %g deg/sqrt(s) from a least-squares fit of log(ours/paper) over "
-                  "Table 2 (S1-S4, 30-seed means)\"",
-                  SIM_DEFAULT_RATE_HZ, SIM_DEFAULT_ARW_DPS_RTHZ);
+    (void)fprintf(
+        f,
+        ",\n    \"noise_choice\": \"the paper gives no sample rate or noise: default fs = %g "
+        "Hz; default ARW %g deg/sqrt(s) from a least-squares fit of log(ours/paper) over "
+        "Table 2 (S1-S4, 30-seed means)\"",
+        SIM_DEFAULT_RATE_HZ, SIM_DEFAULT_ARW_DPS_RTHZ);
     (void)fprintf(f, "\n  },\n");
     (void)fprintf(f, "  \"samples\": %llu,\n  \"updates\": %llu,\n  \"final_time_s\": ",
                   (unsigned long long)r->samples, (unsigned long long)r->updates);
@@ -482,10 +492,11 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
     jtriple(f, "final_err_deg", r->finalErrDeg, "precession", "nutation", "spin", ",");
     jtriple(f, "final_wrapped_err_deg", r->finalWrappedErrDeg, "precession", "nutation", "spin",
             ",");
-    (void)fprintf(f, "  \"attitude_error_convention\": \"E = C_true^T C_est (body frame, C = "
-                     "Rx(d1) Rz(d2) Rx(d3 - d1)); attitude error = angle of E in [0, 180] deg; roll "
-                     "error = twist of E about body x, followed continuously (a total, can exceed "
-                     "180 deg)\",\n");
+    (void)fprintf(f,
+                  "  \"attitude_error_convention\": \"E = C_true^T C_est (body frame, C = "
+                  "Rx(d1) Rz(d2) Rx(d3 - d1)); attitude error = angle of E in [0, 180] deg; roll "
+                  "error = twist of E about body x, followed continuously (a total, can exceed "
+                  "180 deg)\",\n");
     (void)fprintf(f, "  \"max_attitude_err_deg\": ");
     jnum(f, r->maxAttitudeErrDeg);
     (void)fprintf(f, ",\n  \"max_roll_err_deg\": ");
@@ -498,8 +509,8 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
     jnum(f, r->rollCorrectionDeg);
     (void)fprintf(f, ",\n  \"correction_skips\": %lu,\n", (unsigned long)r->correctionSkips);
     if (r->robustValid != 0u) {
-        static const char *const GATES[4] = {"warmup", "open", "closed", "refused"};
-        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        static const char *const GATES[4] = { "warmup", "open", "closed", "refused" };
+        static const char *const SOURCES[4] = { "none", "static", "centre", "frozen" };
         (void)fprintf(f, "  \"robust\": {\"k_applied\": ");
         jnum(f, r->robustK[0]);
         (void)fprintf(f, ", \"k_static\": ");
@@ -510,9 +521,10 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
         jnum(f, r->robustK[3]);
         (void)fprintf(f, ", \"centre_residual\": ");
         jnum(f, r->robustK[4]);
-        (void)fprintf(f, ", \"gate\": \"%s\", \"source\": \"%s\", \"blocks\": %lu, \"centres\": %lu},\n",
-                      GATES[r->robustGate & 3u], SOURCES[r->robustSource & 3u],
-                      (unsigned long)r->robustBlocks, (unsigned long)r->robustCentres);
+        (void)fprintf(
+            f, ", \"gate\": \"%s\", \"source\": \"%s\", \"blocks\": %lu, \"centres\": %lu},\n",
+            GATES[r->robustGate & 3u], SOURCES[r->robustSource & 3u],
+            (unsigned long)r->robustBlocks, (unsigned long)r->robustCentres);
     }
     (void)fprintf(f, "  \"status\": {\"name\": \"%s\", \"run\": \"%s\", \"counts\": {", statusName,
                   (runStatus == SIM_OK) ? "ok" : "failed");
@@ -523,14 +535,15 @@ static void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStat
             first = 0u;
         }
     }
-    (void)fprintf(f, "}, \"non_ok\": %llu, \"first_error_sample\": ",
-                  (unsigned long long)nonOkCount(r));
+    (void)fprintf(
+        f, "}, \"non_ok\": %llu, \"first_error_sample\": ", (unsigned long long)nonOkCount(r));
     if (r->firstErrorStatus != 0) {
         (void)fprintf(f, "%llu", (unsigned long long)r->firstErrorSample);
     } else {
         (void)fputs("null", f);
     }
-    (void)fprintf(f, ", \"filled_samples\": %llu, \"saturated_samples\": %llu, \"aborted\": %s}\n}\n",
+    (void)fprintf(f,
+                  ", \"filled_samples\": %llu, \"saturated_samples\": %llu, \"aborted\": %s}\n}\n",
                   (unsigned long long)r->filledSamples, (unsigned long long)r->saturatedSamples,
                   (r->aborted != 0u) ? "true" : "false");
 }
@@ -602,8 +615,10 @@ int main(int argc, char **argv)
 
     if (mf.haveCsv != 0u) {
         if (sink.ioError != 0u) {
-            (void)fprintf(stderr, PROG ": cannot write %s: %s (an existing file is left as it "
-                                  "was)\n", mf.csvPath, strerror((errno != 0) ? errno : EIO));
+            (void)fprintf(stderr,
+                          PROG ": cannot write %s: %s (an existing file is left as it "
+                               "was)\n",
+                          mf.csvPath, strerror((errno != 0) ? errno : EIO));
             outAbort(&csvOut);
             outAbort(&jsonOut);
             return 1;
@@ -646,10 +661,9 @@ int main(int argc, char **argv)
                  res.finalRollErrDeg);
     (void)printf("  samples %llu, updates %llu, non-ok library statuses %llu, saturated %llu\n",
                  (unsigned long long)res.samples, (unsigned long long)res.updates,
-                 (unsigned long long)nonOkCount(&res),
-                 (unsigned long long)res.saturatedSamples);
+                 (unsigned long long)nonOkCount(&res), (unsigned long long)res.saturatedSamples);
     if (res.robustValid != 0u) {
-        static const char *const SOURCES[4] = {"none", "static", "centre", "frozen"};
+        static const char *const SOURCES[4] = { "none", "static", "centre", "frozen" };
         (void)printf("  robust: k fed back %.6g (%s), static %.6g (sd %.3g), centre %.6g "
                      "(residual %.3g), %lu static blocks, %lu centre estimates\n",
                      res.robustK[0], SOURCES[res.robustSource & 3u], res.robustK[1], res.robustK[2],

@@ -290,8 +290,7 @@ static TruthStatus applyTurn(const TruthModel *model, double thetaRad, double th
     angles.precession = e1;
     angles.nutation = e2;
     angles.spin = e1 + epsi;
-    if (ConeattConeRatesFromBody_f64(&angles, &r->bodyRates, 1e-300, &r->coneRates) !=
-        CONEATT_OK) {
+    if (ConeattConeRatesFromBody_f64(&angles, &r->bodyRates, 1e-300, &r->coneRates) != CONEATT_OK) {
         r->coneRates.precession = (double)NAN;
         r->coneRates.nutation = (double)NAN;
         r->coneRates.spin = (double)NAN;
@@ -299,8 +298,8 @@ static TruthStatus applyTurn(const TruthModel *model, double thetaRad, double th
     return TRUTH_OK;
 }
 
-static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo, const TruthState *hint,
-                             uint32_t ratesOnly, TruthState *out)
+static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo,
+                             const TruthState *hint, uint32_t ratesOnly, TruthState *out)
 {
     Dd t;
     Dd tau;
@@ -335,10 +334,10 @@ static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo, co
     if (st != TRUTH_OK) {
         return st;
     }
-    st = ddToTurns(ddAdd(ddAdd(ddFromDouble(model->spinTurns[0]),
-                               ddMul(ddFromDouble(model->spinTurns[1]), t)),
-                         ddMul(ddFromDouble(model->spinTurns[2]), ddMul(tau, tau))),
-                   &r.spin);
+    st = ddToTurns(
+        ddAdd(ddAdd(ddFromDouble(model->spinTurns[0]), ddMul(ddFromDouble(model->spinTurns[1]), t)),
+              ddMul(ddFromDouble(model->spinTurns[2]), ddMul(tau, tau))),
+        &r.spin);
     if (st != TRUTH_OK) {
         return st;
     }
@@ -376,8 +375,8 @@ static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo, co
     }
     if (model->hasTurn != 0u) {
         const double rate = (active != 0u) ? model->axisRateRadps : 0.0;
-        st = applyTurn(model, model->axisRateRadps * tauD, rate, hint,
-                       (ratesOnly != 0u) ? 0u : 1u, &r);
+        st = applyTurn(model, model->axisRateRadps * tauD, rate, hint, (ratesOnly != 0u) ? 0u : 1u,
+                       &r);
         if (st != TRUTH_OK) {
             return st;
         }

@@ -52,28 +52,28 @@ typedef struct {
 
 /* The motion, in user units (deg, deg/s, deg/s², Hz). */
 typedef struct {
-    double precession0Deg;   /* δ1_0 */
-    double spin0Deg;         /* δ3_0 */
-    double alpha0Deg;        /* α0: half cone angle (nutation) at t = 0, before the ripple */
-    double alphaRateDps;     /* α̇ */
-    double coningDps;        /* Ω0 */
-    double coningAccelDps2;  /* Ω̇ */
-    double spinDps;          /* ω0 */
-    double spinAccelDps2;    /* ω̇0 */
-    double rippleDeg;        /* A: nutation ripple amplitude */
-    double rippleHz;         /* f_r */
-    double ripplePhaseDeg;   /* ψ */
-    double axisRateDps;      /* R: cone axis turn rate about the inertial y axis (gravity turn) */
-    double dynamicStartS;    /* T_d: ramps, ripple and turn start here (s), >= 0 */
+    double precession0Deg;  /* δ1_0 */
+    double spin0Deg;        /* δ3_0 */
+    double alpha0Deg;       /* α0: half cone angle (nutation) at t = 0, before the ripple */
+    double alphaRateDps;    /* α̇ */
+    double coningDps;       /* Ω0 */
+    double coningAccelDps2; /* Ω̇ */
+    double spinDps;         /* ω0 */
+    double spinAccelDps2;   /* ω̇0 */
+    double rippleDeg;       /* A: nutation ripple amplitude */
+    double rippleHz;        /* f_r */
+    double ripplePhaseDeg;  /* ψ */
+    double axisRateDps;     /* R: cone axis turn rate about the inertial y axis (gravity turn) */
+    double dynamicStartS;   /* T_d: ramps, ripple and turn start here (s), >= 0 */
 } TruthMotion;
 
 typedef enum {
     TRUTH_OK = 0,
     TRUTH_ERR_NULL = 1,
-    TRUTH_ERR_NON_FINITE = 2,   /* a motion parameter or time is NaN/Inf */
-    TRUTH_ERR_RANGE = 3,        /* an angle left the int64 turn range, or fs <= 0 */
-    TRUTH_ERR_NOT_STATIC = 4,   /* eq. (2) asked of a dynamic cone */
-    TRUTH_ERR_LIBRARY = 5       /* ConeattBodyRatesFromCone_f64 returned an error */
+    TRUTH_ERR_NON_FINITE = 2, /* a motion parameter or time is NaN/Inf */
+    TRUTH_ERR_RANGE = 3,      /* an angle left the int64 turn range, or fs <= 0 */
+    TRUTH_ERR_NOT_STATIC = 4, /* eq. (2) asked of a dynamic cone */
+    TRUTH_ERR_LIBRARY = 5     /* ConeattBodyRatesFromCone_f64 returned an error */
 } TruthStatus;
 
 /* The prepared model (treat as private). Turn coefficients: value(t) = c[0] + c[1] t + c[2] t². */
@@ -87,21 +87,21 @@ typedef struct {
     double rippleRad, rippleHz, ripplePhaseRad;
     double axisRateRadps;
     double dynamicStartS;
-    uint32_t isStatic;              /* 1: eq. (2) gives the body rates */
-    uint32_t hasTurn;               /* 1: the cone axis turns */
+    uint32_t isStatic; /* 1: eq. (2) gives the body rates */
+    uint32_t hasTurn;  /* 1: the cone axis turns */
 } TruthModel;
 
 /* The truth at one instant. Angles: precession/spin in turns, nutation in rad; rates in rad/s. */
 typedef struct {
-    double tS;                      /* time (s), rounded to double */
-    SimTurns precession;            /* δ1 */
-    double nutationRad;             /* δ2 */
-    SimTurns spin;                  /* δ3 */
-    ConeattCone_f64 coneRates;      /* δ̇1, δ̇2, δ̇3 (rad/s) */
-    ConeattVector3_f64 bodyRates;   /* ωx, ωy, ωz (rad/s) */
-    double axisAngleRad;            /* θ: cone axis turn so far (rad), 0 without a turn */
-    double precessionDevTurns;      /* turning axis: δ1 minus the un-turned cone's δ1 (turns) */
-    double spinDevTurns;            /* turning axis: δ3 minus the un-turned cone's δ3 (turns) */
+    double tS;                    /* time (s), rounded to double */
+    SimTurns precession;          /* δ1 */
+    double nutationRad;           /* δ2 */
+    SimTurns spin;                /* δ3 */
+    ConeattCone_f64 coneRates;    /* δ̇1, δ̇2, δ̇3 (rad/s) */
+    ConeattVector3_f64 bodyRates; /* ωx, ωy, ωz (rad/s) */
+    double axisAngleRad;          /* θ: cone axis turn so far (rad), 0 without a turn */
+    double precessionDevTurns;    /* turning axis: δ1 minus the un-turned cone's δ1 (turns) */
+    double spinDevTurns;          /* turning axis: δ3 minus the un-turned cone's δ3 (turns) */
 } TruthState;
 
 /* Checks (finite) and prepares the model. */
@@ -119,7 +119,8 @@ TruthStatus TruthAtTimeNear(const TruthModel *model, double tHi, double tLo, con
                             TruthState *out);
 
 /* Truth at sample n of a stream sampled at fs: t = n / fs evaluated as double-double. */
-TruthStatus TruthAtSample(const TruthModel *model, uint64_t n, double sampleRateHz, TruthState *out);
+TruthStatus TruthAtSample(const TruthModel *model, uint64_t n, double sampleRateHz,
+                          TruthState *out);
 TruthStatus TruthAtSampleNear(const TruthModel *model, uint64_t n, double sampleRateHz,
                               const TruthState *hint, TruthState *out);
 

@@ -36,7 +36,7 @@ HalGyroStatus HalGyroRead(HalGyroSample *sample, uint32_t timeoutMs)
 
 HalGyroStatus HalGyroGetDiagnostics(HalGyroDiagnostics *diagnostics)
 {
-    static const HalGyroDiagnostics none = {0u, 0u, 0u, 0u, 0u, 0u};   /* nothing ever happens */
+    static const HalGyroDiagnostics none = { 0u, 0u, 0u, 0u, 0u, 0u }; /* nothing ever happens */
     if (diagnostics == NULL) {
         return HAL_GYRO_ERR_NULL_POINTER;
     }

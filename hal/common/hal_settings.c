@@ -8,13 +8,13 @@
 
 const HalCanSettings halCanSettingsDefault = {
     .fdEnabled = true,
-    .nominalBitrate = 1000000u,          /* bit/s */
-    .dataBitrate = 5000000u,             /* bit/s */
+    .nominalBitrate = 1000000u, /* bit/s */
+    .dataBitrate = 5000000u,    /* bit/s */
     .receiveErrorFrames = true,
-    .rxQueueBytes = 0u,                  /* OS default */
+    .rxQueueBytes = 0u, /* OS default */
 };
 
 const HalGyroSettings halGyroSettingsDefault = {
-    .sampleRateHz = 1000.0f,             /* Hz */
-    .fullScaleRadps = 1745.3293f,        /* rad/s: 100,000 °/s */
+    .sampleRateHz = 1000.0f,      /* Hz */
+    .fullScaleRadps = 1745.3293f, /* rad/s: 100,000 °/s */
 };

@@ -18,7 +18,8 @@ const char *HalCanStatusName(HalCanStatus status)
     case HAL_CAN_ERR_PARAM: return "invalid parameter (channel, name, length or identifier)";
     case HAL_CAN_ERR_NOT_OPEN: return "channel not open";
     case HAL_CAN_ERR_ALREADY_OPEN: return "channel already open";
-    case HAL_CAN_ERR_NO_KERNEL_SUPPORT: return "address family not supported (no CAN in the kernel)";
+    case HAL_CAN_ERR_NO_KERNEL_SUPPORT:
+        return "address family not supported (no CAN in the kernel)";
     case HAL_CAN_ERR_NO_SUCH_INTERFACE: return "no such interface";
     case HAL_CAN_ERR_INTERFACE_DOWN: return "interface is down";
     case HAL_CAN_ERR_FD_NOT_SUPPORTED: return "interface is not CAN FD capable";

@@ -14,9 +14,9 @@
 
 typedef enum {
     HAL_CLOCK_OK = 0,
-    HAL_CLOCK_ERR_NULL_POINTER = 1,     /* an output pointer was NULL */
-    HAL_CLOCK_ERR_NOT_INITIALISED = 2,  /* HalClockInit not called (or failed) */
-    HAL_CLOCK_ERR_HARDWARE = 3          /* the clock source failed (e.g. clock_gettime error) */
+    HAL_CLOCK_ERR_NULL_POINTER = 1,    /* an output pointer was NULL */
+    HAL_CLOCK_ERR_NOT_INITIALISED = 2, /* HalClockInit not called (or failed) */
+    HAL_CLOCK_ERR_HARDWARE = 3         /* the clock source failed (e.g. clock_gettime error) */
 } HalClockStatus;
 
 /* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */

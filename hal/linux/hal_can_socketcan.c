@@ -45,7 +45,7 @@
 #define SO_RXQ_OVFL 40
 #endif
 
-#define RECEIVE_MAX_ITERATIONS 64u     /* frames (incl. error frames) examined per receive call */
+#define RECEIVE_MAX_ITERATIONS 64u /* frames (incl. error frames) examined per receive call */
 /* Bus-off hold-off before a send is tried again (ms). ISO 11898-1 recovery takes 128 x 11
  * recessive bits (1.4 ms at 1 Mbit/s); the driver does it, this only spaces the attempts. */
 #define HAL_CAN_LINUX_BUS_OFF_RESTART_MS 100u
@@ -54,10 +54,10 @@ typedef struct {
     bool open;
     int fd;
     bool fdEnabled;
-    HalCanBusStatus status;            /* rxOverflowDrops filled in by HalCanGetBusStatus */
-    uint32_t socketDrops;              /* SO_RXQ_OVFL: cumulative drops of this socket */
-    uint32_t controllerOverflows;      /* CAN_ERR_CRTL_RX_OVERFLOW reports */
-    uint64_t busOffAtMs;               /* when bus-off began or the last restart attempt failed */
+    HalCanBusStatus status;       /* rxOverflowDrops filled in by HalCanGetBusStatus */
+    uint32_t socketDrops;         /* SO_RXQ_OVFL: cumulative drops of this socket */
+    uint32_t controllerOverflows; /* CAN_ERR_CRTL_RX_OVERFLOW reports */
+    uint64_t busOffAtMs;          /* when bus-off began or the last restart attempt failed */
 } Channel;
 
 static Channel channels[HAL_CAN_MAX_CHANNELS];
@@ -89,21 +89,15 @@ static HalCanStatus MapErrno(int err)
 {
     switch (err) {
     case EAFNOSUPPORT:
-    case EPROTONOSUPPORT:
-        return HAL_CAN_ERR_NO_KERNEL_SUPPORT;
+    case EPROTONOSUPPORT: return HAL_CAN_ERR_NO_KERNEL_SUPPORT;
     case ENODEV:
-    case ENXIO:
-        return HAL_CAN_ERR_NO_SUCH_INTERFACE;
-    case ENETDOWN:
-        return HAL_CAN_ERR_INTERFACE_DOWN;
+    case ENXIO: return HAL_CAN_ERR_NO_SUCH_INTERFACE;
+    case ENETDOWN: return HAL_CAN_ERR_INTERFACE_DOWN;
     case EPERM:
-    case EACCES:
-        return HAL_CAN_ERR_PERMISSION;
+    case EACCES: return HAL_CAN_ERR_PERMISSION;
     case EAGAIN:
-    case ENOBUFS:
-        return HAL_CAN_BUSY;
-    default:
-        return HAL_CAN_ERR_IO;
+    case ENOBUFS: return HAL_CAN_BUSY;
+    default: return HAL_CAN_ERR_IO;
     }
 }
 
@@ -125,7 +119,7 @@ static Channel *OpenChannel(uint8_t channel)
 static void CloseFd(int fd)
 {
     int saved = errno;
-    (void)close(fd);   /* nothing useful to do if close fails on an error path */
+    (void)close(fd); /* nothing useful to do if close fails on an error path */
     errno = saved;
 }
 
@@ -201,7 +195,8 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
         return Fail(fd, errno);
     }
     if (settings->rxQueueBytes > 0u) {
-        int bytes = (settings->rxQueueBytes > 0x3FFFFFFFu) ? 0x3FFFFFFF : (int)settings->rxQueueBytes;
+        int bytes =
+            (settings->rxQueueBytes > 0x3FFFFFFFu) ? 0x3FFFFFFF : (int)settings->rxQueueBytes;
         /* SO_RCVBUFFORCE (root) may exceed net.core.rmem_max; else SO_RCVBUF (clamped by it) */
         if ((setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof(bytes)) != 0) &&
             (setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof(bytes)) != 0)) {
@@ -299,7 +294,7 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
         return HAL_CAN_ERR_PARAM;
     }
     if (((frame->flags & HAL_CAN_FLAG_EXTENDED) != 0u) ? (frame->id > HAL_CAN_EXT_ID_MAX)
-                                                         : (frame->id > HAL_CAN_STD_ID_MAX)) {
+                                                       : (frame->id > HAL_CAN_STD_ID_MAX)) {
         return HAL_CAN_ERR_PARAM;
     }
     if (ch->status.state == HAL_CAN_BUS_OFF) {
@@ -514,8 +509,9 @@ HalCanStatus HalCanReceive(uint8_t channel, HalCanFrame *frame, uint32_t timeout
             }
         }
         /* an RTR frame is delivered with length 0: the protocol rejects it (and counts it) */
-        frame->length = ((in.can_id & CAN_RTR_FLAG) != 0u) ? 0u
-                        : (uint8_t)((in.len > HAL_CAN_MAX_DATA) ? HAL_CAN_MAX_DATA : in.len);
+        frame->length = ((in.can_id & CAN_RTR_FLAG) != 0u)
+                            ? 0u
+                            : (uint8_t)((in.len > HAL_CAN_MAX_DATA) ? HAL_CAN_MAX_DATA : in.len);
         (void)memcpy(frame->data, in.data, frame->length);
         {
             uint64_t now = 0u;

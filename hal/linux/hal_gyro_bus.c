@@ -23,8 +23,8 @@
 #include "hal_linux.h"
 #include "protocol.h"
 
-#define RING_CAPACITY          8u      /* > PROTOCOL_GYRO_FD_MAX_SAMPLES */
-#define FRAMES_PER_READ        16u     /* frames examined per HalGyroRead at most */
+#define RING_CAPACITY   8u  /* > PROTOCOL_GYRO_FD_MAX_SAMPLES */
+#define FRAMES_PER_READ 16u /* frames examined per HalGyroRead at most */
 
 /* hal_gyro.h's saturation mask from a frame's sample flags: axis a (0 = x, 1 = y, 2 = z) is
  * ProtocolGyroSatFlag(a) in the frame and halAxisMask[a] in the HAL. The two bit layouts are mapped
@@ -49,7 +49,7 @@ typedef struct {
 static struct {
     bool initialised;
     HalGyroSettings settings;
-    uint8_t canChannel;                /* the channel opened by HalGyroInit */
+    uint8_t canChannel; /* the channel opened by HalGyroInit */
     uint32_t periodUs;
     ProtocolRxState rx;
     ProtocolClassicAssembler assembler;
@@ -98,7 +98,7 @@ static void Push(const HalGyroSample *sample)
 {
     uint32_t tail;
     if (bus.count >= RING_CAPACITY) {
-        bus.diagnostics.overruns++;    /* cannot happen: reads refill only an empty ring */
+        bus.diagnostics.overruns++; /* cannot happen: reads refill only an empty ring */
         return;
     }
     tail = (bus.head + bus.count) % RING_CAPACITY;
@@ -125,7 +125,7 @@ static void PushBlock(const ProtocolGyroBlock *block, uint64_t rxTimeUs)
         if ((ProtocolRateRadpsFromCounts(block->rate[i][0], &s.xRadps) != PROTOCOL_OK) ||
             (ProtocolRateRadpsFromCounts(block->rate[i][1], &s.yRadps) != PROTOCOL_OK) ||
             (ProtocolRateRadpsFromCounts(block->rate[i][2], &s.zRadps) != PROTOCOL_OK)) {
-            bus.diagnostics.lengthErrors++;   /* cannot happen; counted, sample not delivered */
+            bus.diagnostics.lengthErrors++; /* cannot happen; counted, sample not delivered */
             continue;
         }
         s.timestampUs = (rxTimeUs > back) ? (rxTimeUs - back) : 0u;
@@ -168,7 +168,8 @@ static void HandleFrame(const HalCanFrame *frame)
      * reserved bits) is a malformed transfer; a bad CRC an integrity error */
     status = ProtocolDecode(&bus.rx, frame,
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_FD) |
-                            PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC), &message);
+                                PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC),
+                            &message);
     if (status != PROTOCOL_OK) {
         CountDecodeError(status);
         return;
@@ -209,9 +210,8 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
         !(settings->fullScaleRadps > 0.0f)) {
         return HAL_GYRO_ERR_PARAM;
     }
-    if (!where.set &&
-        (HalGyroBusSetInterface(HAL_LINUX_DEFAULT_INTERFACE, HAL_LINUX_DEFAULT_GYRO_CHANNEL) !=
-         HAL_GYRO_OK)) {
+    if (!where.set && (HalGyroBusSetInterface(HAL_LINUX_DEFAULT_INTERFACE,
+                                              HAL_LINUX_DEFAULT_GYRO_CHANNEL) != HAL_GYRO_OK)) {
         return HAL_GYRO_ERR_PARAM;
     }
     channel = where.canChannel;
@@ -225,23 +225,23 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
         return HAL_GYRO_ERR_PARAM;
     }
     can.fdEnabled = true;
-    can.receiveErrorFrames = false;    /* the firmware's own channel watches the bus state */
-    can.rxQueueBytes = 4u * 1024u * 1024u;  /* bursts of a --fast simulator: ~4000 FD frames */
+    can.receiveErrorFrames = false;        /* the firmware's own channel watches the bus state */
+    can.rxQueueBytes = 4u * 1024u * 1024u; /* bursts of a --fast simulator: ~4000 FD frames */
     if (HalCanOpen(channel, &can) != HAL_CAN_OK) {
         return HAL_GYRO_ERR_TRANSPORT;
     }
     if ((ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_FD) |
-                                PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC),
+                                    PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC),
                                 filters, 2u, &filterCount) != PROTOCOL_OK) ||
         (HalCanSetFilters(channel, filters, filterCount) != HAL_CAN_OK) ||
         (ProtocolRxInit(&bus.rx) != PROTOCOL_OK) ||
         (ProtocolClassicAssemblerInit(&bus.assembler) != PROTOCOL_OK)) {
-        (void)HalCanClose(channel);   /* already failing: report the first error */
+        (void)HalCanClose(channel); /* already failing: report the first error */
         return HAL_GYRO_ERR_TRANSPORT;
     }
     bus.settings = *settings;
     bus.canChannel = channel;
-    periodUs = 1.0e6f / settings->sampleRateHz;       /* 1 .. 1e6 µs (sampleRateHz checked) */
+    periodUs = 1.0e6f / settings->sampleRateHz; /* 1 .. 1e6 µs (sampleRateHz checked) */
     bus.periodUs = (uint32_t)periodUs;
     bus.initialised = true;
     return HAL_GYRO_OK;
@@ -268,7 +268,7 @@ HalGyroStatus HalGyroRead(HalGyroSample *sample, uint32_t timeoutMs)
             return HAL_GYRO_ERR_TRANSPORT;
         }
         HandleFrame(&frame);
-        timeout = 0u;                  /* after the first frame, only what is already queued */
+        timeout = 0u; /* after the first frame, only what is already queued */
     }
     if (bus.count == 0u) {
         return HAL_GYRO_NO_DATA;
@@ -289,6 +289,6 @@ HalGyroStatus HalGyroGetDiagnostics(HalGyroDiagnostics *diagnostics)
         return HAL_GYRO_ERR_TRANSPORT;
     }
     *diagnostics = bus.diagnostics;
-    diagnostics->overruns += can.rxOverflowDrops;   /* frames the socket queue dropped */
+    diagnostics->overruns += can.rxOverflowDrops; /* frames the socket queue dropped */
     return HAL_GYRO_OK;
 }

@@ -12,7 +12,7 @@
 #include "hal_can.h"
 #include "hal_gyro.h"
 
-#define HAL_LINUX_MAX_INTERFACE_NAME   16u      /* bytes incl. the terminating NUL (IFNAMSIZ) */
+#define HAL_LINUX_MAX_INTERFACE_NAME   16u /* bytes incl. the terminating NUL (IFNAMSIZ) */
 #define HAL_LINUX_DEFAULT_INTERFACE    "vcan0"
 #define HAL_LINUX_DEFAULT_GYRO_CHANNEL 1u
 

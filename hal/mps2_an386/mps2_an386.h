@@ -33,14 +33,14 @@ int main(void);
 #define MPS2_AN386_IRQ_COUNT 32u
 
 /* System control registers used by the startup code and by firmware. */
-#define MPS2_SCB_VTOR   (*(volatile uint32_t *)0xE000ED08u)
-#define MPS2_SCB_CPACR  (*(volatile uint32_t *)0xE000ED88u)
+#define MPS2_SCB_VTOR  (*(volatile uint32_t *)0xE000ED08u)
+#define MPS2_SCB_CPACR (*(volatile uint32_t *)0xE000ED88u)
 
 /* SysTick (counts down at the core clock; under `qemu -icount shift=N` it advances with executed
  * instructions). */
-#define MPS2_SYST_CSR   (*(volatile uint32_t *)0xE000E010u)
-#define MPS2_SYST_RVR   (*(volatile uint32_t *)0xE000E014u)
-#define MPS2_SYST_CVR   (*(volatile uint32_t *)0xE000E018u)
+#define MPS2_SYST_CSR      (*(volatile uint32_t *)0xE000E010u)
+#define MPS2_SYST_RVR      (*(volatile uint32_t *)0xE000E014u)
+#define MPS2_SYST_CVR      (*(volatile uint32_t *)0xE000E018u)
 #define MPS2_CORE_CLOCK_HZ 25000000u
 
 #endif /* MPS2_AN386_H */

@@ -22,8 +22,8 @@ extern Mps2InitFunction __init_array_start[], __init_array_end[];
 typedef void (*Mps2Handler)(void);
 
 typedef struct {
-    uint32_t *initialStack;                    /* word 0: loaded into MSP at reset */
-    Mps2Handler exceptions[15];                /* words 1..15: Reset .. SysTick */
+    uint32_t *initialStack;     /* word 0: loaded into MSP at reset */
+    Mps2Handler exceptions[15]; /* words 1..15: Reset .. SysTick */
     Mps2Handler interrupts[MPS2_AN386_IRQ_COUNT];
 } Mps2VectorTable;
 
@@ -112,7 +112,7 @@ void Mps2DefaultHandler(void)
     message[at] = (char)('0' + (exception / 100u) % 10u);
     message[at + 1u] = (char)('0' + (exception / 10u) % 10u);
     message[at + 2u] = (char)('0' + exception % 10u);
-    const uint32_t status = 128u + (exception & 0x7Fu);   /* 128..255 */
+    const uint32_t status = 128u + (exception & 0x7Fu); /* 128..255 */
     SemihostPuts(message);
     SemihostExit((int)status);
 }

@@ -18,27 +18,27 @@
 #define CHIP_ID            0x0Fu
 #define RANGE_2000_DPS     0x00u
 #define BANDWIDTH_2000_532 0x00u
-#define BANDWIDTH_MASK     0x0Fu     /* bit 7 is read-only 1 */
+#define BANDWIDTH_MASK     0x0Fu /* bit 7 is read-only 1 */
 #define LPM1_NORMAL        0x00u
 #define SOFTRESET_VALUE    0xB6u
 #define SPI_READ           0x80u
-#define START_UP_US        30000u    /* power-up and soft-reset time (datasheet: 30 ms) */
-#define PIN_CS_GYRO        4u        /* PA4 = CSB2 */
-#define PIN_CS_ACCEL       0u        /* PB0 = CSB1, kept high */
+#define START_UP_US        30000u /* power-up and soft-reset time (datasheet: 30 ms) */
+#define PIN_CS_GYRO        4u     /* PA4 = CSB2 */
+#define PIN_CS_ACCEL       0u     /* PB0 = CSB1, kept high */
 #define CS_SETUP_CYCLES    8u
 
 static void CsGyro(uint32_t active)
 {
-    STM32G4_GPIO_BSRR(STM32G4_GPIOA_BASE) = (active != 0u) ? (1u << (PIN_CS_GYRO + 16u))
-                                                           : (1u << PIN_CS_GYRO);
+    STM32G4_GPIO_BSRR(STM32G4_GPIOA_BASE) =
+        (active != 0u) ? (1u << (PIN_CS_GYRO + 16u)) : (1u << PIN_CS_GYRO);
 }
 
 static void PinOutputHigh(uint32_t base, uint32_t pin)
 {
     STM32G4_GPIO_BSRR(base) = 1u << pin;
     STM32G4_GPIO_OTYPER(base) &= ~(1u << pin);
-    STM32G4_GPIO_OSPEEDR(base) = (STM32G4_GPIO_OSPEEDR(base) & ~(0x3u << (2u * pin))) |
-                                 (0x2u << (2u * pin));
+    STM32G4_GPIO_OSPEEDR(base) =
+        (STM32G4_GPIO_OSPEEDR(base) & ~(0x3u << (2u * pin))) | (0x2u << (2u * pin));
     STM32G4_GPIO_MODER(base) = (STM32G4_GPIO_MODER(base) & ~(0x3u << (2u * pin))) |
                                (STM32G4_GPIO_MODE_OUTPUT << (2u * pin));
 }
@@ -73,8 +73,8 @@ static Bmi088Status WriteRegister(uint8_t reg, uint8_t value)
 
 static Bmi088Status ReadRegister(uint8_t reg, uint8_t *value)
 {
-    uint8_t tx[2] = {0u, 0u};
-    uint8_t rx[2] = {0u, 0u};
+    uint8_t tx[2] = { 0u, 0u };
+    uint8_t rx[2] = { 0u, 0u };
     Bmi088Status status;
 
     tx[0] = (uint8_t)(reg | SPI_READ);
@@ -138,8 +138,8 @@ Bmi088Status Bmi088GyroInit(void)
 
 Bmi088Status Bmi088GyroReadRates(int16_t rates[3])
 {
-    uint8_t tx[7] = {0u, 0u, 0u, 0u, 0u, 0u, 0u};
-    uint8_t rx[7] = {0u, 0u, 0u, 0u, 0u, 0u, 0u};
+    uint8_t tx[7] = { 0u, 0u, 0u, 0u, 0u, 0u, 0u };
+    uint8_t rx[7] = { 0u, 0u, 0u, 0u, 0u, 0u, 0u };
     Bmi088Status status;
     uint32_t axis;
 
@@ -153,9 +153,9 @@ Bmi088Status Bmi088GyroReadRates(int16_t rates[3])
     }
     for (axis = 0u; axis < 3u; ++axis) {
         const uint32_t raw = (uint32_t)rx[1u + 2u * axis] | ((uint32_t)rx[2u + 2u * axis] << 8);
-        int32_t word = (int32_t)raw;   /* 0..0xFFFF: the conversion keeps the value */
+        int32_t word = (int32_t)raw; /* 0..0xFFFF: the conversion keeps the value */
         if (word >= 0x8000) {
-            word -= 0x10000;           /* two's complement, without implementation-defined casts */
+            word -= 0x10000; /* two's complement, without implementation-defined casts */
         }
         rates[axis] = (int16_t)word;
     }

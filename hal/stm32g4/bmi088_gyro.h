@@ -26,15 +26,15 @@
 
 #include <stdint.h>
 
-#define BMI088_GYRO_LSB_PER_DPS   16.384f        /* at ±2000 °/s */
+#define BMI088_GYRO_LSB_PER_DPS    16.384f /* at ±2000 °/s */
 #define BMI088_GYRO_FULL_SCALE_DPS 2000.0f
 
 typedef enum {
     BMI088_OK = 0,
     BMI088_ERR_NULL_POINTER = 1,
-    BMI088_ERR_TRANSPORT = 2,           /* SPI timeout or bus error */
-    BMI088_ERR_CHIP_ID = 3,             /* GYRO_CHIP_ID is not 0x0F: no or wrong part */
-    BMI088_ERR_CONFIG = 4               /* a configuration register did not read back */
+    BMI088_ERR_TRANSPORT = 2, /* SPI timeout or bus error */
+    BMI088_ERR_CHIP_ID = 3,   /* GYRO_CHIP_ID is not 0x0F: no or wrong part */
+    BMI088_ERR_CONFIG = 4     /* a configuration register did not read back */
 } Bmi088Status;
 
 /* SPI1 and chip-select pins, soft reset, chip ID check, range/bandwidth/power mode with

@@ -56,36 +56,36 @@
 
 #include <stddef.h>
 
-#define CAN_BASE              STM32G4_FDCAN1_BASE
-#define RAM_BASE              STM32G4_SRAMCAN_BASE      /* FDCAN1: first 212 words */
-#define INIT_TIMEOUT_US       10000u
-#define NOMINAL_MIN_BITRATE   10000u
-#define NOMINAL_MAX_BITRATE   1000000u
-#define DATA_MAX_BITRATE      8000000u
-#define TDC_MIN_DATA_BITRATE  1000000u
-#define NOMINAL_SP_PERMILLE   800u
-#define DATA_SP_PERMILLE      750u
-#define PIN_RX                11u                       /* PA11 = FDCAN1_RX */
-#define PIN_TX                12u                       /* PA12 = FDCAN1_TX */
-#define FDCAN_AF              9u
-#define TIMESTAMP_TICK_HZ     1000000u                  /* TIM3 */
-#define ID_STD_SHIFT          18u                       /* standard id in element bits 28:18 */
-#define ELEMENT_XTD           ((uint32_t)1u << 30)
-#define ELEMENT_RTR           ((uint32_t)1u << 29)
-#define ELEMENT_ESI           ((uint32_t)1u << 31)
-#define ELEMENT_FDF           ((uint32_t)1u << 21)
-#define ELEMENT_BRS           ((uint32_t)1u << 20)
-#define ELEMENT_DLC_POS       16u
-#define FILTER_CLASSIC        ((uint32_t)0x2u << 30)           /* SFT / EFT = 10: id + mask */
-#define FILTER_STD_TO_FIFO0   ((uint32_t)0x1u << 27)           /* SFEC = 001 */
-#define FILTER_EXT_TO_FIFO0   ((uint32_t)0x1u << 29)           /* EFEC = 001 */
-#define KNOWN_SEND_FLAGS      (HAL_CAN_FLAG_EXTENDED | HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS)
+#define CAN_BASE             STM32G4_FDCAN1_BASE
+#define RAM_BASE             STM32G4_SRAMCAN_BASE /* FDCAN1: first 212 words */
+#define INIT_TIMEOUT_US      10000u
+#define NOMINAL_MIN_BITRATE  10000u
+#define NOMINAL_MAX_BITRATE  1000000u
+#define DATA_MAX_BITRATE     8000000u
+#define TDC_MIN_DATA_BITRATE 1000000u
+#define NOMINAL_SP_PERMILLE  800u
+#define DATA_SP_PERMILLE     750u
+#define PIN_RX               11u /* PA11 = FDCAN1_RX */
+#define PIN_TX               12u /* PA12 = FDCAN1_TX */
+#define FDCAN_AF             9u
+#define TIMESTAMP_TICK_HZ    1000000u /* TIM3 */
+#define ID_STD_SHIFT         18u      /* standard id in element bits 28:18 */
+#define ELEMENT_XTD          ((uint32_t)1u << 30)
+#define ELEMENT_RTR          ((uint32_t)1u << 29)
+#define ELEMENT_ESI          ((uint32_t)1u << 31)
+#define ELEMENT_FDF          ((uint32_t)1u << 21)
+#define ELEMENT_BRS          ((uint32_t)1u << 20)
+#define ELEMENT_DLC_POS      16u
+#define FILTER_CLASSIC       ((uint32_t)0x2u << 30) /* SFT / EFT = 10: id + mask */
+#define FILTER_STD_TO_FIFO0  ((uint32_t)0x1u << 27) /* SFEC = 001 */
+#define FILTER_EXT_TO_FIFO0  ((uint32_t)0x1u << 29) /* EFEC = 001 */
+#define KNOWN_SEND_FLAGS     (HAL_CAN_FLAG_EXTENDED | HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS)
 
 typedef struct {
-    uint32_t prescaler;                 /* functional values (not minus 1) */
-    uint32_t tseg1;                     /* prop + phase 1 (tq) */
-    uint32_t tseg2;                     /* phase 2 (tq) */
-    uint32_t sjw;                       /* (tq) */
+    uint32_t prescaler; /* functional values (not minus 1) */
+    uint32_t tseg1;     /* prop + phase 1 (tq) */
+    uint32_t tseg2;     /* phase 2 (tq) */
+    uint32_t sjw;       /* (tq) */
 } BitTiming;
 
 typedef struct {
@@ -96,13 +96,13 @@ typedef struct {
     uint32_t minTq;
 } TimingLimits;
 
-static const uint8_t dlcToLength[16] = {0u, 1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u,
-                                        12u, 16u, 20u, 24u, 32u, 48u, 64u};
+static const uint8_t dlcToLength[16] = { 0u, 1u,  2u,  3u,  4u,  5u,  6u,  7u,
+                                         8u, 12u, 16u, 20u, 24u, 32u, 48u, 64u };
 
 typedef struct {
     bool open;
     bool fdEnabled;
-    bool countErrors;                   /* settings.receiveErrorFrames */
+    bool countErrors; /* settings.receiveErrorFrames */
     HalCanBusStatus status;
 } Channel;
 
@@ -161,7 +161,7 @@ static bool ComputeTiming(uint32_t clockHz, uint32_t bitrate, uint32_t spPermill
         if ((tq < limits->minTq) || (tq > 1u + limits->maxTseg1 + limits->maxTseg2)) {
             continue;
         }
-        samplePoint = (tq * spPermille + 500u) / 1000u;        /* tq from the bit start */
+        samplePoint = (tq * spPermille + 500u) / 1000u; /* tq from the bit start */
         if (samplePoint < 2u) {
             samplePoint = 2u;
         }
@@ -182,7 +182,7 @@ static bool ComputeTiming(uint32_t clockHz, uint32_t bitrate, uint32_t spPermill
             (tseg2 > limits->maxTseg2)) {
             continue;
         }
-        achieved = (1000u * (1u + tseg1) + tq / 2u) / tq;      /* permille */
+        achieved = (1000u * (1u + tseg1) + tq / 2u) / tq; /* permille */
         error = (achieved > spPermille) ? (achieved - spPermille) : (spPermille - achieved);
         if (error < bestError) {
             bestError = error;
@@ -207,8 +207,7 @@ static bool EnterInit(void)
         }
     }
     STM32G4_FDCAN_CCCR(CAN_BASE) |= STM32G4_FDCAN_CCCR_INIT;
-    if (!Stm32g4WaitFlag(cccr, STM32G4_FDCAN_CCCR_INIT, STM32G4_FDCAN_CCCR_INIT,
-                         INIT_TIMEOUT_US)) {
+    if (!Stm32g4WaitFlag(cccr, STM32G4_FDCAN_CCCR_INIT, STM32G4_FDCAN_CCCR_INIT, INIT_TIMEOUT_US)) {
         return false;
     }
     STM32G4_FDCAN_CCCR(CAN_BASE) |= STM32G4_FDCAN_CCCR_CCE;
@@ -230,11 +229,11 @@ static void PinAlternate(uint32_t pin)
     uint32_t base = STM32G4_GPIOA_BASE;
     uint32_t shift = 4u * (pin - 8u);
     STM32G4_GPIO_AFRH(base) = (STM32G4_GPIO_AFRH(base) & ~(0xFu << shift)) | (FDCAN_AF << shift);
-    STM32G4_GPIO_OSPEEDR(base) = (STM32G4_GPIO_OSPEEDR(base) & ~(0x3u << (2u * pin))) |
-                                 (0x2u << (2u * pin));
+    STM32G4_GPIO_OSPEEDR(base) =
+        (STM32G4_GPIO_OSPEEDR(base) & ~(0x3u << (2u * pin))) | (0x2u << (2u * pin));
     STM32G4_GPIO_PUPDR(base) &= ~(0x3u << (2u * pin));
-    STM32G4_GPIO_MODER(base) = (STM32G4_GPIO_MODER(base) & ~(0x3u << (2u * pin))) |
-                               (STM32G4_GPIO_MODE_AF << (2u * pin));
+    STM32G4_GPIO_MODER(base) =
+        (STM32G4_GPIO_MODER(base) & ~(0x3u << (2u * pin))) | (STM32G4_GPIO_MODE_AF << (2u * pin));
 }
 
 static void TimestampTimerStart(void)
@@ -276,12 +275,12 @@ static void ServiceBus(void)
                               STM32G4_FDCAN_IR_EW | STM32G4_FDCAN_IR_BO | STM32G4_FDCAN_IR_PEA |
                               STM32G4_FDCAN_IR_PED;
     uint32_t ir = STM32G4_FDCAN_IR(CAN_BASE);
-    uint32_t psr = STM32G4_FDCAN_PSR(CAN_BASE);          /* read resets LEC/DLEC */
-    uint32_t ecr = STM32G4_FDCAN_ECR(CAN_BASE);          /* read resets CEL */
+    uint32_t psr = STM32G4_FDCAN_PSR(CAN_BASE); /* read resets LEC/DLEC */
+    uint32_t ecr = STM32G4_FDCAN_ECR(CAN_BASE); /* read resets CEL */
     HalCanBusState state = StateFromPsr(psr);
     uint32_t rec = (ecr >> STM32G4_FDCAN_ECR_REC_POS) & STM32G4_FDCAN_ECR_REC_MASK;
 
-    STM32G4_FDCAN_IR(CAN_BASE) = ir & consumed;          /* write 1 to clear */
+    STM32G4_FDCAN_IR(CAN_BASE) = ir & consumed; /* write 1 to clear */
     if ((ir & STM32G4_FDCAN_IR_RF0L) != 0u) {
         AddCounter(&can.status.rxOverflowDrops, 1u);
     }
@@ -307,7 +306,7 @@ static void ServiceBus(void)
 static HalCanStatus CheckChannel(uint8_t channel)
 {
     if (channel != 0u) {
-        return HAL_CAN_ERR_PARAM;       /* only FDCAN1 in this port */
+        return HAL_CAN_ERR_PARAM; /* only FDCAN1 in this port */
     }
     return can.open ? HAL_CAN_OK : HAL_CAN_ERR_NOT_OPEN;
 }
@@ -317,8 +316,8 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
 {
     /* NBTP: NBRP 9 bits, NTSEG1 8 bits, NTSEG2 7 bits, NSJW 7 bits; DBTP: DBRP 5, DTSEG1 5,
      * DTSEG2 4, DSJW 4 bits (RM0440 §44.4.3, §44.4.8). */
-    static const TimingLimits nominalLimits = {512u, 256u, 128u, 128u, 8u};
-    static const TimingLimits dataLimits = {32u, 32u, 16u, 16u, 5u};
+    static const TimingLimits nominalLimits = { 512u, 256u, 128u, 128u, 8u };
+    static const TimingLimits dataLimits = { 32u, 32u, 16u, 16u, 5u };
     BitTiming nominal;
     BitTiming data;
     uint32_t dataBitrate;
@@ -347,10 +346,10 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
                        &nominalLimits, &nominal) ||
         !ComputeTiming(STM32G4_FDCAN_KERNEL_HZ, dataBitrate, DATA_SP_PERMILLE, &dataLimits,
                        &data)) {
-        return HAL_CAN_ERR_PARAM;       /* not exactly reachable from 85 MHz */
+        return HAL_CAN_ERR_PARAM; /* not exactly reachable from 85 MHz */
     }
     if (!Stm32g4ClockIsExact()) {
-        return HAL_CAN_ERR_IO;          /* running on HSI16: bit timing would be off by ~1 % */
+        return HAL_CAN_ERR_IO; /* running on HSI16: bit timing would be off by ~1 % */
     }
     dbtp = ((data.prescaler - 1u) << STM32G4_FDCAN_DBTP_DBRP_POS) |
            ((data.tseg1 - 1u) << STM32G4_FDCAN_DBTP_DTSEG1_POS) |
@@ -358,7 +357,7 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
            ((data.sjw - 1u) << STM32G4_FDCAN_DBTP_DSJW_POS);
     if (settings->fdEnabled && (dataBitrate >= TDC_MIN_DATA_BITRATE)) {
         if (data.prescaler > 2u) {
-            return HAL_CAN_ERR_PARAM;   /* TDC needs a data prescaler of 1 or 2 */
+            return HAL_CAN_ERR_PARAM; /* TDC needs a data prescaler of 1 or 2 */
         }
         dbtp |= STM32G4_FDCAN_DBTP_TDC;
         tdcr = (data.prescaler * (1u + data.tseg1)) << STM32G4_FDCAN_TDCR_TDCO_POS;
@@ -377,9 +376,9 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     for (i = 0u; i < STM32G4_FDCAN_RAM_WORDS; ++i) {
         *RamWord(i) = 0u;
     }
-    STM32G4_FDCAN_CCCR(CAN_BASE) = STM32G4_FDCAN_CCCR_INIT | STM32G4_FDCAN_CCCR_CCE |
-                                   (settings->fdEnabled ? (STM32G4_FDCAN_CCCR_FDOE |
-                                                           STM32G4_FDCAN_CCCR_BRSE) : 0u);
+    STM32G4_FDCAN_CCCR(CAN_BASE) =
+        STM32G4_FDCAN_CCCR_INIT | STM32G4_FDCAN_CCCR_CCE |
+        (settings->fdEnabled ? (STM32G4_FDCAN_CCCR_FDOE | STM32G4_FDCAN_CCCR_BRSE) : 0u);
     STM32G4_FDCAN_NBTP(CAN_BASE) = ((nominal.sjw - 1u) << STM32G4_FDCAN_NBTP_NSJW_POS) |
                                    ((nominal.prescaler - 1u) << STM32G4_FDCAN_NBTP_NBRP_POS) |
                                    ((nominal.tseg1 - 1u) << STM32G4_FDCAN_NBTP_NTSEG1_POS) |
@@ -389,15 +388,15 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     STM32G4_FDCAN_TSCC(CAN_BASE) = STM32G4_FDCAN_TSCC_TSS_EXTERNAL;
     STM32G4_FDCAN_RXGFC(CAN_BASE) = STM32G4_FDCAN_RXGFC_RRFE | STM32G4_FDCAN_RXGFC_RRFS;
     STM32G4_FDCAN_XIDAM(CAN_BASE) = HAL_CAN_EXT_ID_MAX;
-    STM32G4_FDCAN_TXBC(CAN_BASE) = 0u;                   /* Tx FIFO mode */
-    STM32G4_FDCAN_IE(CAN_BASE) = 0u;                     /* polled: no interrupt lines */
+    STM32G4_FDCAN_TXBC(CAN_BASE) = 0u; /* Tx FIFO mode */
+    STM32G4_FDCAN_IE(CAN_BASE) = 0u;   /* polled: no interrupt lines */
     STM32G4_FDCAN_ILE(CAN_BASE) = 0u;
     STM32G4_FDCAN_IR(CAN_BASE) = STM32G4_FDCAN_IR_ALL;
     if (!LeaveInit()) {
         return HAL_CAN_ERR_IO;
     }
-    (void)STM32G4_FDCAN_PSR(CAN_BASE);                   /* reset LEC */
-    (void)STM32G4_FDCAN_ECR(CAN_BASE);                   /* reset CEL */
+    (void)STM32G4_FDCAN_PSR(CAN_BASE); /* reset LEC */
+    (void)STM32G4_FDCAN_ECR(CAN_BASE); /* reset CEL */
 
     can.status.state = HAL_CAN_BUS_ERROR_ACTIVE;
     can.status.txErrorCounter = 0u;
@@ -424,7 +423,7 @@ HalCanStatus HalCanClose(uint8_t channel)
     if (status != HAL_CAN_OK) {
         return status;
     }
-    stopped = EnterInit();                               /* off the bus */
+    stopped = EnterInit(); /* off the bus */
     can.open = false;
     return stopped ? HAL_CAN_OK : HAL_CAN_ERR_IO;
 }
@@ -486,11 +485,10 @@ HalCanStatus HalCanSetFilters(uint8_t channel, const HalCanFilter *filters, uint
             extended++;
         }
     }
-    STM32G4_FDCAN_RXGFC(CAN_BASE) = STM32G4_FDCAN_RXGFC_RRFE | STM32G4_FDCAN_RXGFC_RRFS |
-                                    STM32G4_FDCAN_RXGFC_ANFE_REJECT |
-                                    STM32G4_FDCAN_RXGFC_ANFS_REJECT |
-                                    (standard << STM32G4_FDCAN_RXGFC_LSS_POS) |
-                                    (extended << STM32G4_FDCAN_RXGFC_LSE_POS);
+    STM32G4_FDCAN_RXGFC(CAN_BASE) =
+        STM32G4_FDCAN_RXGFC_RRFE | STM32G4_FDCAN_RXGFC_RRFS | STM32G4_FDCAN_RXGFC_ANFE_REJECT |
+        STM32G4_FDCAN_RXGFC_ANFS_REJECT | (standard << STM32G4_FDCAN_RXGFC_LSS_POS) |
+        (extended << STM32G4_FDCAN_RXGFC_LSE_POS);
     return LeaveInit() ? HAL_CAN_OK : HAL_CAN_ERR_IO;
 }
 
@@ -538,7 +536,7 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
     *RamWord(element) = isExt ? (ELEMENT_XTD | frame->id) : (frame->id << ID_STD_SHIFT);
     *RamWord(element + 1u) = (isFd ? ELEMENT_FDF : 0u) |
                              (((frame->flags & HAL_CAN_FLAG_BRS) != 0u) ? ELEMENT_BRS : 0u) |
-                             (dlc << ELEMENT_DLC_POS);       /* EFC = 0, MM = 0 */
+                             (dlc << ELEMENT_DLC_POS); /* EFC = 0, MM = 0 */
     words = ((uint32_t)frame->length + 3u) / 4u;
     for (w = 0u; w < words; ++w) {
         uint32_t value = 0u;
@@ -625,7 +623,7 @@ static bool ReadRxElement(uint32_t get, HalCanFrame *frame)
     for (w = length; w < HAL_CAN_MAX_DATA; ++w) {
         frame->data[w] = 0u;
     }
-    age = (stampNow - (r1 & 0xFFFFu)) & 0xFFFFu;                /* µs since start of frame */
+    age = (stampNow - (r1 & 0xFFFFu)) & 0xFFFFu; /* µs since start of frame */
     if ((HalClockNowUs(&nowUs) == HAL_CLOCK_OK) && (nowUs >= age)) {
         frame->timestampUs = nowUs - age;
     } else {
@@ -652,13 +650,12 @@ HalCanStatus HalCanReceive(uint8_t channel, HalCanFrame *frame, uint32_t timeout
         ServiceBus();
         rxf0s = STM32G4_FDCAN_RXF0S(CAN_BASE);
         if ((rxf0s & STM32G4_FDCAN_RXF0S_F0FL_MASK) != 0u) {
-            uint32_t get = (rxf0s >> STM32G4_FDCAN_RXF0S_F0GI_POS) &
-                           STM32G4_FDCAN_RXF0S_F0GI_MASK;
+            uint32_t get = (rxf0s >> STM32G4_FDCAN_RXF0S_F0GI_POS) & STM32G4_FDCAN_RXF0S_F0GI_MASK;
             bool dataFrame = false;
             if (get < STM32G4_FDCAN_RX_FIFO_COUNT) {
                 dataFrame = ReadRxElement(get, frame);
             }
-            STM32G4_FDCAN_RXF0A(CAN_BASE) = get;              /* frees the element */
+            STM32G4_FDCAN_RXF0A(CAN_BASE) = get; /* frees the element */
             if (dataFrame) {
                 AddCounter(&can.status.rxFrames, 1u);
                 return HAL_CAN_OK;

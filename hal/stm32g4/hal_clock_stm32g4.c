@@ -22,9 +22,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#define TICK_HZ               1000000u  /* 1 µs per count */
-#define TIM2_IRQ_PRIORITY     3u        /* below the gyro sampling interrupt (1) */
-#define DELAY_GUARD_US        1000u     /* extra time before a stuck TIM2 is declared broken */
+#define TICK_HZ           1000000u /* 1 µs per count */
+#define TIM2_IRQ_PRIORITY 3u       /* below the gyro sampling interrupt (1) */
+#define DELAY_GUARD_US    1000u    /* extra time before a stuck TIM2 is declared broken */
 
 static bool clockRunning;
 static volatile uint32_t overflowCount;
@@ -33,7 +33,7 @@ static volatile uint32_t overflowCount;
 static void AccountWrap(void)
 {
     if ((STM32G4_TIM_SR(STM32G4_TIM2_BASE) & STM32G4_TIM_SR_UIF) != 0u) {
-        STM32G4_TIM_SR(STM32G4_TIM2_BASE) = ~STM32G4_TIM_SR_UIF;   /* rc_w0: clears UIF only */
+        STM32G4_TIM_SR(STM32G4_TIM2_BASE) = ~STM32G4_TIM_SR_UIF; /* rc_w0: clears UIF only */
         overflowCount++;
     }
 }
@@ -53,7 +53,7 @@ HalClockStatus HalClockInit(void)
         return HAL_CLOCK_OK;
     }
     if ((timerHz < TICK_HZ) || ((timerHz % TICK_HZ) != 0u)) {
-        return HAL_CLOCK_ERR_HARDWARE;   /* no exact 1 MHz tick from this timer clock */
+        return HAL_CLOCK_ERR_HARDWARE; /* no exact 1 MHz tick from this timer clock */
     }
     STM32G4_RCC_APB1ENR1 |= STM32G4_RCC_APB1ENR1_TIM2EN;
     (void)STM32G4_RCC_APB1ENR1;
@@ -63,7 +63,7 @@ HalClockStatus HalClockInit(void)
     STM32G4_TIM_PSC(STM32G4_TIM2_BASE) = timerHz / TICK_HZ - 1u;
     STM32G4_TIM_ARR(STM32G4_TIM2_BASE) = 0xFFFFFFFFu;
     STM32G4_TIM_CNT(STM32G4_TIM2_BASE) = 0u;
-    STM32G4_TIM_EGR(STM32G4_TIM2_BASE) = STM32G4_TIM_EGR_UG;      /* load PSC now */
+    STM32G4_TIM_EGR(STM32G4_TIM2_BASE) = STM32G4_TIM_EGR_UG; /* load PSC now */
     STM32G4_TIM_CNT(STM32G4_TIM2_BASE) = 0u;
     STM32G4_TIM_SR(STM32G4_TIM2_BASE) = 0u;
     overflowCount = 0u;

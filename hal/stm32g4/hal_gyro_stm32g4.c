@@ -58,54 +58,54 @@
 #include <stddef.h>
 
 /* ---- sensor and front-end constants (nominal, see the header comment) ----------------------- */
-#define DEG_TO_RAD_F          0.017453292f
-#define X_SENS_V_PER_DPS      0.0001f      /* ADXRS649: 0.1 mV/(°/s) at VRATIO = 5 V */
-#define X_NULL_V              2.5f         /* VRATIO / 2 */
-#define X_FRONTEND_GAIN       0.6f         /* RATEOUT -> ADC pin */
-#define ADC_VREF_V            3.3f         /* VREF+ = VDDA */
-#define ADC_SUM_SPAN          65536.0f     /* 16 x 4096: sum / 65536 = Vpin / VREF+ */
-#define ADC_SUM_MAX           65520u       /* 16 x 4095 */
-#define ADC_RAIL_MARGIN       655u         /* 1 % of the span */
-#define X_RANGE_RADPS         (20000.0f * DEG_TO_RAD_F)   /* 349.07 rad/s */
-#define X_NULL_SUM            (X_NULL_V * X_FRONTEND_GAIN / ADC_VREF_V * ADC_SUM_SPAN)
-#define X_RADPS_PER_SUM       (ADC_VREF_V / (ADC_SUM_SPAN * X_FRONTEND_GAIN * X_SENS_V_PER_DPS) \
-                               * DEG_TO_RAD_F)
-#define RADIAL_RADPS_PER_LSB  (DEG_TO_RAD_F / BMI088_GYRO_LSB_PER_DPS)
-#define RADIAL_RANGE_RADPS    (BMI088_GYRO_FULL_SCALE_DPS * DEG_TO_RAD_F) /* 34.91 rad/s */
-#define RADIAL_RAW_LIMIT      32767
+#define DEG_TO_RAD_F     0.017453292f
+#define X_SENS_V_PER_DPS 0.0001f                   /* ADXRS649: 0.1 mV/(°/s) at VRATIO = 5 V */
+#define X_NULL_V         2.5f                      /* VRATIO / 2 */
+#define X_FRONTEND_GAIN  0.6f                      /* RATEOUT -> ADC pin */
+#define ADC_VREF_V       3.3f                      /* VREF+ = VDDA */
+#define ADC_SUM_SPAN     65536.0f                  /* 16 x 4096: sum / 65536 = Vpin / VREF+ */
+#define ADC_SUM_MAX      65520u                    /* 16 x 4095 */
+#define ADC_RAIL_MARGIN  655u                      /* 1 % of the span */
+#define X_RANGE_RADPS    (20000.0f * DEG_TO_RAD_F) /* 349.07 rad/s */
+#define X_NULL_SUM       (X_NULL_V * X_FRONTEND_GAIN / ADC_VREF_V * ADC_SUM_SPAN)
+#define X_RADPS_PER_SUM                                                                            \
+    (ADC_VREF_V / (ADC_SUM_SPAN * X_FRONTEND_GAIN * X_SENS_V_PER_DPS) * DEG_TO_RAD_F)
+#define RADIAL_RADPS_PER_LSB (DEG_TO_RAD_F / BMI088_GYRO_LSB_PER_DPS)
+#define RADIAL_RANGE_RADPS   (BMI088_GYRO_FULL_SCALE_DPS * DEG_TO_RAD_F) /* 34.91 rad/s */
+#define RADIAL_RAW_LIMIT     32767
 
 /* ---- sampling ----------------------------------------------------------------------------- */
-#define TICK_HZ               1000000u     /* TIM6 counts µs */
-#define MIN_PERIOD_US         500u         /* fs <= 2000 Hz (BMI088 ODR) */
-#define MAX_PERIOD_US         65536u       /* TIM6 is 16 bit: fs >= 15.26 Hz */
-#define PERIOD_TOLERANCE      2.0e-5f      /* 10^6/fs must be an integer (relative) */
-#define ADC_LATENCY_MIN_US    20u          /* trigger -> end of 16 conversions, lower bound */
-#define ADC_OVERSAMPLE_16     3u           /* OVSR: 2^(3+1) = 16 */
-#define ADC_CHANNEL_X         1u           /* PA0 = ADC1_IN1 */
-#define PIN_X                 0u
-#define ADC_IRQ_PRIORITY      1u
-#define ADC_REGULATOR_US      20u          /* tADCVREG_STUP */
-#define ADC_FLAG_TIMEOUT_US   10000u
-#define RING_SIZE             16u          /* power of two */
+#define TICK_HZ             1000000u /* TIM6 counts µs */
+#define MIN_PERIOD_US       500u     /* fs <= 2000 Hz (BMI088 ODR) */
+#define MAX_PERIOD_US       65536u   /* TIM6 is 16 bit: fs >= 15.26 Hz */
+#define PERIOD_TOLERANCE    2.0e-5f  /* 10^6/fs must be an integer (relative) */
+#define ADC_LATENCY_MIN_US  20u      /* trigger -> end of 16 conversions, lower bound */
+#define ADC_OVERSAMPLE_16   3u       /* OVSR: 2^(3+1) = 16 */
+#define ADC_CHANNEL_X       1u       /* PA0 = ADC1_IN1 */
+#define PIN_X               0u
+#define ADC_IRQ_PRIORITY    1u
+#define ADC_REGULATOR_US    20u /* tADCVREG_STUP */
+#define ADC_FLAG_TIMEOUT_US 10000u
+#define RING_SIZE           16u /* power of two */
 
 typedef struct {
     HalGyroSample sample;
-    HalGyroStatus status;               /* OK (see sample.quality) or ERR_TRANSPORT */
+    HalGyroStatus status; /* OK (see sample.quality) or ERR_TRANSPORT */
 } RingEntry;
 
 static RingEntry ring[RING_SIZE];
-static volatile uint32_t ringHead;      /* written by the ADC interrupt only */
-static volatile uint32_t ringTail;      /* written by HalGyroRead only */
+static volatile uint32_t ringHead; /* written by the ADC interrupt only */
+static volatile uint32_t ringTail; /* written by HalGyroRead only */
 static volatile bool gyroInitialised;
 static volatile bool samplingActive;
-static uint64_t startUs;                /* t0: TIM6 start on the HAL clock */
+static uint64_t startUs; /* t0: TIM6 start on the HAL clock */
 static uint32_t periodUs;
 static bool haveLastIndex;
 static uint64_t lastIndex;
 static uint32_t sequenceBase;
 static float fullScaleX;
 static float fullScaleRadial;
-static HalGyroDiagnostics diagnostics;  /* samples: thread; transportFrames, overruns: ISR */
+static HalGyroDiagnostics diagnostics; /* samples: thread; transportFrames, overruns: ISR */
 
 static void MemoryBarrier(void)
 {
@@ -193,15 +193,15 @@ static bool AdcInit(void)
 
     /* synchronous clock HCLK/4 = 42.5 MHz (<= 60 MHz), deterministic trigger latency */
     STM32G4_ADC12_CCR = (STM32G4_ADC12_CCR & ~(0x3u << 16)) | STM32G4_ADC12_CCR_CKMODE_HCLK_DIV4;
-    STM32G4_ADC_CR(STM32G4_ADC1_BASE) = 0u;                      /* DEEPPWD = 0 */
+    STM32G4_ADC_CR(STM32G4_ADC1_BASE) = 0u; /* DEEPPWD = 0 */
     STM32G4_ADC_CR(STM32G4_ADC1_BASE) = STM32G4_ADC_CR_ADVREGEN;
     Stm32g4BusyDelayUs(ADC_REGULATOR_US);
 
-    AdcCrSet(STM32G4_ADC_CR_ADCAL);                              /* single-ended calibration */
+    AdcCrSet(STM32G4_ADC_CR_ADCAL); /* single-ended calibration */
     if (!Stm32g4WaitFlag(cr, STM32G4_ADC_CR_ADCAL, 0u, ADC_FLAG_TIMEOUT_US)) {
         return false;
     }
-    Stm32g4BusyDelayUs(1u);                                      /* >= 4 ADC cycles */
+    Stm32g4BusyDelayUs(1u); /* >= 4 ADC cycles */
 
     STM32G4_ADC_DIFSEL(STM32G4_ADC1_BASE) = 0u;
     STM32G4_ADC_ISR(STM32G4_ADC1_BASE) = STM32G4_ADC_ISR_ADRDY;
@@ -213,11 +213,11 @@ static bool AdcInit(void)
 
     STM32G4_ADC_CFGR(STM32G4_ADC1_BASE) =
         STM32G4_ADC_CFGR_JQDIS | STM32G4_ADC_CFGR_OVRMOD | STM32G4_ADC_CFGR_EXTEN_RISING |
-        (STM32G4_ADC_CFGR_EXTSEL_TIM6_TRGO << STM32G4_ADC_CFGR_EXTSEL_POS);  /* 12 bit, single */
+        (STM32G4_ADC_CFGR_EXTSEL_TIM6_TRGO << STM32G4_ADC_CFGR_EXTSEL_POS); /* 12 bit, single */
     STM32G4_ADC_CFGR2(STM32G4_ADC1_BASE) =
-        STM32G4_ADC_CFGR2_ROVSE | (ADC_OVERSAMPLE_16 << STM32G4_ADC_CFGR2_OVSR_POS);  /* no shift */
+        STM32G4_ADC_CFGR2_ROVSE | (ADC_OVERSAMPLE_16 << STM32G4_ADC_CFGR2_OVSR_POS); /* no shift */
     STM32G4_ADC_SMPR1(STM32G4_ADC1_BASE) = STM32G4_ADC_SMP_47_5 << (3u * ADC_CHANNEL_X);
-    STM32G4_ADC_SQR1(STM32G4_ADC1_BASE) = ADC_CHANNEL_X << STM32G4_ADC_SQR1_SQ1_POS;  /* L = 0 */
+    STM32G4_ADC_SQR1(STM32G4_ADC1_BASE) = ADC_CHANNEL_X << STM32G4_ADC_SQR1_SQ1_POS; /* L = 0 */
     STM32G4_ADC_ISR(STM32G4_ADC1_BASE) = STM32G4_ADC_ISR_ALL;
     STM32G4_ADC_IER(STM32G4_ADC1_BASE) = STM32G4_ADC_IER_EOCIE;
     return true;
@@ -249,16 +249,16 @@ void ADC1_2_IRQHandler(void)
     uint64_t index;
     uint32_t head;
     RingEntry *entry;
-    int16_t raw[3] = {0, 0, 0};
+    int16_t raw[3] = { 0, 0, 0 };
     bool satX = false;
     bool satY = false;
     bool satZ = false;
 
     if ((flags & STM32G4_ADC_ISR_EOC) == 0u) {
-        STM32G4_ADC_ISR(STM32G4_ADC1_BASE) = flags;            /* stray flags */
+        STM32G4_ADC_ISR(STM32G4_ADC1_BASE) = flags; /* stray flags */
         return;
     }
-    sum = STM32G4_ADC_DR(STM32G4_ADC1_BASE) & 0xFFFFu;         /* clears EOC */
+    sum = STM32G4_ADC_DR(STM32G4_ADC1_BASE) & 0xFFFFu; /* clears EOC */
     STM32G4_ADC_ISR(STM32G4_ADC1_BASE) = STM32G4_ADC_ISR_EOS | STM32G4_ADC_ISR_OVR;
     if (!samplingActive) {
         return;
@@ -269,11 +269,11 @@ void ADC1_2_IRQHandler(void)
     }
     elapsed = nowUs - startUs;
     if (elapsed < (uint64_t)ADC_LATENCY_MIN_US + periodUs) {
-        return;                                                /* before the first instant */
+        return; /* before the first instant */
     }
     index = (elapsed - ADC_LATENCY_MIN_US) / periodUs - 1u;
     if (haveLastIndex && (index <= lastIndex)) {
-        AddSaturating(&diagnostics.overruns, 1u);              /* cannot happen: two EOCs in 1 T */
+        AddSaturating(&diagnostics.overruns, 1u); /* cannot happen: two EOCs in 1 T */
         return;
     }
     AddSaturating(&diagnostics.overruns, haveLastIndex ? (index - lastIndex - 1u) : index);
@@ -282,7 +282,7 @@ void ADC1_2_IRQHandler(void)
 
     head = ringHead;
     if ((head - ringTail) >= RING_SIZE) {
-        AddSaturating(&diagnostics.overruns, 1u);              /* reader too slow: instant lost */
+        AddSaturating(&diagnostics.overruns, 1u); /* reader too slow: instant lost */
         return;
     }
     entry = &ring[head % RING_SIZE];
@@ -296,16 +296,16 @@ void ADC1_2_IRQHandler(void)
         entry->sample.saturatedMask = 0u;
     } else {
         AddSaturating(&diagnostics.transportFrames, 1u);
-        entry->sample.yRadps = ConvertRadial(raw[0], &satY);  /* body y = sensor X */
-        entry->sample.zRadps = ConvertRadial(raw[1], &satZ);  /* body z = sensor Y */
-        entry->sample.saturatedMask = (uint8_t)((satX ? HAL_GYRO_AXIS_X : 0u) |
-                                                (satY ? HAL_GYRO_AXIS_Y : 0u) |
-                                                (satZ ? HAL_GYRO_AXIS_Z : 0u));
-        entry->sample.quality = (entry->sample.saturatedMask != 0u) ? HAL_GYRO_QUALITY_SATURATED
-                                                                    : HAL_GYRO_QUALITY_OK;
+        entry->sample.yRadps = ConvertRadial(raw[0], &satY); /* body y = sensor X */
+        entry->sample.zRadps = ConvertRadial(raw[1], &satZ); /* body z = sensor Y */
+        entry->sample.saturatedMask =
+            (uint8_t)((satX ? HAL_GYRO_AXIS_X : 0u) | (satY ? HAL_GYRO_AXIS_Y : 0u) |
+                      (satZ ? HAL_GYRO_AXIS_Z : 0u));
+        entry->sample.quality =
+            (entry->sample.saturatedMask != 0u) ? HAL_GYRO_QUALITY_SATURATED : HAL_GYRO_QUALITY_OK;
         entry->status = HAL_GYRO_OK;
     }
-    MemoryBarrier();                                           /* entry before head */
+    MemoryBarrier(); /* entry before head */
     ringHead = head + 1u;
 }
 
@@ -322,7 +322,7 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
     }
     if (!(settings->sampleRateHz > 0.0f) || !(settings->sampleRateHz <= 1.0e6f) ||
         !(settings->fullScaleRadps > 0.0f) || !(settings->fullScaleRadps <= 1.0e6f)) {
-        return HAL_GYRO_ERR_PARAM;                             /* also NaN and infinities */
+        return HAL_GYRO_ERR_PARAM; /* also NaN and infinities */
     }
     periodF = (float)TICK_HZ / settings->sampleRateHz;
     if ((periodF < (float)MIN_PERIOD_US - 0.5f) || (periodF > (float)MAX_PERIOD_US + 0.5f)) {
@@ -332,10 +332,10 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
     error = periodF - (float)period;
     if ((period < MIN_PERIOD_US) || (period > MAX_PERIOD_US) ||
         (error > PERIOD_TOLERANCE * periodF) || (-error > PERIOD_TOLERANCE * periodF)) {
-        return HAL_GYRO_ERR_PARAM;                             /* fs must divide 1 MHz */
+        return HAL_GYRO_ERR_PARAM; /* fs must divide 1 MHz */
     }
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
-        return HAL_GYRO_ERR_NOT_INITIALISED;                   /* HalClockInit first */
+        return HAL_GYRO_ERR_NOT_INITIALISED; /* HalClockInit first */
     }
 
     if (gyroInitialised || samplingActive) {
@@ -357,10 +357,10 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
     diagnostics.lengthErrors = 0u;
     diagnostics.counterErrors = 0u;
     diagnostics.overruns = 0u;
-    fullScaleX = (settings->fullScaleRadps < X_RANGE_RADPS) ? settings->fullScaleRadps
-                                                             : X_RANGE_RADPS;
+    fullScaleX =
+        (settings->fullScaleRadps < X_RANGE_RADPS) ? settings->fullScaleRadps : X_RANGE_RADPS;
     fullScaleRadial = (settings->fullScaleRadps < RADIAL_RANGE_RADPS) ? settings->fullScaleRadps
-                                                                       : RADIAL_RANGE_RADPS;
+                                                                      : RADIAL_RANGE_RADPS;
     periodUs = period;
 
     if (Bmi088GyroInit() != BMI088_OK) {
@@ -372,7 +372,7 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
         return HAL_GYRO_ERR_TRANSPORT;
     }
     Stm32g4NvicEnable(STM32G4_IRQ_ADC1_2, ADC_IRQ_PRIORITY);
-    AdcCrSet(STM32G4_ADC_CR_ADSTART);                          /* armed: waits for TRGO */
+    AdcCrSet(STM32G4_ADC_CR_ADSTART); /* armed: waits for TRGO */
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
         (void)StopSampling();
         return HAL_GYRO_ERR_NOT_INITIALISED;
@@ -399,9 +399,9 @@ HalGyroStatus HalGyroRead(HalGyroSample *sample, uint32_t timeoutMs)
         uint32_t tail = ringTail;
         if (ringHead != tail) {
             RingEntry entry;
-            MemoryBarrier();                                   /* head before entry */
+            MemoryBarrier(); /* head before entry */
             entry = ring[tail % RING_SIZE];
-            MemoryBarrier();                                   /* entry before tail */
+            MemoryBarrier(); /* entry before tail */
             ringTail = tail + 1u;
             if (entry.status == HAL_GYRO_ERR_TRANSPORT) {
                 return HAL_GYRO_ERR_TRANSPORT;

@@ -16,18 +16,18 @@
 #include "stm32g474_regs.h"
 #include "stm32g4_timeout.h"
 
-#define HSI16_HZ                16000000u
-#define HSE_STARTUP_TIMEOUT_US  100000u   /* 8 MHz crystals start in a few ms */
-#define HSI_STARTUP_TIMEOUT_US  1000u
-#define PLL_LOCK_TIMEOUT_US     2000u
-#define SWITCH_TIMEOUT_US       1000u
-#define FLASH_WAIT_STATES       4u        /* 136 < HCLK <= 170 MHz, range 1 boost */
-#define PLL_N                   85u
-#define PLL_M_FROM_HSE          2u        /* 8 MHz / 2 = 4 MHz */
-#define PLL_M_FROM_HSI          4u        /* 16 MHz / 4 = 4 MHz */
-#define PLL_Q_DIV4              0x1u      /* PLLQ field: 01 = /4 -> 85 MHz */
-#define PLL_R_DIV2              0x0u      /* PLLR field: 00 = /2 -> 170 MHz */
-#define HALF_SPEED_HZ           (STM32G4_SYSCLK_HZ / 2u)
+#define HSI16_HZ               16000000u
+#define HSE_STARTUP_TIMEOUT_US 100000u /* 8 MHz crystals start in a few ms */
+#define HSI_STARTUP_TIMEOUT_US 1000u
+#define PLL_LOCK_TIMEOUT_US    2000u
+#define SWITCH_TIMEOUT_US      1000u
+#define FLASH_WAIT_STATES      4u /* 136 < HCLK <= 170 MHz, range 1 boost */
+#define PLL_N                  85u
+#define PLL_M_FROM_HSE         2u   /* 8 MHz / 2 = 4 MHz */
+#define PLL_M_FROM_HSI         4u   /* 16 MHz / 4 = 4 MHz */
+#define PLL_Q_DIV4             0x1u /* PLLQ field: 01 = /4 -> 85 MHz */
+#define PLL_R_DIV2             0x0u /* PLLR field: 00 = /2 -> 170 MHz */
+#define HALF_SPEED_HZ          (STM32G4_SYSCLK_HZ / 2u)
 
 static Stm32g4ClockStatus clockStatus = STM32G4_CLOCK_NOT_RUN;
 static uint32_t coreHz = HSI16_HZ;
@@ -46,13 +46,11 @@ static bool StartPll(uint32_t source, uint32_t divM)
             return false;
         }
     }
-    STM32G4_RCC_PLLCFGR = source |
-                          ((divM - 1u) << STM32G4_RCC_PLLCFGR_PLLM_POS) |
-                          ((uint32_t)PLL_N << STM32G4_RCC_PLLCFGR_PLLN_POS) |
-                          STM32G4_RCC_PLLCFGR_PLLQEN |
-                          ((uint32_t)PLL_Q_DIV4 << STM32G4_RCC_PLLCFGR_PLLQ_POS) |
-                          STM32G4_RCC_PLLCFGR_PLLREN |
-                          ((uint32_t)PLL_R_DIV2 << STM32G4_RCC_PLLCFGR_PLLR_POS);
+    STM32G4_RCC_PLLCFGR =
+        source | ((divM - 1u) << STM32G4_RCC_PLLCFGR_PLLM_POS) |
+        ((uint32_t)PLL_N << STM32G4_RCC_PLLCFGR_PLLN_POS) | STM32G4_RCC_PLLCFGR_PLLQEN |
+        ((uint32_t)PLL_Q_DIV4 << STM32G4_RCC_PLLCFGR_PLLQ_POS) | STM32G4_RCC_PLLCFGR_PLLREN |
+        ((uint32_t)PLL_R_DIV2 << STM32G4_RCC_PLLCFGR_PLLR_POS);
     STM32G4_RCC_CR |= STM32G4_RCC_CR_PLLON;
     return Stm32g4WaitFlag(&STM32G4_RCC_CR, STM32G4_RCC_CR_PLLRDY, STM32G4_RCC_CR_PLLRDY,
                            PLL_LOCK_TIMEOUT_US);
@@ -63,7 +61,8 @@ static bool SwitchToPll(void)
 {
     uint32_t acr;
 
-    STM32G4_RCC_CFGR = (STM32G4_RCC_CFGR & ~STM32G4_RCC_CFGR_HPRE_MASK) | STM32G4_RCC_CFGR_HPRE_DIV2;
+    STM32G4_RCC_CFGR =
+        (STM32G4_RCC_CFGR & ~STM32G4_RCC_CFGR_HPRE_MASK) | STM32G4_RCC_CFGR_HPRE_DIV2;
     STM32G4_PWR_CR5 &= ~STM32G4_PWR_CR5_R1MODE;
 
     acr = STM32G4_FLASH_ACR & ~STM32G4_FLASH_ACR_LATENCY_MASK;
@@ -78,15 +77,15 @@ static bool SwitchToPll(void)
     STM32G4_RCC_CFGR = (STM32G4_RCC_CFGR & ~STM32G4_RCC_CFGR_SW_MASK) | STM32G4_RCC_CFGR_SW_PLL;
     if (!Stm32g4WaitFlag(&STM32G4_RCC_CFGR, STM32G4_RCC_CFGR_SW_MASK << STM32G4_RCC_CFGR_SWS_POS,
                          STM32G4_RCC_CFGR_SW_PLL << STM32G4_RCC_CFGR_SWS_POS, SWITCH_TIMEOUT_US)) {
-        STM32G4_RCC_CFGR = (STM32G4_RCC_CFGR & ~(STM32G4_RCC_CFGR_SW_MASK |
-                                                 STM32G4_RCC_CFGR_HPRE_MASK)) |
-                           STM32G4_RCC_CFGR_SW_HSI;
+        STM32G4_RCC_CFGR =
+            (STM32G4_RCC_CFGR & ~(STM32G4_RCC_CFGR_SW_MASK | STM32G4_RCC_CFGR_HPRE_MASK)) |
+            STM32G4_RCC_CFGR_SW_HSI;
         return false;
     }
     SetCoreHz(HALF_SPEED_HZ);
-    Stm32g4BusyDelayUs(2u);               /* >= 1 µs at half speed before full speed */
-    STM32G4_RCC_CFGR &= ~(STM32G4_RCC_CFGR_HPRE_MASK | STM32G4_RCC_CFGR_PPRE1_MASK |
-                          STM32G4_RCC_CFGR_PPRE2_MASK);
+    Stm32g4BusyDelayUs(2u); /* >= 1 µs at half speed before full speed */
+    STM32G4_RCC_CFGR &=
+        ~(STM32G4_RCC_CFGR_HPRE_MASK | STM32G4_RCC_CFGR_PPRE1_MASK | STM32G4_RCC_CFGR_PPRE2_MASK);
     SetCoreHz(STM32G4_SYSCLK_HZ);
     return true;
 }
@@ -98,7 +97,7 @@ Stm32g4ClockStatus Stm32g4ClockInit(void)
 
     SetCoreHz(HSI16_HZ);
     STM32G4_RCC_APB1ENR1 |= STM32G4_RCC_APB1ENR1_PWREN;
-    (void)STM32G4_RCC_APB1ENR1;           /* read back: the enable takes effect before use */
+    (void)STM32G4_RCC_APB1ENR1; /* read back: the enable takes effect before use */
 
     STM32G4_RCC_CR = (STM32G4_RCC_CR & ~STM32G4_RCC_CR_HSEBYP) | STM32G4_RCC_CR_HSEON;
     hseOk = Stm32g4WaitFlag(&STM32G4_RCC_CR, STM32G4_RCC_CR_HSERDY, STM32G4_RCC_CR_HSERDY,
@@ -124,8 +123,8 @@ Stm32g4ClockStatus Stm32g4ClockInit(void)
     if (clockStatus == STM32G4_CLOCK_OK) {
         STM32G4_RCC_CR |= STM32G4_RCC_CR_CSSON;
     }
-    STM32G4_RCC_CCIPR = (STM32G4_RCC_CCIPR & ~STM32G4_RCC_CCIPR_FDCANSEL_MASK) |
-                        STM32G4_RCC_CCIPR_FDCANSEL_PLLQ;
+    STM32G4_RCC_CCIPR =
+        (STM32G4_RCC_CCIPR & ~STM32G4_RCC_CCIPR_FDCANSEL_MASK) | STM32G4_RCC_CCIPR_FDCANSEL_PLLQ;
     return clockStatus;
 }
 

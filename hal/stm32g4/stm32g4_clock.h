@@ -29,18 +29,18 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#define STM32G4_HSE_HZ            8000000u     /* board crystal (assumption, see above) */
-#define STM32G4_SYSCLK_HZ         170000000u
-#define STM32G4_PCLK1_HZ          170000000u
-#define STM32G4_PCLK2_HZ          170000000u
-#define STM32G4_TIMER_CLOCK_HZ    170000000u   /* TIM2..TIM7 kernel clock (APB1 prescaler 1) */
-#define STM32G4_FDCAN_KERNEL_HZ   85000000u
+#define STM32G4_HSE_HZ          8000000u /* board crystal (assumption, see above) */
+#define STM32G4_SYSCLK_HZ       170000000u
+#define STM32G4_PCLK1_HZ        170000000u
+#define STM32G4_PCLK2_HZ        170000000u
+#define STM32G4_TIMER_CLOCK_HZ  170000000u /* TIM2..TIM7 kernel clock (APB1 prescaler 1) */
+#define STM32G4_FDCAN_KERNEL_HZ 85000000u
 
 typedef enum {
-    STM32G4_CLOCK_OK = 0,               /* HSE + PLL, 170 MHz, exact */
-    STM32G4_CLOCK_HSE_FAILED = 1,       /* HSE did not start: PLL from HSI16, 170 MHz, ±1 % */
-    STM32G4_CLOCK_FAILED = 2,           /* PLL or switch failed: still on HSI16 at 16 MHz */
-    STM32G4_CLOCK_NOT_RUN = 3           /* Stm32g4ClockInit not called yet */
+    STM32G4_CLOCK_OK = 0,         /* HSE + PLL, 170 MHz, exact */
+    STM32G4_CLOCK_HSE_FAILED = 1, /* HSE did not start: PLL from HSI16, 170 MHz, ±1 % */
+    STM32G4_CLOCK_FAILED = 2,     /* PLL or switch failed: still on HSI16 at 16 MHz */
+    STM32G4_CLOCK_NOT_RUN = 3     /* Stm32g4ClockInit not called yet */
 } Stm32g4ClockStatus;
 
 /* Sets up the clock tree (called once by the startup code before main). */

@@ -14,8 +14,8 @@
 typedef enum {
     STM32G4_SPI_OK = 0,
     STM32G4_SPI_ERR_NULL_POINTER = 1,
-    STM32G4_SPI_ERR_TIMEOUT = 2,        /* TXE/RXNE/BSY did not come in time */
-    STM32G4_SPI_ERR_BUS = 3             /* overrun or mode fault flagged */
+    STM32G4_SPI_ERR_TIMEOUT = 2, /* TXE/RXNE/BSY did not come in time */
+    STM32G4_SPI_ERR_BUS = 3      /* overrun or mode fault flagged */
 } Stm32g4SpiStatus;
 
 /* Clocks, pins and SPI1 configuration. */

@@ -26,8 +26,8 @@ extern Stm32g4InitFunction __init_array_start[], __init_array_end[];
 typedef void (*Stm32g4Handler)(void);
 
 typedef struct {
-    uint32_t *initialStack;                    /* word 0: MSP at reset = top of SRAM */
-    Stm32g4Handler exceptions[15];             /* words 1..15: Reset .. SysTick */
+    uint32_t *initialStack;        /* word 0: MSP at reset = top of SRAM */
+    Stm32g4Handler exceptions[15]; /* words 1..15: Reset .. SysTick */
     Stm32g4Handler interrupts[STM32G4_IRQ_COUNT];
 } Stm32g4VectorTable;
 
@@ -37,7 +37,7 @@ typedef struct {
     uint32_t magic;
     uint32_t exception;
     uint32_t faultResets;
-    uint32_t check;                            /* ~(magic ^ exception ^ faultResets) */
+    uint32_t check; /* ~(magic ^ exception ^ faultResets) */
 } FaultRecord;
 
 __attribute__((section(".noinit"))) static FaultRecord faultRecord;
@@ -188,15 +188,14 @@ const Stm32g4VectorTable stm32g4VectorTable = {
  */
 __attribute__((naked)) void Reset_Handler(void)
 {
-    __asm__ volatile(
-        "movw   r0, #0xED88          \n\t"
-        "movt   r0, #0xE000          \n\t"
-        "ldr    r1, [r0]             \n\t"
-        "orr    r1, r1, #0x00F00000  \n\t"
-        "str    r1, [r0]             \n\t"
-        "dsb                         \n\t"
-        "isb                         \n\t"
-        "b      Stm32g4StartupRun    \n\t");
+    __asm__ volatile("movw   r0, #0xED88          \n\t"
+                     "movt   r0, #0xE000          \n\t"
+                     "ldr    r1, [r0]             \n\t"
+                     "orr    r1, r1, #0x00F00000  \n\t"
+                     "str    r1, [r0]             \n\t"
+                     "dsb                         \n\t"
+                     "isb                         \n\t"
+                     "b      Stm32g4StartupRun    \n\t");
 }
 
 void Stm32g4StartupRun(void)
@@ -224,19 +223,19 @@ void Stm32g4StartupRun(void)
     }
 
     Stm32g4TimeoutInit();
-    clock = Stm32g4ClockInit();        /* also kept by the clock module: main checks it */
+    clock = Stm32g4ClockInit(); /* also kept by the clock module: main checks it */
     if (clock == STM32G4_CLOCK_NOT_RUN) {
-        Stm32g4SystemReset();          /* cannot happen: Init always sets a result */
+        Stm32g4SystemReset(); /* cannot happen: Init always sets a result */
     }
-    (void)main();                      /* main runs forever; a return is an error */
+    (void)main(); /* main runs forever; a return is an error */
     Stm32g4SystemReset();
 }
 
 static bool FaultRecordValid(void)
 {
     return (faultRecord.magic == FAULT_RECORD_MAGIC) &&
-           (faultRecord.check == ~(faultRecord.magic ^ faultRecord.exception ^
-                                   faultRecord.faultResets));
+           (faultRecord.check ==
+            ~(faultRecord.magic ^ faultRecord.exception ^ faultRecord.faultResets));
 }
 
 bool Stm32g4StartupLastFault(uint32_t *exception, uint32_t *faultResets)
@@ -271,6 +270,6 @@ void Stm32g4DefaultHandler(void)
     faultRecord.exception = ipsr & 0x1FFu;
     faultRecord.faultResets = resets;
     faultRecord.check = ~(faultRecord.magic ^ faultRecord.exception ^ faultRecord.faultResets);
-    STM32G4_RCC_CICR = STM32G4_RCC_CICR_CSSC;   /* CSS NMI flag (harmless otherwise) */
+    STM32G4_RCC_CICR = STM32G4_RCC_CICR_CSSC; /* CSS NMI flag (harmless otherwise) */
     Stm32g4SystemReset();
 }

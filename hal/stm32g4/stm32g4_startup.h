@@ -28,8 +28,8 @@ void SVC_Handler(void);
 void DebugMon_Handler(void);
 void PendSV_Handler(void);
 void SysTick_Handler(void);
-void ADC1_2_IRQHandler(void);          /* hal_gyro_stm32g4.c */
-void TIM2_IRQHandler(void);            /* hal_clock_stm32g4.c */
+void ADC1_2_IRQHandler(void); /* hal_gyro_stm32g4.c */
+void TIM2_IRQHandler(void);   /* hal_clock_stm32g4.c */
 void Stm32g4DefaultHandler(void);
 
 /* C part of the reset sequence, entered from Reset_Handler once the FPU is on. */

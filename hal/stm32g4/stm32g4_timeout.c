@@ -7,7 +7,7 @@
 
 #include <stddef.h>
 
-#define RESET_CORE_CLOCK_HZ 16000000u  /* HSI16 after reset (RM0440 §7.2.2) */
+#define RESET_CORE_CLOCK_HZ 16000000u /* HSI16 after reset (RM0440 §7.2.2) */
 
 static volatile uint32_t coreClockHz = RESET_CORE_CLOCK_HZ;
 
@@ -24,7 +24,7 @@ void Stm32g4TimeoutSetCoreClock(uint32_t hz)
 
 void Stm32g4TimeoutStart(Stm32g4Timeout *timeout, uint64_t timeoutUs)
 {
-    const uint32_t mhz = (coreClockHz + 999999u) / 1000000u;   /* rounded up */
+    const uint32_t mhz = (coreClockHz + 999999u) / 1000000u; /* rounded up */
     uint64_t cyclesPerUs = (uint64_t)mhz;
     uint64_t limit;
 
@@ -48,7 +48,7 @@ bool Stm32g4TimeoutExpired(Stm32g4Timeout *timeout)
         return true;
     }
     now = STM32G4_DWT_CYCCNT;
-    timeout->elapsedCycles += (uint64_t)(uint32_t)(now - timeout->lastCycles);  /* wrap-safe */
+    timeout->elapsedCycles += (uint64_t)(uint32_t)(now - timeout->lastCycles); /* wrap-safe */
     timeout->lastCycles = now;
     timeout->polls++;
     return (timeout->elapsedCycles >= timeout->limitCycles) ||

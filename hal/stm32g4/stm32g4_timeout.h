@@ -17,10 +17,10 @@
 #include <stdint.h>
 
 typedef struct {
-    uint32_t lastCycles;       /* DWT_CYCCNT at the previous poll */
-    uint64_t elapsedCycles;    /* cycles measured since Stm32g4TimeoutStart */
-    uint64_t limitCycles;      /* timeout (core clock cycles) */
-    uint64_t polls;            /* polls so far (fallback bound: one poll >= one cycle) */
+    uint32_t lastCycles;    /* DWT_CYCCNT at the previous poll */
+    uint64_t elapsedCycles; /* cycles measured since Stm32g4TimeoutStart */
+    uint64_t limitCycles;   /* timeout (core clock cycles) */
+    uint64_t polls;         /* polls so far (fallback bound: one poll >= one cycle) */
 } Stm32g4Timeout;
 
 /* Enables the DWT cycle counter (DEMCR.TRCENA, DWT_CTRL.CYCCNTENA). Called by the startup code. */

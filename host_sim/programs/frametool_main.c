@@ -26,14 +26,12 @@ static const char *const kindNames[PROTOCOL_FRAME_KIND_COUNT] = {
     "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun"
 };
 
-static const char *const verdictNames[] = {
-    "OK", "INITIAL", "OK_SOME_LOST", "REPEATED", "WRONG_SEQUENCE", "ERROR"
-};
+static const char *const verdictNames[] = { "OK",       "INITIAL",        "OK_SOME_LOST",
+                                            "REPEATED", "WRONG_SEQUENCE", "ERROR" };
 
-static const char *const statusNames[] = {
-    "OK", "NULL_POINTER", "UNKNOWN_ID", "WRONG_KIND", "WRONG_LENGTH", "WRONG_FORMAT", "CRC",
-    "RANGE", "INTERNAL"
-};
+static const char *const statusNames[] = { "OK",         "NULL_POINTER", "UNKNOWN_ID",
+                                           "WRONG_KIND", "WRONG_LENGTH", "WRONG_FORMAT",
+                                           "CRC",        "RANGE",        "INTERNAL" };
 
 static const char *StatusName(ProtocolStatus status)
 {
@@ -50,7 +48,7 @@ typedef struct {
     char name[40];
     FieldType type;
     void *target;
-    uint8_t bit;                       /* F_BIT: mask within the uint8_t target */
+    uint8_t bit; /* F_BIT: mask within the uint8_t target */
 } Field;
 
 typedef struct {
@@ -76,34 +74,41 @@ static int SetField(const Field *f, int64_t v)
 {
     switch (f->type) {
     case F_U8:
-        if ((v < 0) || (v > 255)) { return -1; }
+        if ((v < 0) || (v > 255)) {
+            return -1;
+        }
         *(uint8_t *)f->target = (uint8_t)v;
         break;
     case F_U16:
-        if ((v < 0) || (v > 65535)) { return -1; }
+        if ((v < 0) || (v > 65535)) {
+            return -1;
+        }
         *(uint16_t *)f->target = (uint16_t)v;
         break;
     case F_U32:
-        if ((v < 0) || (v > (int64_t)UINT32_MAX)) { return -1; }
+        if ((v < 0) || (v > (int64_t)UINT32_MAX)) {
+            return -1;
+        }
         *(uint32_t *)f->target = (uint32_t)v;
         break;
     case F_S32:
-        if ((v < (int64_t)INT32_MIN) || (v > (int64_t)INT32_MAX)) { return -1; }
+        if ((v < (int64_t)INT32_MIN) || (v > (int64_t)INT32_MAX)) {
+            return -1;
+        }
         *(int32_t *)f->target = (int32_t)v;
         break;
-    case F_S64:
-        *(int64_t *)f->target = v;
-        break;
+    case F_S64: *(int64_t *)f->target = v; break;
     case F_BIT:
-        if ((v != 0) && (v != 1)) { return -1; }
+        if ((v != 0) && (v != 1)) {
+            return -1;
+        }
         if (v != 0) {
             *(uint8_t *)f->target = (uint8_t)(*(uint8_t *)f->target | f->bit);
         } else {
             *(uint8_t *)f->target = (uint8_t)(*(uint8_t *)f->target & (uint8_t)~f->bit);
         }
         break;
-    default:
-        return -1;
+    default: return -1;
     }
     return 0;
 }
@@ -124,7 +129,8 @@ static int64_t GetField(const Field *f)
 /* ---- field tables per kind (over the payload union of protocol.h) -------------------------- */
 
 /* Command fields depend on the code: all are registered; decode prints only the code's own. */
-static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t, uint8_t commandCode)
+static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t,
+                       uint8_t commandCode)
 {
     char name[40];
     uint32_t i;
@@ -159,7 +165,7 @@ static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t
         for (i = 0u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
             (void)snprintf(name, sizeof(name), "Sat%" PRIu32, i);
             AddField(t, name, F_BIT, &p->gyroFd.flags[i], PROTOCOL_GYRO_SAT_X);
-            t->fields[t->count - 1u].type = F_U8;  /* 3-bit mask: whole low bits */
+            t->fields[t->count - 1u].type = F_U8; /* 3-bit mask: whole low bits */
             (void)snprintf(name, sizeof(name), "Fault%" PRIu32, i);
             AddField(t, name, F_BIT, &p->gyroFd.flags[i], PROTOCOL_GYRO_FAULT);
             (void)snprintf(name, sizeof(name), "RateX%" PRIu32, i);
@@ -236,8 +242,7 @@ static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t
         AddField(t, "Reason", F_U8, &p->endOfRun.reason, 0u);
         AddField(t, "SamplesSent", F_U32, &p->endOfRun.samplesSent, 0u);
         break;
-    default:
-        break;
+    default: break;
     }
 }
 
@@ -357,9 +362,15 @@ static void DoEncode(char **tok, uint32_t ntok)
 
 static int HexNibble(char c)
 {
-    if ((c >= '0') && (c <= '9')) { return c - '0'; }
-    if ((c >= 'a') && (c <= 'f')) { return c - 'a' + 10; }
-    if ((c >= 'A') && (c <= 'F')) { return c - 'A' + 10; }
+    if ((c >= '0') && (c <= '9')) {
+        return c - '0';
+    }
+    if ((c >= 'a') && (c <= 'f')) {
+        return c - 'a' + 10;
+    }
+    if ((c >= 'A') && (c <= 'F')) {
+        return c - 'A' + 10;
+    }
     return -1;
 }
 
@@ -435,7 +446,8 @@ int main(int argc, char **argv)
     if ((argc > 1) && ((strcmp(argv[1], "--help") == 0) || (strcmp(argv[1], "-h") == 0))) {
         printf("usage: coneatt-frametool < commands\n"
                "  encode KIND COUNTER NAME=VALUE ...  ->  ok ID LENGTH FD HEXDATA | err STATUS\n"
-               "  decode ID FD HEXDATA                ->  ok KIND VERDICT NAME=VALUE ... | err STATUS\n"
+               "  decode ID FD HEXDATA                ->  ok KIND VERDICT NAME=VALUE ... | err "
+               "STATUS\n"
                "KIND/NAME: DBC message/signal names of tools/coneatt.dbc; VALUE: raw integer.\n");
         return 0;
     }

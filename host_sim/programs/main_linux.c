@@ -22,8 +22,8 @@
 #include "protocol.h"
 #include "status_text.h"
 
-#define PROG "coneatt-fw"
-#define APP_CHANNEL 0u
+#define PROG         "coneatt-fw"
+#define APP_CHANNEL  0u
 #define GYRO_CHANNEL 1u
 #define GYRO_WAIT_MS 5u
 
@@ -36,19 +36,22 @@ static void OnSignal(int signo)
 
 static void PrintHelp(void)
 {
-    printf("usage: " PROG " --can IFACE [--sample-rate HZ] [--output-rate HZ] [--correction none|paper]\n"
-           "                  [--status-period-ms MS] [--help]\n"
-           "The coneatt firmware on the Linux HAL: reads gyro frames (GyroFd/GyroClassic) from the\n"
-           "SocketCAN interface IFACE, runs the cone-attitude update (ConeattUpdate_f32) and publishes\n"
-           "Attitude frames (default 100 Hz) and Status frames (10 Hz). Commands (RESET,\n"
-           "SET_CORRECTION, SET_OUTPUT_RATE, REQUEST_STATUS, CONFIGURE) arrive on the same bus;\n"
-           "see tools/coneatt.dbc. Stops on an EndOfRun frame or SIGINT/SIGTERM and prints counters.\n"
-           "  --can IFACE           SocketCAN interface (CAN FD, mtu 72), e.g. vcan0 (required)\n"
-           "  --sample-rate HZ      gyro sample rate until a CONFIGURE command (default 1000)\n"
-           "  --output-rate HZ      attitude frames per second, 0 = every update (default 100)\n"
-           "  --correction MODE     none or paper (default paper)\n"
-           "  --status-period-ms MS heartbeat period, 0 = on request only (default 100)\n"
-           "Exit status: 0 end of run or signal, 1 runtime error, 2 usage error or no CAN.\n");
+    printf(
+        "usage: " PROG
+        " --can IFACE [--sample-rate HZ] [--output-rate HZ] [--correction none|paper]\n"
+        "                  [--status-period-ms MS] [--help]\n"
+        "The coneatt firmware on the Linux HAL: reads gyro frames (GyroFd/GyroClassic) from the\n"
+        "SocketCAN interface IFACE, runs the cone-attitude update (ConeattUpdate_f32) and "
+        "publishes\n"
+        "Attitude frames (default 100 Hz) and Status frames (10 Hz). Commands (RESET,\n"
+        "SET_CORRECTION, SET_OUTPUT_RATE, REQUEST_STATUS, CONFIGURE) arrive on the same bus;\n"
+        "see tools/coneatt.dbc. Stops on an EndOfRun frame or SIGINT/SIGTERM and prints counters.\n"
+        "  --can IFACE           SocketCAN interface (CAN FD, mtu 72), e.g. vcan0 (required)\n"
+        "  --sample-rate HZ      gyro sample rate until a CONFIGURE command (default 1000)\n"
+        "  --output-rate HZ      attitude frames per second, 0 = every update (default 100)\n"
+        "  --correction MODE     none or paper (default paper)\n"
+        "  --status-period-ms MS heartbeat period, 0 = on request only (default 100)\n"
+        "Exit status: 0 end of run or signal, 1 runtime error, 2 usage error or no CAN.\n");
 }
 
 static int ParseU32(const char *text, uint32_t max, uint32_t *value)
@@ -86,11 +89,11 @@ static void PrintCounters(const App *app, const char *why)
     }
     printf(PROG ": stopped (%s)\n", why);
     printf(PROG ": counters samplesReceived=%u samplesProcessed=%u substitutedSamples=%u "
-           "lostSamples=%u duplicateSamples=%u outOfOrderSamples=%u sequenceResyncs=%u "
-           "largeGaps=%u saturations=%u gyroFaults=%u gyroErrors=%u libraryErrors=%u "
-           "attitudeUpdates=%u attitudeFrames=%u statusFrames=%u txErrors=%u txRetries=%u "
-           "txDropped=%u rxErrors=%u crcErrors=%u frameErrors=%u counterErrors=%u "
-           "commandsAccepted=%u commandsRejected=%u commandsFailed=%u\n",
+                "lostSamples=%u duplicateSamples=%u outOfOrderSamples=%u sequenceResyncs=%u "
+                "largeGaps=%u saturations=%u gyroFaults=%u gyroErrors=%u libraryErrors=%u "
+                "attitudeUpdates=%u attitudeFrames=%u statusFrames=%u txErrors=%u txRetries=%u "
+                "txDropped=%u rxErrors=%u crcErrors=%u frameErrors=%u counterErrors=%u "
+                "commandsAccepted=%u commandsRejected=%u commandsFailed=%u\n",
            (unsigned)c.samplesReceived, (unsigned)c.samplesProcessed,
            (unsigned)c.substitutedSamples, (unsigned)c.lostSamples, (unsigned)c.duplicateSamples,
            (unsigned)c.outOfOrderSamples, (unsigned)c.sequenceResyncs, (unsigned)c.largeGaps,
@@ -104,11 +107,11 @@ static void PrintCounters(const App *app, const char *why)
            (unsigned)gyro.transportFrames, (unsigned)gyro.integrityErrors,
            (unsigned)gyro.lengthErrors, (unsigned)gyro.counterErrors, (unsigned)gyro.overruns);
     printf(PROG ": bus state=%u tec=%u rec=%u errorReports=%u rxOverflowDrops=%u busOff=%u "
-           "busOffRecoveries=%u ignoredErrorFrames=%u txFrames=%u txBusy=%u rxFrames=%u\n",
+                "busOffRecoveries=%u ignoredErrorFrames=%u txFrames=%u txBusy=%u rxFrames=%u\n",
            (unsigned)bus.state, (unsigned)bus.txErrorCounter, (unsigned)bus.rxErrorCounter,
            (unsigned)bus.errorReports, (unsigned)bus.rxOverflowDrops, (unsigned)bus.busOffEvents,
-           (unsigned)bus.busOffRecoveries, (unsigned)bus.ignoredErrorFrames,
-           (unsigned)bus.txFrames, (unsigned)bus.txBusy, (unsigned)bus.rxFrames);
+           (unsigned)bus.busOffRecoveries, (unsigned)bus.ignoredErrorFrames, (unsigned)bus.txFrames,
+           (unsigned)bus.txBusy, (unsigned)bus.rxFrames);
 }
 
 static int InstallSignals(void)
@@ -119,7 +122,7 @@ static int InstallSignals(void)
     if (sigemptyset(&sa.sa_mask) != 0) {
         return -1;
     }
-    sa.sa_flags = 0;                   /* no SA_RESTART: poll() returns on a signal */
+    sa.sa_flags = 0; /* no SA_RESTART: poll() returns on a signal */
     if ((sigaction(SIGINT, &sa, NULL) != 0) || (sigaction(SIGTERM, &sa, NULL) != 0)) {
         return -1;
     }
@@ -210,18 +213,20 @@ int main(int argc, char **argv)
     }
     canStatus = HalCanOpen(APP_CHANNEL, &can);
     if (canStatus != HAL_CAN_OK) {
-        fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", iface, StatusTextCan(canStatus));
+        fprintf(stderr, PROG ": cannot open CAN interface %s: %s\n", iface,
+                StatusTextCan(canStatus));
         return 2;
     }
     if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
-                               PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
+                                   PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
                                filters, 2u, &filterCount) != PROTOCOL_OK) {
         fprintf(stderr, PROG ": internal error: CAN filter table\n");
         return 1;
     }
     canStatus = HalCanSetFilters(APP_CHANNEL, filters, filterCount);
     if (canStatus != HAL_CAN_OK) {
-        fprintf(stderr, PROG ": cannot set CAN filters on %s: %s\n", iface, StatusTextCan(canStatus));
+        fprintf(stderr, PROG ": cannot set CAN filters on %s: %s\n", iface,
+                StatusTextCan(canStatus));
         return 1;
     }
     gyroStatus = HalGyroInit(&gyro);

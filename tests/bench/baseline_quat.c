@@ -3,7 +3,8 @@
 
 #include <math.h>
 
-static void Normalise(float q[4]) {
+static void Normalise(float q[4])
+{
     const float n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     const float inv = 1.0f / sqrtf(n2);
     q[0] *= inv;
@@ -12,7 +13,8 @@ static void Normalise(float q[4]) {
     q[3] *= inv;
 }
 
-void BaselineQuatInit(BaselineQuatState *s, float sampleRateHz, const float q0[4]) {
+void BaselineQuatInit(BaselineQuatState *s, float sampleRateHz, const float q0[4])
+{
     s->q[0] = q0[0];
     s->q[1] = q0[1];
     s->q[2] = q0[2];
@@ -27,7 +29,8 @@ void BaselineQuatInit(BaselineQuatState *s, float sampleRateHz, const float q0[4
     s->sampleIndex = 0u;
 }
 
-ConeattStatus BaselineQuatUpdate(BaselineQuatState *s, const ConeattVector3_f32 *rates) {
+ConeattStatus BaselineQuatUpdate(BaselineQuatState *s, const ConeattVector3_f32 *rates)
+{
     const ConeattVector3_f32 w = *rates;
     float d1[3];
     float d2[3];

@@ -37,16 +37,16 @@
 #include "scenario.h"
 #endif
 
-#define PI 3.14159265358979323846
-#define TWO_PI (2.0 * PI)
+#define PI      3.14159265358979323846
+#define TWO_PI  (2.0 * PI)
 #define RAD2DEG (180.0 / PI)
 
 /* ---- one sample of a stream ----------------------------------------------------------------- */
 typedef struct {
     uint64_t index;
-    double truth[3];          /* δ1, δ2, δ3 (rad), totals */
-    ConeattVector3_f64 w64;   /* measured, double */
-    ConeattVector3_f32 w32;   /* measured, float */
+    double truth[3];        /* δ1, δ2, δ3 (rad), totals */
+    ConeattVector3_f64 w64; /* measured, double */
+    ConeattVector3_f32 w32; /* measured, float */
 } Sample;
 
 typedef struct {
@@ -59,7 +59,8 @@ typedef struct {
     uint64_t count;
 } Stream;
 
-static int StreamNext(Stream *s, Sample *out) {
+static int StreamNext(Stream *s, Sample *out)
+{
     if (s->next >= s->count) {
         return 0;
     }
@@ -107,23 +108,25 @@ typedef struct {
     ConeattState_f64 s64;
     ConeattState_f64 s64r;
     BaselineQuatState quat;
-    double quatSpinTotal;    /* unwrapped δ3 of the baseline */
-    double quatSpinPrev;     /* last extracted (wrapped) δ3 */
-    int withExtras;          /* run F_F32_OTHER and F_QUAT */
+    double quatSpinTotal; /* unwrapped δ3 of the baseline */
+    double quatSpinPrev;  /* last extracted (wrapped) δ3 */
+    int withExtras;       /* run F_F32_OTHER and F_QUAT */
     /* results */
-    double maxDiff[2][3];    /* [f64, f64r] max |f32 − f64x| per angle (rad) */
+    double maxDiff[2][3]; /* [f64, f64r] max |f32 − f64x| per angle (rad) */
     double finalDiff[2][3];
-    double maxErr[F_COUNT][3];  /* max |est − truth| (rad) */
+    double maxErr[F_COUNT][3]; /* max |est − truth| (rad) */
     double finalErr[F_COUNT][3];
     uint64_t updates;
     uint64_t bad;
 } Compare;
 
-static double Wrap(double a) {
+static double Wrap(double a)
+{
     return a - TWO_PI * floor((a + PI) / TWO_PI);
 }
 
-static void ConeFromQuat(const float qf[4], double cone[3]) {
+static void ConeFromQuat(const float qf[4], double cone[3])
+{
     const double w = (double)qf[0];
     const double x = (double)qf[1];
     const double y = (double)qf[2];
@@ -141,7 +144,8 @@ static void ConeFromQuat(const float qf[4], double cone[3]) {
 }
 
 /* q = qx(δ1) ⊗ qz(δ2) ⊗ qx(δ3 − δ1) */
-static void QuatFromCone(const double cone[3], float q[4]) {
+static void QuatFromCone(const double cone[3], float q[4])
+{
     const double a = 0.5 * cone[0];
     const double b = 0.5 * cone[1];
     const double c = 0.5 * (cone[2] - cone[0]);
@@ -159,12 +163,14 @@ static void QuatFromCone(const double cone[3], float q[4]) {
     q[3] = (float)(p3 * cc - p2 * sc);
 }
 
-static ConeattCorrection Other(ConeattCorrection c) {
+static ConeattCorrection Other(ConeattCorrection c)
+{
     return c == CONEATT_CORRECTION_NONE ? CONEATT_CORRECTION_PAPER : CONEATT_CORRECTION_NONE;
 }
 
 static int CompareInit(Compare *cmp, double rateHz, const double truth0[3], ConeattCorrection corr,
-                       int withExtras) {
+                       int withExtras)
+{
     ConeattSettings_f32 c32 = coneattSettingsDefault_f32;
     ConeattSettings_f64 c64 = coneattSettingsDefault_f64;
     float q0[4];
@@ -200,7 +206,8 @@ static int CompareInit(Compare *cmp, double rateHz, const double truth0[3], Cone
     return 0;
 }
 
-static void Att32(const ConeattState_f32 *s, Cone *c, uint32_t *idx) {
+static void Att32(const ConeattState_f32 *s, Cone *c, uint32_t *idx)
+{
     ConeattAttitude_f32 a;
     (void)ConeattGetAttitude_f32(s, &a);
     c->value[0] = ConeattAngleToDouble_f32(&a.precession);
@@ -209,7 +216,8 @@ static void Att32(const ConeattState_f32 *s, Cone *c, uint32_t *idx) {
     *idx = a.sampleIndex;
 }
 
-static void Att64(const ConeattState_f64 *s, Cone *c, uint32_t *idx) {
+static void Att64(const ConeattState_f64 *s, Cone *c, uint32_t *idx)
+{
     ConeattAttitude_f64 a;
     (void)ConeattGetAttitude_f64(s, &a);
     c->value[0] = ConeattAngleToDouble_f64(&a.precession);
@@ -220,7 +228,8 @@ static void Att64(const ConeattState_f64 *s, Cone *c, uint32_t *idx) {
 
 /* Total-angle difference of two revolutions+angle values through double: both are < 2^31 turns
  * and double keeps 1e-16 of them, far below the float32 differences measured here. */
-static void Track(double maxv[3], double finalv[3], const Cone *a, const double b[3], int angles) {
+static void Track(double maxv[3], double finalv[3], const Cone *a, const double b[3], int angles)
+{
     int i;
     for (i = 0; i < angles; i++) {
         const double d = a->value[i] - b[i];
@@ -231,8 +240,9 @@ static void Track(double maxv[3], double finalv[3], const Cone *a, const double 
     }
 }
 
-static void CompareFeed(Compare *cmp, const Sample *smp) {
-    const ConeattVector3_f64 w64r = {(double)smp->w32.x, (double)smp->w32.y, (double)smp->w32.z};
+static void CompareFeed(Compare *cmp, const Sample *smp)
+{
+    const ConeattVector3_f64 w64r = { (double)smp->w32.x, (double)smp->w32.y, (double)smp->w32.z };
     Cone c32;
     Cone c64;
     Cone c64r;
@@ -282,16 +292,18 @@ static void CompareFeed(Compare *cmp, const Sample *smp) {
     }
 }
 
-static const char *const angleNames[3] = {"precession", "nutation", "spin"};
+static const char *const angleNames[3] = { "precession", "nutation", "spin" };
 
-static void PrintTriple(const char *prefix, const char *field, const double v[3]) {
+static void PrintTriple(const char *prefix, const char *field, const double v[3])
+{
     int i;
     for (i = 0; i < 3; i++) {
         (void)printf("BENCH %s.%s_deg.%s %.6e\n", prefix, field, angleNames[i], v[i] * RAD2DEG);
     }
 }
 
-static void PrintCompare(const char *prefix, const Compare *cmp, const char *corrName) {
+static void PrintCompare(const char *prefix, const Compare *cmp, const char *corrName)
+{
     (void)printf("BENCH %s.correction %s\n", prefix, corrName);
     (void)printf("BENCH %s.updates %llu\n", prefix, (unsigned long long)cmp->updates);
     (void)printf("BENCH %s.non_ok %llu\n", prefix, (unsigned long long)cmp->bad);
@@ -309,12 +321,14 @@ static void PrintCompare(const char *prefix, const Compare *cmp, const char *cor
     }
 }
 
-static const char *CorrName(ConeattCorrection c) {
+static const char *CorrName(ConeattCorrection c)
+{
     return c == CONEATT_CORRECTION_PAPER ? "paper" : "none";
 }
 
 static int RunStream(const char *prefix, Stream *st, double rateHz, ConeattCorrection corr,
-                     int withExtras) {
+                     int withExtras)
+{
     static Compare cmp;
     Sample smp;
     if (!StreamNext(st, &smp)) {
@@ -340,20 +354,30 @@ typedef struct {
     double scale;
     ConeattCorrection corr;
 } Preset;
-static const Preset presets[] = {
-    {"S1", 360.0, 0.0, CONEATT_CORRECTION_NONE},      {"S2", 720.0, 0.0, CONEATT_CORRECTION_NONE},
-    {"S3", 1440.0, 0.0, CONEATT_CORRECTION_NONE},     {"S4", 2880.0, 0.0, CONEATT_CORRECTION_NONE},
-    {"S5", 360.0, 0.001, CONEATT_CORRECTION_NONE},    {"S6", 720.0, 0.001, CONEATT_CORRECTION_NONE},
-    {"S7", 1440.0, 0.001, CONEATT_CORRECTION_NONE},   {"S8", 2880.0, 0.001, CONEATT_CORRECTION_NONE},
-    {"S9", 1440.0, 0.001, CONEATT_CORRECTION_NONE},   {"S10", 1440.0, 0.002, CONEATT_CORRECTION_NONE},
-    {"S11", 1440.0, 0.005, CONEATT_CORRECTION_NONE},  {"S12", 1440.0, 0.01, CONEATT_CORRECTION_NONE},
-    {"S13", 360.0, 0.001, CONEATT_CORRECTION_PAPER},  {"S14", 720.0, 0.001, CONEATT_CORRECTION_PAPER},
-    {"S15", 1440.0, 0.001, CONEATT_CORRECTION_PAPER}, {"S16", 2880.0, 0.001, CONEATT_CORRECTION_PAPER},
-    {"S17", 1440.0, 0.001, CONEATT_CORRECTION_PAPER}, {"S18", 1440.0, 0.002, CONEATT_CORRECTION_PAPER},
-    {"S19", 1440.0, 0.005, CONEATT_CORRECTION_PAPER}, {"S20", 1440.0, 0.01, CONEATT_CORRECTION_PAPER}};
+static const Preset presets[] = { { "S1", 360.0, 0.0, CONEATT_CORRECTION_NONE },
+                                  { "S2", 720.0, 0.0, CONEATT_CORRECTION_NONE },
+                                  { "S3", 1440.0, 0.0, CONEATT_CORRECTION_NONE },
+                                  { "S4", 2880.0, 0.0, CONEATT_CORRECTION_NONE },
+                                  { "S5", 360.0, 0.001, CONEATT_CORRECTION_NONE },
+                                  { "S6", 720.0, 0.001, CONEATT_CORRECTION_NONE },
+                                  { "S7", 1440.0, 0.001, CONEATT_CORRECTION_NONE },
+                                  { "S8", 2880.0, 0.001, CONEATT_CORRECTION_NONE },
+                                  { "S9", 1440.0, 0.001, CONEATT_CORRECTION_NONE },
+                                  { "S10", 1440.0, 0.002, CONEATT_CORRECTION_NONE },
+                                  { "S11", 1440.0, 0.005, CONEATT_CORRECTION_NONE },
+                                  { "S12", 1440.0, 0.01, CONEATT_CORRECTION_NONE },
+                                  { "S13", 360.0, 0.001, CONEATT_CORRECTION_PAPER },
+                                  { "S14", 720.0, 0.001, CONEATT_CORRECTION_PAPER },
+                                  { "S15", 1440.0, 0.001, CONEATT_CORRECTION_PAPER },
+                                  { "S16", 2880.0, 0.001, CONEATT_CORRECTION_PAPER },
+                                  { "S17", 1440.0, 0.001, CONEATT_CORRECTION_PAPER },
+                                  { "S18", 1440.0, 0.002, CONEATT_CORRECTION_PAPER },
+                                  { "S19", 1440.0, 0.005, CONEATT_CORRECTION_PAPER },
+                                  { "S20", 1440.0, 0.01, CONEATT_CORRECTION_PAPER } };
 #endif
 
-static int RunScenarios(void) {
+static int RunScenarios(void)
+{
     int failures = 0;
     uint32_t i;
     char prefix[48];
@@ -406,7 +430,8 @@ static int RunScenarios(void) {
 }
 
 /* ---- 300 rev/s, 20 kHz, 120 s -------------------------------------------------------------- */
-static int RunFast(double durationS) {
+static int RunFast(double durationS)
+{
     static Stream st;
     int failures = 0;
     int c;
@@ -430,7 +455,8 @@ static int RunFast(double durationS) {
     return failures == 0 ? 0 : 1;
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char **argv)
+{
     if (argc == 2 && strcmp(argv[1], "--scenarios") == 0) {
         return RunScenarios();
     }

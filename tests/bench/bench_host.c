@@ -26,8 +26,8 @@
 #include <math.h>
 
 #define BENCH_DEFAULT_TIME_N 200000u
-#define BENCH_DEFAULT_IR_N 20000u
-#define BENCH_DEFAULT_RUNS 15u
+#define BENCH_DEFAULT_IR_N   20000u
+#define BENCH_DEFAULT_RUNS   15u
 
 static BenchUpdateFn_f32 volatile benchUpdate32 = ConeattUpdate_f32;
 static BenchUpdateFn_f32 volatile benchNull32 = BenchNullUpdate_f32;
@@ -48,7 +48,8 @@ typedef struct {
     BaselineQuatState quat;
 } Bench;
 
-static int BenchSetup(Bench *b, uint32_t n) {
+static int BenchSetup(Bench *b, uint32_t n)
+{
     const double alpha = b->motion.alphaDeg * 0.017453292519943295;
     int c;
     b->n = n;
@@ -74,56 +75,71 @@ static int BenchSetup(Bench *b, uint32_t n) {
     return 0;
 }
 
-static void QuatInit(Bench *b) {
+static void QuatInit(Bench *b)
+{
     const float halfAlpha = (float)(0.5 * b->motion.alphaDeg * 0.017453292519943295);
-    const float q0[4] = {cosf(halfAlpha), 0.0f, 0.0f, sinf(halfAlpha)};
+    const float q0[4] = { cosf(halfAlpha), 0.0f, 0.0f, sinf(halfAlpha) };
     BaselineQuatInit(&b->quat, (float)b->motion.rateHz, q0);
 }
 
 typedef enum {
-    V_F32_NONE, V_F32_PAPER, V_F64_NONE, V_F64_PAPER, V_QUAT,
-    V_NULL_F32, V_NULL_F64, V_NULL_QUAT, V_INIT_UPDATE, V_INIT_NULL, V_COUNT
+    V_F32_NONE,
+    V_F32_PAPER,
+    V_F64_NONE,
+    V_F64_PAPER,
+    V_QUAT,
+    V_NULL_F32,
+    V_NULL_F64,
+    V_NULL_QUAT,
+    V_INIT_UPDATE,
+    V_INIT_NULL,
+    V_COUNT
 } Variant;
 
-static const char *const variantNames[V_COUNT] = {
-    "f32-none", "f32-paper", "f64-none", "f64-paper", "quat",
-    "null-f32", "null-f64", "null-quat", "init-update", "init-null"};
+static const char *const variantNames[V_COUNT] = { "f32-none",  "f32-paper", "f64-none",
+                                                   "f64-paper", "quat",      "null-f32",
+                                                   "null-f64",  "null-quat", "init-update",
+                                                   "init-null" };
 
 /* Prepares the state of a variant and runs its loop once; returns the non-OK count. */
-static uint32_t RunVariant(Bench *b, Variant v) {
+static uint32_t RunVariant(Bench *b, Variant v)
+{
     switch (v) {
     case V_F32_NONE:
     case V_F32_PAPER:
     case V_NULL_F32:
         (void)ConeattInitialise_f32(&b->s32, &b->cfg32[v == V_F32_PAPER ? 1 : 0]);
-        return BenchRunLoop_f32(v == V_NULL_F32 ? benchNull32 : benchUpdate32, &b->s32, b->w32, b->n);
+        return BenchRunLoop_f32(v == V_NULL_F32 ? benchNull32 : benchUpdate32, &b->s32, b->w32,
+                                b->n);
     case V_F64_NONE:
     case V_F64_PAPER:
     case V_NULL_F64:
         (void)ConeattInitialise_f64(&b->s64, &b->cfg64[v == V_F64_PAPER ? 1 : 0]);
-        return BenchRunLoop_f64(v == V_NULL_F64 ? benchNull64 : benchUpdate64, &b->s64, b->w64, b->n);
+        return BenchRunLoop_f64(v == V_NULL_F64 ? benchNull64 : benchUpdate64, &b->s64, b->w64,
+                                b->n);
     case V_QUAT:
     case V_NULL_QUAT:
         QuatInit(b);
-        return BenchRunLoopQuat(v == V_NULL_QUAT ? benchQuatNull : benchQuatUpdate, &b->quat, b->w32,
-                                b->n);
+        return BenchRunLoopQuat(v == V_NULL_QUAT ? benchQuatNull : benchQuatUpdate, &b->quat,
+                                b->w32, b->n);
     case V_INIT_UPDATE:
     case V_INIT_NULL:
         return BenchRunInitLoop_f32(v == V_INIT_NULL ? benchNull32 : benchUpdate32, &b->s32,
                                     &b->cfg32[0], b->w32, b->n);
     case V_COUNT:
-    default:
-        return 1u;
+    default: return 1u;
     }
 }
 
-static double NowNs(void) {
+static double NowNs(void)
+{
     struct timespec ts;
     (void)clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec * 1.0e9 + (double)ts.tv_nsec;
 }
 
-static int ParseU32(const char *s, uint32_t *out) {
+static int ParseU32(const char *s, uint32_t *out)
+{
     char *end = NULL;
     const unsigned long v = strtoul(s, &end, 10);
     if (end == s || *end != '\0' || v == 0ul || v > 100000000ul) {
@@ -133,14 +149,16 @@ static int ParseU32(const char *s, uint32_t *out) {
     return 0;
 }
 
-static int Usage(void) {
+static int Usage(void)
+{
     (void)fprintf(stderr,
                   "usage: coneatt-bench-host --time [--runs R] [--n N] | --ir VARIANT [--n N] | "
                   "--sizeof\n");
     return 2;
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char **argv)
+{
     Bench b;
     const char *mode = NULL;
     const char *variantName = NULL;
@@ -203,8 +221,8 @@ int main(int argc, char **argv) {
     }
     (void)printf("BENCH n %u\nBENCH runs %u\n", (unsigned)b.n, (unsigned)runs);
     {
-        static const Variant timed[] = {V_F32_NONE, V_F32_PAPER, V_F64_NONE, V_F64_PAPER, V_QUAT,
-                                        V_NULL_F32};
+        static const Variant timed[] = { V_F32_NONE,  V_F32_PAPER, V_F64_NONE,
+                                         V_F64_PAPER, V_QUAT,      V_NULL_F32 };
         const uint32_t count = (uint32_t)(sizeof timed / sizeof timed[0]);
         uint32_t t;
         uint32_t r;
@@ -218,7 +236,8 @@ int main(int argc, char **argv) {
                 double t1;
                 bad += RunVariant(&b, timed[t]);
                 t1 = NowNs();
-                (void)printf("BENCH time %s %u %.0f\n", variantNames[timed[t]], (unsigned)r, t1 - t0);
+                (void)printf("BENCH time %s %u %.0f\n", variantNames[timed[t]], (unsigned)r,
+                             t1 - t0);
             }
         }
     }

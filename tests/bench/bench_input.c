@@ -3,10 +3,11 @@
 
 #include <math.h>
 
-#define BENCH_PI 3.14159265358979323846
+#define BENCH_PI  3.14159265358979323846
 #define BENCH_DEG (BENCH_PI / 180.0)
 
-void BenchMotionDefault(BenchMotion *m) {
+void BenchMotionDefault(BenchMotion *m)
+{
     m->spinDps = 1440.0;
     m->coningDps = 180.0;
     m->alphaDeg = 5.0;
@@ -17,13 +18,15 @@ void BenchMotionDefault(BenchMotion *m) {
 
 /* φ = (Ω − ω0)·t wrapped to one turn before the trig: the difference frequency in turns per sample
  * times the index, with the whole turns taken out in double (exact for index < 2^53). */
-static double PhaseRad(const BenchMotion *m, uint64_t index) {
+static double PhaseRad(const BenchMotion *m, uint64_t index)
+{
     const double turnsPerSample = (m->coningDps - m->spinDps) / 360.0 / m->rateHz;
     const double turns = turnsPerSample * (double)index + m->phaseDeg / 360.0;
     return (turns - floor(turns)) * 2.0 * BENCH_PI;
 }
 
-void BenchRatesAt(const BenchMotion *m, uint64_t index, double w[3]) {
+void BenchRatesAt(const BenchMotion *m, uint64_t index, double w[3])
+{
     const double omega = m->coningDps * BENCH_DEG;
     const double spin = m->spinDps * BENCH_DEG;
     const double alpha = m->alphaDeg * BENCH_DEG;
@@ -34,14 +37,16 @@ void BenchRatesAt(const BenchMotion *m, uint64_t index, double w[3]) {
     w[2] = gain * (-omega * sin(phase) * sin(alpha));
 }
 
-void BenchTruthAt(const BenchMotion *m, uint64_t index, double cone[3]) {
+void BenchTruthAt(const BenchMotion *m, uint64_t index, double cone[3])
+{
     const double t = (double)index / m->rateHz;
     cone[0] = m->phaseDeg * BENCH_DEG + m->coningDps * BENCH_DEG * t;
     cone[1] = m->alphaDeg * BENCH_DEG;
     cone[2] = m->spinDps * BENCH_DEG * t;
 }
 
-void BenchFillInput_f32(const BenchMotion *m, uint64_t first, uint32_t n, ConeattVector3_f32 *out) {
+void BenchFillInput_f32(const BenchMotion *m, uint64_t first, uint32_t n, ConeattVector3_f32 *out)
+{
     uint32_t i;
     for (i = 0u; i < n; i++) {
         double w[3];
@@ -53,7 +58,8 @@ void BenchFillInput_f32(const BenchMotion *m, uint64_t first, uint32_t n, Coneat
 }
 
 #if defined(CONEATT_ENABLE_F64)
-void BenchFillInput_f64(const BenchMotion *m, uint64_t first, uint32_t n, ConeattVector3_f64 *out) {
+void BenchFillInput_f64(const BenchMotion *m, uint64_t first, uint32_t n, ConeattVector3_f64 *out)
+{
     uint32_t i;
     for (i = 0u; i < n; i++) {
         double w[3];

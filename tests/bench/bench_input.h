@@ -17,12 +17,12 @@
 #include "coneatt.h"
 
 typedef struct {
-    double spinDps;     /* ω0 */
-    double coningDps;   /* Ω */
-    double alphaDeg;    /* α: half cone angle = nutation */
-    double rateHz;      /* fs */
-    double scale;       /* k on all three axes */
-    double phaseDeg;    /* φ at t = 0 (δ1(0) = φ(0), δ3(0) = 0); 0 in the default workload */
+    double spinDps;   /* ω0 */
+    double coningDps; /* Ω */
+    double alphaDeg;  /* α: half cone angle = nutation */
+    double rateHz;    /* fs */
+    double scale;     /* k on all three axes */
+    double phaseDeg;  /* φ at t = 0 (δ1(0) = φ(0), δ3(0) = 0); 0 in the default workload */
 } BenchMotion;
 
 /* The workload every timing figure uses: the paper's S7/S15 motion (ω0 = 1440 °/s, Ω = 180 °/s,

@@ -4,7 +4,8 @@
 #define BENCH_LOOP_ATTR __attribute__((noinline, noclone))
 
 BENCH_LOOP_ATTR uint32_t BenchRunLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
-                                          const ConeattVector3_f32 *rates, uint32_t n) {
+                                          const ConeattVector3_f32 *rates, uint32_t n)
+{
     uint32_t bad = 0u;
     uint32_t i;
     for (i = 0u; i < n; i++) {
@@ -16,7 +17,8 @@ BENCH_LOOP_ATTR uint32_t BenchRunLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32
 }
 
 BENCH_LOOP_ATTR uint32_t BenchRunLoopQuat(BenchUpdateFnQuat fn, BaselineQuatState *state,
-                                          const ConeattVector3_f32 *rates, uint32_t n) {
+                                          const ConeattVector3_f32 *rates, uint32_t n)
+{
     uint32_t bad = 0u;
     uint32_t i;
     for (i = 0u; i < n; i++) {
@@ -28,14 +30,16 @@ BENCH_LOOP_ATTR uint32_t BenchRunLoopQuat(BenchUpdateFnQuat fn, BaselineQuatStat
 }
 
 BENCH_LOOP_ATTR ConeattStatus BenchNullUpdate_f32(ConeattState_f32 *state,
-                                                  const ConeattVector3_f32 *rates) {
+                                                  const ConeattVector3_f32 *rates)
+{
     (void)state;
     (void)rates;
     return CONEATT_OK;
 }
 
 BENCH_LOOP_ATTR ConeattStatus BenchNullUpdateQuat(BaselineQuatState *state,
-                                                  const ConeattVector3_f32 *rates) {
+                                                  const ConeattVector3_f32 *rates)
+{
     (void)state;
     (void)rates;
     return CONEATT_OK;
@@ -43,7 +47,8 @@ BENCH_LOOP_ATTR ConeattStatus BenchNullUpdateQuat(BaselineQuatState *state,
 
 BENCH_LOOP_ATTR uint32_t BenchRunInitLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
                                               const ConeattSettings_f32 *settings,
-                                              const ConeattVector3_f32 *rates, uint32_t n) {
+                                              const ConeattVector3_f32 *rates, uint32_t n)
+{
     uint32_t bad = 0u;
     uint32_t i;
     for (i = 0u; i < n; i++) {
@@ -59,7 +64,8 @@ BENCH_LOOP_ATTR uint32_t BenchRunInitLoop_f32(BenchUpdateFn_f32 fn, ConeattState
 
 #if defined(CONEATT_ENABLE_F64)
 BENCH_LOOP_ATTR uint32_t BenchRunLoop_f64(BenchUpdateFn_f64 fn, ConeattState_f64 *state,
-                                          const ConeattVector3_f64 *rates, uint32_t n) {
+                                          const ConeattVector3_f64 *rates, uint32_t n)
+{
     uint32_t bad = 0u;
     uint32_t i;
     for (i = 0u; i < n; i++) {
@@ -71,7 +77,8 @@ BENCH_LOOP_ATTR uint32_t BenchRunLoop_f64(BenchUpdateFn_f64 fn, ConeattState_f64
 }
 
 BENCH_LOOP_ATTR ConeattStatus BenchNullUpdate_f64(ConeattState_f64 *state,
-                                                  const ConeattVector3_f64 *rates) {
+                                                  const ConeattVector3_f64 *rates)
+{
     (void)state;
     (void)rates;
     return CONEATT_OK;

@@ -14,8 +14,10 @@
 #include "baseline_quat.h"
 #include "coneatt.h"
 
-typedef ConeattStatus (*BenchUpdateFn_f32)(ConeattState_f32 *state, const ConeattVector3_f32 *rates);
-typedef ConeattStatus (*BenchUpdateFnQuat)(BaselineQuatState *state, const ConeattVector3_f32 *rates);
+typedef ConeattStatus (*BenchUpdateFn_f32)(ConeattState_f32 *state,
+                                           const ConeattVector3_f32 *rates);
+typedef ConeattStatus (*BenchUpdateFnQuat)(BaselineQuatState *state,
+                                           const ConeattVector3_f32 *rates);
 
 /* Calls fn(state, &rates[i]) for i = 0..n-1; returns the number of non-OK statuses. */
 uint32_t BenchRunLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
@@ -35,7 +37,8 @@ uint32_t BenchRunInitLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
                               uint32_t n);
 
 #if defined(CONEATT_ENABLE_F64)
-typedef ConeattStatus (*BenchUpdateFn_f64)(ConeattState_f64 *state, const ConeattVector3_f64 *rates);
+typedef ConeattStatus (*BenchUpdateFn_f64)(ConeattState_f64 *state,
+                                           const ConeattVector3_f64 *rates);
 uint32_t BenchRunLoop_f64(BenchUpdateFn_f64 fn, ConeattState_f64 *state,
                           const ConeattVector3_f64 *rates, uint32_t n);
 ConeattStatus BenchNullUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f64 *rates);

@@ -28,12 +28,12 @@
 #define BENCH_MACHINE "unknown"
 #endif
 
-#define BENCH_N 2000u        /* samples per timed loop (1000 RK4 steps) */
-#define BENCH_N_INIT 2000u   /* iterations of the Initialise(+store) loops */
-#define BENCH_NOP_REPEATS 1000u
-#define BENCH_NOP_BLOCK 1000u
+#define BENCH_N                 2000u /* samples per timed loop (1000 RK4 steps) */
+#define BENCH_N_INIT            2000u /* iterations of the Initialise(+store) loops */
+#define BENCH_NOP_REPEATS       1000u
+#define BENCH_NOP_BLOCK         1000u
 #define BENCH_STACK_PAINT_WORDS 2048u
-#define BENCH_STACK_PATTERN 0xA5C3E10Fu
+#define BENCH_STACK_PATTERN     0xA5C3E10Fu
 
 static ConeattVector3_f32 benchRates[BENCH_N];
 static ConeattState_f32 benchState;
@@ -46,11 +46,13 @@ static BenchUpdateFn_f32 volatile benchNull = BenchNullUpdate_f32;
 static BenchUpdateFnQuat volatile benchQuatUpdate = BaselineQuatUpdate;
 static BenchUpdateFnQuat volatile benchQuatNull = BenchNullUpdateQuat;
 
-void SysTick_Handler(void) {
+void SysTick_Handler(void)
+{
     benchWraps++;
 }
 
-static uint64_t Ticks(void) {
+static uint64_t Ticks(void)
+{
     uint32_t primask;
     uint32_t wraps;
     uint32_t cvr;
@@ -66,15 +68,17 @@ static uint64_t Ticks(void) {
     return (uint64_t)wraps * 0x1000000u + (uint64_t)(0xFFFFFFu - cvr);
 }
 
-static void SysTickStart(void) {
+static void SysTickStart(void)
+{
     BENCH_SYST_CSR = 0u;
     BENCH_SYST_RVR = 0xFFFFFFu;
-    BENCH_SYST_CVR = 0u;       /* any write clears the counter */
-    BENCH_SYST_CSR = 7u;       /* enable, exception on reload, core clock */
+    BENCH_SYST_CVR = 0u; /* any write clears the counter */
+    BENCH_SYST_CSR = 7u; /* enable, exception on reload, core clock */
 }
 
 /* ---- output: "BENCH key value" -------------------------------------------------------------- */
-static void PutLine(const char *key, int negative, uint64_t magnitude) {
+static void PutLine(const char *key, int negative, uint64_t magnitude)
+{
     char digits[24];
     char line[96];
     uint32_t n = 0u;
@@ -102,15 +106,18 @@ static void PutLine(const char *key, int negative, uint64_t magnitude) {
     BenchBoardPuts(line);
 }
 
-static void PutU64(const char *key, uint64_t value) {
+static void PutU64(const char *key, uint64_t value)
+{
     PutLine(key, 0, value);
 }
 
-static void PutI64(const char *key, int64_t value) {
+static void PutI64(const char *key, int64_t value)
+{
     PutLine(key, value < 0, value < 0 ? (uint64_t)0 - (uint64_t)value : (uint64_t)value);
 }
 
-static void PutPass(const char *prefix, const char *name, uint64_t value) {
+static void PutPass(const char *prefix, const char *name, uint64_t value)
+{
     char key[48];
     uint32_t k = 0u;
     while (*prefix != '\0' && k < 8u) {
@@ -125,7 +132,8 @@ static void PutPass(const char *prefix, const char *name, uint64_t value) {
 
 /* ---- method check: a block of exactly known length --------------------------------------- */
 /* 1 (movs) + BENCH_NOP_REPEATS × (BENCH_NOP_BLOCK nops + subs + bne) instructions. */
-static uint64_t NopBlockTicks(void) {
+static uint64_t NopBlockTicks(void)
+{
     uint64_t t0;
     uint64_t t1;
     t0 = Ticks();
@@ -143,7 +151,8 @@ static uint64_t NopBlockTicks(void) {
     return t1 - t0;
 }
 
-static uint64_t EmptyTicks(void) {
+static uint64_t EmptyTicks(void)
+{
     uint64_t t0;
     uint64_t t1;
     t0 = Ticks();
@@ -153,7 +162,8 @@ static uint64_t EmptyTicks(void) {
 }
 
 /* ---- the measured segments ----------------------------------------------------------------- */
-static uint64_t LoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f32 *cfg, uint32_t *bad) {
+static uint64_t LoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f32 *cfg, uint32_t *bad)
+{
     uint64_t t0;
     uint64_t t1;
     (void)ConeattInitialise_f32(&benchState, cfg);
@@ -164,7 +174,8 @@ static uint64_t LoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f32 *c
 }
 
 static uint64_t InitLoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f32 *cfg,
-                                  uint32_t *bad) {
+                                  uint32_t *bad)
+{
     uint64_t t0;
     uint64_t t1;
     t0 = Ticks();
@@ -173,7 +184,8 @@ static uint64_t InitLoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f3
     return t1 - t0;
 }
 
-static uint64_t LoopTicksQuat(BenchUpdateFnQuat fn, const BenchMotion *m, uint32_t *bad) {
+static uint64_t LoopTicksQuat(BenchUpdateFnQuat fn, const BenchMotion *m, uint32_t *bad)
+{
     /* initial attitude δ1 = δ3 = 0, δ2 = α: q0 = rotation by α about z (see bench_accuracy.c) */
     const float halfAlpha = (float)(0.5 * m->alphaDeg * 0.017453292519943295);
     float q0[4];
@@ -190,7 +202,8 @@ static uint64_t LoopTicksQuat(BenchUpdateFnQuat fn, const BenchMotion *m, uint32
     return t1 - t0;
 }
 
-static ConeattSettings_f32 Settings(const BenchMotion *m, ConeattCorrection correction) {
+static ConeattSettings_f32 Settings(const BenchMotion *m, ConeattCorrection correction)
+{
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     const float alpha = (float)(m->alphaDeg * 0.017453292519943295);
     cfg.sampleRateHz = (float)m->rateHz;
@@ -210,7 +223,8 @@ static ConeattSettings_f32 Settings(const BenchMotion *m, ConeattCorrection corr
 static ConeattState_f32 benchSaved;
 
 static uint64_t RepeatedCallTicks(BenchUpdateFn_f32 fn, const ConeattVector3_f32 *rate,
-                                  uint32_t *bad) {
+                                  uint32_t *bad)
+{
     uint64_t t0;
     uint64_t t1 = 0u;
     uint32_t r;
@@ -238,16 +252,17 @@ static uint64_t RepeatedCallTicks(BenchUpdateFn_f32 fn, const ConeattVector3_f32
 }
 
 typedef struct {
-    uint64_t worstCall;     /* ticks for BENCH_REP calls, the largest over the calls */
-    uint64_t worstStep;     /* the same for a store call + its step call */
-    uint64_t sum;           /* over every call */
+    uint64_t worstCall; /* ticks for BENCH_REP calls, the largest over the calls */
+    uint64_t worstStep; /* the same for a store call + its step call */
+    uint64_t sum;       /* over every call */
     uint64_t calls;
     uint64_t steps;
 } CallStats;
 
 /* Every call of a stream of n samples from a fresh Initialise, timed one by one. */
 static void PerCall(const ConeattSettings_f32 *cfg, const ConeattVector3_f32 *rates, uint32_t n,
-                    CallStats *st, uint32_t *bad) {
+                    CallStats *st, uint32_t *bad)
+{
     uint64_t previous = 0u;
     uint32_t i;
     (void)ConeattInitialise_f32(&benchState, cfg);
@@ -269,11 +284,12 @@ static void PerCall(const ConeattSettings_f32 *cfg, const ConeattVector3_f32 *ra
     }
 }
 
-static void PutStats(const char *prefix, const CallStats *st) {
+static void PutStats(const char *prefix, const CallStats *st)
+{
     char key[48];
-    static const char *const names[5] = {"worst_call_ticks", "worst_step_ticks", "sum_ticks",
-                                         "calls", "steps"};
-    const uint64_t v[5] = {st->worstCall, st->worstStep, st->sum, st->calls, st->steps};
+    static const char *const names[5] = { "worst_call_ticks", "worst_step_ticks", "sum_ticks",
+                                          "calls", "steps" };
+    const uint64_t v[5] = { st->worstCall, st->worstStep, st->sum, st->calls, st->steps };
     uint32_t f;
     for (f = 0u; f < 5u; f++) {
         uint32_t k = 0u;
@@ -295,8 +311,9 @@ static void PutStats(const char *prefix, const CallStats *st) {
  * of the angle arithmetic is met), both correction modes. */
 #define BENCH_SWEEP_N 600u
 #if defined(__ARM_FP)
-static void Sweep(const BenchMotion *base, uint32_t *bad) {
-    static const double nutationsDeg[8] = {1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 60.0, 80.0};
+static void Sweep(const BenchMotion *base, uint32_t *bad)
+{
+    static const double nutationsDeg[8] = { 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 60.0, 80.0 };
     CallStats st[2];
     uint32_t a;
     uint32_t p;
@@ -328,7 +345,8 @@ static void Sweep(const BenchMotion *base, uint32_t *bad) {
 
 /* Stack high-water of ConeattUpdate_f32 (and everything it calls, libm included): paint the
  * words below the current stack pointer, run updates, find the deepest word that changed. */
-static uint32_t StackHighWater(const ConeattSettings_f32 *cfg) {
+static uint32_t StackHighWater(const ConeattSettings_f32 *cfg)
+{
     uint32_t sp;
     volatile uint32_t *bottom;
     uint32_t i;
@@ -351,7 +369,8 @@ static uint32_t StackHighWater(const ConeattSettings_f32 *cfg) {
     return depth;
 }
 
-int main(void) {
+int main(void)
+{
     BenchMotion motion;
     ConeattSettings_f32 none;
     ConeattSettings_f32 paper;
@@ -403,7 +422,7 @@ int main(void) {
     {
         CallStats st;
         ConeattState_f32 probe;
-        const ConeattVector3_f32 zero = {0.0f, 0.0f, 0.0f};
+        const ConeattVector3_f32 zero = { 0.0f, 0.0f, 0.0f };
         PutU64("rep", BENCH_REP);
         (void)ConeattInitialise_f32(&benchState, &none);
         probe = benchState;

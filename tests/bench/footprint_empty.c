@@ -8,7 +8,8 @@ volatile float footprintIn[3];
 volatile float footprintOut[3];
 volatile uint32_t footprintStatus;
 
-int main(void) {
+int main(void)
+{
     uint32_t i;
     for (i = 0u; i < 3u; i++) {
         footprintOut[i] = footprintIn[i];

@@ -12,7 +12,8 @@ volatile float footprintIn[3];
 volatile float footprintOut[3];
 volatile uint32_t footprintStatus;
 
-int main(void) {
+int main(void)
+{
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattAttitude_f32 att;
     ConeattAngle_f32 corr;

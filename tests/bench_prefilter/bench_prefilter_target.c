@@ -17,17 +17,18 @@
 #include "coneatt.h"
 #include "coneatt_prefilter.h"
 
-#define PB_SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define PB_SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define PB_SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-#define PB_N 4000u /* samples per timed loop, at 20 kHz: 0.2 s of an F1-like cone */
+#define PB_SYST_CSR              (*(volatile uint32_t *)0xE000E010u)
+#define PB_SYST_RVR              (*(volatile uint32_t *)0xE000E014u)
+#define PB_SYST_CVR              (*(volatile uint32_t *)0xE000E018u)
+#define PB_N                     4000u /* samples per timed loop, at 20 kHz: 0.2 s of an F1-like cone */
 #define PB_INSTRUCTIONS_PER_TICK 40u
 
 typedef ConeattStatus (*PbUpdateFn)(ConeattPrefilterState_f32 *, const ConeattVector3_f32 *,
                                     ConeattVector3_f32 *);
 
 static ConeattStatus PbNull(ConeattPrefilterState_f32 *s, const ConeattVector3_f32 *in,
-                            ConeattVector3_f32 *out) {
+                            ConeattVector3_f32 *out)
+{
     (void)s;
     *out = *in;
     return CONEATT_OK;
@@ -39,11 +40,13 @@ static ConeattVector3_f32 pbIn[PB_N];
 static ConeattPrefilterState_f32 pbState;
 static uint32_t pbErrors;
 
-static uint32_t PbNow(void) {
+static uint32_t PbNow(void)
+{
     return 0xFFFFFFu - PB_SYST_CVR; /* 24-bit down counter; a loop stays far below one period */
 }
 
-static uint32_t PbLoop(PbUpdateFn volatile *fn) {
+static uint32_t PbLoop(PbUpdateFn volatile *fn)
+{
     ConeattVector3_f32 out;
     const uint32_t t0 = PbNow();
     uint32_t i;
@@ -55,7 +58,8 @@ static uint32_t PbLoop(PbUpdateFn volatile *fn) {
     return PbNow() - t0;
 }
 
-static void PbCase(const char *name, int filters, int differ, int offsets) {
+static void PbCase(const char *name, int filters, int differ, int offsets)
+{
     ConeattPrefilterSettings_f32 c = coneattPrefilterSettingsDefault_f32;
     ConeattVector3_f32 out;
     uint32_t i;
@@ -87,7 +91,8 @@ static void PbCase(const char *name, int filters, int differ, int offsets) {
            (unsigned long)(((uint64_t)(a - b) * PB_INSTRUCTIONS_PER_TICK + PB_N / 2u) / PB_N));
 }
 
-int main(void) {
+int main(void)
+{
     uint32_t i;
     uint32_t t0;
     uint32_t ticks;

@@ -21,14 +21,16 @@
 #include "coneatt.h"
 #include "protocol.h"
 
-#define DEG 0.0174532925199432957692f
+#define DEG     0.0174532925199432957692f
 #define SAMPLES 1001u
 
-static void PrintReal(const char *quantity, double value) {
+static void PrintReal(const char *quantity, double value)
+{
     printf("consumer.%s real %.9g\n", quantity, value);
 }
 
-int main(void) {
+int main(void)
+{
     const float alpha = 5.0f * DEG;
     const float omega = 180.0f * DEG;
     const float spin = 1440.0f * DEG;
@@ -37,7 +39,7 @@ int main(void) {
     ConeattState_f32 st;
     ConeattAttitude_f32 att;
     ProtocolTxState tx;
-    ProtocolAttitude frameAtt = {0};
+    ProtocolAttitude frameAtt = { 0 };
     HalCanFrame frame;
     uint32_t k;
     if (ConeattVersion() != CONEATT_VERSION) {

@@ -19,24 +19,27 @@
 
 #if defined(CONSUMER_BARE_METAL)
 #include "bench_board.h"
-static void Out(const char *text) {
+static void Out(const char *text)
+{
     BenchBoardPuts(text);
 }
 #else
 #include <stdio.h>
-static void Out(const char *text) {
+static void Out(const char *text)
+{
     (void)fputs(text, stdout);
 }
 #endif
 
 #define SAMPLES 1001u
 /* binary angles (2^32 = one turn) */
-#define DEG_5 UINT32_C(59652324)          /* round(5/360 · 2^32) */
+#define DEG_5 UINT32_C(59652324) /* round(5/360 · 2^32) */
 /* rates in Q20 rad/s: round(rate_rad_s · 2^20) */
-#define OMEGA_Q20 INT32_C(3294199)        /* 180 °/s = π rad/s */
-#define SPIN_Q20 INT32_C(26353589)        /* 1440 °/s = 8π rad/s */
+#define OMEGA_Q20 INT32_C(3294199)  /* 180 °/s = π rad/s */
+#define SPIN_Q20  INT32_C(26353589) /* 1440 °/s = 8π rad/s */
 
-static void PutInt(const char *quantity, int64_t value) {
+static void PutInt(const char *quantity, int64_t value)
+{
     char text[64];
     char digits[24];
     uint32_t n = 0u;
@@ -71,7 +74,8 @@ static void PutInt(const char *quantity, int64_t value) {
     Out(text);
 }
 
-int main(void) {
+int main(void)
+{
     ConeattSettings_q31 cfg = coneattSettingsDefault_q31;
     ConeattState_q31 st;
     ConeattAttitude_q31 att;
@@ -91,14 +95,16 @@ int main(void) {
     for (k = 0u; k < SAMPLES; ++k) {
         /* phase (Ω − ω0)·t as a binary angle: (180 − 1440) °/s · k / 1000 Hz = −1.26° per sample
          * = −15,032,385.536 (2^-32 turn) per sample */
-        const uint32_t phase = (uint32_t)(UINT64_C(0) - ((uint64_t)k * UINT64_C(15032385536)) / 1000u);
+        const uint32_t phase =
+            (uint32_t)(UINT64_C(0) - ((uint64_t)k * UINT64_C(15032385536)) / 1000u);
         int32_t s;
         int32_t c;
         int64_t wx;
         ConeattVector3_q31 w;
         ConeattSinCos_q31(phase, &s, &c);
         /* ωx = (Ω (cos α − 1) + ω0)·(1 + 1e-3); cos in Q30 */
-        wx = (int64_t)SPIN_Q20 + (((int64_t)OMEGA_Q20 * ((int64_t)cosAlpha - INT64_C(1073741824))) >> 30);
+        wx = (int64_t)SPIN_Q20 +
+             (((int64_t)OMEGA_Q20 * ((int64_t)cosAlpha - INT64_C(1073741824))) >> 30);
         w.x = (int32_t)(wx + wx / 1000);
         w.y = (int32_t)(-(((int64_t)OMEGA_Q20 * c) >> 30) * sinAlpha >> 30);
         w.z = (int32_t)(-(((int64_t)OMEGA_Q20 * s) >> 30) * sinAlpha >> 30);

@@ -282,8 +282,7 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
         }
         FUZZ_CHECK(dk == kind);
         FUZZ_CHECK((verdict == E2E_P05_CHECK_OK) || (verdict == E2E_P05_CHECK_INITIAL) ||
-                   (verdict == E2E_P05_CHECK_OK_SOME_LOST) ||
-                   (verdict == E2E_P05_CHECK_REPEATED) ||
+                   (verdict == E2E_P05_CHECK_OK_SOME_LOST) || (verdict == E2E_P05_CHECK_REPEATED) ||
                    (verdict == E2E_P05_CHECK_WRONG_SEQUENCE));
         FUZZ_CHECK((verdict == E2E_P05_CHECK_INITIAL) == !before.counters[k].synchronised);
         FUZZ_CHECK(rx->counters[k].synchronised);

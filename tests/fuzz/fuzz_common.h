@@ -39,23 +39,23 @@
 #include "hal_can.h"
 #include "protocol.h"
 
-#define FUZZ_CTL_FIX_CRC    0x01u
-#define FUZZ_CTL_FD         0x02u
-#define FUZZ_CTL_EXTENDED   0x04u
-#define FUZZ_CTL_ALT        0x08u
-#define FUZZ_ID_SHIFT       4u
-#define FUZZ_ID_DEFAULT_A   7u
-#define FUZZ_ID_DEFAULT_B   11u
-#define FUZZ_ID_RAW         15u
-#define FUZZ_LEN_DEFINED    255u
+#define FUZZ_CTL_FIX_CRC  0x01u
+#define FUZZ_CTL_FD       0x02u
+#define FUZZ_CTL_EXTENDED 0x04u
+#define FUZZ_CTL_ALT      0x08u
+#define FUZZ_ID_SHIFT     4u
+#define FUZZ_ID_DEFAULT_A 7u
+#define FUZZ_ID_DEFAULT_B 11u
+#define FUZZ_ID_RAW       15u
+#define FUZZ_LEN_DEFINED  255u
 
 /* Prints "fuzz check failed: <what> (file:line)" to stderr and aborts. */
 void FuzzFail(const char *what, const char *file, int line);
-#define FUZZ_CHECK(cond)                                   \
-    do {                                                   \
-        if (!(cond)) {                                     \
-            FuzzFail(#cond, __FILE__, __LINE__);           \
-        }                                                  \
+#define FUZZ_CHECK(cond)                                                                           \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            FuzzFail(#cond, __FILE__, __LINE__);                                                   \
+        }                                                                                          \
     } while (0)
 
 /* A cursor over the input: reads past the end give zeros; FuzzReaderDone tells the end. */
@@ -68,9 +68,9 @@ typedef struct {
 void FuzzReaderInit(FuzzReader *r, const uint8_t *data, size_t size);
 bool FuzzReaderDone(const FuzzReader *r);
 uint8_t FuzzReadU8(FuzzReader *r);
-uint16_t FuzzReadU16(FuzzReader *r);   /* little endian */
-uint32_t FuzzReadU32(FuzzReader *r);   /* little endian */
-float FuzzRead_f32(FuzzReader *r);      /* raw IEEE-754 bits, little endian: NaN, Inf included */
+uint16_t FuzzReadU16(FuzzReader *r); /* little endian */
+uint32_t FuzzReadU32(FuzzReader *r); /* little endian */
+float FuzzRead_f32(FuzzReader *r);   /* raw IEEE-754 bits, little endian: NaN, Inf included */
 double FuzzRead_f64(FuzzReader *r);
 
 /* Reads one frame record (see above) into *frame; *ctl gets the control byte. False when the

@@ -4,7 +4,7 @@
  * CA_FABS; CA_NAME(FuzzRead) reads one real). See fuzz_coneatt.c for the input format and the contracts checked.
  */
 
-static void CA_NAME(CheckAttitude)(const CA_NAME(ConeattState) *st)
+static void CA_NAME(CheckAttitude)(const CA_NAME(ConeattState) * st)
 {
     CA_NAME(ConeattAttitude) att;
     CA_NAME(ConeattAngle) corr;
@@ -23,7 +23,7 @@ static void CA_NAME(CheckAttitude)(const CA_NAME(ConeattState) *st)
     FUZZ_CHECK(CA_FABS(corr.angle) <= (CA_REAL)3.2);
 }
 
-static bool CA_NAME(Finite3)(const CA_NAME(ConeattVector3) *v)
+static bool CA_NAME(Finite3)(const CA_NAME(ConeattVector3) * v)
 {
     return isfinite(v->x) && isfinite(v->y) && isfinite(v->z);
 }
@@ -53,7 +53,7 @@ static void CA_NAME(PureFunctions)(FuzzReader *r)
         CA_NAME(ConeattVector3) untouched;
         (void)memset(&untouched, 0x5A, sizeof(untouched));
         FUZZ_CHECK(memcmp(&body, &untouched, sizeof(body)) == 0);
-        body.x = angles.precession;   /* feed eq. (4) something anyway */
+        body.x = angles.precession; /* feed eq. (4) something anyway */
         body.y = rates.precession;
         body.z = limit;
     } else {
@@ -80,23 +80,35 @@ static void CA_NAME(Run)(FuzzReader *r)
     static CA_NAME(ConeattState) st;
     CA_NAME(ConeattState) before;
     CA_NAME(ConeattSettings) cfg = CA_NAME(coneattSettingsDefault);
-    CA_NAME(ConeattVector3) last = {(CA_REAL)0.0, (CA_REAL)0.0, (CA_REAL)0.0};
+    CA_NAME(ConeattVector3) last = { (CA_REAL)0.0, (CA_REAL)0.0, (CA_REAL)0.0 };
     const uint8_t fields = FuzzReadU8(r);
     ConeattStatus s;
     uint32_t n;
     bool initialised;
 
-    if ((fields & 0x01u) != 0u) { cfg.sampleRateHz = CA_NAME(FuzzRead)(r); }
+    if ((fields & 0x01u) != 0u) {
+        cfg.sampleRateHz = CA_NAME(FuzzRead)(r);
+    }
     if ((fields & 0x02u) != 0u) {
         cfg.initial.precession = CA_NAME(FuzzRead)(r);
         cfg.initial.nutation = CA_NAME(FuzzRead)(r);
         cfg.initial.spin = CA_NAME(FuzzRead)(r);
     }
-    if ((fields & 0x04u) != 0u) { cfg.correction = (ConeattCorrection)FuzzReadU8(r); }
-    if ((fields & 0x08u) != 0u) { cfg.referenceNutationRad = CA_NAME(FuzzRead)(r); }
-    if ((fields & 0x10u) != 0u) { cfg.nutationLimitRad = CA_NAME(FuzzRead)(r); }
-    if ((fields & 0x20u) != 0u) { cfg.minRadialRateRadps = CA_NAME(FuzzRead)(r); }
-    if ((fields & 0x40u) != 0u) { cfg.maxRateRadps = CA_NAME(FuzzRead)(r); }
+    if ((fields & 0x04u) != 0u) {
+        cfg.correction = (ConeattCorrection)FuzzReadU8(r);
+    }
+    if ((fields & 0x08u) != 0u) {
+        cfg.referenceNutationRad = CA_NAME(FuzzRead)(r);
+    }
+    if ((fields & 0x10u) != 0u) {
+        cfg.nutationLimitRad = CA_NAME(FuzzRead)(r);
+    }
+    if ((fields & 0x20u) != 0u) {
+        cfg.minRadialRateRadps = CA_NAME(FuzzRead)(r);
+    }
+    if ((fields & 0x40u) != 0u) {
+        cfg.maxRateRadps = CA_NAME(FuzzRead)(r);
+    }
 
     /* an uninitialised (garbage) state is refused by every call and left alone */
     (void)memset(&st, (int)(fields | 0x01u), sizeof(st));
@@ -121,28 +133,25 @@ static void CA_NAME(Run)(FuzzReader *r)
         uint32_t indexBefore;
         uint32_t inStepBefore;
         switch (op & 0x03u) {
-        case 0u:                       /* raw IEEE values: NaN, Inf, huge, denormal */
+        case 0u: /* raw IEEE values: NaN, Inf, huge, denormal */
             w.x = CA_NAME(FuzzRead)(r);
             w.y = CA_NAME(FuzzRead)(r);
             w.z = CA_NAME(FuzzRead)(r);
             break;
-        case 1u:                       /* a plausible rate: int16 steps of 0.05 rad/s */
+        case 1u: /* a plausible rate: int16 steps of 0.05 rad/s */
             w.x = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
             w.y = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
             w.z = (CA_REAL)(int16_t)FuzzReadU16(r) * (CA_REAL)0.05;
             break;
-        case 2u:                       /* the previous sample again */
-            break;
-        default:                       /* the pure functions of eqs. (3) and (4) */
-            CA_NAME(PureFunctions)(r);
-            continue;
+        case 2u: /* the previous sample again */ break;
+        default: /* the pure functions of eqs. (3) and (4) */ CA_NAME(PureFunctions)(r); continue;
         }
         before = st;
         indexBefore = st.sampleIndex;
         inStepBefore = st.samplesInStep;
         s = CA_NAME(ConeattUpdate)(&st, &w);
         if (s != CONEATT_OK) {
-            FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);   /* errors change nothing */
+            FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0); /* errors change nothing */
         }
         if (!CA_NAME(Finite3)(&w)) {
             FUZZ_CHECK(s == CONEATT_ERR_NON_FINITE_INPUT);
@@ -150,7 +159,7 @@ static void CA_NAME(Run)(FuzzReader *r)
                    (CA_FABS(w.z) > cfg.maxRateRadps)) {
             FUZZ_CHECK(s == CONEATT_ERR_INPUT_RANGE);
         } else if (inStepBefore < 2u) {
-            FUZZ_CHECK(s == CONEATT_OK);  /* the first two samples of a step are only stored */
+            FUZZ_CHECK(s == CONEATT_OK); /* the first two samples of a step are only stored */
         } else {
             /* a step: done, or refused near the singular nutation or out of the angle range */
             FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_SINGULAR_NUTATION) ||

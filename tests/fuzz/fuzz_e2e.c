@@ -18,7 +18,7 @@
 #include "fuzz_common.h"
 #include "fuzz_harnesses.h"
 
-#define BUF_BYTES 4200u
+#define BUF_BYTES   4200u
 #define MAX_RECORDS 64u
 
 static uint16_t RefCrcBits(uint16_t crc, const uint8_t *data, uint32_t length)
@@ -79,7 +79,7 @@ static E2eP05CheckStatus RefVerdict(const RefState *s, uint8_t counter, uint8_t 
 int FuzzOne_e2e(const uint8_t *data, size_t size)
 {
     static uint8_t buf[BUF_BYTES];
-    static const uint8_t checkString[9] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+    static const uint8_t checkString[9] = { '1', '2', '3', '4', '5', '6', '7', '8', '9' };
     FuzzReader r;
     E2eP05Config config;
     E2eP05ProtectState protect;

@@ -197,7 +197,7 @@ HalCanStatus HalCanReceive(uint8_t channel, HalCanFrame *frame, uint32_t timeout
         }
         fake.havePending = false;
         if (!Passes(&fake.channels[channel], &fake.pending)) {
-            continue;                  /* dropped by the acceptance filter */
+            continue; /* dropped by the acceptance filter */
         }
         fake.clockUs += 1000u;
         fake.pending.timestampUs = fake.clockUs;

@@ -22,10 +22,10 @@ int FrametoolMain(int argc, char **argv);
 
 #undef stdin
 #undef stdout
-#define stdin fuzzIn
-#define stdout fuzzOut
+#define stdin       fuzzIn
+#define stdout      fuzzOut
 #define printf(...) fprintf(fuzzOut, __VA_ARGS__)
-#define main FrametoolMain
+#define main        FrametoolMain
 #include "frametool_main.c"
 #undef main
 #undef printf
@@ -58,7 +58,7 @@ static unsigned long CommandLines(const char *text, size_t n)
 
 int FuzzOne_frametool(const uint8_t *data, size_t size)
 {
-    static char *args[2] = {"coneatt-frametool", NULL};
+    static char *args[2] = { "coneatt-frametool", NULL };
     char *answers = NULL;
     size_t answersLen = 0u;
     unsigned long okErr = 0u;

@@ -42,10 +42,10 @@ static void OnSend(void *ctx, uint8_t channel, const HalCanFrame *frame)
 
 int FuzzOne_fw_app(const uint8_t *data, size_t size)
 {
-    static const uint16_t outputRates[4] = {0u, 100u, 250u, 1u};
-    static const uint32_t statusPeriods[4] = {0u, 100u, 1u, 1000u};
-    static const uint32_t gapFills[8] = {0u, 1u, 4u, 16u, 256u, 1000u, 2u, 100000u};
-    static const uint32_t sampleRates[4] = {1000u, 500u, 2000u, 4000u};
+    static const uint16_t outputRates[4] = { 0u, 100u, 250u, 1u };
+    static const uint32_t statusPeriods[4] = { 0u, 100u, 1u, 1000u };
+    static const uint32_t gapFills[8] = { 0u, 1u, 4u, 16u, 256u, 1000u, 2u, 100000u };
+    static const uint32_t sampleRates[4] = { 1000u, 500u, 2000u, 4000u };
     static App app;
     static SendOracle oracle;
     FuzzReader reader;

@@ -48,7 +48,7 @@ static void OnReceive(void *ctx, uint8_t channel, const HalCanFrame *frame)
         FUZZ_CHECK(ProtocolDecodeGyroFd(&copy, frame, &block, &verdict) == PROTOCOL_OK);
         o->expectedSamples += block.count;
     } else if ((frame->id == PROTOCOL_ID_GYRO_CLASSIC) && !o->assembler.collecting) {
-        o->expectedSamples += 1u;      /* the assembler just completed a sample */
+        o->expectedSamples += 1u; /* the assembler just completed a sample */
     } else {
         /* another coneatt frame: the filters should not have let it through */
         FUZZ_CHECK((frame->id == PROTOCOL_ID_GYRO_CLASSIC) || (frame->id == PROTOCOL_ID_GYRO_FD));

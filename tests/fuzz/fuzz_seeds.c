@@ -19,21 +19,21 @@
 #include "static_cone.h"
 
 const FuzzHarness fuzzHarnesses[FUZZ_HARNESS_COUNT] = {
-    {"gyro_fd", FuzzOne_gyro_fd},
-    {"gyro_classic", FuzzOne_gyro_classic},
-    {"command", FuzzOne_command},
-    {"telemetry", FuzzOne_telemetry},
-    {"e2e", FuzzOne_e2e},
-    {"gyro_bus", FuzzOne_gyro_bus},
-    {"fw_app", FuzzOne_fw_app},
-    {"coneatt", FuzzOne_coneatt},
-    {"frametool", FuzzOne_frametool},
-    {"sim_args", FuzzOne_sim_args},
+    { "gyro_fd", FuzzOne_gyro_fd },
+    { "gyro_classic", FuzzOne_gyro_classic },
+    { "command", FuzzOne_command },
+    { "telemetry", FuzzOne_telemetry },
+    { "e2e", FuzzOne_e2e },
+    { "gyro_bus", FuzzOne_gyro_bus },
+    { "fw_app", FuzzOne_fw_app },
+    { "coneatt", FuzzOne_coneatt },
+    { "frametool", FuzzOne_frametool },
+    { "sim_args", FuzzOne_sim_args },
 };
 
 #define SEED_CAP 65536u
-#define PI_D 3.14159265358979323846
-#define DEG_D (PI_D / 180.0)
+#define PI_D     3.14159265358979323846
+#define DEG_D    (PI_D / 180.0)
 
 typedef struct {
     uint8_t buf[SEED_CAP];
@@ -182,23 +182,18 @@ static ProtocolCommand Command(uint8_t code)
     switch (code) {
     case PROTOCOL_CMD_RESET:
         c.initialPrecession = 0;
-        c.initialNutation = 8726646;       /* 5 deg in 1e-8 rad */
+        c.initialNutation = 8726646; /* 5 deg in 1e-8 rad */
         c.initialSpin = 0;
         break;
-    case PROTOCOL_CMD_SET_CORRECTION:
-        c.correctionMode = 1u;
-        break;
-    case PROTOCOL_CMD_SET_OUTPUT_RATE:
-        c.outputRateHz = 50u;
-        break;
+    case PROTOCOL_CMD_SET_CORRECTION: c.correctionMode = 1u; break;
+    case PROTOCOL_CMD_SET_OUTPUT_RATE: c.outputRateHz = 50u; break;
     case PROTOCOL_CMD_CONFIGURE:
         c.sampleRateHz = 1000u;
         c.referenceNutation = 8726646;
         c.outputRateHz = 100u;
         c.correctionMode = 1u;
         break;
-    default:
-        break;
+    default: break;
     }
     return c;
 }
@@ -280,10 +275,10 @@ static void SeedsGyroFd(Seed *s)
     tx.counters[PROTOCOL_FRAME_GYRO_FD].counter = 20u;
     FUZZ_CHECK(ProtocolEncodeGyroFd(&tx, &b, &frame) == PROTOCOL_OK);
     PutFrame(s, &frame, FUZZ_CTL_FIX_CRC);
-    PutFrame(s, &frame, FUZZ_CTL_FIX_CRC);      /* repeated */
-    frame.data[5] ^= 0x10u;                    /* corrupted */
+    PutFrame(s, &frame, FUZZ_CTL_FIX_CRC); /* repeated */
+    frame.data[5] ^= 0x10u;                /* corrupted */
     PutFrame(s, &frame, 0u);
-    frame.length = 48u;                        /* wrong length */
+    frame.length = 48u; /* wrong length */
     PutFrame(s, &frame, 0u);
     Emit(s);
 }
@@ -295,7 +290,7 @@ static void SeedsGyroClassic(Seed *s)
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
         FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
         Begin(s);
-        GyroClassicFrames(s, &tx, 250u, 12u, ctl);     /* the 8-bit sequence wraps */
+        GyroClassicFrames(s, &tx, 250u, 12u, ctl); /* the 8-bit sequence wraps */
         Emit(s);
     }
 }
@@ -434,9 +429,9 @@ static void AppSession(Seed *s, uint8_t h0, uint8_t h1, bool classic, bool gap)
 
 static void SeedsFwApp(Seed *s)
 {
-    AppSession(s, 0x03u, 0x00u, false, false);  /* paper, 100 Hz output, 1 kHz */
-    AppSession(s, 0x08u, 0x04u, true, false);   /* none, every update, status 100 ms */
-    AppSession(s, 0x81u, 0x00u, false, true);   /* gap fill 256, a 30-sample gap */
+    AppSession(s, 0x03u, 0x00u, false, false); /* paper, 100 Hz output, 1 kHz */
+    AppSession(s, 0x08u, 0x04u, true, false);  /* none, every update, status 100 ms */
+    AppSession(s, 0x81u, 0x00u, false, true);  /* gap fill 256, a 30-sample gap */
 }
 
 static void SeedsConeatt(Seed *s)

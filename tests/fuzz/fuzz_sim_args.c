@@ -14,9 +14,9 @@
 #include "fuzz_harnesses.h"
 #include "scenario.h"
 
-#define MAX_ARGS   160u
-#define MAX_TEXT   8192u
-#define ERR_LEN    96u
+#define MAX_ARGS 160u
+#define MAX_TEXT 8192u
+#define ERR_LEN  96u
 
 static int ExtraFlag(void *ctx, const char *flag, const char *value, char *err, size_t errLen)
 {
@@ -27,7 +27,7 @@ static int ExtraFlag(void *ctx, const char *flag, const char *value, char *err, 
         return (value != NULL) ? 1 : -1;
     }
     if (strcmp(flag, "--bad") == 0) {
-        return -1;                     /* no message: the parser writes one */
+        return -1; /* no message: the parser writes one */
     }
     if (strcmp(flag, "--bad-msg") == 0) {
         (void)strcpy(err, "bad value for --bad-msg");
@@ -71,7 +71,7 @@ int FuzzOne_sim_args(const uint8_t *data, size_t size)
     result = SimParseArgs(argc, argv, &cfg, ExtraFlag, &calls, err, ERR_LEN);
     FUZZ_CHECK(memchr(err, '\0', ERR_LEN) != NULL);
     for (i = ERR_LEN; i < sizeof(err); ++i) {
-        FUZZ_CHECK(err[i] == 0x7E);    /* nothing written past the buffer */
+        FUZZ_CHECK(err[i] == 0x7E); /* nothing written past the buffer */
     }
     switch (result) {
     case SIM_ARGS_OK:
@@ -79,14 +79,9 @@ int FuzzOne_sim_args(const uint8_t *data, size_t size)
         FUZZ_CHECK(SimSampleCount(&cfg) >= 3u);
         FUZZ_CHECK(isfinite(cfg.rateHz) && isfinite(cfg.durationS));
         break;
-    case SIM_ARGS_HELP:
-        break;
-    case SIM_ARGS_ERROR:
-        FUZZ_CHECK(err[0] != '\0');
-        break;
-    default:
-        FUZZ_CHECK(false);
-        break;
+    case SIM_ARGS_HELP: break;
+    case SIM_ARGS_ERROR: FUZZ_CHECK(err[0] != '\0'); break;
+    default: FUZZ_CHECK(false); break;
     }
     /* bad calls are refused */
     FUZZ_CHECK(SimParseArgs(argc, argv, NULL, NULL, NULL, err, ERR_LEN) == SIM_ARGS_ERROR);

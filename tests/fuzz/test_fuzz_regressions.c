@@ -84,13 +84,43 @@ static void Replay(const char *name)
     printf("  %s: %u seeds, %d regression files replayed\n", name, (unsigned)seeds, files);
 }
 
-void test_Replay_gyro_fd(void) { Replay("gyro_fd"); }
-void test_Replay_gyro_classic(void) { Replay("gyro_classic"); }
-void test_Replay_command(void) { Replay("command"); }
-void test_Replay_telemetry(void) { Replay("telemetry"); }
-void test_Replay_e2e(void) { Replay("e2e"); }
-void test_Replay_gyro_bus(void) { Replay("gyro_bus"); }
-void test_Replay_fw_app(void) { Replay("fw_app"); }
-void test_Replay_coneatt(void) { Replay("coneatt"); }
-void test_Replay_frametool(void) { Replay("frametool"); }
-void test_Replay_sim_args(void) { Replay("sim_args"); }
+void test_Replay_gyro_fd(void)
+{
+    Replay("gyro_fd");
+}
+void test_Replay_gyro_classic(void)
+{
+    Replay("gyro_classic");
+}
+void test_Replay_command(void)
+{
+    Replay("command");
+}
+void test_Replay_telemetry(void)
+{
+    Replay("telemetry");
+}
+void test_Replay_e2e(void)
+{
+    Replay("e2e");
+}
+void test_Replay_gyro_bus(void)
+{
+    Replay("gyro_bus");
+}
+void test_Replay_fw_app(void)
+{
+    Replay("fw_app");
+}
+void test_Replay_coneatt(void)
+{
+    Replay("coneatt");
+}
+void test_Replay_frametool(void)
+{
+    Replay("frametool");
+}
+void test_Replay_sim_args(void)
+{
+    Replay("sim_args");
+}

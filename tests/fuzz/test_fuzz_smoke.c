@@ -61,10 +61,11 @@ static void Smoke(const char *name)
     int rc;
     (void)snprintf(log, sizeof(log), FUZZ_SMOKE_DIR "/%s/log", name);
     (void)snprintf(cmd, sizeof(cmd),
-                   "rm -rf " FUZZ_SMOKE_DIR "/%s && mkdir -p " FUZZ_SMOKE_DIR "/%s/corpus && "
-                   FUZZ_BIN_DIR "/%s -max_total_time=%d -timeout=10 -rss_limit_mb=2048 "
-                   "-print_final_stats=1 -artifact_prefix=" FUZZ_SMOKE_DIR "/%s/ "
-                   FUZZ_SMOKE_DIR "/%s/corpus " FUZZ_BIN_DIR "/seeds/%s >%s 2>&1",
+                   "rm -rf " FUZZ_SMOKE_DIR "/%s && mkdir -p " FUZZ_SMOKE_DIR
+                   "/%s/corpus && " FUZZ_BIN_DIR
+                   "/%s -max_total_time=%d -timeout=10 -rss_limit_mb=2048 "
+                   "-print_final_stats=1 -artifact_prefix=" FUZZ_SMOKE_DIR "/%s/ " FUZZ_SMOKE_DIR
+                   "/%s/corpus " FUZZ_BIN_DIR "/seeds/%s >%s 2>&1",
                    name, name, name, seconds, name, name, name, log);
     rc = system(cmd);
     units = ExecutedUnits(log);
@@ -74,13 +75,43 @@ static void Smoke(const char *name)
     printf("  %s: %ld executions in %d s, 0 crashes\n", name, units, seconds);
 }
 
-void test_FuzzSmoke_gyro_fd(void) { Smoke("gyro_fd"); }
-void test_FuzzSmoke_gyro_classic(void) { Smoke("gyro_classic"); }
-void test_FuzzSmoke_command(void) { Smoke("command"); }
-void test_FuzzSmoke_telemetry(void) { Smoke("telemetry"); }
-void test_FuzzSmoke_e2e(void) { Smoke("e2e"); }
-void test_FuzzSmoke_gyro_bus(void) { Smoke("gyro_bus"); }
-void test_FuzzSmoke_fw_app(void) { Smoke("fw_app"); }
-void test_FuzzSmoke_coneatt(void) { Smoke("coneatt"); }
-void test_FuzzSmoke_frametool(void) { Smoke("frametool"); }
-void test_FuzzSmoke_sim_args(void) { Smoke("sim_args"); }
+void test_FuzzSmoke_gyro_fd(void)
+{
+    Smoke("gyro_fd");
+}
+void test_FuzzSmoke_gyro_classic(void)
+{
+    Smoke("gyro_classic");
+}
+void test_FuzzSmoke_command(void)
+{
+    Smoke("command");
+}
+void test_FuzzSmoke_telemetry(void)
+{
+    Smoke("telemetry");
+}
+void test_FuzzSmoke_e2e(void)
+{
+    Smoke("e2e");
+}
+void test_FuzzSmoke_gyro_bus(void)
+{
+    Smoke("gyro_bus");
+}
+void test_FuzzSmoke_fw_app(void)
+{
+    Smoke("fw_app");
+}
+void test_FuzzSmoke_coneatt(void)
+{
+    Smoke("coneatt");
+}
+void test_FuzzSmoke_frametool(void)
+{
+    Smoke("frametool");
+}
+void test_FuzzSmoke_sim_args(void)
+{
+    Smoke("sim_args");
+}

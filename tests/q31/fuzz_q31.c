@@ -30,11 +30,13 @@ typedef struct {
     size_t pos;
 } Reader;
 
-static uint8_t ReadU8(Reader *r) {
+static uint8_t ReadU8(Reader *r)
+{
     return (r->pos < r->size) ? r->data[r->pos++] : 0u;
 }
 
-static uint32_t ReadU32(Reader *r) {
+static uint32_t ReadU32(Reader *r)
+{
     uint32_t v = 0u;
     uint32_t i;
     for (i = 0u; i < 4u; i++) {
@@ -43,29 +45,33 @@ static uint32_t ReadU32(Reader *r) {
     return v;
 }
 
-static int32_t ReadI32(Reader *r) {
+static int32_t ReadI32(Reader *r)
+{
     const uint32_t u = ReadU32(r);
     return (u <= (uint32_t)INT32_MAX) ? (int32_t)u : (-(int32_t)(~u) - 1);
 }
 
-static int16_t ReadI16(Reader *r) {
+static int16_t ReadI16(Reader *r)
+{
     const uint32_t u = (uint32_t)ReadU8(r) | ((uint32_t)ReadU8(r) << 8);
     return (int16_t)((u <= 0x7FFFu) ? (int32_t)u : ((int32_t)u - 65536));
 }
 
 /* the harness fails by aborting: libFuzzer and the Unity test both see it */
-static void Check(int holds) {
+static void Check(int holds)
+{
     if (!holds) {
         abort();
     }
 }
 
-int Q31FuzzOne(const uint8_t *data, size_t size) {
+int Q31FuzzOne(const uint8_t *data, size_t size)
+{
     Reader r;
     ConeattSettings_q31 s = coneattSettingsDefault_q31;
     ConeattState_q31 st;
     ConeattState_q31 before;
-    ConeattVector3_q31 last = {0, 0, 0};
+    ConeattVector3_q31 last = { 0, 0, 0 };
     uint32_t fields;
     uint32_t op;
     int corrupted = 0;
@@ -74,17 +80,29 @@ int Q31FuzzOne(const uint8_t *data, size_t size) {
     r.size = size;
     r.pos = 0u;
     fields = ReadU8(&r);
-    if ((fields & 1u) != 0u) { s.sampleRateHz = ReadU32(&r); }
+    if ((fields & 1u) != 0u) {
+        s.sampleRateHz = ReadU32(&r);
+    }
     if ((fields & 2u) != 0u) {
         s.initial.precession = ReadU32(&r);
         s.initial.nutation = ReadU32(&r);
         s.initial.spin = ReadU32(&r);
     }
-    if ((fields & 4u) != 0u) { s.correction = (ConeattCorrection)ReadU8(&r); }
-    if ((fields & 8u) != 0u) { s.referenceNutation = ReadU32(&r); }
-    if ((fields & 16u) != 0u) { s.nutationLimit = ReadU32(&r); }
-    if ((fields & 32u) != 0u) { s.minRadialRate = ReadI32(&r); }
-    if ((fields & 64u) != 0u) { s.maxRate = ReadI32(&r); }
+    if ((fields & 4u) != 0u) {
+        s.correction = (ConeattCorrection)ReadU8(&r);
+    }
+    if ((fields & 8u) != 0u) {
+        s.referenceNutation = ReadU32(&r);
+    }
+    if ((fields & 16u) != 0u) {
+        s.nutationLimit = ReadU32(&r);
+    }
+    if ((fields & 32u) != 0u) {
+        s.minRadialRate = ReadI32(&r);
+    }
+    if ((fields & 64u) != 0u) {
+        s.maxRate = ReadI32(&r);
+    }
     memset(&st, 0x5A, sizeof st);
     /* an uninitialised state is refused and left alone */
     memcpy(&before, &st, sizeof st);

@@ -17,7 +17,8 @@ extern uint32_t __q31_bss_start, __q31_bss_end;
 void Q31ResetHandler(void) __attribute__((noreturn));
 void Q31DefaultHandler(void) __attribute__((noreturn));
 
-__attribute__((weak)) void SysTick_Handler(void) {
+__attribute__((weak)) void SysTick_Handler(void)
+{
     Q31DefaultHandler();
 }
 
@@ -31,28 +32,26 @@ typedef struct {
 extern const Q31VectorTable q31VectorTable;
 
 __attribute__((section(".q31_vectors"), used))
-const Q31VectorTable q31VectorTable = {
-    &__q31_stack_top,
-    {
-        Q31ResetHandler,   /* 1 reset */
-        Q31DefaultHandler, /* 2 NMI */
-        Q31DefaultHandler, /* 3 HardFault */
-        NULL, NULL, NULL, NULL, NULL, NULL, NULL,
-        Q31DefaultHandler, /* 11 SVCall */
-        NULL, NULL,
-        Q31DefaultHandler, /* 14 PendSV */
-        SysTick_Handler    /* 15 SysTick */
-    }
-};
+const Q31VectorTable q31VectorTable = { &__q31_stack_top,
+                                        {
+                                            Q31ResetHandler,   /* 1 reset */
+                                            Q31DefaultHandler, /* 2 NMI */
+                                            Q31DefaultHandler, /* 3 HardFault */
+                                            NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+                                            Q31DefaultHandler,             /* 11 SVCall */
+                                            NULL, NULL, Q31DefaultHandler, /* 14 PendSV */
+                                            SysTick_Handler                /* 15 SysTick */
+                                        } };
 
 /* Arm semihosting: BKPT 0xAB, r0 = operation, r1 = parameter block. */
-#define Q31_SH_SYS_OPEN 0x01u
-#define Q31_SH_SYS_WRITE 0x05u
-#define Q31_SH_SYS_EXIT 0x18u
+#define Q31_SH_SYS_OPEN          0x01u
+#define Q31_SH_SYS_WRITE         0x05u
+#define Q31_SH_SYS_EXIT          0x18u
 #define Q31_SH_SYS_EXIT_EXTENDED 0x20u
-#define Q31_SH_APPLICATION_EXIT 0x20026u
+#define Q31_SH_APPLICATION_EXIT  0x20026u
 
-static uint32_t Semihost(uint32_t operation, const void *block) {
+static uint32_t Semihost(uint32_t operation, const void *block)
+{
     register uint32_t r0 __asm__("r0") = operation;
     register const void *r1 __asm__("r1") = block;
     __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
@@ -61,7 +60,8 @@ static uint32_t Semihost(uint32_t operation, const void *block) {
 
 static uint32_t console = 0xFFFFFFFFu;
 
-void BenchBoardPuts(const char *text) {
+void BenchBoardPuts(const char *text)
+{
     uint32_t len = 0u;
     uint32_t block[3];
     while (text[len] != '\0') {
@@ -81,15 +81,17 @@ void BenchBoardPuts(const char *text) {
 }
 
 static void Exit(int status) __attribute__((noreturn));
-static void Exit(int status) {
-    const uint32_t block[2] = {Q31_SH_APPLICATION_EXIT, (uint32_t)status};
+static void Exit(int status)
+{
+    const uint32_t block[2] = { Q31_SH_APPLICATION_EXIT, (uint32_t)status };
     (void)Semihost(Q31_SH_SYS_EXIT_EXTENDED, block);
     (void)Semihost(Q31_SH_SYS_EXIT, (const void *)(uintptr_t)Q31_SH_APPLICATION_EXIT);
     for (;;) {
     }
 }
 
-void Q31ResetHandler(void) {
+void Q31ResetHandler(void)
+{
     uint32_t *dst;
     const uint32_t *src = &__q31_data_load;
     for (dst = &__q31_data_start; dst < &__q31_data_end; ++dst, ++src) {
@@ -101,7 +103,8 @@ void Q31ResetHandler(void) {
     Exit(main());
 }
 
-void Q31DefaultHandler(void) {
+void Q31DefaultHandler(void)
+{
     uint32_t ipsr;
     char text[] = "microbit board: exception 000\n";
     const uint32_t at = (uint32_t)sizeof text - 5u;

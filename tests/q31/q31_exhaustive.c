@@ -10,7 +10,8 @@
 
 #include "coneatt.h"
 
-int main(void) {
+int main(void)
+{
     const double scale = 1073741824.0;
     const double toRad = 6.283185307179586476925 / 4294967296.0;
     double maxSin = 0.0;
@@ -25,18 +26,24 @@ int main(void) {
         double e;
         ConeattSinCos_q31((uint32_t)a, &s, &c);
         e = fabs((double)s - sin(rad) * scale);
-        if (e > maxSin) { maxSin = e; }
+        if (e > maxSin) {
+            maxSin = e;
+        }
         e = fabs((double)c - cos(rad) * scale);
-        if (e > maxCos) { maxCos = e; }
+        if (e > maxCos) {
+            maxCos = e;
+        }
     }
     printf("ConeattSinCos_q31, all 2^32 angles: max |error| sin %.3f, cos %.3f LSB (Q30)\n", maxSin,
            maxCos);
     for (m = 0x80000001u; m <= 0xFFFFFFFFu; m++) {
         const uint32_t r = ConeattReciprocal_q31((uint32_t)m);
         const uint64_t half = UINT64_C(1) << 63;
-        const uint64_t p = m * (uint64_t)r;          /* < 2^64 */
+        const uint64_t p = m * (uint64_t)r; /* < 2^64 */
         const uint64_t d = (p > half) ? p - half : half - p;
-        if (d > (m >> 1)) { badRecip++; }
+        if (d > (m >> 1)) {
+            badRecip++;
+        }
     }
     printf("ConeattReciprocal_q31, all 2^31 mantissas: %llu not correctly rounded\n",
            (unsigned long long)badRecip);

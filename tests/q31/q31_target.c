@@ -22,13 +22,15 @@
 
 #if defined(Q31_TARGET_HOST)
 #include <stdio.h>
-static void BoardPuts(const char *text) {
+static void BoardPuts(const char *text)
+{
     (void)fputs(text, stdout);
 }
 #define BOARD_HAS_TICKS 0
 #else
 #include "bench_board.h"
-static void BoardPuts(const char *text) {
+static void BoardPuts(const char *text)
+{
     BenchBoardPuts(text);
 }
 #define BOARD_HAS_TICKS 1
@@ -37,7 +39,8 @@ static void BoardPuts(const char *text) {
 static uint32_t valueLines;
 static uint32_t failedExpectations;
 
-static void PutLine(const char *tag, const char *scenario, const char *quantity, int64_t value) {
+static void PutLine(const char *tag, const char *scenario, const char *quantity, int64_t value)
+{
     char line[128];
     char digits[24];
     uint32_t n = 0u;
@@ -74,12 +77,14 @@ static void PutLine(const char *tag, const char *scenario, const char *quantity,
     BoardPuts(line);
 }
 
-static void Value(const char *scenario, const char *quantity, int64_t value) {
+static void Value(const char *scenario, const char *quantity, int64_t value)
+{
     PutLine("Q31", scenario, quantity, value);
     valueLines++;
 }
 
-static void Expect(const char *scenario, const char *what, int holds) {
+static void Expect(const char *scenario, const char *what, int holds)
+{
     if (!holds) {
         BoardPuts("# expectation failed: ");
         BoardPuts(scenario);
@@ -91,7 +96,8 @@ static void Expect(const char *scenario, const char *what, int holds) {
 }
 
 /* FNV-1a over bytes, 32 bit */
-static uint32_t Fnv(uint32_t h, const void *data, uint32_t n) {
+static uint32_t Fnv(uint32_t h, const void *data, uint32_t n)
+{
     const uint8_t *b = (const uint8_t *)data;
     uint32_t i;
     for (i = 0u; i < n; i++) {
@@ -101,8 +107,9 @@ static uint32_t Fnv(uint32_t h, const void *data, uint32_t n) {
     return h;
 }
 
-static uint32_t HashAngle(uint32_t h, const ConeattAngle_q31 *a) {
-    const uint32_t w[3] = {(uint32_t)a->revolutions, a->angle, (uint32_t)a->angleLow};
+static uint32_t HashAngle(uint32_t h, const ConeattAngle_q31 *a)
+{
+    const uint32_t w[3] = { (uint32_t)a->revolutions, a->angle, (uint32_t)a->angleLow };
     return Fnv(h, w, sizeof w);
 }
 
@@ -112,14 +119,15 @@ static uint32_t HashAngle(uint32_t h, const ConeattAngle_q31 *a) {
 typedef struct {
     const char *name;
     uint32_t fs;
-    int32_t wx;          /* Q20 */
-    int32_t amplitude;   /* Q20: Ω sin α (1 + k) */
-    int32_t dPhase;      /* BAM per sample: (Ω - ω0)/fs */
+    int32_t wx;        /* Q20 */
+    int32_t amplitude; /* Q20: Ω sin α (1 + k) */
+    int32_t dPhase;    /* BAM per sample: (Ω - ω0)/fs */
     uint32_t samples;
     ConeattCorrection correction;
 } Scenario;
 
-static ConeattVector3_q31 Sample(const Scenario *sc, uint32_t k) {
+static ConeattVector3_q31 Sample(const Scenario *sc, uint32_t k)
+{
     const uint32_t phase = (uint32_t)k * (uint32_t)sc->dPhase;
     int32_t s;
     int32_t c;
@@ -131,14 +139,16 @@ static ConeattVector3_q31 Sample(const Scenario *sc, uint32_t k) {
     return w;
 }
 
-static void PrintAttitude(const char *name, const ConeattState_q31 *st) {
+static void PrintAttitude(const char *name, const ConeattState_q31 *st)
+{
     ConeattAttitude_q31 att;
     ConeattAngle_q31 corr;
     uint32_t skips = 0u;
     memset(&att, 0, sizeof att);
     memset(&corr, 0, sizeof corr);
     Expect(name, "GetAttitude ok", ConeattGetAttitude_q31(st, &att) == CONEATT_OK);
-    Expect(name, "GetRollCorrection ok", ConeattGetRollCorrection_q31(st, &corr, &skips) == CONEATT_OK);
+    Expect(name, "GetRollCorrection ok",
+           ConeattGetRollCorrection_q31(st, &corr, &skips) == CONEATT_OK);
     Value(name, "sample_index", att.sampleIndex);
     Value(name, "precession.rev", att.precession.revolutions);
     Value(name, "precession.angle", att.precession.angle);
@@ -155,7 +165,8 @@ static void PrintAttitude(const char *name, const ConeattState_q31 *st) {
 
 static ConeattState_q31 state;
 
-static void RunScenario(const Scenario *sc) {
+static void RunScenario(const Scenario *sc)
+{
     ConeattSettings_q31 s = coneattSettingsDefault_q31;
     uint32_t k;
     uint32_t hash = 2166136261u;
@@ -182,14 +193,16 @@ static void RunScenario(const Scenario *sc) {
 }
 
 static const Scenario kScenarios[] = {
-    {"cone1k_paper", 1000u, 26367395, 287395, -15032386, 6001u, CONEATT_CORRECTION_PAPER},
-    {"cone1k_none", 1000u, 26367395, 287395, -15032386, 6001u, CONEATT_CORRECTION_NONE},
-    {"spin100k_20k_paper", 20000u, 1831927928, 287395, -59544949, 6001u, CONEATT_CORRECTION_PAPER},
-    {"spin100k_20k_none", 20000u, 1831927928, 287395, -59544949, 6001u, CONEATT_CORRECTION_NONE},
+    { "cone1k_paper", 1000u, 26367395, 287395, -15032386, 6001u, CONEATT_CORRECTION_PAPER },
+    { "cone1k_none", 1000u, 26367395, 287395, -15032386, 6001u, CONEATT_CORRECTION_NONE },
+    { "spin100k_20k_paper", 20000u, 1831927928, 287395, -59544949, 6001u,
+      CONEATT_CORRECTION_PAPER },
+    { "spin100k_20k_none", 20000u, 1831927928, 287395, -59544949, 6001u, CONEATT_CORRECTION_NONE },
 };
 
 /* Errors leave the state unchanged, on the target as on the host. */
-static void ErrorContract(void) {
+static void ErrorContract(void)
+{
     static ConeattState_q31 before;
     ConeattVector3_q31 w = Sample(&kScenarios[0], 0u);
     ConeattStatus st;
@@ -209,13 +222,15 @@ static void ErrorContract(void) {
         s.sampleRateHz = 0u;
         before = state;
         Value("errors", "invalid_settings", (int64_t)ConeattInitialise_q31(&state, &s));
-        Expect("errors", "unchanged after invalid settings", memcmp(&before, &state, sizeof state) == 0);
+        Expect("errors", "unchanged after invalid settings",
+               memcmp(&before, &state, sizeof state) == 0);
     }
     Value("errors", "state_bytes", (int64_t)sizeof(ConeattState_q31));
 }
 
 /* Primitives on a grid: a hash of every result (bit-identical everywhere). */
-static void Primitives(void) {
+static void Primitives(void)
+{
     uint32_t h = 2166136261u;
     uint32_t i;
     for (i = 0u; i < 4096u; i++) {
@@ -237,7 +252,8 @@ static void Primitives(void) {
 #if BOARD_HAS_TICKS
 /* ---- instruction counts (QEMU -icount shift=0; SysTick from the core clock) ---------------- */
 static volatile uint32_t wraps;
-void SysTick_Handler(void) {
+void SysTick_Handler(void)
+{
     wraps++;
 }
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
@@ -247,7 +263,8 @@ void SysTick_Handler(void) {
 
 static volatile int32_t sink;
 
-static uint64_t Ticks(void) {
+static uint64_t Ticks(void)
+{
     uint32_t w;
     uint32_t cvr;
     __asm__ volatile("cpsid i" ::: "memory");
@@ -262,7 +279,8 @@ static uint64_t Ticks(void) {
 }
 
 typedef ConeattStatus (*UpdateFn)(ConeattState_q31 *, const ConeattVector3_q31 *);
-static ConeattStatus NullUpdate(ConeattState_q31 *st, const ConeattVector3_q31 *w) {
+static ConeattStatus NullUpdate(ConeattState_q31 *st, const ConeattVector3_q31 *w)
+{
     (void)st;
     (void)w;
     return CONEATT_OK;
@@ -273,7 +291,8 @@ static UpdateFn volatile nullFn = NullUpdate;
 #define BENCH_SAMPLES 400u
 static ConeattVector3_q31 benchRates[BENCH_SAMPLES];
 
-static uint64_t TimeLoop(UpdateFn fn) {
+static uint64_t TimeLoop(UpdateFn fn)
+{
     uint64_t t0;
     uint64_t t1;
     uint32_t k;
@@ -286,10 +305,12 @@ static uint64_t TimeLoop(UpdateFn fn) {
 }
 
 /* 1000 nops (+ call and return), 100 times, for the ticks -> instructions scale */
-static void __attribute__((noinline)) Nops1000(void) {
+static void __attribute__((noinline)) Nops1000(void)
+{
     __asm__ volatile(".rept 1000\n\tnop\n\t.endr" ::: "memory");
 }
-static uint64_t TimeNops(void) {
+static uint64_t TimeNops(void)
+{
     uint64_t t0;
     uint32_t r;
     t0 = Ticks();
@@ -299,7 +320,8 @@ static uint64_t TimeNops(void) {
     return Ticks() - t0;
 }
 
-static void Bench(void) {
+static void Bench(void)
+{
     uint32_t mode;
     SYST_CSR = 0u;
     SYST_RVR = 0xFFFFFFu;
@@ -354,7 +376,8 @@ static void Bench(void) {
 
 /* Stack used by one update (the step-completing sample): paint below SP, run, find the low mark. */
 #define PAINT_WORDS 512u
-static void StackDepth(void) {
+static void StackDepth(void)
+{
     uint32_t spValue;
     volatile uint32_t *sp;
     uint32_t i;
@@ -379,7 +402,8 @@ static void StackDepth(void) {
 }
 #endif
 
-int main(void) {
+int main(void)
+{
     uint32_t i;
     BoardPuts("q31_target begin\n");
     Primitives();

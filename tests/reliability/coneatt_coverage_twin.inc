@@ -5,7 +5,7 @@
  * paper's closed-form cone (eq. 2, written here) and the documented error contract.
  */
 
-static void CA_NAME(ExpectInvalid)(const CA_NAME(ConeattSettings) *c)
+static void CA_NAME(ExpectInvalid)(const CA_NAME(ConeattSettings) * c)
 {
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattState) before;
@@ -15,7 +15,7 @@ static void CA_NAME(ExpectInvalid)(const CA_NAME(ConeattSettings) *c)
     TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
 }
 
-static void CA_NAME(ExpectValid)(const CA_NAME(ConeattSettings) *c)
+static void CA_NAME(ExpectValid)(const CA_NAME(ConeattSettings) * c)
 {
     CA_NAME(ConeattState) s;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, c));
@@ -43,11 +43,11 @@ static void CA_NAME(SettingsRanges)(void)
         case 6: c.correction = (ConeattCorrection)3; break; /* 2 is ROBUST */
         case 7: c.nutationLimitRad = nan; break;
         case 8: c.nutationLimitRad = CA_C(-0.01); break;
-        case 9: c.nutationLimitRad = CA_C(0.8); break;               /* > pi/4 */
-        case 10: c.initial.nutation = CA_C(1e-6); break;              /* sin below the limit */
+        case 9: c.nutationLimitRad = CA_C(0.8); break;   /* > pi/4 */
+        case 10: c.initial.nutation = CA_C(1e-6); break; /* sin below the limit */
         case 11: c.initial.nutation = negativeWithPositiveSine; break;
         case 12: c.referenceNutationRad = nan; break;
-        case 13: c.referenceNutationRad = CA_C(1e-6); break;          /* sin below the limit */
+        case 13: c.referenceNutationRad = CA_C(1e-6); break; /* sin below the limit */
         case 14: c.referenceNutationRad = negativeWithPositiveSine; break;
         case 15: c.minRadialRateRadps = inf; break;
         case 16: c.minRadialRateRadps = CA_C(-1e-3); break;
@@ -57,7 +57,7 @@ static void CA_NAME(SettingsRanges)(void)
         case 20: c.initial.nutation = (CA_REAL)3.14159265358979323846; break;
         case 21: c.sampleRateHz = -inf; break;
         case 22: c.nutationLimitRad = CA_C(0.0); break;
-        case 23:                       /* in range, but cot(reference) overflows to +Inf */
+        case 23: /* in range, but cot(reference) overflows to +Inf */
             c.nutationLimitRad = CA_TINY;
             c.referenceNutationRad = CA_C(4.0) * CA_TINY;
             break;
@@ -79,8 +79,8 @@ static void CA_NAME(SettingsRanges)(void)
 }
 
 /* The static cone of eq. (2): delta1 = W t, delta2 = a, delta3 = w0 t, phi = (W - w0) t. */
-static CA_NAME(ConeattVector3) CA_NAME(ConeRates)(double coningDps, double spinDps, double alphaDeg, double t,
-                                          double scaleX)
+static CA_NAME(ConeattVector3)
+    CA_NAME(ConeRates)(double coningDps, double spinDps, double alphaDeg, double t, double scaleX)
 {
     double w[3];
     CA_NAME(ConeattVector3) v;
@@ -93,7 +93,7 @@ static CA_NAME(ConeattVector3) CA_NAME(ConeRates)(double coningDps, double spinD
 
 /* Final roll error (deg) of 10 s at 1 kHz on the cone, against delta3 = w0 t. */
 static double CA_NAME(RollErrorDeg)(double coningDps, double spinDps, double scaleX,
-                               ConeattCorrection mode)
+                                    ConeattCorrection mode)
 {
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
@@ -102,8 +102,8 @@ static double CA_NAME(RollErrorDeg)(double coningDps, double spinDps, double sca
     c.correction = mode;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &c));
     for (i = 0; i <= 10000; i++) {
-        const CA_NAME(ConeattVector3) v = CA_NAME(ConeRates)(coningDps, spinDps, 5.0, (double)i / 1000.0,
-                                                   scaleX);
+        const CA_NAME(ConeattVector3) v =
+            CA_NAME(ConeRates)(coningDps, spinDps, 5.0, (double)i / 1000.0, scaleX);
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattUpdate)(&s, &v));
     }
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattGetAttitude)(&s, &att));
@@ -134,9 +134,10 @@ static void CA_NAME(CorrectionSkipped)(void)
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattAngle) corr;
     uint32_t skips = 0u;
-    const CA_NAME(ConeattVector3) v = {CA_C(10.0), CA_C(0.0), CA_C(0.0)};
+    const CA_NAME(ConeattVector3) v = { CA_C(10.0), CA_C(0.0), CA_C(0.0) };
     int i;
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &CA_NAME(coneattSettingsDefault)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK,
+                          CA_NAME(ConeattInitialise)(&s, &CA_NAME(coneattSettingsDefault)));
     for (i = 0; i < 21; i++) {
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattUpdate)(&s, &v));
     }
@@ -166,8 +167,8 @@ static void CA_NAME(CorrectionCounterLimit)(void)
     c.minRadialRateRadps = CA_C(0.0);
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &c));
     for (i = 0; (i < 200) && (st == CONEATT_OK); i++) {
-        const CA_NAME(ConeattVector3) end = {CA_C(0.0), CA_C(1e-15), CA_C(0.0)};
-        const CA_NAME(ConeattVector3) mid = {CA_C(0.0), CA_C(4e-3), CA_C(0.0)};
+        const CA_NAME(ConeattVector3) end = { CA_C(0.0), CA_C(1e-15), CA_C(0.0) };
+        const CA_NAME(ConeattVector3) mid = { CA_C(0.0), CA_C(4e-3), CA_C(0.0) };
         (void)memcpy(&before, &s, sizeof(s));
         st = CA_NAME(ConeattUpdate)(&s, ((i % 2) == 0) ? &end : &mid);
     }
@@ -185,10 +186,15 @@ static void CA_NAME(CorrectionCounterLimit)(void)
  * with INPUT_RANGE (the precession rate ~ w_r / sin d2 exceeds 3e9 rad/s). */
 static void CA_NAME(StepOutOfRangeSweep)(void)
 {
-    static const double nutations[] = {1e-12, 3e-12, 1e-11, 3e-11, 1e-10,
-                                       3.14159265358979 - 1e-5, 3.14159265358979 - 3e-6,
-                                       3.14159265358979 - 1e-6};
-    static const double radial[] = {1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0, 3e4, 6e4, 9e4};
+    static const double nutations[] = { 1e-12,
+                                        3e-12,
+                                        1e-11,
+                                        3e-11,
+                                        1e-10,
+                                        3.14159265358979 - 1e-5,
+                                        3.14159265358979 - 3e-6,
+                                        3.14159265358979 - 1e-6 };
+    static const double radial[] = { 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0, 3e4, 6e4, 9e4 };
     int refused = 0;
     size_t a;
     size_t b;
@@ -199,7 +205,7 @@ static void CA_NAME(StepOutOfRangeSweep)(void)
                 CA_NAME(ConeattState) s;
                 CA_NAME(ConeattState) before;
                 CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
-                const CA_NAME(ConeattVector3) v = {CA_C(1.0), (CA_REAL)radial[b], CA_C(0.0)};
+                const CA_NAME(ConeattVector3) v = { CA_C(1.0), (CA_REAL)radial[b], CA_C(0.0) };
                 ConeattStatus st;
                 c.sampleRateHz = CA_C(1.0);
                 c.maxRateRadps = CA_C(1.0e5);
@@ -232,7 +238,8 @@ static void CA_NAME(StepOutOfRangeSweep)(void)
             }
         }
     }
-    printf("  %d of %d steps refused with INPUT_RANGE\n", refused,
-           2 * (int)(sizeof(nutations) / sizeof(nutations[0]) * sizeof(radial) / sizeof(radial[0])));
+    printf(
+        "  %d of %d steps refused with INPUT_RANGE\n", refused,
+        2 * (int)(sizeof(nutations) / sizeof(nutations[0]) * sizeof(radial) / sizeof(radial[0])));
     TEST_ASSERT_TRUE(refused > 0);
 }

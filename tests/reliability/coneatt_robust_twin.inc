@@ -7,9 +7,10 @@
  * nothing is written through an output pointer on error, and no NaN ever comes out.
  */
 
-static void CA_NAME(InitDefault)(CA_NAME(ConeattState) *s)
+static void CA_NAME(InitDefault)(CA_NAME(ConeattState) * s)
 {
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(s, &CA_NAME(coneattSettingsDefault)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK,
+                          CA_NAME(ConeattInitialise)(s, &CA_NAME(coneattSettingsDefault)));
 }
 
 /* Body rates of the static cone of eq. (2) (1440 deg/s spin, 180 deg/s coning, alpha 5 deg) at
@@ -25,7 +26,7 @@ static CA_NAME(ConeattVector3) CA_NAME(Cone)(int i)
     return v;
 }
 
-static void CA_NAME(Feed)(CA_NAME(ConeattState) *s, int from, int n)
+static void CA_NAME(Feed)(CA_NAME(ConeattState) * s, int from, int n)
 {
     int i;
     for (i = from; i < from + n; i++) {
@@ -34,7 +35,7 @@ static void CA_NAME(Feed)(CA_NAME(ConeattState) *s, int from, int n)
     }
 }
 
-static bool CA_NAME(AttitudeFinite)(const CA_NAME(ConeattState) *s)
+static bool CA_NAME(AttitudeFinite)(const CA_NAME(ConeattState) * s)
 {
     CA_NAME(ConeattAttitude) a;
     CA_NAME(ConeattAngle) c;
@@ -43,13 +44,13 @@ static bool CA_NAME(AttitudeFinite)(const CA_NAME(ConeattState) *s)
         (CA_NAME(ConeattGetRollCorrection)(s, &c, &skips) != CONEATT_OK)) {
         return false;
     }
-    return isfinite(a.nutation) && isfinite(a.precession.angle) && isfinite(a.precession.angleLow) &&
-           isfinite(a.spin.angle) && isfinite(a.spin.angleLow) && isfinite(c.angle) &&
-           isfinite(c.angleLow);
+    return isfinite(a.nutation) && isfinite(a.precession.angle) &&
+           isfinite(a.precession.angleLow) && isfinite(a.spin.angle) && isfinite(a.spin.angleLow) &&
+           isfinite(c.angle) && isfinite(c.angleLow);
 }
 
 /* Every call of the state-reading API on *s gives `want`, writes nothing, changes nothing. */
-static void CA_NAME(ExpectRefused)(CA_NAME(ConeattState) *s, ConeattStatus want)
+static void CA_NAME(ExpectRefused)(CA_NAME(ConeattState) * s, ConeattStatus want)
 {
     CA_NAME(ConeattState) before;
     CA_NAME(ConeattAttitude) att;
@@ -82,10 +83,10 @@ static void CA_NAME(NullPointers)(void)
     CA_NAME(ConeattAngle) corr;
     uint32_t skips = 7u;
     const CA_NAME(ConeattVector3) v = CA_NAME(Cone)(0);
-    const CA_NAME(ConeattCone) ang = {CA_C(0.1), CA_C(0.2), CA_C(0.3)};
-    CA_NAME(ConeattCone) cone = {CA_C(1.0), CA_C(2.0), CA_C(3.0)};
+    const CA_NAME(ConeattCone) ang = { CA_C(0.1), CA_C(0.2), CA_C(0.3) };
+    CA_NAME(ConeattCone) cone = { CA_C(1.0), CA_C(2.0), CA_C(3.0) };
     const CA_NAME(ConeattCone) coneBefore = cone;
-    CA_NAME(ConeattVector3) body = {CA_C(4.0), CA_C(5.0), CA_C(6.0)};
+    CA_NAME(ConeattVector3) body = { CA_C(4.0), CA_C(5.0), CA_C(6.0) };
     const CA_NAME(ConeattVector3) bodyBefore = body;
 
     CA_NAME(InitDefault)(&s);
@@ -97,15 +98,21 @@ static void CA_NAME(NullPointers)(void)
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattUpdate)(&s, NULL));
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattGetAttitude)(NULL, &att));
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattGetAttitude)(&s, NULL));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattGetRollCorrection)(NULL, &corr, &skips));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattGetRollCorrection)(&s, NULL, &skips));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattGetRollCorrection)(&s, &corr, NULL));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattGetRollCorrection)(NULL, &corr, &skips));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattGetRollCorrection)(&s, NULL, &skips));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattGetRollCorrection)(&s, &corr, NULL));
     TEST_ASSERT_EQUAL_UINT32(7u, skips);
     TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
 
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattBodyRatesFromCone)(NULL, &cone, &body));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattBodyRatesFromCone)(&ang, NULL, &body));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, CA_NAME(ConeattBodyRatesFromCone)(&ang, &cone, NULL));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattBodyRatesFromCone)(NULL, &cone, &body));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattBodyRatesFromCone)(&ang, NULL, &body));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
+                          CA_NAME(ConeattBodyRatesFromCone)(&ang, &cone, NULL));
     TEST_ASSERT_EQUAL_MEMORY(&bodyBefore, &body, sizeof(body));
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER,
                           CA_NAME(ConeattConeRatesFromBody)(NULL, &body, CA_C(1e-3), &cone));
@@ -120,7 +127,7 @@ static void CA_NAME(NullPointers)(void)
 /* ---- a state that was never initialised: zeros, ones, a pattern, one bit off the guard ---------- */
 static void CA_NAME(UninitialisedState)(void)
 {
-    static const uint8_t patterns[] = {0x00u, 0xFFu, 0xA5u, 0x43u};
+    static const uint8_t patterns[] = { 0x00u, 0xFFu, 0xA5u, 0x43u };
     CA_NAME(ConeattState) s;
     size_t p;
     for (p = 0u; p < sizeof(patterns); ++p) {
@@ -135,11 +142,11 @@ static void CA_NAME(UninitialisedState)(void)
 /* ---- an initialised state, then one field corrupted -------------------------------------------- */
 static void CA_NAME(CorruptedFields)(void)
 {
-    const CA_REAL bad[3] = {(CA_REAL)NAN, (CA_REAL)INFINITY, -(CA_REAL)INFINITY};
+    const CA_REAL bad[3] = { (CA_REAL)NAN, (CA_REAL)INFINITY, -(CA_REAL)INFINITY };
     CA_NAME(ConeattState) good;
     uint32_t phase;
     size_t b;
-    for (phase = 0u; phase < 3u; ++phase) {     /* with 0, 1 and 2 samples of the step stored */
+    for (phase = 0u; phase < 3u; ++phase) { /* with 0, 1 and 2 samples of the step stored */
         CA_NAME(InitDefault)(&good);
         CA_NAME(Feed)(&good, 0, (int)(phase + 2u));
         TEST_ASSERT_TRUE(CA_NAME(AttitudeFinite)(&good));
@@ -229,9 +236,10 @@ static void CA_NAME(WrongOrder)(void)
 /* ---- rates: NaN, infinities, huge, at and just above the limit, at every step phase ------------- */
 static void CA_NAME(BadRates)(void)
 {
-    const CA_REAL nonFinite[3] = {(CA_REAL)NAN, (CA_REAL)INFINITY, -(CA_REAL)INFINITY};
+    const CA_REAL nonFinite[3] = { (CA_REAL)NAN, (CA_REAL)INFINITY, -(CA_REAL)INFINITY };
     const CA_REAL limit = CA_NAME(coneattSettingsDefault).maxRateRadps;
-    const CA_REAL huge[3] = {CA_NEXTAFTER(limit, INFINITY), -CA_NEXTAFTER(limit, INFINITY), CA_MAX};
+    const CA_REAL huge[3] = { CA_NEXTAFTER(limit, INFINITY), -CA_NEXTAFTER(limit, INFINITY),
+                              CA_MAX };
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattState) before;
     uint32_t phase;
@@ -257,7 +265,7 @@ static void CA_NAME(BadRates)(void)
     }
     /* exactly the limit is accepted */
     {
-        CA_NAME(ConeattVector3) v = {limit, CA_C(0.0), -limit};
+        CA_NAME(ConeattVector3) v = { limit, CA_C(0.0), -limit };
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattUpdate)(&s, &v));
     }
     TEST_ASSERT_TRUE(CA_NAME(AttitudeFinite)(&s));
@@ -266,9 +274,9 @@ static void CA_NAME(BadRates)(void)
 /* ---- sample rate fs <= 0, non-finite, out of [1, 1e6] Hz ----------------------------------------- */
 static void CA_NAME(BadSampleRate)(void)
 {
-    const CA_REAL rates[9] = {CA_C(0.0), -CA_C(0.0), -CA_C(1000.0), CA_C(1e-30), CA_C(0.999),
-                              CA_NEXTAFTER(CA_C(1.0e6), INFINITY), (CA_REAL)NAN, (CA_REAL)INFINITY,
-                              -(CA_REAL)INFINITY};
+    const CA_REAL rates[9] = { CA_C(0.0),    -CA_C(0.0),        -CA_C(1000.0),
+                               CA_C(1e-30),  CA_C(0.999),       CA_NEXTAFTER(CA_C(1.0e6), INFINITY),
+                               (CA_REAL)NAN, (CA_REAL)INFINITY, -(CA_REAL)INFINITY };
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattState) before;
     size_t i;
@@ -280,7 +288,7 @@ static void CA_NAME(BadSampleRate)(void)
         TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(ConeattInitialise)(&s, &c));
         TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
     }
-    {   /* the ends of the range work */
+    { /* the ends of the range work */
         CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
         c.sampleRateHz = CA_C(1.0);
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &c));
@@ -303,7 +311,7 @@ static void CA_NAME(NutationToZero)(void)
     c.correction = CONEATT_CORRECTION_NONE;
     for (i = 0; (i < 400) && (singular < 3); i++) {
         /* phi = 0 stays 0: eq. (4) gives nutation rate = wz = -1 rad/s, the cone closes in 10 ms */
-        const CA_NAME(ConeattVector3) v = {CA_C(10.0), CA_C(0.0), CA_C(-1.0)};
+        const CA_NAME(ConeattVector3) v = { CA_C(10.0), CA_C(0.0), CA_C(-1.0) };
         ConeattStatus st;
         if (i == 0) {
             TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &c));
@@ -311,7 +319,7 @@ static void CA_NAME(NutationToZero)(void)
         (void)memcpy(&before, &s, sizeof(s));
         st = CA_NAME(ConeattUpdate)(&s, &v);
         if (st == CONEATT_ERR_SINGULAR_NUTATION) {
-            singular++;                /* and it stays refused */
+            singular++; /* and it stays refused */
             TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
         } else {
             TEST_ASSERT_EQUAL_INT(CONEATT_OK, st);
@@ -322,10 +330,10 @@ static void CA_NAME(NutationToZero)(void)
         TEST_ASSERT_TRUE(sin((double)att.nutation) > 0.0);
     }
     TEST_ASSERT_EQUAL_INT(3, singular);
-    {   /* eq. (4) on its own: below the limit, a status and the output untouched */
-        const CA_NAME(ConeattCone) ang = {CA_C(0.0), CA_C(1e-6), CA_C(0.0)};
-        const CA_NAME(ConeattVector3) w = {CA_C(1.0), CA_C(1.0), CA_C(1.0)};
-        CA_NAME(ConeattCone) out = {CA_C(7.0), CA_C(8.0), CA_C(9.0)};
+    { /* eq. (4) on its own: below the limit, a status and the output untouched */
+        const CA_NAME(ConeattCone) ang = { CA_C(0.0), CA_C(1e-6), CA_C(0.0) };
+        const CA_NAME(ConeattVector3) w = { CA_C(1.0), CA_C(1.0), CA_C(1.0) };
+        CA_NAME(ConeattCone) out = { CA_C(7.0), CA_C(8.0), CA_C(9.0) };
         TEST_ASSERT_EQUAL_INT(CONEATT_ERR_SINGULAR_NUTATION,
                               CA_NAME(ConeattConeRatesFromBody)(&ang, &w, CA_C(1e-3), &out));
         TEST_ASSERT_EQUAL_DOUBLE(7.0, (double)out.precession);
@@ -351,8 +359,8 @@ static void CA_NAME(ExtremeSettingsNoOverflow)(void)
     c.referenceNutationRad = CA_C(1e-7);
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(&s, &c));
     for (i = 0; i < 60; i++) {
-        const CA_NAME(ConeattVector3) v = {CA_C(100.0), (CA_REAL)(3.0e3 * cos(0.7 * i)),
-                                      (CA_REAL)(3.0e3 * sin(0.7 * i))};
+        const CA_NAME(ConeattVector3)
+            v = { CA_C(100.0), (CA_REAL)(3.0e3 * cos(0.7 * i)), (CA_REAL)(3.0e3 * sin(0.7 * i)) };
         ConeattStatus st;
         (void)memcpy(&before, &s, sizeof(s));
         st = CA_NAME(ConeattUpdate)(&s, &v);
@@ -378,7 +386,7 @@ static void CA_NAME(RevolutionCounterLimit)(void)
         CA_NAME(ConeattState) before;
         CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
         CA_NAME(ConeattAttitude) att;
-        const CA_NAME(ConeattVector3) v = {(CA_REAL)sign * CA_C(1.0e5), CA_C(0.0), CA_C(0.0)};
+        const CA_NAME(ConeattVector3) v = { (CA_REAL)sign * CA_C(1.0e5), CA_C(0.0), CA_C(0.0) };
         ConeattStatus st = CONEATT_OK;
         long n;
         c.sampleRateHz = CA_C(1.0);

@@ -49,10 +49,10 @@ static void Expect(const char *scenario, const char *what, int holds)
 
 typedef struct {
     const char *name;
-    float coneHalfAngleDeg;    /* α */
-    float precessionRateDps;   /* Ω */
-    float spinRateDps;         /* ω0 */
-    float sampleRateHz;        /* fs */
+    float coneHalfAngleDeg;  /* α */
+    float precessionRateDps; /* Ω */
+    float spinRateDps;       /* ω0 */
+    float sampleRateHz;      /* fs */
     uint32_t sampleCount;
     ConeattCorrection correction;
 } ConingScenario;
@@ -124,7 +124,9 @@ static void RunConing(const ConingScenario *sc)
 static void RunBadInput(void)
 {
     static const char name[] = "bad_input";
-    const ConingScenario sc = { name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER };
+    const ConingScenario sc = {
+        name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER
+    };
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattState_f32 state;
     memset(&state, 0, sizeof state);
@@ -199,7 +201,9 @@ static void RunBadInput(void)
 static void RunCorruptedState(void)
 {
     static const char name[] = "corrupted_state";
-    const ConingScenario sc = { name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER };
+    const ConingScenario sc = {
+        name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER
+    };
     const float bad[2] = { NAN, INFINITY };
     long refused = 0;
     long cases = 0;

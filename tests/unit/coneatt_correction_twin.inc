@@ -19,7 +19,7 @@ static CA_NAME(ConeattVector3) CA_NAME(CorrCone)(uint32_t i)
     return v;
 }
 
-static void CA_NAME(CorrInit)(CA_NAME(ConeattState) *s, ConeattCorrection mode)
+static void CA_NAME(CorrInit)(CA_NAME(ConeattState) * s, ConeattCorrection mode)
 {
     CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
     c.correction = mode;
@@ -27,7 +27,7 @@ static void CA_NAME(CorrInit)(CA_NAME(ConeattState) *s, ConeattCorrection mode)
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattInitialise)(s, &c));
 }
 
-static void CA_NAME(CorrFeed)(CA_NAME(ConeattState) *s, uint32_t from, uint32_t n)
+static void CA_NAME(CorrFeed)(CA_NAME(ConeattState) * s, uint32_t from, uint32_t n)
 {
     uint32_t i;
     for (i = from; i < from + n; ++i) {
@@ -36,7 +36,7 @@ static void CA_NAME(CorrFeed)(CA_NAME(ConeattState) *s, uint32_t from, uint32_t 
     }
 }
 
-static void CA_NAME(ExpectModes)(const CA_NAME(ConeattState) *s, ConeattCorrection current,
+static void CA_NAME(ExpectModes)(const CA_NAME(ConeattState) * s, ConeattCorrection current,
                                  ConeattCorrection next)
 {
     ConeattCorrection c = (ConeattCorrection)99;
@@ -55,8 +55,8 @@ static void CA_NAME(SwitchAtNextBoundary)(uint32_t held)
     CA_NAME(ConeattState) y;
     CA_NAME(ConeattAttitude) ax;
     CA_NAME(ConeattAttitude) ay;
-    const uint32_t before = 201u + (held - 1u);    /* 201 samples: 100 steps + sample k held */
-    const uint32_t toBoundary = 3u - held;         /* samples that complete the step in progress */
+    const uint32_t before = 201u + (held - 1u); /* 201 samples: 100 steps + sample k held */
+    const uint32_t toBoundary = 3u - held;      /* samples that complete the step in progress */
     CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_NONE);
     CA_NAME(CorrFeed)(&x, 0u, before);
     y = x;
@@ -108,11 +108,11 @@ static void CA_NAME(SwitchBackBeforeBoundary)(void)
     CA_NAME(ConeattState) x;
     CA_NAME(ConeattState) y;
     CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_PAPER);
-    CA_NAME(CorrFeed)(&x, 0u, 12u);                /* k and k+1 held */
+    CA_NAME(CorrFeed)(&x, 0u, 12u); /* k and k+1 held */
     y = x;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattSetCorrection)(&x, CONEATT_CORRECTION_NONE));
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattSetCorrection)(&x, CONEATT_CORRECTION_PAPER));
-    TEST_ASSERT_EQUAL_MEMORY(&y, &x, sizeof(x));   /* the later call replaced the pending one */
+    TEST_ASSERT_EQUAL_MEMORY(&y, &x, sizeof(x)); /* the later call replaced the pending one */
     CA_NAME(CorrFeed)(&x, 12u, 9u);
     CA_NAME(CorrFeed)(&y, 12u, 9u);
     TEST_ASSERT_EQUAL_MEMORY(&y, &x, sizeof(x));

@@ -12,8 +12,8 @@
 
 static void CA_NAME(EdgeNutationOutsideZeroPi)(void)
 {
-    static const double bad[] = {6.283185307179586 + 0.1, 3.141592653589793 + 0.1,
-                                 -6.283185307179586 + 0.1, 4.0 * 3.141592653589793 + 0.5};
+    static const double bad[] = { 6.283185307179586 + 0.1, 3.141592653589793 + 0.1,
+                                  -6.283185307179586 + 0.1, 4.0 * 3.141592653589793 + 0.5 };
     CA_NAME(ConeattState) s;
     CA_NAME(ConeattState) before;
     CA_NAME(ConeattSettings) c;
@@ -44,7 +44,7 @@ static void CA_NAME(EdgeSampleIndexDoesNotWrap)(void)
     CA_NAME(ConeattAttitude) att;
     CA_NAME(InitDefault)(&s);
     s.sampleIndex = 0xFFFFFFFCu; /* two steps before the end of the counter */
-    CA_NAME(Feed)(&s, 0, 3);          /* one step: 0xFFFFFFFE, the last index the counter holds */
+    CA_NAME(Feed)(&s, 0, 3);     /* one step: 0xFFFFFFFE, the last index the counter holds */
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattGetAttitude)(&s, &att));
     TEST_ASSERT_EQUAL_HEX32(0xFFFFFFFEu, att.sampleIndex);
     v = CA_NAME(Cone)(3);
@@ -102,16 +102,27 @@ static void CA_NAME(EdgePureFunctionsRefuseNonFinite)(void)
         case 0: a.precession = nan; break;
         case 1: a.nutation = inf; break;
         case 2: a.spin = -inf; break;
-        case 3: r.precession = nan; w.x = nan; break;
-        case 4: r.nutation = inf; w.y = inf; break;
-        default: r.spin = nan; w.z = -inf; break;
+        case 3:
+            r.precession = nan;
+            w.x = nan;
+            break;
+        case 4:
+            r.nutation = inf;
+            w.y = inf;
+            break;
+        default:
+            r.spin = nan;
+            w.z = -inf;
+            break;
         }
         bw.x = bw.y = bw.z = marker;
-        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT, CA_NAME(ConeattBodyRatesFromCone)(&a, &r, &bw));
+        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT,
+                              CA_NAME(ConeattBodyRatesFromCone)(&a, &r, &bw));
         TEST_ASSERT_TRUE(bw.x == marker && bw.y == marker && bw.z == marker);
         out.precession = out.nutation = out.spin = marker;
         if (field == 1) { /* a non-finite nutation: also not a usable sine */
-            TEST_ASSERT_NOT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattConeRatesFromBody)(&a, &w, lim, &out));
+            TEST_ASSERT_NOT_EQUAL_INT(CONEATT_OK,
+                                      CA_NAME(ConeattConeRatesFromBody)(&a, &w, lim, &out));
         } else {
             TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT,
                                   CA_NAME(ConeattConeRatesFromBody)(&a, &w, lim, &out));
@@ -136,7 +147,8 @@ static void CA_NAME(EdgePureFunctionsRefuseNonFinite)(void)
     w.y = CA_MAX;
     w.z = -CA_MAX;
     out.precession = out.nutation = out.spin = marker;
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INPUT_RANGE, CA_NAME(ConeattConeRatesFromBody)(&a, &w, lim, &out));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INPUT_RANGE,
+                          CA_NAME(ConeattConeRatesFromBody)(&a, &w, lim, &out));
     TEST_ASSERT_TRUE(out.precession == marker && out.nutation == marker && out.spin == marker);
     /* and a plain call still works */
     w.x = CA_C(25.0);

@@ -9,7 +9,7 @@
 
 #include <math.h>
 
-#define STATIC_CONE_DEG        (3.14159265358979323846 / 180.0)   /* rad per ° */
+#define STATIC_CONE_DEG              (3.14159265358979323846 / 180.0) /* rad per ° */
 #define STATIC_CONE_PAPER_CONING_DPS 180.0
 #define STATIC_CONE_PAPER_SPIN_DPS   1440.0
 #define STATIC_CONE_PAPER_ALPHA_DEG  5.0

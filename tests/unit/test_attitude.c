@@ -10,7 +10,7 @@
 #include "unity.h"
 
 #define PI_D 3.14159265358979323846
-#define DEG (PI_D / 180.0)
+#define DEG  (PI_D / 180.0)
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -27,9 +27,15 @@ static void rotX(double a, SimDcm *r)
 {
     const double c = cos(a);
     const double s = sin(a);
-    r->m[0][0] = 1.0; r->m[0][1] = 0.0; r->m[0][2] = 0.0;
-    r->m[1][0] = 0.0; r->m[1][1] = c;   r->m[1][2] = -s;
-    r->m[2][0] = 0.0; r->m[2][1] = s;   r->m[2][2] = c;
+    r->m[0][0] = 1.0;
+    r->m[0][1] = 0.0;
+    r->m[0][2] = 0.0;
+    r->m[1][0] = 0.0;
+    r->m[1][1] = c;
+    r->m[1][2] = -s;
+    r->m[2][0] = 0.0;
+    r->m[2][1] = s;
+    r->m[2][2] = c;
 }
 
 static void coneDcm(const ConeattCone_f64 *a, SimDcm *c)
@@ -191,13 +197,14 @@ void test_ill_conditioned_split_is_a_small_attitude_error(void)
 void test_quaternion_from_dcm_all_branches(void)
 {
     /* rotations of ~180° about each axis exercise each of Shepperd's branches */
-    static const double axes[4][3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0},
-                                      {0.6, 0.0, 0.8}};
+    static const double axes[4][3] = {
+        { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 }, { 0.6, 0.0, 0.8 }
+    };
     uint32_t i;
     for (i = 0u; i < 4u; ++i) {
         const double ang = 3.0;
         const double s = sin(ang / 2.0);
-        const double q[4] = {cos(ang / 2.0), s * axes[i][0], s * axes[i][1], s * axes[i][2]};
+        const double q[4] = { cos(ang / 2.0), s * axes[i][0], s * axes[i][1], s * axes[i][2] };
         SimDcm c;
         SimQuat out;
         /* the DCM of q, written out from the quaternion rotation formula */

@@ -14,7 +14,7 @@
 #include "static_cone.h"
 #include "unity.h"
 
-#define PI 3.14159265358979323846
+#define PI  3.14159265358979323846
 #define DEG (PI / 180.0)
 
 void setUp(void) {}
@@ -24,25 +24,27 @@ void tearDown(void) {}
 
 typedef struct {
     double spinDps, coningDps, alphaDeg, rateHz, durationS;
-    double scaleX, scaleRadial;          /* measured = (1 + k)·true */
+    double scaleX, scaleRadial; /* measured = (1 + k)·true */
     ConeattCorrection correction;
 } Scenario;
 
 typedef struct {
-    double maxAbsErrDeg[3];   /* δ1, δ2, δ3 over the run */
+    double maxAbsErrDeg[3]; /* δ1, δ2, δ3 over the run */
     double finalErrDeg[3];
     double inputShareSpinDeg; /* Σ (float32(ωx) − ωx)·Δt: the float32 rounding of the ωx input */
     int badStatus;            /* count of non-OK updates */
 } Result;
 
-static void TruthRates(const Scenario *sc, double t, double w[3]) {
+static void TruthRates(const Scenario *sc, double t, double w[3])
+{
     StaticConeRates(sc->coningDps, sc->spinDps, sc->alphaDeg, t, w);
 }
 
 /* double -> float32 -> double. Through a volatile on purpose: GCC 12.2 at -O2 (its SLP vectorizer)
  * was seen to drop the float rounding of a {(double)(float)a, (double)(float)b, ...} initializer in
  * this loop, which made the "f64 on float32 samples" run see unrounded samples. */
-static double RoundToFloat(double x) {
+static double RoundToFloat(double x)
+{
     volatile float f = (float)x;
     return (double)f;
 }
@@ -50,7 +52,8 @@ static double RoundToFloat(double x) {
 /* f64 == 0: run the float32 library on float32 samples. f64 == 1: the float64 twin on the exact
  * samples. f64 == 2: the float64 twin on the float32-rounded samples (isolates float32 round-off
  * inside the library from the rounding of the input). */
-static Result Run(const Scenario *sc, int f64) {
+static Result Run(const Scenario *sc, int f64)
+{
     Result r;
     ConeattState_f32 s32;
     ConeattState_f64 s64;
@@ -82,7 +85,7 @@ static Result Run(const Scenario *sc, int f64) {
         w[1] *= 1.0 + sc->scaleRadial;
         w[2] *= 1.0 + sc->scaleRadial;
         if (f64 == 0) {
-            const ConeattVector3_f32 v = {(float)w[0], (float)w[1], (float)w[2]};
+            const ConeattVector3_f32 v = { (float)w[0], (float)w[1], (float)w[2] };
             ConeattAttitude_f32 att;
             r.inputShareSpinDeg += ((double)v.x - w[0]) / sc->rateHz / DEG;
             st = ConeattUpdate_f32(&s32, &v);
@@ -92,7 +95,7 @@ static Result Run(const Scenario *sc, int f64) {
             est[1] = (double)att.nutation;
             est[2] = ConeattAngleToDouble_f32(&att.spin);
         } else {
-            ConeattVector3_f64 v = {w[0], w[1], w[2]};
+            ConeattVector3_f64 v = { w[0], w[1], w[2] };
             ConeattAttitude_f64 att;
             if (f64 == 2) {
                 v.x = RoundToFloat(w[0]);
@@ -111,7 +114,7 @@ static Result Run(const Scenario *sc, int f64) {
         }
         tAtt = (double)idx / sc->rateHz;
         {
-            const double truth[3] = {sc->coningDps * DEG * tAtt, alpha, sc->spinDps * DEG * tAtt};
+            const double truth[3] = { sc->coningDps * DEG * tAtt, alpha, sc->spinDps * DEG * tAtt };
             for (a = 0; a < 3; a++) {
                 const double e = (est[a] - truth[a]) / DEG;
                 if (fabs(e) > r.maxAbsErrDeg[a]) {
@@ -124,15 +127,17 @@ static Result Run(const Scenario *sc, int f64) {
     return r;
 }
 
-static void Report(const char *name, const Result *r) {
+static void Report(const char *name, const Result *r)
+{
     printf("  %s: max |err| deg: precession %.3e nutation %.3e spin %.3e; final spin %.6g\n", name,
            r->maxAbsErrDeg[0], r->maxAbsErrDeg[1], r->maxAbsErrDeg[2], r->finalErrDeg[2]);
 }
 
 /* ---- accuracy without gyro error ---------------------------------------------------------- */
 
-void test_NoGyroError_2880dps_1kHz_60s_f64_below_1e6deg(void) {
-    const Scenario sc = {2880.0, 180.0, 5.0, 1000.0, 60.0, 0.0, 0.0, CONEATT_CORRECTION_NONE};
+void test_NoGyroError_2880dps_1kHz_60s_f64_below_1e6deg(void)
+{
+    const Scenario sc = { 2880.0, 180.0, 5.0, 1000.0, 60.0, 0.0, 0.0, CONEATT_CORRECTION_NONE };
     const Result r = Run(&sc, 1);
     Report("f64", &r);
     TEST_ASSERT_EQUAL_INT(0, r.badStatus);
@@ -141,8 +146,9 @@ void test_NoGyroError_2880dps_1kHz_60s_f64_below_1e6deg(void) {
     TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 1e-6);
 }
 
-void test_NoGyroError_2880dps_1kHz_60s_f32_below_0p01deg(void) {
-    Scenario sc = {2880.0, 180.0, 5.0, 1000.0, 60.0, 0.0, 0.0, CONEATT_CORRECTION_NONE};
+void test_NoGyroError_2880dps_1kHz_60s_f32_below_0p01deg(void)
+{
+    Scenario sc = { 2880.0, 180.0, 5.0, 1000.0, 60.0, 0.0, 0.0, CONEATT_CORRECTION_NONE };
     Result r = Run(&sc, 0);
     Report("f32 none", &r);
     TEST_ASSERT_EQUAL_INT(0, r.badStatus);
@@ -163,8 +169,9 @@ void test_NoGyroError_2880dps_1kHz_60s_f32_below_0p01deg(void) {
  * round-off: against the f64 twin fed the same float32 samples, and against the truth once the
  * input's rounding share (computed exactly here) is taken out. The corrected run does not
  * integrate ωx for the roll (Sum 2 cancels it, eq. 25) and is judged against the truth directly. */
-void test_NoGyroError_300revs_20kHz_120s_f32_below_0p05deg(void) {
-    Scenario sc = {108000.0, 180.0, 5.0, 20000.0, 120.0, 0.0, 0.0, CONEATT_CORRECTION_NONE};
+void test_NoGyroError_300revs_20kHz_120s_f32_below_0p05deg(void)
+{
+    Scenario sc = { 108000.0, 180.0, 5.0, 20000.0, 120.0, 0.0, 0.0, CONEATT_CORRECTION_NONE };
     const Result r32 = Run(&sc, 0);
     const Result r64q = Run(&sc, 2);
     Result rPaper;
@@ -189,17 +196,19 @@ void test_NoGyroError_300revs_20kHz_120s_f32_below_0p05deg(void) {
 /* ---- the equations ------------------------------------------------------------------------- */
 
 /* Eq. (3) then eq. (4) returns the cone rates; eq. (4) then eq. (3) the body rates. */
-void test_Eq3ThenEq4_RoundTrip(void) {
+void test_Eq3ThenEq4_RoundTrip(void)
+{
     int i;
     for (i = 0; i < 200; i++) {
         const double x = (double)i;
-        const ConeattCone_f64 ang = {0.37 * x, 0.02 + 1.5 * fabs(sin(0.71 * x)), -1.3 * x};
-        const ConeattCone_f64 rates = {3.0 * sin(x), 0.5 * cos(1.3 * x), 100.0 + 10.0 * x};
+        const ConeattCone_f64 ang = { 0.37 * x, 0.02 + 1.5 * fabs(sin(0.71 * x)), -1.3 * x };
+        const ConeattCone_f64 rates = { 3.0 * sin(x), 0.5 * cos(1.3 * x), 100.0 + 10.0 * x };
         ConeattVector3_f64 body;
         ConeattCone_f64 back;
         ConeattVector3_f64 body2;
-        ConeattCone_f32 ang32 = {(float)ang.precession, (float)ang.nutation, (float)ang.spin};
-        ConeattCone_f32 rates32 = {(float)rates.precession, (float)rates.nutation, (float)rates.spin};
+        ConeattCone_f32 ang32 = { (float)ang.precession, (float)ang.nutation, (float)ang.spin };
+        ConeattCone_f32 rates32 = { (float)rates.precession, (float)rates.nutation,
+                                    (float)rates.spin };
         ConeattVector3_f32 body32;
         ConeattCone_f32 back32;
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattBodyRatesFromCone_f64(&ang, &rates, &body));
@@ -223,13 +232,14 @@ void test_Eq3ThenEq4_RoundTrip(void) {
 }
 
 /* Eq. (3) at a static cone gives the paper's closed form eq. (2) (written in TruthRates). */
-void test_Eq3_StaticCone_EqualsEq2(void) {
-    const Scenario sc = {1440.0, 180.0, 5.0, 1000.0, 1.0, 0.0, 0.0, CONEATT_CORRECTION_NONE};
+void test_Eq3_StaticCone_EqualsEq2(void)
+{
+    const Scenario sc = { 1440.0, 180.0, 5.0, 1000.0, 1.0, 0.0, 0.0, CONEATT_CORRECTION_NONE };
     int i;
     for (i = 0; i < 100; i++) {
         const double t = 0.0137 * (double)i;
-        const ConeattCone_f64 ang = {180.0 * DEG * t, 5.0 * DEG, 1440.0 * DEG * t};
-        const ConeattCone_f64 rates = {180.0 * DEG, 0.0, 1440.0 * DEG};
+        const ConeattCone_f64 ang = { 180.0 * DEG * t, 5.0 * DEG, 1440.0 * DEG * t };
+        const ConeattCone_f64 rates = { 180.0 * DEG, 0.0, 1440.0 * DEG };
         ConeattVector3_f64 body;
         double w[3];
         TruthRates(&sc, t, w);
@@ -242,7 +252,8 @@ void test_Eq3_StaticCone_EqualsEq2(void) {
 
 /* RK4 order: a dynamic cone (precession accelerating, nutation rippling, spin accelerating) whose
  * rates come from eq. (3), integrated at fs and 2 fs. A fourth-order method cuts the error 16x. */
-static void DynamicCone(double t, ConeattCone_f64 *ang, ConeattCone_f64 *rate) {
+static void DynamicCone(double t, ConeattCone_f64 *ang, ConeattCone_f64 *rate)
+{
     const double w = 2.0 * PI * 3.0; /* 3 Hz nutation ripple */
     ang->precession = 3.0 * t + 0.5 * 2.0 * t * t;
     rate->precession = 3.0 + 2.0 * t;
@@ -252,7 +263,8 @@ static void DynamicCone(double t, ConeattCone_f64 *ang, ConeattCone_f64 *rate) {
     rate->spin = 40.0 + 5.0 * t;
 }
 
-static double DynamicConeMaxError(double fs) {
+static double DynamicConeMaxError(double fs)
+{
     ConeattSettings_f64 c = coneattSettingsDefault_f64;
     ConeattState_f64 s;
     const long n = (long)(2.0 * fs + 0.5);
@@ -284,7 +296,8 @@ static double DynamicConeMaxError(double fs) {
     return maxErr;
 }
 
-void test_Rk4_IsFourthOrderOnSampledRates(void) {
+void test_Rk4_IsFourthOrderOnSampledRates(void)
+{
     const double e1 = DynamicConeMaxError(100.0);
     const double e2 = DynamicConeMaxError(200.0);
     const double e4 = DynamicConeMaxError(400.0);
@@ -300,8 +313,9 @@ void test_Rk4_IsFourthOrderOnSampledRates(void) {
 /* k on the longitudinal gyro only, no correction: the roll drifts by k·ωx·cos α·T. (The phase lock
  * of eq. (4) tilts the nutation by −k·ωx·sin α/Ω, which takes the cos α; ωx = ω0 − Ω(1 − cos α).
  * The issue's k·ω0·cos α·T is the same to 0.05 % here.) */
-void test_LongitudinalScale_UncorrectedDrift_Is_k_wx_cosA_T(void) {
-    const Scenario sc = {1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE};
+void test_LongitudinalScale_UncorrectedDrift_Is_k_wx_cosA_T(void)
+{
+    const Scenario sc = { 1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE };
     const Result r = Run(&sc, 1);
     const double wx = 1440.0 - 180.0 * (1.0 - cos(5.0 * DEG));
     const double expected = 1e-3 * wx * cos(5.0 * DEG) * 60.0;
@@ -310,8 +324,9 @@ void test_LongitudinalScale_UncorrectedDrift_Is_k_wx_cosA_T(void) {
     TEST_ASSERT_DOUBLE_WITHIN(0.01 * expected, expected, r.finalErrDeg[2]);
 }
 
-void test_LongitudinalScale_PaperCorrection_Cuts1000x(void) {
-    Scenario sc = {1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE};
+void test_LongitudinalScale_PaperCorrection_Cuts1000x(void)
+{
+    Scenario sc = { 1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE };
     const Result none = Run(&sc, 0);
     Result paper;
     sc.correction = CONEATT_CORRECTION_PAPER;
@@ -326,8 +341,9 @@ void test_LongitudinalScale_PaperCorrection_Cuts1000x(void) {
 
 /* Same k on all three axes: the correction removes the longitudinal share, leaving the radial
  * gyros' own: Sum 2 then over-counts δ1'cos δ2 by k, so the roll keeps k·Ω·T. */
-void test_AllAxesScale_CorrectedRollError_IsRadialShare_k_Omega_T(void) {
-    const Scenario sc = {1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 1e-3, CONEATT_CORRECTION_PAPER};
+void test_AllAxesScale_CorrectedRollError_IsRadialShare_k_Omega_T(void)
+{
+    const Scenario sc = { 1440.0, 180.0, 5.0, 1000.0, 60.0, 1e-3, 1e-3, CONEATT_CORRECTION_PAPER };
     const Result r = Run(&sc, 0);
     const double expected = 1e-3 * 180.0 * 60.0;
     Report("k=1e-3 all axes, paper", &r);
@@ -336,8 +352,9 @@ void test_AllAxesScale_CorrectedRollError_IsRadialShare_k_Omega_T(void) {
 
 /* The radial phase turns by more than π between samples (300 rev/s at 500 Hz: 216° per sample);
  * the unwrap predicted from the gyro integral must still find the right turn. */
-void test_Correction_UnwrapsMoreThanPiPerSample(void) {
-    Scenario sc = {108000.0, 180.0, 5.0, 500.0, 10.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE};
+void test_Correction_UnwrapsMoreThanPiPerSample(void)
+{
+    Scenario sc = { 108000.0, 180.0, 5.0, 500.0, 10.0, 1e-3, 0.0, CONEATT_CORRECTION_NONE };
     const Result none = Run(&sc, 1);
     Result paper;
     sc.correction = CONEATT_CORRECTION_PAPER;
@@ -351,12 +368,14 @@ void test_Correction_UnwrapsMoreThanPiPerSample(void) {
 
 /* ---- bad input ---------------------------------------------------------------------------- */
 
-static void InitDefault(ConeattState_f32 *s) {
+static void InitDefault(ConeattState_f32 *s)
+{
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(s, &coneattSettingsDefault_f32));
 }
 
-static void FeedStaticCone(ConeattState_f32 *s, int n) {
-    const Scenario sc = {1440.0, 180.0, 5.0, 1000.0, 1.0, 0.0, 0.0, CONEATT_CORRECTION_PAPER};
+static void FeedStaticCone(ConeattState_f32 *s, int n)
+{
+    const Scenario sc = { 1440.0, 180.0, 5.0, 1000.0, 1.0, 0.0, 0.0, CONEATT_CORRECTION_PAPER };
     int i;
     for (i = 0; i < n; i++) {
         double w[3];
@@ -369,8 +388,9 @@ static void FeedStaticCone(ConeattState_f32 *s, int n) {
     }
 }
 
-void test_NonFiniteInput_ReturnsStatus_StateUnchanged(void) {
-    const float bad[] = {NAN, INFINITY, -INFINITY};
+void test_NonFiniteInput_ReturnsStatus_StateUnchanged(void)
+{
+    const float bad[] = { NAN, INFINITY, -INFINITY };
     ConeattState_f32 s;
     ConeattState_f32 before;
     size_t i;
@@ -381,10 +401,13 @@ void test_NonFiniteInput_ReturnsStatus_StateUnchanged(void) {
         for (axis = 0; axis < 3; axis++) {
             size_t b;
             for (b = 0; b < sizeof bad / sizeof bad[0]; b++) {
-                ConeattVector3_f32 v = {25.0f, 0.1f, 0.2f};
-                if (axis == 0) v.x = bad[b];
-                if (axis == 1) v.y = bad[b];
-                if (axis == 2) v.z = bad[b];
+                ConeattVector3_f32 v = { 25.0f, 0.1f, 0.2f };
+                if (axis == 0)
+                    v.x = bad[b];
+                if (axis == 1)
+                    v.y = bad[b];
+                if (axis == 2)
+                    v.z = bad[b];
                 memcpy(&before, &s, sizeof s);
                 TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT, ConeattUpdate_f32(&s, &v));
                 TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof s);
@@ -393,11 +416,12 @@ void test_NonFiniteInput_ReturnsStatus_StateUnchanged(void) {
     }
 }
 
-void test_HugeRate_ReturnsInputRange_StateUnchanged(void) {
+void test_HugeRate_ReturnsInputRange_StateUnchanged(void)
+{
     ConeattState_f32 s;
     ConeattState_f32 before;
-    const ConeattVector3_f32 v = {2.5e3f, 0.0f, 0.0f};
-    const ConeattVector3_f32 big = {3.0e38f, -3.0e38f, 1.0f};
+    const ConeattVector3_f32 v = { 2.5e3f, 0.0f, 0.0f };
+    const ConeattVector3_f32 big = { 3.0e38f, -3.0e38f, 1.0f };
     InitDefault(&s);
     FeedStaticCone(&s, 2);
     memcpy(&before, &s, sizeof s);
@@ -406,7 +430,8 @@ void test_HugeRate_ReturnsInputRange_StateUnchanged(void) {
     TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof s);
 }
 
-void test_InvalidSettings_Rejected_StateUntouched(void) {
+void test_InvalidSettings_Rejected_StateUntouched(void)
+{
     ConeattState_f32 s;
     ConeattState_f32 before;
     ConeattSettings_f32 c;
@@ -436,18 +461,20 @@ void test_InvalidSettings_Rejected_StateUntouched(void) {
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, ConeattInitialise_f32(NULL, &c));
 }
 
-void test_UninitialisedOrCorruptedState_Rejected(void) {
+void test_UninitialisedOrCorruptedState_Rejected(void)
+{
     ConeattState_f32 s;
     ConeattState_f32 before;
     ConeattAttitude_f32 att;
     ConeattAngle_f32 corr;
     uint32_t skips;
-    const ConeattVector3_f32 v = {25.0f, 0.1f, 0.2f};
+    const ConeattVector3_f32 v = { 25.0f, 0.1f, 0.2f };
     memset(&s, 0, sizeof s);
     memcpy(&before, &s, sizeof s);
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f32(&s, &v));
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetAttitude_f32(&s, &att));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetRollCorrection_f32(&s, &corr, &skips));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED,
+                          ConeattGetRollCorrection_f32(&s, &corr, &skips));
     TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof s);
     InitDefault(&s);
     s.samplesInStep = 9u; /* corrupted */
@@ -460,7 +487,8 @@ void test_UninitialisedOrCorruptedState_Rejected(void) {
 
 /* A nutation rate that drives δ2 through zero: the step that would cross the limit is refused with
  * CONEATT_ERR_SINGULAR_NUTATION, the state is intact and nothing is NaN. */
-void test_NutationToZero_SingularStatus_NoNaN(void) {
+void test_NutationToZero_SingularStatus_NoNaN(void)
+{
     ConeattState_f32 s;
     ConeattState_f32 before;
     ConeattSettings_f32 c = coneattSettingsDefault_f32;
@@ -472,7 +500,7 @@ void test_NutationToZero_SingularStatus_NoNaN(void) {
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s, &c));
     for (i = 0; i < 200 && singular == 0; i++) {
         /* φ = δ1 − δ3 = 0, so eq. (4) gives δ2' = ωz: −1 rad/s closes the cone in 10 ms */
-        const ConeattVector3_f32 v = {10.0f, 0.0f, -1.0f};
+        const ConeattVector3_f32 v = { 10.0f, 0.0f, -1.0f };
         ConeattStatus st;
         memcpy(&before, &s, sizeof s);
         st = ConeattUpdate_f32(&s, &v);
@@ -483,24 +511,27 @@ void test_NutationToZero_SingularStatus_NoNaN(void) {
             TEST_ASSERT_EQUAL_INT(CONEATT_OK, st);
         }
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f32(&s, &att));
-        TEST_ASSERT_FALSE(isnan(att.nutation) || isnan(att.precession.angle) || isnan(att.spin.angle));
+        TEST_ASSERT_FALSE(isnan(att.nutation) || isnan(att.precession.angle) ||
+                          isnan(att.spin.angle));
         TEST_ASSERT_TRUE(att.nutation >= 0.0f);
     }
     TEST_ASSERT_EQUAL_INT(1, singular);
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_SINGULAR_NUTATION,
-                          ConeattConeRatesFromBody_f32(&(ConeattCone_f32){0.0f, 0.0f, 0.0f},
-                                                       &(ConeattVector3_f32){1.0f, 1.0f, 1.0f},
-                                                       1e-3f, &(ConeattCone_f32){0.0f, 0.0f, 0.0f}));
+                          ConeattConeRatesFromBody_f32(&(ConeattCone_f32){ 0.0f, 0.0f, 0.0f },
+                                                       &(ConeattVector3_f32){ 1.0f, 1.0f, 1.0f },
+                                                       1e-3f,
+                                                       &(ConeattCone_f32){ 0.0f, 0.0f, 0.0f }));
 }
 
 /* Without coning the radial phase is not observable: the correction is skipped and counted, the
  * roll still integrates. */
-void test_NoRadialRate_CorrectionSkippedAndCounted(void) {
+void test_NoRadialRate_CorrectionSkippedAndCounted(void)
+{
     ConeattState_f32 s;
     ConeattAttitude_f32 att;
     ConeattAngle_f32 corr;
     uint32_t skips = 0u;
-    const ConeattVector3_f32 v = {10.0f, 0.0f, 0.0f};
+    const ConeattVector3_f32 v = { 10.0f, 0.0f, 0.0f };
     int i;
     InitDefault(&s);
     for (i = 0; i < 1001; i++) {
@@ -513,7 +544,8 @@ void test_NoRadialRate_CorrectionSkippedAndCounted(void) {
     TEST_ASSERT_DOUBLE_WITHIN(1e-4, 10.0, ConeattAngleToDouble_f32(&att.spin));
 }
 
-void test_StatusNames(void) {
+void test_StatusNames(void)
+{
     TEST_ASSERT_EQUAL_STRING("ok", ConeattStatusName(CONEATT_OK));
     TEST_ASSERT_EQUAL_STRING("singular_nutation", ConeattStatusName(CONEATT_ERR_SINGULAR_NUTATION));
     TEST_ASSERT_EQUAL_STRING("unknown_status", ConeattStatusName((ConeattStatus)99));

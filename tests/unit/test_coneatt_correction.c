@@ -22,13 +22,43 @@ void tearDown(void) {}
 #include "coneatt_twin.h"
 #include "coneatt_correction_twin.inc"
 
-void test_SetCorrection_TwoSamplesHeld_AppliedAtTheNextBoundary_f32(void) { SwitchAtNextBoundary_f32(2u); }
-void test_SetCorrection_TwoSamplesHeld_AppliedAtTheNextBoundary_f64(void) { SwitchAtNextBoundary_f64(2u); }
-void test_SetCorrection_OneSampleHeld_AppliedAtTheNextBoundary_f32(void) { SwitchAtNextBoundary_f32(1u); }
-void test_SetCorrection_OneSampleHeld_AppliedAtTheNextBoundary_f64(void) { SwitchAtNextBoundary_f64(1u); }
-void test_SetCorrection_BeforeTheFirstSample_FromTheFirstStep_f32(void) { SwitchBeforeFirstSample_f32(); }
-void test_SetCorrection_BeforeTheFirstSample_FromTheFirstStep_f64(void) { SwitchBeforeFirstSample_f64(); }
-void test_SetCorrection_LaterCallReplacesThePending_f32(void) { SwitchBackBeforeBoundary_f32(); }
-void test_SetCorrection_LaterCallReplacesThePending_f64(void) { SwitchBackBeforeBoundary_f64(); }
-void test_SetCorrection_Errors_StateUnchanged_f32(void) { SetCorrectionErrors_f32(); }
-void test_SetCorrection_Errors_StateUnchanged_f64(void) { SetCorrectionErrors_f64(); }
+void test_SetCorrection_TwoSamplesHeld_AppliedAtTheNextBoundary_f32(void)
+{
+    SwitchAtNextBoundary_f32(2u);
+}
+void test_SetCorrection_TwoSamplesHeld_AppliedAtTheNextBoundary_f64(void)
+{
+    SwitchAtNextBoundary_f64(2u);
+}
+void test_SetCorrection_OneSampleHeld_AppliedAtTheNextBoundary_f32(void)
+{
+    SwitchAtNextBoundary_f32(1u);
+}
+void test_SetCorrection_OneSampleHeld_AppliedAtTheNextBoundary_f64(void)
+{
+    SwitchAtNextBoundary_f64(1u);
+}
+void test_SetCorrection_BeforeTheFirstSample_FromTheFirstStep_f32(void)
+{
+    SwitchBeforeFirstSample_f32();
+}
+void test_SetCorrection_BeforeTheFirstSample_FromTheFirstStep_f64(void)
+{
+    SwitchBeforeFirstSample_f64();
+}
+void test_SetCorrection_LaterCallReplacesThePending_f32(void)
+{
+    SwitchBackBeforeBoundary_f32();
+}
+void test_SetCorrection_LaterCallReplacesThePending_f64(void)
+{
+    SwitchBackBeforeBoundary_f64();
+}
+void test_SetCorrection_Errors_StateUnchanged_f32(void)
+{
+    SetCorrectionErrors_f32();
+}
+void test_SetCorrection_Errors_StateUnchanged_f64(void)
+{
+    SetCorrectionErrors_f64();
+}

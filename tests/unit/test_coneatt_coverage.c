@@ -29,13 +29,43 @@ void tearDown(void) {}
 #include "coneatt_twin.h"
 #include "coneatt_coverage_twin.inc"
 
-void test_SettingsOutOfRange_EachField_f32(void) { SettingsRanges_f32(); }
-void test_SettingsOutOfRange_EachField_f64(void) { SettingsRanges_f64(); }
-void test_Correction_NegativeSpinAndConing_f32(void) { CorrectionNegativeSpin_f32(); }
-void test_Correction_NegativeSpinAndConing_f64(void) { CorrectionNegativeSpin_f64(); }
-void test_Correction_SkippedWithoutRadialRate_f64(void) { CorrectionSkipped_f64(); }
-void test_Correction_SkippedWithoutRadialRate_f32(void) { CorrectionSkipped_f32(); }
-void test_Correction_RevolutionCounterLimit_f32(void) { CorrectionCounterLimit_f32(); }
-void test_Correction_RevolutionCounterLimit_f64(void) { CorrectionCounterLimit_f64(); }
-void test_StepIncrementsOutOfRange_Refused_f32(void) { StepOutOfRangeSweep_f32(); }
-void test_StepIncrementsOutOfRange_Refused_f64(void) { StepOutOfRangeSweep_f64(); }
+void test_SettingsOutOfRange_EachField_f32(void)
+{
+    SettingsRanges_f32();
+}
+void test_SettingsOutOfRange_EachField_f64(void)
+{
+    SettingsRanges_f64();
+}
+void test_Correction_NegativeSpinAndConing_f32(void)
+{
+    CorrectionNegativeSpin_f32();
+}
+void test_Correction_NegativeSpinAndConing_f64(void)
+{
+    CorrectionNegativeSpin_f64();
+}
+void test_Correction_SkippedWithoutRadialRate_f64(void)
+{
+    CorrectionSkipped_f64();
+}
+void test_Correction_SkippedWithoutRadialRate_f32(void)
+{
+    CorrectionSkipped_f32();
+}
+void test_Correction_RevolutionCounterLimit_f32(void)
+{
+    CorrectionCounterLimit_f32();
+}
+void test_Correction_RevolutionCounterLimit_f64(void)
+{
+    CorrectionCounterLimit_f64();
+}
+void test_StepIncrementsOutOfRange_Refused_f32(void)
+{
+    StepOutOfRangeSweep_f32();
+}
+void test_StepIncrementsOutOfRange_Refused_f64(void)
+{
+    StepOutOfRangeSweep_f64();
+}

@@ -27,20 +27,26 @@ static ConeattPrefilterState_f64 s64;
 
 /* The statements (on `c`, a pointer to a copy of the default settings) applied to both twins;
  * both must answer `expect`. */
-#define CHECK(expect, ...)                                                                        \
-    do {                                                                                          \
-        ConeattPrefilterSettings_f32 c32 = coneattPrefilterSettingsDefault_f32;                   \
-        ConeattPrefilterSettings_f64 c64 = coneattPrefilterSettingsDefault_f64;                   \
-        { ConeattPrefilterSettings_f32 *c = &c32; __VA_ARGS__; }                                  \
-        { ConeattPrefilterSettings_f64 *c = &c64; __VA_ARGS__; }                                  \
-        TEST_ASSERT_EQUAL_INT_MESSAGE((expect), ConeattPrefilterInitialise_f32(&s32, &c32),       \
-                                      "f32: " #__VA_ARGS__);                                      \
-        TEST_ASSERT_EQUAL_INT_MESSAGE((expect), ConeattPrefilterInitialise_f64(&s64, &c64),       \
-                                      "f64: " #__VA_ARGS__);                                      \
+#define CHECK(expect, ...)                                                                         \
+    do {                                                                                           \
+        ConeattPrefilterSettings_f32 c32 = coneattPrefilterSettingsDefault_f32;                    \
+        ConeattPrefilterSettings_f64 c64 = coneattPrefilterSettingsDefault_f64;                    \
+        {                                                                                          \
+            ConeattPrefilterSettings_f32 *c = &c32;                                                \
+            __VA_ARGS__;                                                                           \
+        }                                                                                          \
+        {                                                                                          \
+            ConeattPrefilterSettings_f64 *c = &c64;                                                \
+            __VA_ARGS__;                                                                           \
+        }                                                                                          \
+        TEST_ASSERT_EQUAL_INT_MESSAGE((expect), ConeattPrefilterInitialise_f32(&s32, &c32),        \
+                                      "f32: " #__VA_ARGS__);                                       \
+        TEST_ASSERT_EQUAL_INT_MESSAGE((expect), ConeattPrefilterInitialise_f64(&s64, &c64),        \
+                                      "f64: " #__VA_ARGS__);                                       \
     } while (0)
 #define CHECK_FIELD(field, value, expect) CHECK(expect, c->field = (value))
 
-#define OK CONEATT_OK
+#define OK  CONEATT_OK
 #define BAD CONEATT_ERR_INVALID_SETTINGS
 
 void test_sample_rate_limits(void)
@@ -99,9 +105,10 @@ void test_rate_limits(void)
 /* Butterworth cutoff: open at 0 and at fs/2 (fs = 1000 Hz by default). */
 void test_cutoff_limits(void)
 {
-    static const struct { float hz; ConeattStatus expect; } cases[] = {
-        {0.0, BAD}, {0.125, OK}, {499.5, OK}, {500.0, BAD}
-    };
+    static const struct {
+        float hz;
+        ConeattStatus expect;
+    } cases[] = { { 0.0, BAD }, { 0.125, OK }, { 499.5, OK }, { 500.0, BAD } };
     unsigned i, axis;
     for (axis = 0u; axis < 3u; axis++) {
         for (i = 0u; i < sizeof cases / sizeof cases[0]; i++) {
@@ -144,23 +151,23 @@ void test_q31_settings_rate_limits(void)
  * no sensor filter on any axis; offset removal on, fit on every 8th sample, window 2 turns, capped
  * at 2 s; radial-frequency window 2 turns but at least 0.05 s; restart fraction 1e-3; min radial
  * rate 1e-3 rad/s; max rate 2000 rad/s"), in both twins. */
-#define CHECK_DEFAULTS(d, real)                                                                   \
-    do {                                                                                          \
-        unsigned k;                                                                               \
-        TEST_ASSERT_TRUE((d).sampleRateHz == (real)1000.0);                                       \
-        for (k = 0u; k < 3u; k++) {                                                               \
-            TEST_ASSERT_TRUE((d).restBiasRadps[k] == (real)0.0);                                  \
-            TEST_ASSERT_EQUAL_INT(CONEATT_GYRO_FILTER_NONE, (d).filter[k].type);                  \
-        }                                                                                         \
-        TEST_ASSERT_TRUE((d).removeRadialOffsets);                                                \
-        TEST_ASSERT_EQUAL_UINT32(8u, (d).fitDecimation);                                          \
-        TEST_ASSERT_TRUE((d).offsetWindowRevolutions == (real)2.0);                               \
-        TEST_ASSERT_TRUE((d).maxOffsetWindowS == (real)2.0);                                      \
-        TEST_ASSERT_TRUE((d).frequencyWindowRevolutions == (real)2.0);                            \
-        TEST_ASSERT_TRUE((d).frequencyMinWindowS == (real)0.05);                                  \
-        TEST_ASSERT_TRUE((d).restartFraction == (real)1.0e-3);                                    \
-        TEST_ASSERT_TRUE((d).minRadialRateRadps == (real)1.0e-3);                                 \
-        TEST_ASSERT_TRUE((d).maxRateRadps == (real)2000.0);                                       \
+#define CHECK_DEFAULTS(d, real)                                                                    \
+    do {                                                                                           \
+        unsigned k;                                                                                \
+        TEST_ASSERT_TRUE((d).sampleRateHz == (real)1000.0);                                        \
+        for (k = 0u; k < 3u; k++) {                                                                \
+            TEST_ASSERT_TRUE((d).restBiasRadps[k] == (real)0.0);                                   \
+            TEST_ASSERT_EQUAL_INT(CONEATT_GYRO_FILTER_NONE, (d).filter[k].type);                   \
+        }                                                                                          \
+        TEST_ASSERT_TRUE((d).removeRadialOffsets);                                                 \
+        TEST_ASSERT_EQUAL_UINT32(8u, (d).fitDecimation);                                           \
+        TEST_ASSERT_TRUE((d).offsetWindowRevolutions == (real)2.0);                                \
+        TEST_ASSERT_TRUE((d).maxOffsetWindowS == (real)2.0);                                       \
+        TEST_ASSERT_TRUE((d).frequencyWindowRevolutions == (real)2.0);                             \
+        TEST_ASSERT_TRUE((d).frequencyMinWindowS == (real)0.05);                                   \
+        TEST_ASSERT_TRUE((d).restartFraction == (real)1.0e-3);                                     \
+        TEST_ASSERT_TRUE((d).minRadialRateRadps == (real)1.0e-3);                                  \
+        TEST_ASSERT_TRUE((d).maxRateRadps == (real)2000.0);                                        \
     } while (0)
 
 void test_prefilter_defaults_as_documented(void)

@@ -24,29 +24,32 @@
 
 #include "unity.h"
 
-#define CA_REAL float
+#define CA_REAL       float
 #define CA_NAME(name) name##_t32
 #define CA_C(literal) literal##f
-#define CA_FMA fmaf
-#define CA_FABS fabsf
-#define CA_OWN_MATH 1
+#define CA_FMA        fmaf
+#define CA_FABS       fabsf
+#define CA_OWN_MATH   1
 #include "coneatt_math.inc"
 
 void tearDown(void) {}
 
-static float NextUp(float x) {
+static float NextUp(float x)
+{
     return nextafterf(x, INFINITY);
 }
 
 static uint32_t stride = 16u;
 
-void setUp(void) {
+void setUp(void)
+{
     const char *e = getenv("CONEATT_MATH_EXHAUSTIVE");
     stride = (e != NULL && e[0] == '1') ? 1u : 16u;
 }
 
 /* the stride-th float above x */
-static float Next(float x) {
+static float Next(float x)
+{
     uint32_t bits;
     (void)memcpy(&bits, &x, sizeof bits);
     bits += stride;
@@ -55,7 +58,8 @@ static float Next(float x) {
 }
 
 /* ulp of a float value (of its binade; the smallest normal's below) */
-static double Ulp(double v) {
+static double Ulp(double v)
+{
     int e;
     const double a = fabs(v);
     if (a < 1.17549435e-38) {
@@ -71,7 +75,8 @@ typedef struct {
     double at;
 } ErrStat;
 
-static void Note(ErrStat *st, double got, double ref, double x) {
+static void Note(ErrStat *st, double got, double ref, double x)
+{
     const double abserr = fabs(got - ref);
     const double ulps = abserr / Ulp(ref);
     if (abserr > st->maxAbs) {
@@ -83,7 +88,8 @@ static void Note(ErrStat *st, double got, double ref, double x) {
     }
 }
 
-static void CheckSinCosAt(float x, ErrStat *s, ErrStat *c) {
+static void CheckSinCosAt(float x, ErrStat *s, ErrStat *c)
+{
     float sv;
     float cv;
     TEST_ASSERT_TRUE(SinCos_t32(x, &sv, &cv));
@@ -91,9 +97,10 @@ static void CheckSinCosAt(float x, ErrStat *s, ErrStat *c) {
     Note(c, (double)cv, cos((double)x), (double)x);
 }
 
-void test_SinCosKernel_EveryFloatUpToQuarterPi(void) {
-    ErrStat s = {0.0, 0.0, 0.0};
-    ErrStat cm = {0.0, 0.0, 0.0};
+void test_SinCosKernel_EveryFloatUpToQuarterPi(void)
+{
+    ErrStat s = { 0.0, 0.0, 0.0 };
+    ErrStat cm = { 0.0, 0.0, 0.0 };
     const float top = 0.785398185f; /* float(π/4) rounds up */
     float r;
     uint64_t n = 0u;
@@ -117,7 +124,8 @@ void test_SinCosKernel_EveryFloatUpToQuarterPi(void) {
         }
         n++;
     }
-    printf("  SinCosKernel, %llu floats (stride %u) in [2^-40, pi/4]: sin max %.3g abs, %.3g ulp (at %.9g); "
+    printf("  SinCosKernel, %llu floats (stride %u) in [2^-40, pi/4]: sin max %.3g abs, %.3g ulp "
+           "(at %.9g); "
            "cos-1 max %.3g abs (at %.9g)\n",
            (unsigned long long)n, stride, s.maxAbs, s.maxUlp, s.at, cm.maxAbs, cm.at);
     TEST_ASSERT_TRUE(s.maxUlp <= 1.0);
@@ -125,11 +133,12 @@ void test_SinCosKernel_EveryFloatUpToQuarterPi(void) {
     TEST_ASSERT_TRUE(cm.maxAbs <= 6.0e-8);
 }
 
-void test_SinCos_EveryFloatUpTo8_DenseTo1e5(void) {
-    ErrStat s = {0.0, 0.0, 0.0};
-    ErrStat c = {0.0, 0.0, 0.0};
-    ErrStat sFar = {0.0, 0.0, 0.0};
-    ErrStat cFar = {0.0, 0.0, 0.0};
+void test_SinCos_EveryFloatUpTo8_DenseTo1e5(void)
+{
+    ErrStat s = { 0.0, 0.0, 0.0 };
+    ErrStat c = { 0.0, 0.0, 0.0 };
+    ErrStat sFar = { 0.0, 0.0, 0.0 };
+    ErrStat cFar = { 0.0, 0.0, 0.0 };
     float x;
     uint64_t n = 0u;
     uint32_t bits;
@@ -160,7 +169,8 @@ void test_SinCos_EveryFloatUpTo8_DenseTo1e5(void) {
         bits += 4096u;
         (void)memcpy(&x, &bits, sizeof x);
     }
-    printf("  SinCos, %llu floats (stride %u) in [2^-12, 8]: sin max %.3g abs %.3g ulp (at %.9g), cos max %.3g "
+    printf("  SinCos, %llu floats (stride %u) in [2^-12, 8]: sin max %.3g abs %.3g ulp (at %.9g), "
+           "cos max %.3g "
            "abs %.3g ulp (at %.9g)\n",
            (unsigned long long)n, stride, s.maxAbs, s.maxUlp, s.at, c.maxAbs, c.maxUlp, c.at);
     printf("  SinCos, every 4096th float in (8, 2e5]: sin max %.3g abs (at %.9g), cos max %.3g abs "
@@ -172,7 +182,8 @@ void test_SinCos_EveryFloatUpTo8_DenseTo1e5(void) {
 
 /* Beyond the fast path's 2e5 rad: reduction by whole turns first. The error grows with |x| (the
  * float 2π's rounding, times the turns): measured on a geometric grid up to the domain's end. */
-void test_SinCos_WideArguments_RefusedBeyondDomain(void) {
+void test_SinCos_WideArguments_RefusedBeyondDomain(void)
+{
     float sv = 7.0f;
     float cv = 7.0f;
     double worstMid = 0.0;
@@ -203,9 +214,10 @@ void test_SinCos_WideArguments_RefusedBeyondDomain(void) {
 }
 
 /* SinCosPair is SinCos twice, bit for bit, on both paths (fast, wide) and on refusal. */
-void test_SinCosPair_EqualsSinCosTwice(void) {
-    static const float xs[] = {0.0f, 1e-30f, 0.7f, -2.5f, 3.14159274f, -6.3f, 150000.0f, 3.0e5f,
-                               -4.0e9f, 7.0e9f};
+void test_SinCosPair_EqualsSinCosTwice(void)
+{
+    static const float xs[] = { 0.0f,  1e-30f,    0.7f,   -2.5f,   3.14159274f,
+                                -6.3f, 150000.0f, 3.0e5f, -4.0e9f, 7.0e9f };
     size_t i;
     size_t j;
     for (i = 0u; i < sizeof xs / sizeof xs[0]; i++) {
@@ -229,7 +241,8 @@ void test_SinCosPair_EqualsSinCosTwice(void) {
     }
 }
 
-void test_Rotate_SmallAndLargeTurns(void) {
+void test_Rotate_SmallAndLargeTurns(void)
+{
     /* (cos a, sin a) turned by d against cos/sin of a + d in double, a and d on a grid */
     double worst = 0.0;
     int i;
@@ -276,9 +289,10 @@ void test_Rotate_SmallAndLargeTurns(void) {
     }
 }
 
-void test_Atan2_EveryFloatRatio_AndAllQuadrants(void) {
-    ErrStat ratio = {0.0, 0.0, 0.0};
-    ErrStat ring = {0.0, 0.0, 0.0};
+void test_Atan2_EveryFloatRatio_AndAllQuadrants(void)
+{
+    ErrStat ratio = { 0.0, 0.0, 0.0 };
+    ErrStat ring = { 0.0, 0.0, 0.0 };
     float y;
     uint64_t n = 0u;
     int k;
@@ -296,9 +310,11 @@ void test_Atan2_EveryFloatRatio_AndAllQuadrants(void) {
             Note(&ring, (double)Atan2_t32(yf, xf), atan2((double)yf, (double)xf), th);
         }
     }
-    printf("  Atan2: %llu float ratios (stride %u) y/x in [2^-12, 1]: max %.3g rad abs, %.3g ulp (at %.9g); "
+    printf("  Atan2: %llu float ratios (stride %u) y/x in [2^-12, 1]: max %.3g rad abs, %.3g ulp "
+           "(at %.9g); "
            "12 x 65536 directions, |v| 1e-6..1e5: max %.3g rad (at %.6f)\n",
-           (unsigned long long)n, stride, ratio.maxAbs, ratio.maxUlp, ratio.at, ring.maxAbs, ring.at);
+           (unsigned long long)n, stride, ratio.maxAbs, ratio.maxUlp, ratio.at, ring.maxAbs,
+           ring.at);
     TEST_ASSERT_TRUE(ratio.maxAbs <= 1.2e-7);
     TEST_ASSERT_TRUE(ring.maxAbs <= 3.0e-7);
     TEST_ASSERT_TRUE(Atan2_t32(0.0f, 0.0f) == 0.0f);

@@ -21,7 +21,6 @@
 #include "static_cone.h"
 #include "unity.h"
 
-
 void setUp(void) {}
 void tearDown(void) {}
 
@@ -36,33 +35,111 @@ void tearDown(void) {}
 #include "coneatt_edges_twin.inc"
 
 /* issue 11, item 12 (tests/unit/coneatt_edges_twin.inc) */
-void test_NutationOutsideZeroPi_Refused_f32(void) { EdgeNutationOutsideZeroPi_f32(); }
-void test_NutationOutsideZeroPi_Refused_f64(void) { EdgeNutationOutsideZeroPi_f64(); }
-void test_SampleIndex_RefusesToWrap_f32(void) { EdgeSampleIndexDoesNotWrap_f32(); }
-void test_SampleIndex_RefusesToWrap_f64(void) { EdgeSampleIndexDoesNotWrap_f64(); }
-void test_CorrectionSkips_Saturate_f32(void) { EdgeCorrectionSkipsSaturate_f32(); }
-void test_CorrectionSkips_Saturate_f64(void) { EdgeCorrectionSkipsSaturate_f64(); }
-void test_PureFunctions_RefuseNonFinite_f32(void) { EdgePureFunctionsRefuseNonFinite_f32(); }
-void test_PureFunctions_RefuseNonFinite_f64(void) { EdgePureFunctionsRefuseNonFinite_f64(); }
+void test_NutationOutsideZeroPi_Refused_f32(void)
+{
+    EdgeNutationOutsideZeroPi_f32();
+}
+void test_NutationOutsideZeroPi_Refused_f64(void)
+{
+    EdgeNutationOutsideZeroPi_f64();
+}
+void test_SampleIndex_RefusesToWrap_f32(void)
+{
+    EdgeSampleIndexDoesNotWrap_f32();
+}
+void test_SampleIndex_RefusesToWrap_f64(void)
+{
+    EdgeSampleIndexDoesNotWrap_f64();
+}
+void test_CorrectionSkips_Saturate_f32(void)
+{
+    EdgeCorrectionSkipsSaturate_f32();
+}
+void test_CorrectionSkips_Saturate_f64(void)
+{
+    EdgeCorrectionSkipsSaturate_f64();
+}
+void test_PureFunctions_RefuseNonFinite_f32(void)
+{
+    EdgePureFunctionsRefuseNonFinite_f32();
+}
+void test_PureFunctions_RefuseNonFinite_f64(void)
+{
+    EdgePureFunctionsRefuseNonFinite_f64();
+}
 
-void test_NullPointers_f32(void) { NullPointers_f32(); }
-void test_NullPointers_f64(void) { NullPointers_f64(); }
-void test_UninitialisedState_f32(void) { UninitialisedState_f32(); }
-void test_UninitialisedState_f64(void) { UninitialisedState_f64(); }
-void test_CorruptedFieldsBeyondGuard_f32(void) { CorruptedFields_f32(); }
-void test_CorruptedFieldsBeyondGuard_f64(void) { CorruptedFields_f64(); }
-void test_CallsInUnexpectedOrder_f32(void) { WrongOrder_f32(); }
-void test_CallsInUnexpectedOrder_f64(void) { WrongOrder_f64(); }
-void test_NaNInfHugeRates_EveryStepPhase_f32(void) { BadRates_f32(); }
-void test_NaNInfHugeRates_EveryStepPhase_f64(void) { BadRates_f64(); }
-void test_SampleRateNotPositiveOrOutOfRange_f32(void) { BadSampleRate_f32(); }
-void test_SampleRateNotPositiveOrOutOfRange_f64(void) { BadSampleRate_f64(); }
-void test_NutationToZero_RefusedAndStaysRefused_f32(void) { NutationToZero_f32(); }
-void test_NutationToZero_RefusedAndStaysRefused_f64(void) { NutationToZero_f64(); }
-void test_ExtremeSettings_StepOutOfRangeRefused_f32(void) { ExtremeSettingsNoOverflow_f32(); }
-void test_ExtremeSettings_StepOutOfRangeRefused_f64(void) { ExtremeSettingsNoOverflow_f64(); }
-void test_RevolutionCounter_RefusedAtInt32Limit_f32(void) { RevolutionCounterLimit_f32(); }
-void test_RevolutionCounter_RefusedAtInt32Limit_f64(void) { RevolutionCounterLimit_f64(); }
+void test_NullPointers_f32(void)
+{
+    NullPointers_f32();
+}
+void test_NullPointers_f64(void)
+{
+    NullPointers_f64();
+}
+void test_UninitialisedState_f32(void)
+{
+    UninitialisedState_f32();
+}
+void test_UninitialisedState_f64(void)
+{
+    UninitialisedState_f64();
+}
+void test_CorruptedFieldsBeyondGuard_f32(void)
+{
+    CorruptedFields_f32();
+}
+void test_CorruptedFieldsBeyondGuard_f64(void)
+{
+    CorruptedFields_f64();
+}
+void test_CallsInUnexpectedOrder_f32(void)
+{
+    WrongOrder_f32();
+}
+void test_CallsInUnexpectedOrder_f64(void)
+{
+    WrongOrder_f64();
+}
+void test_NaNInfHugeRates_EveryStepPhase_f32(void)
+{
+    BadRates_f32();
+}
+void test_NaNInfHugeRates_EveryStepPhase_f64(void)
+{
+    BadRates_f64();
+}
+void test_SampleRateNotPositiveOrOutOfRange_f32(void)
+{
+    BadSampleRate_f32();
+}
+void test_SampleRateNotPositiveOrOutOfRange_f64(void)
+{
+    BadSampleRate_f64();
+}
+void test_NutationToZero_RefusedAndStaysRefused_f32(void)
+{
+    NutationToZero_f32();
+}
+void test_NutationToZero_RefusedAndStaysRefused_f64(void)
+{
+    NutationToZero_f64();
+}
+void test_ExtremeSettings_StepOutOfRangeRefused_f32(void)
+{
+    ExtremeSettingsNoOverflow_f32();
+}
+void test_ExtremeSettings_StepOutOfRangeRefused_f64(void)
+{
+    ExtremeSettingsNoOverflow_f64();
+}
+void test_RevolutionCounter_RefusedAtInt32Limit_f32(void)
+{
+    RevolutionCounterLimit_f32();
+}
+void test_RevolutionCounter_RefusedAtInt32Limit_f64(void)
+{
+    RevolutionCounterLimit_f64();
+}
 
 void test_StatusNames_EveryValue(void)
 {

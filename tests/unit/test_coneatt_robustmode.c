@@ -18,7 +18,7 @@
 #include "coneatt.h"
 #include "unity.h"
 
-#define PI 3.14159265358979323846
+#define PI  3.14159265358979323846
 #define DEG (PI / 180.0)
 
 void setUp(void) {}
@@ -41,20 +41,24 @@ typedef struct {
 } Outcome;
 
 static uint64_t rngState;
-static double Uniform(void) {
+static double Uniform(void)
+{
     rngState = rngState * 6364136223846793005ull + 1442695040888963407ull;
     return ((double)(rngState >> 11) + 0.5) / 9007199254740992.0;
 }
-static double Gauss(void) {
+static double Gauss(void)
+{
     return sqrt(-2.0 * log(Uniform())) * cos(2.0 * PI * Uniform());
 }
 
-static void Truth(const Case *c, double t, double ang[3], double w[3]) {
+static void Truth(const Case *c, double t, double ang[3], double w[3])
+{
     const double om0 = c->coningDps * DEG;
     const double omd = c->coningAccelDps2 * DEG;
     const double spin = c->spinDps * DEG;
     const double ramp = c->alphaRateDps * DEG;
-    const double tr = (c->phaseChangeS > 0.0) ? (t > c->phaseChangeS ? t - c->phaseChangeS : 0.0) : t;
+    const double tr =
+        (c->phaseChangeS > 0.0) ? (t > c->phaseChangeS ? t - c->phaseChangeS : 0.0) : t;
     const double trRate = (c->phaseChangeS > 0.0) ? (t > c->phaseChangeS ? 1.0 : 0.0) : 1.0;
     const double wr = 2.0 * PI * c->rippleHz;
     const double d1 = om0 * t + 0.5 * omd * t * t;
@@ -71,7 +75,8 @@ static void Truth(const Case *c, double t, double ang[3], double w[3]) {
     w[2] = -d1r * sin(phi) * sin(d2) + d2r * cos(phi);
 }
 
-static void Widen(const ConeattRobustEstimate_f32 *e, ConeattRobustEstimate_f64 *o) {
+static void Widen(const ConeattRobustEstimate_f32 *e, ConeattRobustEstimate_f64 *o)
+{
     o->kApplied = e->kApplied;
     o->kVariance = e->kVariance;
     o->kStatic = e->kStatic;
@@ -86,7 +91,8 @@ static void Widen(const ConeattRobustEstimate_f32 *e, ConeattRobustEstimate_f64 
     o->radialOffsetZ = e->radialOffsetZ;
 }
 
-static Outcome Run(const Case *c, ConeattCorrection correction) {
+static Outcome Run(const Case *c, ConeattCorrection correction)
+{
     Outcome out;
     ConeattState_f64 s64;
     ConeattState_f32 s32;
@@ -134,14 +140,14 @@ static Outcome Run(const Case *c, ConeattCorrection correction) {
             m[2] += c->noiseDps * DEG * Gauss();
         }
         if (c->f32 != 0) {
-            const ConeattVector3_f32 v = {(float)m[0], (float)m[1], (float)m[2]};
+            const ConeattVector3_f32 v = { (float)m[0], (float)m[1], (float)m[2] };
             ConeattAttitude_f32 a;
             st = ConeattUpdate_f32(&s32, &v);
             TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f32(&s32, &a));
             index = a.sampleIndex;
             spinEst = ConeattAngleToDouble_f32(&a.spin);
         } else {
-            const ConeattVector3_f64 v = {m[0], m[1], m[2]};
+            const ConeattVector3_f64 v = { m[0], m[1], m[2] };
             ConeattAttitude_f64 a;
             st = ConeattUpdate_f64(&s64, &v);
             TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f64(&s64, &a));
@@ -172,7 +178,8 @@ static Outcome Run(const Case *c, ConeattCorrection correction) {
 }
 
 /* 100,000 °/s spin, 180 °/s coning, 5°: the flight-envelope geometry, 20 kHz */
-static Case Base(void) {
+static Case Base(void)
+{
     Case c;
     memset(&c, 0, sizeof(c));
     c.spinDps = 100000.0;
@@ -186,7 +193,8 @@ static Case Base(void) {
 
 /* ---- the gate and the static estimator ------------------------------------------------------ */
 
-static void StaticConeOpensGateAndEstimatesK(int f32) {
+static void StaticConeOpensGateAndEstimatesK(int f32)
+{
     Case c = Base();
     Outcome none;
     Outcome rob;
@@ -203,18 +211,26 @@ static void StaticConeOpensGateAndEstimatesK(int f32) {
     TEST_ASSERT_DOUBLE_WITHIN(5.0e-7, 1.0e-4, rob.est.kStatic);
     TEST_ASSERT_EQUAL_DOUBLE(rob.est.kStatic, rob.est.kApplied);
     TEST_ASSERT_TRUE(rob.est.kStaticSigma > 0.0 && rob.est.kStaticSigma < 5.0e-7);
-    TEST_ASSERT_DOUBLE_WITHIN(1e-20, rob.est.kStaticSigma * rob.est.kStaticSigma, rob.est.kVariance);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-20, rob.est.kStaticSigma * rob.est.kStaticSigma,
+                              rob.est.kVariance);
     /* uncorrected: k·ωx·t ≈ 10° after 1 s; robust: the first 0.15 s only (≈ 1.5°) */
     TEST_ASSERT_TRUE(fabs(none.finalRollErrDeg) > 9.0);
     TEST_ASSERT_TRUE(fabs(rob.maxRollErrDeg) < 2.0); /* 3 blocks before the first commit */
     TEST_ASSERT_TRUE(fabs(rob.finalRollErrDeg) < 1.5);
 }
-void test_static_cone_gate_open_f64(void) { StaticConeOpensGateAndEstimatesK(0); }
-void test_static_cone_gate_open_f32(void) { StaticConeOpensGateAndEstimatesK(1); }
+void test_static_cone_gate_open_f64(void)
+{
+    StaticConeOpensGateAndEstimatesK(0);
+}
+void test_static_cone_gate_open_f32(void)
+{
+    StaticConeOpensGateAndEstimatesK(1);
+}
 
 /* ---- rollback: the first non-static block is dropped, the estimate frozen ------------------- */
 
-void test_nutation_change_rolls_back_and_freezes(void) {
+void test_nutation_change_rolls_back_and_freezes(void)
+{
     Case c = Base();
     Case still = Base();
     Outcome rob;
@@ -239,7 +255,8 @@ void test_nutation_change_rolls_back_and_freezes(void) {
 
 /* ---- fallback: a nutation ripple from the start refuses the gate; the centre takes over ----- */
 
-static void FallbackToCentre(int f32) {
+static void FallbackToCentre(int f32)
+{
     Case c = Base();
     Outcome rob;
     Outcome none;
@@ -268,10 +285,17 @@ static void FallbackToCentre(int f32) {
     TEST_ASSERT_TRUE(fabs(none.finalRollErrDeg) > 120.0);
     TEST_ASSERT_TRUE(fabs(rob.finalRollErrDeg) < 0.25 * fabs(none.finalRollErrDeg));
 }
-void test_ripple_falls_back_to_centre_f64(void) { FallbackToCentre(0); }
-void test_ripple_falls_back_to_centre_f32(void) { FallbackToCentre(1); }
+void test_ripple_falls_back_to_centre_f64(void)
+{
+    FallbackToCentre(0);
+}
+void test_ripple_falls_back_to_centre_f32(void)
+{
+    FallbackToCentre(1);
+}
 
-void test_no_estimate_before_first_revolution(void) {
+void test_no_estimate_before_first_revolution(void)
+{
     Case c = Base();
     Outcome rob;
     c.rippleDeg = 0.2;
@@ -288,7 +312,8 @@ void test_no_estimate_before_first_revolution(void) {
 /* A 3 Hz nutation ripple from the start, 12 noise seeds: no seed may feed back a static k̂ more
  * than 10 % off (in coneatt-sim, seed 2 of such a case once passed the |ω_r| tests with a k̂ 20×
  * too large; the block-slope test of the gate was added for it). */
-void test_ripple_with_steady_radial_rate_is_not_static(void) {
+void test_ripple_with_steady_radial_rate_is_not_static(void)
+{
     Case c = Base();
     uint32_t seed;
     c.rippleDeg = 0.2;
@@ -306,7 +331,8 @@ void test_ripple_with_steady_radial_rate_is_not_static(void) {
 
 /* ---- noise only: nothing is fed back, the error stays that of no correction ----------------- */
 
-void test_noise_only_feeds_nothing_back(void) {
+void test_noise_only_feeds_nothing_back(void)
+{
     Case c = Base();
     Outcome rob;
     Outcome none;
@@ -327,7 +353,8 @@ void test_noise_only_feeds_nothing_back(void) {
 
 /* ---- bad input ------------------------------------------------------------------------------ */
 
-void test_bad_robust_settings_refused(void) {
+void test_bad_robust_settings_refused(void)
+{
     ConeattSettings_f64 good = coneattSettingsDefault_f64;
     ConeattState_f64 s;
     ConeattState_f64 before;
@@ -379,7 +406,8 @@ void test_bad_robust_settings_refused(void) {
     }
 }
 
-void test_getter_misuse(void) {
+void test_getter_misuse(void)
+{
     ConeattSettings_f64 cfg = coneattSettingsDefault_f64;
     ConeattState_f64 s;
     ConeattRobustEstimate_f64 e;
@@ -403,12 +431,13 @@ void test_getter_misuse(void) {
     TEST_ASSERT_EQUAL_DOUBLE(0.0, e.kApplied);
 }
 
-void test_corrupted_estimator_state_refused(void) {
-    const double bad[3] = {NAN, INFINITY, -INFINITY};
+void test_corrupted_estimator_state_refused(void)
+{
+    const double bad[3] = { NAN, INFINITY, -INFINITY };
     ConeattSettings_f64 cfg = coneattSettingsDefault_f64;
     ConeattState_f64 good;
     ConeattState_f64 s;
-    const ConeattVector3_f64 w = {10.0, 0.1, -0.05};
+    const ConeattVector3_f64 w = { 10.0, 0.1, -0.05 };
     ConeattRobustEstimate_f64 e;
     uint32_t i;
     size_t b;
@@ -431,7 +460,8 @@ void test_corrupted_estimator_state_refused(void) {
                 ConeattState_f64 before;
                 memcpy(&before, &s, sizeof(s));
                 TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
-                TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetRobustEstimate_f64(&s, &e));
+                TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED,
+                                      ConeattGetRobustEstimate_f64(&s, &e));
                 TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
             }
         }
@@ -444,13 +474,14 @@ void test_corrupted_estimator_state_refused(void) {
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
 }
 
-void test_non_finite_rate_leaves_state_unchanged(void) {
+void test_non_finite_rate_leaves_state_unchanged(void)
+{
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattState_f32 s;
     ConeattState_f32 before;
-    const ConeattVector3_f32 w = {10.0f, 0.1f, -0.05f};
-    const ConeattVector3_f32 nanRate = {NAN, 0.1f, -0.05f};
-    const ConeattVector3_f32 huge = {1.0e4f, 0.1f, -0.05f};
+    const ConeattVector3_f32 w = { 10.0f, 0.1f, -0.05f };
+    const ConeattVector3_f32 nanRate = { NAN, 0.1f, -0.05f };
+    const ConeattVector3_f32 huge = { 1.0e4f, 0.1f, -0.05f };
     uint32_t i;
     cfg.correction = CONEATT_CORRECTION_ROBUST;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s, &cfg));

@@ -23,7 +23,6 @@
 static App app;
 static AppSettings cfg;
 
-
 void setUp(void)
 {
     cfg = appSettingsDefault;
@@ -40,9 +39,18 @@ static void Init(void)
     TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
 
-static float RateX(uint32_t seq) { return 10.0f + 0.001f * (float)(seq % 1000u); }
-static float RateY(uint32_t seq) { return 0.2f * cosf(0.01f * (float)(seq % 1000u)); }
-static float RateZ(uint32_t seq) { return 0.2f * sinf(0.01f * (float)(seq % 1000u)); }
+static float RateX(uint32_t seq)
+{
+    return 10.0f + 0.001f * (float)(seq % 1000u);
+}
+static float RateY(uint32_t seq)
+{
+    return 0.2f * cosf(0.01f * (float)(seq % 1000u));
+}
+static float RateZ(uint32_t seq)
+{
+    return 0.2f * sinf(0.01f * (float)(seq % 1000u));
+}
 
 static void ExpectReadQuality(HalGyroStatus status, HalGyroQuality quality, uint32_t seq,
                               uint8_t satMask)
@@ -117,9 +125,15 @@ static void FeedRun(uint32_t first, uint32_t last, bool firstStep)
     }
 }
 
-static ProtocolAttitude LastAttitude(void) { return SentAttitude(&app); }
+static ProtocolAttitude LastAttitude(void)
+{
+    return SentAttitude(&app);
+}
 
-static ProtocolStatusFrame LastStatus(void) { return SentStatus(&app); }
+static ProtocolStatusFrame LastStatus(void)
+{
+    return SentStatus(&app);
+}
 
 /* ---- init --------------------------------------------------------------------------------- */
 void test_init_rejects_bad_settings(void)
@@ -127,19 +141,26 @@ void test_init_rejects_bad_settings(void)
     AppSettings s;
     TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInit(NULL, &cfg, 0u));
     TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInit(&app, NULL, 0u));
-    s = cfg; s.sampleRateHz = 0u;
+    s = cfg;
+    s.sampleRateHz = 0u;
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.outputRateHz = 501u;                  /* > fs/2 */
+    s = cfg;
+    s.outputRateHz = 501u; /* > fs/2 */
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.initialNutationRad = 0.0f;
+    s = cfg;
+    s.initialNutationRad = 0.0f;
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.initialSpinRad = NAN;
+    s = cfg;
+    s.initialSpinRad = NAN;
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.canChannel = HAL_CAN_MAX_CHANNELS;
+    s = cfg;
+    s.canChannel = HAL_CAN_MAX_CHANNELS;
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.maxCommandsPerPoll = 0u;
+    s = cfg;
+    s.maxCommandsPerPoll = 0u;
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
-    s = cfg; s.initialNutationRad = 1e-6f;           /* below the library's nutation limit */
+    s = cfg;
+    s.initialNutationRad = 1e-6f; /* below the library's nutation limit */
     TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
     TEST_ASSERT_EQUAL(APP_ERR_NOT_INITIALISED, AppStep(&app, 0u, 0u));
 }
@@ -153,7 +174,7 @@ void test_publishes_initial_attitude_and_then_at_100hz(void)
     FeedRun(0u, 0u, true);
     a = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(0u, a.sampleIndex);
-    TEST_ASSERT_EQUAL_INT32(8726646, a.nutation);                  /* 5° initial */
+    TEST_ASSERT_EQUAL_INT32(8726646, a.nutation); /* 5° initial */
     TEST_ASSERT_EQUAL_HEX8(PROTOCOL_ATT_VALID, a.flags);
     TEST_ASSERT_EQUAL_UINT8(CONEATT_CORRECTION_PAPER, a.correctionMode);
     FeedRun(1u, 30u, false);
@@ -179,7 +200,7 @@ void test_every_update_when_output_rate_zero(void)
     for (seq = 1u; seq <= 8u; ++seq) {
         ExpectRead(HAL_GYRO_OK, seq, 0u);
         if ((seq % 2u) == 0u) {
-            ExpectSend(HAL_CAN_OK);                 /* every RK4 update: samples 2, 4, 6, 8 */
+            ExpectSend(HAL_CAN_OK); /* every RK4 update: samples 2, 4, 6, 8 */
         }
         Step();
     }
@@ -192,9 +213,9 @@ void test_no_data_polls_commands_when_idle(void)
     Init();
     ExpectNoCommand();
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
-    Step();                                          /* polled already at this time */
+    Step(); /* polled already at this time */
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
-    ExpectNoCommand();                               /* idle at a new time: poll again */
+    ExpectNoCommand(); /* idle at a new time: poll again */
     TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 7u, 5u));
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.samplesReceived);
 }
@@ -272,9 +293,9 @@ void test_non_finite_sample_rejected_by_library_then_filled(void)
     ExpectRead(HAL_GYRO_OK, 4u, 0u);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
-    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples);   /* it arrived, was just unusable */
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples); /* it arrived, was just unusable */
     TEST_ASSERT_EQUAL_UINT32(5u, app.counters.samplesProcessed);
-    ExpectReadRates(5u, 1e6f, 0.0f, 0.0f);                     /* above maxRateRadps */
+    ExpectReadRates(5u, 1e6f, 0.0f, 0.0f); /* above maxRateRadps */
     Step();
     TEST_ASSERT_EQUAL_UINT32(2u, app.counters.libraryErrors);
 }
@@ -289,10 +310,10 @@ void test_send_busy_is_counted_and_retried(void)
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.txErrors);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.attitudeFrames);
-    ExpectSend(HAL_CAN_BUSY);                        /* retry: still busy, not counted again */
+    ExpectSend(HAL_CAN_BUSY); /* retry: still busy, not counted again */
     ExpectRead(HAL_GYRO_OK, 1u, 0u);
     Step();
-    ExpectSend(HAL_CAN_OK);                          /* retry succeeds */
+    ExpectSend(HAL_CAN_OK); /* retry succeeds */
     ExpectRead(HAL_GYRO_OK, 2u, 0u);
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.txErrors);
@@ -309,12 +330,12 @@ void test_send_busy_frame_superseded_by_newer(void)
     ExpectRead(HAL_GYRO_OK, 0u, 0u);
     ExpectSend(HAL_CAN_BUSY);
     Step();
-    ExpectSend(HAL_CAN_BUSY);                        /* retry */
+    ExpectSend(HAL_CAN_BUSY); /* retry */
     ExpectRead(HAL_GYRO_OK, 1u, 0u);
     Step();
-    ExpectSend(HAL_CAN_BUSY);                        /* retry */
+    ExpectSend(HAL_CAN_BUSY); /* retry */
     ExpectRead(HAL_GYRO_OK, 2u, 0u);
-    ExpectSend(HAL_CAN_OK);                          /* new attitude replaces the queued one */
+    ExpectSend(HAL_CAN_OK); /* new attitude replaces the queued one */
     Step();
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.txDropped);
     TEST_ASSERT_EQUAL_UINT32(2u, LastAttitude().sampleIndex);
@@ -345,7 +366,7 @@ void test_heartbeat_period_and_counters_from_hal(void)
     TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 0u, 5u));
     ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);
     ExpectNoCommand();
-    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 99999u, 5u));   /* not yet */
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, 99999u, 5u)); /* not yet */
     memset(&d, 0, sizeof(d));
     memset(&b, 0, sizeof(b));
     d.integrityErrors = 3u;
@@ -399,10 +420,12 @@ void test_gap_is_filled_by_interpolation_with_the_right_time_step(void)
     uint32_t j;
 
     Init();
-    ref = app.library;                                /* same initial state */
+    ref = app.library; /* same initial state */
     FeedRun(0u, 4u, true);
     for (seq = 0u; seq <= 4u; ++seq) {
-        r.x = RateX(seq); r.y = RateY(seq); r.z = RateZ(seq);
+        r.x = RateX(seq);
+        r.y = RateY(seq);
+        r.z = RateZ(seq);
         TEST_ASSERT_EQUAL(CONEATT_OK, ConeattUpdate_f32(&ref, &r));
     }
     /* samples 5, 6, 7 lost; 8 arrives */
@@ -415,11 +438,13 @@ void test_gap_is_filled_by_interpolation_with_the_right_time_step(void)
         r.z = RateZ(4u) + (RateZ(8u) - RateZ(4u)) * t;
         TEST_ASSERT_EQUAL(CONEATT_OK, ConeattUpdate_f32(&ref, &r));
     }
-    r.x = RateX(8u); r.y = RateY(8u); r.z = RateZ(8u);
+    r.x = RateX(8u);
+    r.y = RateY(8u);
+    r.z = RateZ(8u);
     TEST_ASSERT_EQUAL(CONEATT_OK, ConeattUpdate_f32(&ref, &r));
     TEST_ASSERT_EQUAL(CONEATT_OK, ConeattGetAttitude_f32(&app.library, &got));
     TEST_ASSERT_EQUAL(CONEATT_OK, ConeattGetAttitude_f32(&ref, &want));
-    TEST_ASSERT_EQUAL_UINT32(8u, got.sampleIndex);   /* time base kept: index = sequence */
+    TEST_ASSERT_EQUAL_UINT32(8u, got.sampleIndex); /* time base kept: index = sequence */
     TEST_ASSERT_EQUAL_MEMORY(&want, &got, sizeof(want));
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.lostSamples);
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.substitutedSamples);
@@ -442,15 +467,15 @@ void test_duplicate_and_out_of_order_samples_dropped(void)
     Init();
     FeedRun(0u, 5u, true);
     before = app.library;
-    ExpectRead(HAL_GYRO_OK, 5u, 0u);                 /* duplicate */
+    ExpectRead(HAL_GYRO_OK, 5u, 0u); /* duplicate */
     Step();
-    ExpectRead(HAL_GYRO_OK, 3u, 0u);                 /* late */
+    ExpectRead(HAL_GYRO_OK, 3u, 0u); /* late */
     Step();
     TEST_ASSERT_EQUAL_MEMORY(&before, &app.library, sizeof(before));
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.duplicateSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(6u, app.counters.samplesProcessed);
-    FeedRun(6u, 10u, false);                         /* the stream continues normally */
+    FeedRun(6u, 10u, false); /* the stream continues normally */
     TEST_ASSERT_EQUAL_UINT32(10u, LastAttitude().sampleIndex);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples);
     TEST_ASSERT_FALSE((LastAttitude().flags & PROTOCOL_ATT_GAP_FILLED) != 0u);
@@ -460,11 +485,11 @@ void test_swapped_pair_counts_one_fill_and_one_late(void)
 {
     Init();
     FeedRun(0u, 3u, true);
-    ExpectRead(HAL_GYRO_OK, 5u, 0u);                 /* 4 and 5 swapped on the bus */
+    ExpectRead(HAL_GYRO_OK, 5u, 0u); /* 4 and 5 swapped on the bus */
     Step();
     ExpectRead(HAL_GYRO_OK, 4u, 0u);
     Step();
-    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.lostSamples);     /* 4 was filled when 5 came */
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.lostSamples); /* 4 was filled when 5 came */
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.substitutedSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(6u, app.counters.samplesProcessed);
@@ -480,7 +505,7 @@ void test_restarted_stream_resyncs_after_backward_run(void)
     Step();
     ExpectRead(HAL_GYRO_OK, 1u, 0u);
     Step();
-    ExpectRead(HAL_GYRO_OK, 2u, 0u);                 /* third backward: taken as restart */
+    ExpectRead(HAL_GYRO_OK, 2u, 0u); /* third backward: taken as restart */
     Step();
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.outOfOrderSamples);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.sequenceResyncs);
@@ -500,7 +525,7 @@ void test_large_gap_is_flagged_not_filled(void)
     cfg.maxGapFillSamples = 4u;
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_OK, 6u, 0u);                 /* gap of 5 > 4 */
+    ExpectRead(HAL_GYRO_OK, 6u, 0u); /* gap of 5 > 4 */
     Step();
     TEST_ASSERT_EQUAL_UINT32(5u, app.counters.lostSamples);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.substitutedSamples);
@@ -523,12 +548,12 @@ void test_gap_with_a_fault_inside_is_not_double_counted(void)
 {
     Init();
     FeedRun(0u, 0u, true);
-    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 2u, 0u);              /* 1 lost, 2 faulty */
+    ExpectReadQuality(HAL_GYRO_OK, HAL_GYRO_QUALITY_FAULT, 2u, 0u); /* 1 lost, 2 faulty */
     Step();
-    ExpectRead(HAL_GYRO_OK, 4u, 0u);                 /* 3 lost too */
+    ExpectRead(HAL_GYRO_OK, 4u, 0u); /* 3 lost too */
     Step();
-    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.lostSamples);      /* 1 and 3 */
-    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.gyroFaults);       /* 2 */
+    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.lostSamples); /* 1 and 3 */
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.gyroFaults);  /* 2 */
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.substitutedSamples);
     TEST_ASSERT_EQUAL_UINT32(5u, app.counters.samplesProcessed);
 }
@@ -538,7 +563,7 @@ void test_sequence_wraps_without_loss(void)
     uint32_t i;
     Init();
     ExpectNoCommand();
-    ExpectRead(HAL_GYRO_OK, 0xFFFFFFFEu, 0u);        /* any first sequence is accepted */
+    ExpectRead(HAL_GYRO_OK, 0xFFFFFFFEu, 0u); /* any first sequence is accepted */
     ExpectSend(HAL_CAN_OK);
     Step();
     for (i = 0u; i < 4u; ++i) {
@@ -564,12 +589,12 @@ void test_end_of_run_drains_then_publishes_final_frames(void)
     Init();
     ExpectCommandFrame(&f);
     ExpectNoCommand();
-    ExpectRead(HAL_GYRO_OK, 0u, 0u);                 /* still queued: processed */
+    ExpectRead(HAL_GYRO_OK, 0u, 0u); /* still queued: processed */
     ExpectSend(HAL_CAN_OK);
     Step();
     ExpectRead(HAL_GYRO_OK, 1u, 0u);
     Step();
-    ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u);            /* drained: samples 2, 3 never came */
+    ExpectRead(HAL_GYRO_NO_DATA, 0u, 0u); /* drained: samples 2, 3 never came */
     ExpectSend(HAL_CAN_OK);
     ExpectStatusFrame(NULL, NULL);
     TEST_ASSERT_EQUAL(APP_FINISHED, AppStep(&app, 0u, 5u));
@@ -577,7 +602,7 @@ void test_end_of_run_drains_then_publishes_final_frames(void)
     s = LastStatus();
     TEST_ASSERT_EQUAL_UINT32(2u, s.lostSamples);
     TEST_ASSERT_EQUAL_UINT32(2u, s.samplesProcessed);
-    TEST_ASSERT_EQUAL(APP_FINISHED, AppStep(&app, 0u, 5u));   /* stays finished, no HAL calls */
+    TEST_ASSERT_EQUAL(APP_FINISHED, AppStep(&app, 0u, 5u)); /* stays finished, no HAL calls */
 }
 
 void test_end_of_run_with_bad_crc_is_ignored_and_counted(void)
@@ -608,5 +633,5 @@ void test_finish_on_signal_sends_final_frames(void)
     TEST_ASSERT_EQUAL(APP_FINISHED, AppFinish(&app, 5000u));
     TEST_ASSERT_EQUAL_UINT32(2u, LastAttitude().sampleIndex);
     TEST_ASSERT_TRUE((LastAttitude().flags & PROTOCOL_ATT_FINAL) != 0u);
-    TEST_ASSERT_EQUAL(APP_FINISHED, AppFinish(&app, 6000u));   /* idempotent */
+    TEST_ASSERT_EQUAL(APP_FINISHED, AppFinish(&app, 6000u)); /* idempotent */
 }

@@ -63,9 +63,15 @@ static void ExpectStatusFrame(void)
     FwExpectStatusFrame(NULL, NULL);
 }
 
-static ProtocolStatusFrame LastStatus(void) { return SentStatus(&app); }
+static ProtocolStatusFrame LastStatus(void)
+{
+    return SentStatus(&app);
+}
 
-static ProtocolAttitude LastAttitude(void) { return SentAttitude(&app); }
+static ProtocolAttitude LastAttitude(void)
+{
+    return SentAttitude(&app);
+}
 
 /* One step at a fresh time that delivers `frame` (NULL: none) on the command poll, no gyro data,
  * and (if the frame is a command) the answering Status frame. */
@@ -143,14 +149,14 @@ void test_reset_sets_the_initial_attitude(void)
     ProtocolAttitude a;
     now = 0u;
     ExpectNoCommand();
-    Feed(0u, 12u, 10u, 0u);                       /* running: attitude at sample 12 */
-    c.initialPrecession = 100000000;              /* 1 rad */
-    c.initialNutation = 20000000;                 /* 0.2 rad */
-    c.initialSpin = -300000000;                   /* -3 rad */
+    Feed(0u, 12u, 10u, 0u);          /* running: attitude at sample 12 */
+    c.initialPrecession = 100000000; /* 1 rad */
+    c.initialNutation = 20000000;    /* 0.2 rad */
+    c.initialSpin = -300000000;      /* -3 rad */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_ACCEPTED);
-    Feed(0u, 0u, 10u, 0u);                        /* the stream restarts at sequence 0 */
+    Feed(0u, 0u, 10u, 0u); /* the stream restarts at sequence 0 */
     a = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(0u, a.sampleIndex);
     TEST_ASSERT_INT64_WITHIN(100, 1000000000LL, a.precession);
@@ -164,7 +170,7 @@ void test_reset_the_library_refuses_is_failed_and_not_applied(void)
     ProtocolCommand c = Cmd(PROTOCOL_CMD_RESET);
     HalCanFrame f;
     ConeattState_f32 before = app.library;
-    c.initialNutation = 1;                        /* 1e-8 rad: inside (0, π), below the limit */
+    c.initialNutation = 1; /* 1e-8 rad: inside (0, π), below the limit */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_FAILED);
@@ -177,22 +183,22 @@ void test_set_output_rate(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
     HalCanFrame f;
-    c.outputRateHz = 250u;                        /* every 4th sample */
+    c.outputRateHz = 250u; /* every 4th sample */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
     Feed(0u, 12u, 4u, 0u);
-    TEST_ASSERT_EQUAL_UINT32(4u, app.counters.attitudeFrames);   /* 0, 4, 8, 12 */
-    c.outputRateHz = 501u;                        /* > fs/2: out of range */
+    TEST_ASSERT_EQUAL_UINT32(4u, app.counters.attitudeFrames); /* 0, 4, 8, 12 */
+    c.outputRateHz = 501u;                                     /* > fs/2: out of range */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
     TEST_ASSERT_EQUAL_UINT16(250u, app.settings.outputRateHz);
-    c.outputRateHz = 0u;                          /* every update */
+    c.outputRateHz = 0u; /* every update */
     f = Encode(&c);
     StepWithCommand(&f, true);
     Feed(13u, 16u, 2u, 0u);
-    TEST_ASSERT_EQUAL_UINT32(6u, app.counters.attitudeFrames);   /* + 14, 16 */
+    TEST_ASSERT_EQUAL_UINT32(6u, app.counters.attitudeFrames); /* + 14, 16 */
 }
 
 /* The library's mode of the step in progress and from its next step boundary on. */
@@ -246,10 +252,10 @@ void test_set_correction_while_running_is_continuous(void)
     TEST_ASSERT_EQUAL_UINT32(10u, a.sampleIndex);
     c.correctionMode = 0u;
     f = Encode(&c);
-    StepWithCommand(&f, true);                     /* pending until the next step boundary */
+    StepWithCommand(&f, true); /* pending until the next step boundary */
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
     ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_NONE);
-    Feed(11u, 12u, 2u, 0u);                        /* boundary at sample 12: applied */
+    Feed(11u, 12u, 2u, 0u); /* boundary at sample 12: applied */
     ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     b = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(12u, b.sampleIndex);
@@ -266,15 +272,16 @@ void test_set_correction_while_running_is_continuous(void)
     {
         int64_t spin = 0;
         int64_t prec = 0;
-        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(refAtt.spin.revolutions, refAtt.spin.angle,
-                                                                refAtt.spin.angleLow, &spin));
+        TEST_ASSERT_EQUAL(PROTOCOL_OK,
+                          ProtocolAngle64FromParts(refAtt.spin.revolutions, refAtt.spin.angle,
+                                                   refAtt.spin.angleLow, &spin));
         TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(refAtt.precession.revolutions,
                                                                 refAtt.precession.angle,
                                                                 refAtt.precession.angleLow, &prec));
         TEST_ASSERT_INT64_WITHIN(1000, spin, b.spin);
         TEST_ASSERT_INT64_WITHIN(1000, prec, b.precession);
     }
-    Feed(13u, 16u, 2u, 0u);                        /* sample indices continue */
+    Feed(13u, 16u, 2u, 0u); /* sample indices continue */
     TEST_ASSERT_EQUAL_UINT32(16u, LastAttitude().sampleIndex);
 }
 
@@ -283,7 +290,7 @@ void test_configure_changes_rate_and_restarts(void)
     ProtocolCommand c = Cmd(PROTOCOL_CMD_CONFIGURE);
     HalCanFrame f;
     c.sampleRateHz = 2000u;
-    c.outputRateHz = 100u;                        /* every 20th sample */
+    c.outputRateHz = 100u; /* every 20th sample */
     c.correctionMode = 0u;
     c.referenceNutation = 0;
     f = Encode(&c);
@@ -291,15 +298,16 @@ void test_configure_changes_rate_and_restarts(void)
     AssertResult(PROTOCOL_CMD_CONFIGURE, PROTOCOL_CMD_RESULT_ACCEPTED);
     TEST_ASSERT_EQUAL_FLOAT(2000.0f, app.librarySettings.sampleRateHz);
     TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
-    TEST_ASSERT_EQUAL_FLOAT(app.settings.initialNutationRad, app.librarySettings.referenceNutationRad);
+    TEST_ASSERT_EQUAL_FLOAT(app.settings.initialNutationRad,
+                            app.librarySettings.referenceNutationRad);
     Feed(0u, 40u, 20u, 0u);
-    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.attitudeFrames);   /* 0, 20, 40 */
-    c.outputRateHz = 1001u;                       /* > fs/2 */
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.attitudeFrames); /* 0, 20, 40 */
+    c.outputRateHz = 1001u;                                    /* > fs/2 */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_CONFIGURE, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
     c.outputRateHz = 100u;
-    c.referenceNutation = 17453293;               /* 10° reference */
+    c.referenceNutation = 17453293; /* 10° reference */
     c.correctionMode = 1u;
     f = Encode(&c);
     StepWithCommand(&f, true);
@@ -314,7 +322,7 @@ void test_bad_crc_command_is_rejected_not_obeyed(void)
     HalCanFrame f;
     c.outputRateHz = 10u;
     f = Encode(&c);
-    f.data[4] ^= 0x04u;                           /* 10 -> 14 Hz, CRC now wrong */
+    f.data[4] ^= 0x04u; /* 10 -> 14 Hz, CRC now wrong */
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_NONE, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
     TEST_ASSERT_EQUAL_UINT16(100u, app.settings.outputRateHz);
@@ -335,13 +343,13 @@ void test_wrong_length_and_format_rejected(void)
     StepWithCommand(&g, true);
     AssertResult(PROTOCOL_CMD_NONE, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
     g = f;
-    g.flags = 0u;                                 /* sent as classic CAN */
+    g.flags = 0u; /* sent as classic CAN */
     g.length = 8u;
     StepWithCommand(&g, true);
     TEST_ASSERT_EQUAL_UINT32(2u, app.counters.frameErrors);
     TEST_ASSERT_EQUAL_UINT32(2u, app.counters.commandsRejected);
     TEST_ASSERT_EQUAL_UINT16(100u, app.settings.outputRateHz);
-    StepWithCommand(&f, true);                    /* the intact frame is then accepted */
+    StepWithCommand(&f, true); /* the intact frame is then accepted */
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
     TEST_ASSERT_EQUAL_UINT16(10u, app.settings.outputRateHz);
 }
@@ -353,13 +361,13 @@ void test_unknown_and_foreign_ids_are_counted(void)
     memset(&f, 0, sizeof(f));
     f.id = 0x123u;
     f.length = 8u;
-    StepWithCommand(&f, false);                   /* no status: not a command */
+    StepWithCommand(&f, false); /* no status: not a command */
     f.flags = HAL_CAN_FLAG_EXTENDED;
     f.id = PROTOCOL_ID_COMMAND;
     StepWithCommand(&f, false);
     memset(&t, 0, sizeof(t));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeTruth(&host, &t, &f));
-    StepWithCommand(&f, false);                   /* a coneatt frame, but not ours */
+    StepWithCommand(&f, false); /* a coneatt frame, but not ours */
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.frameErrors);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.commandsRejected + app.counters.commandsAccepted);
 }
@@ -374,13 +382,13 @@ void test_repeated_counter_is_rejected(void)
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
     c.outputRateHz = 30u;
-    host.counters[PROTOCOL_FRAME_COMMAND].counter = f.data[2];   /* same counter again */
+    host.counters[PROTOCOL_FRAME_COMMAND].counter = f.data[2]; /* same counter again */
     g = Encode(&c);
     StepWithCommand(&g, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
     TEST_ASSERT_EQUAL_UINT16(20u, app.settings.outputRateHz);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.counterErrors);
-    StepWithCommand(&f, true);                    /* a replay of the first one too */
+    StepWithCommand(&f, true); /* a replay of the first one too */
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
 }
 
@@ -391,7 +399,7 @@ void test_counter_jump_small_accepted_large_rejected(void)
     c.outputRateHz = 20u;
     f = Encode(&c);
     StepWithCommand(&f, true);
-    host.counters[PROTOCOL_FRAME_COMMAND].counter = (uint8_t)(f.data[2] + 3u);  /* 2 lost */
+    host.counters[PROTOCOL_FRAME_COMMAND].counter = (uint8_t)(f.data[2] + 3u); /* 2 lost */
     c.outputRateHz = 40u;
     f = Encode(&c);
     StepWithCommand(&f, true);
@@ -404,7 +412,7 @@ void test_counter_jump_small_accepted_large_rejected(void)
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
     TEST_ASSERT_EQUAL_UINT16(40u, app.settings.outputRateHz);
-    f = Encode(&c);                               /* the sender's next one is in sequence */
+    f = Encode(&c); /* the sender's next one is in sequence */
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
 }
@@ -416,14 +424,14 @@ void test_out_of_range_value_with_good_crc_rejected(void)
     uint16_t crc = 0u;
     c.correctionMode = 0u;
     f = Encode(&c);
-    f.data[4] = 7u;                               /* mode 7 */
+    f.data[4] = 7u; /* mode 7 */
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(f.data, f.length, 0xC0A0u, &crc));
     f.data[0] = (uint8_t)(crc & 0xFFu);
     f.data[1] = (uint8_t)(crc >> 8);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
     TEST_ASSERT_EQUAL(CONEATT_CORRECTION_PAPER, app.librarySettings.correction);
-    f.data[3] = 9u;                               /* unknown command code */
+    f.data[3] = 9u; /* unknown command code */
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(f.data, f.length, 0xC0A0u, &crc));
     f.data[0] = (uint8_t)(crc & 0xFFu);
     f.data[1] = (uint8_t)(crc >> 8);
@@ -437,12 +445,12 @@ void test_command_polls_are_bounded_per_step(void)
     HalCanFrame f;
     uint32_t i;
     now += 1000u;
-    for (i = 0u; i < 4u; ++i) {                   /* maxCommandsPerPoll = 4, no NO_DATA read */
+    for (i = 0u; i < 4u; ++i) { /* maxCommandsPerPoll = 4, no NO_DATA read */
         f = EncodeCmd(PROTOCOL_CMD_REQUEST_STATUS);
         ExpectFrame(&f);
     }
     ExpectRead(HAL_GYRO_NO_DATA, 0u);
-    ExpectStatusFrame();                          /* one status answers the batch */
+    ExpectStatusFrame(); /* one status answers the batch */
     TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     TEST_ASSERT_EQUAL_UINT32(4u, app.counters.commandsAccepted);
 }

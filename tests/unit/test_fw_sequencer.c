@@ -24,7 +24,10 @@ static void Start(uint32_t maxGap, uint32_t resyncAfter)
     SequencerInit(&seq, &s);
 }
 
-void setUp(void) { Start(4u, 3u); }
+void setUp(void)
+{
+    Start(4u, 3u);
+}
 void tearDown(void) {}
 
 static ConeattVector3_f32 V(float x)
@@ -92,15 +95,15 @@ void test_gap_is_filled_by_linear_interpolation_before_the_sample(void)
 {
     SequencerPlan p;
     (void)PushFeed(10u, 0.0f);
-    p = PushFeed(14u, 8.0f);       /* 11, 12, 13 lost */
+    p = PushFeed(14u, 8.0f); /* 11, 12, 13 lost */
     TEST_ASSERT_EQUAL_UINT32(3u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(3u, p.fills);
     TEST_ASSERT_FALSE(p.largeGap);
     TEST_ASSERT_EQUAL_UINT32(4u, n);
-    TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]);        /* 0 + (8 - 0)·1/4 */
+    TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]); /* 0 + (8 - 0)·1/4 */
     TEST_ASSERT_EQUAL_FLOAT(4.0f, out[1]);
     TEST_ASSERT_EQUAL_FLOAT(6.0f, out[2]);
-    TEST_ASSERT_EQUAL_FLOAT(8.0f, out[3]);        /* then the sample itself */
+    TEST_ASSERT_EQUAL_FLOAT(8.0f, out[3]); /* then the sample itself */
     TEST_ASSERT_TRUE(subs[0] && subs[1] && subs[2]);
     TEST_ASSERT_FALSE(subs[3]);
     TEST_ASSERT_EQUAL_UINT32(14u, seq.lastSequence);
@@ -110,7 +113,7 @@ void test_gap_longer_than_the_limit_is_not_filled(void)
 {
     SequencerPlan p;
     (void)PushFeed(0u, 1.0f);
-    p = PushFeed(6u, 3.0f);        /* 5 lost > 4 */
+    p = PushFeed(6u, 3.0f); /* 5 lost > 4 */
     TEST_ASSERT_TRUE(p.largeGap);
     TEST_ASSERT_EQUAL_UINT32(5u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(0u, p.fills);
@@ -151,12 +154,12 @@ void test_consecutive_backward_samples_resync_the_stream(void)
     TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
     p = PushFeed(4u, 2.0f);
     TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
-    p = PushFeed(5u, 5.0f);        /* the third in a row (resyncAfter = 3) */
+    p = PushFeed(5u, 5.0f); /* the third in a row (resyncAfter = 3) */
     TEST_ASSERT_TRUE(p.outOfOrder && p.resync && p.feed);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_EQUAL_FLOAT(5.0f, out[0]);
     TEST_ASSERT_EQUAL_UINT32(5u, seq.lastSequence);
-    p = PushFeed(6u, 6.0f);        /* and counted from there */
+    p = PushFeed(6u, 6.0f); /* and counted from there */
     TEST_ASSERT_TRUE(p.feed && !p.outOfOrder);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
 }
@@ -165,7 +168,7 @@ void test_sequence_numbers_wrap_at_2_pow_32(void)
 {
     SequencerPlan p;
     (void)PushFeed(0xFFFFFFFEu, 0.0f);
-    p = PushFeed(1u, 6.0f);        /* 0xFFFFFFFF and 0 lost */
+    p = PushFeed(1u, 6.0f); /* 0xFFFFFFFF and 0 lost */
     TEST_ASSERT_EQUAL_UINT32(2u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(2u, p.fills);
     TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]);
@@ -178,17 +181,17 @@ void test_fault_sample_is_counted_once_and_filled_by_the_next(void)
     bool substitute = false;
     SequencerPlan p;
     (void)PushFeed(20u, 1.0f);
-    p = Push(21u, true, 1000.0f);                 /* the sensor flags 21 invalid */
+    p = Push(21u, true, 1000.0f); /* the sensor flags 21 invalid */
     TEST_ASSERT_FALSE(p.feed);
-    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);         /* a fault, not a lost sample */
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost); /* a fault, not a lost sample */
     TEST_ASSERT_FALSE(Offered(&substitute));
-    p = Push(23u, true, 1000.0f);                 /* 22 never came, 23 faulty */
+    p = Push(23u, true, 1000.0f); /* 22 never came, 23 faulty */
     TEST_ASSERT_EQUAL_UINT32(1u, p.lost);
-    p = PushFeed(24u, 5.0f);                      /* 21..23 filled, none counted again */
+    p = PushFeed(24u, 5.0f); /* 21..23 filled, none counted again */
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(3u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(4u, n);
-    TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]);        /* 1 + (5 - 1)·1/4 */
+    TEST_ASSERT_EQUAL_FLOAT(2.0f, out[0]); /* 1 + (5 - 1)·1/4 */
     TEST_ASSERT_EQUAL_FLOAT(5.0f, out[3]);
 }
 
@@ -197,13 +200,13 @@ void test_refused_fill_gives_up_the_rest_and_the_next_sample_refills(void)
     bool substitute = false;
     SequencerPlan p;
     (void)PushFeed(0u, 1.0f);
-    p = Push(3u, false, 9.0f);                    /* 1, 2 lost: two fills, then 3 */
+    p = Push(3u, false, 9.0f); /* 1, 2 lost: two fills, then 3 */
     TEST_ASSERT_EQUAL_UINT32(2u, p.lost);
     TEST_ASSERT_TRUE(Offered(&substitute));
     TEST_ASSERT_TRUE(substitute);
-    SequencerDone(&seq, true);                    /* fill for 1 taken */
+    SequencerDone(&seq, true); /* fill for 1 taken */
     TEST_ASSERT_TRUE(Offered(&substitute));
-    SequencerDone(&seq, false);                   /* fill for 2 refused by the library */
+    SequencerDone(&seq, false); /* fill for 2 refused by the library */
     TEST_ASSERT_FALSE(Offered(&substitute));
     TEST_ASSERT_EQUAL_UINT32(1u, seq.lastSequence);
     /* 4 arrives: 2 and 3 are filled again, not counted lost a second time */
@@ -222,7 +225,7 @@ void test_refused_first_sample_leaves_the_stream_unstarted(void)
     TEST_ASSERT_TRUE(Offered(&substitute));
     SequencerDone(&seq, false);
     TEST_ASSERT_FALSE(seq.haveLast);
-    p = PushFeed(60u, 2.0f);                      /* still a first sample: no gap */
+    p = PushFeed(60u, 2.0f); /* still a first sample: no gap */
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_TRUE(seq.haveLast);
@@ -230,11 +233,11 @@ void test_refused_first_sample_leaves_the_stream_unstarted(void)
 
 void test_tail_lost_at_the_end_of_the_run(void)
 {
-    TEST_ASSERT_EQUAL_UINT32(7u, SequencerTailLost(&seq, 7u, false));  /* nothing ever came */
+    TEST_ASSERT_EQUAL_UINT32(7u, SequencerTailLost(&seq, 7u, false)); /* nothing ever came */
     (void)PushFeed(0u, 1.0f);
     (void)PushFeed(1u, 1.0f);
     TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 2u, true));
-    TEST_ASSERT_EQUAL_UINT32(3u, SequencerTailLost(&seq, 5u, true));   /* 2, 3, 4 */
-    (void)Push(3u, true, 0.0f);                                        /* 2 lost, 3 faulty */
-    TEST_ASSERT_EQUAL_UINT32(1u, SequencerTailLost(&seq, 5u, true));   /* only 4 is new */
+    TEST_ASSERT_EQUAL_UINT32(3u, SequencerTailLost(&seq, 5u, true)); /* 2, 3, 4 */
+    (void)Push(3u, true, 0.0f);                                      /* 2 lost, 3 faulty */
+    TEST_ASSERT_EQUAL_UINT32(1u, SequencerTailLost(&seq, 5u, true)); /* only 4 is new */
 }

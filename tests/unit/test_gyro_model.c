@@ -11,7 +11,7 @@
 #include "unity.h"
 
 #define PI_D 3.14159265358979323846
-#define DEG (PI_D / 180.0)
+#define DEG  (PI_D / 180.0)
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -334,7 +334,7 @@ void test_bias_per_axis(void)
  * of wx; the tolerance is 1e-12 relative. */
 void test_misalignment_is_an_exact_rotation(void)
 {
-    const double m[3] = {5.0, -4.0, 3.0};
+    const double m[3] = { 5.0, -4.0, 3.0 };
     GyroModelConfig c = quietConfig();
     GyroModel g;
     GyroSample s;
@@ -386,7 +386,7 @@ void test_rate_random_walk_variance_grows_as_r2_t(void)
                 TEST_ASSERT_EQUAL_DOUBLE(0.0, s.rates64.x); /* r(0) = 0 */
             }
             if ((k == 100u) || (k == 400u)) {
-                const double v[3] = {s.rates64.x, s.rates64.y, s.rates64.z};
+                const double v[3] = { s.rates64.x, s.rates64.y, s.rates64.z };
                 for (i = 0u; i < 3u; ++i) {
                     if (k == 100u) {
                         sum1 += v[i] * v[i];
@@ -481,8 +481,8 @@ void test_butterworth_gain_and_phase_against_the_analytic_response(void)
 {
     static const double cases[2][5] = {
         /* F, fs, f1, f2, f3 */
-        {500.0, 20000.0, 100.0, 277.28, 1000.0},
-        {400.0, 1000.0, 50.0, 200.0, 400.0},
+        { 500.0, 20000.0, 100.0, 277.28, 1000.0 },
+        { 400.0, 1000.0, 50.0, 200.0, 400.0 },
     };
     uint32_t i;
     uint32_t j;
@@ -504,7 +504,7 @@ void test_butterworth_gain_and_phase_against_the_analytic_response(void)
 void test_oversample_factor(void)
 {
     TEST_ASSERT_EQUAL_UINT32(1u, GyroOversampleFactor(0.0, 20000.0));
-    TEST_ASSERT_EQUAL_UINT32(8u, GyroOversampleFactor(500.0, 20000.0));  /* at least 8 */
+    TEST_ASSERT_EQUAL_UINT32(8u, GyroOversampleFactor(500.0, 20000.0)); /* at least 8 */
     TEST_ASSERT_EQUAL_UINT32(26u, GyroOversampleFactor(400.0, 1000.0)); /* ceil(64 F / fs) */
 }
 

@@ -30,8 +30,8 @@ static ProtocolGyroBlock SampleBlock(void)
     b.rate[0][0] = PROTOCOL_RATE_MAX;
     b.rate[0][1] = PROTOCOL_RATE_MIN;
     b.rate[0][2] = -1;
-    b.rate[4][0] = 100000000;          /* 100,000 °/s */
-    b.rate[4][2] = 1;                  /* 0.001 °/s */
+    b.rate[4][0] = 100000000; /* 100,000 °/s */
+    b.rate[4][2] = 1;         /* 0.001 °/s */
     b.flags[1] = PROTOCOL_GYRO_SAT_Y;
     b.flags[3] = PROTOCOL_GYRO_FAULT | PROTOCOL_GYRO_SAT_X | PROTOCOL_GYRO_SAT_Z;
     return b;
@@ -71,11 +71,11 @@ void test_gyro_fd_counter_jump(void)
     ProtocolCounterCheck v = E2E_P05_CHECK_ERROR;
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &f, &out, &v));
-    tx.counters[PROTOCOL_FRAME_GYRO_FD].counter = 5u;          /* frames 1..4 lost */
+    tx.counters[PROTOCOL_FRAME_GYRO_FD].counter = 5u; /* frames 1..4 lost */
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &f, &out, &v));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK_SOME_LOST, v);
-    tx.counters[PROTOCOL_FRAME_GYRO_FD].counter = 100u;        /* far off */
+    tx.counters[PROTOCOL_FRAME_GYRO_FD].counter = 100u; /* far off */
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &f, &out, &v));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, v);
@@ -108,7 +108,7 @@ void test_bad_frames_rejected_and_state_unchanged(void)
     bad.id = PROTOCOL_ID_ATTITUDE;
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_WRONG_KIND, ProtocolDecodeGyroFd(&rx, &bad, &out, &v));
     bad.id = 0x7FFu;
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_UNKNOWN_ID, ProtocolIdentify(&bad, &(ProtocolFrameKind){0}));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_UNKNOWN_ID, ProtocolIdentify(&bad, &(ProtocolFrameKind){ 0 }));
     /* nothing written, counter not consumed */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v);
     TEST_ASSERT_EACH_EQUAL_HEX8(0x5A, &out, sizeof(out));
@@ -121,8 +121,9 @@ void test_bad_frames_rejected_and_state_unchanged(void)
 static void Reprotect(HalCanFrame *f)
 {
     uint16_t crc = 0u;
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(f->data, f->length,
-                                                   (uint16_t)(PROTOCOL_DATA_ID_BASE | f->id), &crc));
+    TEST_ASSERT_EQUAL(
+        E2E_P05_OK,
+        E2eP05ComputeCrc(f->data, f->length, (uint16_t)(PROTOCOL_DATA_ID_BASE | f->id), &crc));
     f->data[0] = (uint8_t)(crc & 0xFFu);
     f->data[1] = (uint8_t)(crc >> 8);
 }
@@ -148,15 +149,15 @@ void test_gyro_fd_field_checks(void)
     in = SampleBlock();
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
     bad = f;
-    bad.data[7] = (uint8_t)((bad.data[7] & 0xF0u) | 6u);   /* count 6 */
+    bad.data[7] = (uint8_t)((bad.data[7] & 0xF0u) | 6u); /* count 6 */
     Reprotect(&bad);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolDecodeGyroFd(&rx, &bad, &out, &v));
     bad = f;
-    bad.data[7] |= 0x80u;                                    /* reserved bit */
+    bad.data[7] |= 0x80u; /* reserved bit */
     Reprotect(&bad);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolDecodeGyroFd(&rx, &bad, &out, &v));
     bad = f;
-    bad.data[63] = 1u;                                       /* reserved tail */
+    bad.data[63] = 1u; /* reserved tail */
     Reprotect(&bad);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolDecodeGyroFd(&rx, &bad, &out, &v));
     TEST_ASSERT_FALSE(rx.counters[PROTOCOL_FRAME_GYRO_FD].synchronised);
@@ -243,7 +244,7 @@ void test_attitude_truth_end_of_run_round_trip(void)
     a.sampleIndex = 123456u;
     a.precession = -9000000000000000000LL;
     a.nutation = -2147483647 - 1;
-    a.spin = 169646003293LL;           /* 27 rev */
+    a.spin = 169646003293LL; /* 27 rev */
     a.flags = PROTOCOL_ATT_VALID | PROTOCOL_ATT_FINAL;
     a.health = PROTOCOL_HEALTH_DEGRADED;
     a.substitutedSamples = 65535u;
@@ -349,10 +350,10 @@ void test_command_ranges(void)
     c.code = PROTOCOL_CMD_RESET;
     c.initialNutation = 0;
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
-    c.initialNutation = 314159265;     /* π */
+    c.initialNutation = 314159265; /* π */
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
     c.initialNutation = 1;
-    c.initialSpin = 628318532;         /* > 2π */
+    c.initialSpin = 628318532; /* > 2π */
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
     memset(&c, 0, sizeof(c));
     c.code = PROTOCOL_CMD_CONFIGURE;
@@ -394,11 +395,12 @@ void test_rate_conversions(void)
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRateCountsFromRadps(100000.0 * degToRad, &counts));
     TEST_ASSERT_EQUAL_INT32(100000000, counts);
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRateCountsFromRadps(-0.0014 * degToRad, &counts));
-    TEST_ASSERT_EQUAL_INT32(-1, counts);                        /* rounded to nearest */
+    TEST_ASSERT_EQUAL_INT32(-1, counts); /* rounded to nearest */
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRateCountsFromRadps(0.0004 * degToRad, &counts));
     TEST_ASSERT_EQUAL_INT32(0, counts);
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolRateCountsFromRadps(200000.0 * degToRad, &counts));
-    TEST_ASSERT_EQUAL_INT32(PROTOCOL_RATE_MAX, counts);          /* clamped */
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE,
+                      ProtocolRateCountsFromRadps(200000.0 * degToRad, &counts));
+    TEST_ASSERT_EQUAL_INT32(PROTOCOL_RATE_MAX, counts); /* clamped */
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolRateCountsFromRadps(-1e9, &counts));
     TEST_ASSERT_EQUAL_INT32(PROTOCOL_RATE_MIN, counts);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolRateCountsFromRadps(NAN, &counts));
@@ -409,25 +411,33 @@ void test_rate_conversions(void)
 
 void test_angle_conversions(void)
 {
-    struct { int32_t revolutions; float angle; float angleLow; } a; /* ConeattAngle_f32's fields */
+    struct {
+        int32_t revolutions;
+        float angle;
+        float angleLow;
+    } a; /* ConeattAngle_f32's fields */
     int64_t v64 = 0;
     int32_t v32 = 0;
     float f = 0.0f;
     a.revolutions = 27000;
     a.angle = 0.5f;
     a.angleLow = 0.0f;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK,
+                      ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     /* 27000·2π·1e9 = 169,646,003,293,848.8 -> 169646003293848 (exact integer part), + 0.5e9 */
     TEST_ASSERT_EQUAL_INT64(169646003293848LL + 500000000LL, v64);
     a.revolutions = -1;
     a.angle = 0.0f;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK,
+                      ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     TEST_ASSERT_EQUAL_INT64(-6283185307LL, v64);
     a.revolutions = 1500000000;
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE,
+                      ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     a.revolutions = 0;
     a.angle = NAN;
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE,
+                      ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromRad(-1.5, &v64));
     TEST_ASSERT_EQUAL_INT64(-1500000000LL, v64);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle64FromRad(1e10, &v64));
@@ -447,13 +457,14 @@ void test_frame_info_and_null_pointers(void)
     HalCanFrame f;
     ProtocolCounterCheck v;
     ProtocolGyroBlock b;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolFrameInfo(PROTOCOL_FRAME_STATUS, &id, &length, &dataId, &fd));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK,
+                      ProtocolFrameInfo(PROTOCOL_FRAME_STATUS, &id, &length, &dataId, &fd));
     TEST_ASSERT_EQUAL_HEX32(0x300u, id);
     TEST_ASSERT_EQUAL_UINT8(64u, length);
     TEST_ASSERT_EQUAL_HEX16(0xC300u, dataId);
     TEST_ASSERT_TRUE(fd);
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolFrameInfo(PROTOCOL_FRAME_KIND_COUNT, &id, &length,
-                                                            &dataId, &fd));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE,
+                      ProtocolFrameInfo(PROTOCOL_FRAME_KIND_COUNT, &id, &length, &dataId, &fd));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolEncodeGyroFd(&tx, NULL, &f));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolDecodeGyroFd(&rx, &f, &b, NULL));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolIdentify(NULL, NULL));
@@ -514,13 +525,16 @@ void test_angle32_from_rad_f_is_exactly_rounded(void)
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRadF(nextafterf(21.47f, 30.0f), &v));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRadF(NAN, &v));
     /* the double version agrees (the host tools use it) */
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolAngle32FromRad((double)nextafterf(21.47f, 30.0f), &v));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE,
+                      ProtocolAngle32FromRad((double)nextafterf(21.47f, 30.0f), &v));
 }
 
 void test_rad_f_from_angle32_is_the_nearest_float(void)
 {
-    static const int32_t edges[] = { 0, 1, -1, 2, 3, 5, 99999999, 100000000, 100000001,
-                                     INT32_MAX, INT32_MIN, INT32_MIN + 1, 314159265, -314159265 };
+    static const int32_t edges[] = { 0,         1,         -1,        2,
+                                     3,         5,         99999999,  100000000,
+                                     100000001, INT32_MAX, INT32_MIN, INT32_MIN + 1,
+                                     314159265, -314159265 };
     uint32_t i;
     float f = 1.0f;
     for (i = 0u; i < sizeof(edges) / sizeof(edges[0]); ++i) {

@@ -31,7 +31,7 @@ void test_crc16_ccitt_false_check_value(void)
 
 void test_profile5_crc_matches_cantools(void)
 {
-    uint8_t a[8] = {0, 0, 0, 1, 2, 3, 4, 5};
+    uint8_t a[8] = { 0, 0, 0, 1, 2, 3, 4, 5 };
     uint8_t b[16];
     uint16_t crc = 0u;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(a, 8u, 0x1234u, &crc));
@@ -48,7 +48,7 @@ void test_protect_writes_counter_and_crc_little_endian(void)
 {
     E2eP05Config c = Config(0x1234u, 8u, 1u);
     E2eP05ProtectState p;
-    uint8_t d[8] = {0x55, 0x55, 0x55, 1, 2, 3, 4, 5};
+    uint8_t d[8] = { 0x55, 0x55, 0x55, 1, 2, 3, 4, 5 };
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInit(&p));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 8u));
     TEST_ASSERT_EQUAL_HEX8(0x00, d[2]);
@@ -63,7 +63,7 @@ void test_protect_counter_wraps(void)
 {
     E2eP05Config c = Config(1u, 4u, 1u);
     E2eP05ProtectState p;
-    uint8_t d[4] = {0};
+    uint8_t d[4] = { 0 };
     p.counter = 255u;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 4u));
     TEST_ASSERT_EQUAL_HEX8(0xFF, d[2]);
@@ -73,21 +73,21 @@ void test_protect_counter_wraps(void)
 void test_protect_parameter_errors(void)
 {
     E2eP05Config c = Config(1u, 8u, 1u);
-    E2eP05ProtectState p = {0};
-    uint8_t d[8] = {0};
+    E2eP05ProtectState p = { 0 };
+    uint8_t d[8] = { 0 };
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Protect(NULL, &p, d, 8u));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Protect(&c, NULL, d, 8u));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Protect(&c, &p, NULL, 8u));
-    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Protect(&c, &p, d, 7u));   /* != dataLength */
+    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Protect(&c, &p, d, 7u)); /* != dataLength */
     c.dataLength = 3u;
-    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Protect(&c, &p, d, 3u));   /* too short */
+    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Protect(&c, &p, d, 3u)); /* too short */
     TEST_ASSERT_EQUAL_UINT8(0u, p.counter);
 }
 
 static E2eP05CheckStatus CheckWith(E2eP05Config *c, E2eP05CheckState *s, uint8_t counter)
 {
     E2eP05ProtectState p;
-    uint8_t d[8] = {0, 0, 0, 9, 8, 7, 6, 5};
+    uint8_t d[8] = { 0, 0, 0, 9, 8, 7, 6, 5 };
     E2eP05CheckStatus result = E2E_P05_CHECK_ERROR;
     p.counter = counter;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(c, &p, d, 8u));
@@ -109,7 +109,7 @@ void test_check_counter_state_machine(void)
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, CheckWith(&c, &s, 211u));             /* resynced */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, CheckWith(&c, &s, 100u)); /* backwards */
     s.lastCounter = 255u;
-    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, CheckWith(&c, &s, 0u));               /* wrap */
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, CheckWith(&c, &s, 0u)); /* wrap */
 }
 
 void test_check_errors_leave_state_untouched(void)
@@ -118,21 +118,21 @@ void test_check_errors_leave_state_untouched(void)
     E2eP05CheckState s;
     E2eP05ProtectState p;
     E2eP05CheckStatus result = E2E_P05_CHECK_OK;
-    uint8_t d[8] = {0, 0, 0, 1, 1, 1, 1, 1};
+    uint8_t d[8] = { 0, 0, 0, 1, 1, 1, 1, 1 };
     uint32_t bit;
 
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_INITIAL, CheckWith(&c, &s, 10u));
     p.counter = 11u;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 8u));
-    for (bit = 0u; bit < 64u; ++bit) {          /* every single-bit error is caught */
+    for (bit = 0u; bit < 64u; ++bit) { /* every single-bit error is caught */
         uint8_t bad[8];
         memcpy(bad, d, sizeof(bad));
         bad[bit / 8u] = (uint8_t)(bad[bit / 8u] ^ (1u << (bit % 8u)));
         TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, bad, 8u, &result));
         TEST_ASSERT_EQUAL(E2E_P05_CHECK_ERROR, result);
     }
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d, 7u, &result));   /* wrong length */
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d, 7u, &result)); /* wrong length */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_ERROR, result);
     TEST_ASSERT_EQUAL_UINT8(10u, s.lastCounter);
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d, 8u, &result));
@@ -144,9 +144,9 @@ void test_check_wrong_data_id_is_an_error(void)
     E2eP05Config tx = Config(0x0100u, 8u, 1u);
     E2eP05Config rx = Config(0x0101u, 8u, 1u);
     E2eP05CheckState s;
-    E2eP05ProtectState p = {0};
+    E2eP05ProtectState p = { 0 };
     E2eP05CheckStatus result = E2E_P05_CHECK_OK;
-    uint8_t d[8] = {0};
+    uint8_t d[8] = { 0 };
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&tx, &p, d, 8u));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&rx, &s, d, 8u, &result));
@@ -156,10 +156,10 @@ void test_check_wrong_data_id_is_an_error(void)
 void test_check_parameter_errors(void)
 {
     E2eP05Config c = Config(1u, 8u, 0u);
-    E2eP05CheckState s = {0};
+    E2eP05CheckState s = { 0 };
     E2eP05CheckStatus result = E2E_P05_CHECK_OK;
-    uint8_t d[8] = {0};
-    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Check(&c, &s, d, 8u, &result));  /* maxDelta 0 */
+    uint8_t d[8] = { 0 };
+    TEST_ASSERT_EQUAL(E2E_P05_ERR_PARAM, E2eP05Check(&c, &s, d, 8u, &result)); /* maxDelta 0 */
     c.maxDeltaCounter = 1u;
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Check(&c, &s, d, 8u, NULL));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Check(&c, NULL, d, 8u, &result));

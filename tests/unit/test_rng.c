@@ -98,8 +98,8 @@ void test_seed_fills_state_from_splitmix(void)
 
 void test_xoshiro_outputs_seed_1(void)
 {
-    static const uint64_t expected[4] = {0xB3F2AF6D0FC710C5ull, 0x853B559647364CEAull,
-                                         0x92F89756082A4514ull, 0x642E1C7BC266A3A7ull};
+    static const uint64_t expected[4] = { 0xB3F2AF6D0FC710C5ull, 0x853B559647364CEAull,
+                                          0x92F89756082A4514ull, 0x642E1C7BC266A3A7ull };
     SimRng r;
     uint32_t i;
     TEST_ASSERT_EQUAL_INT(SIM_RNG_OK, SimRngSeed(&r, 1u));
@@ -123,8 +123,8 @@ void test_xoshiro_outputs_other_seeds(void)
 
 void test_uniform_values_seed_7(void)
 {
-    static const double expected[3] = {0.7005764821796896, 0.2787512294737843,
-                                       0.8396274618764198};
+    static const double expected[3] = { 0.7005764821796896, 0.2787512294737843,
+                                        0.8396274618764198 };
     SimRng r;
     uint32_t i;
     double u = -1.0;
@@ -138,9 +138,9 @@ void test_uniform_values_seed_7(void)
 
 void test_normals_bit_exact_seed_1(void)
 {
-    static const uint64_t expected[6] = {0x3FFE267C87AC62EBull, 0x3FC84ABD879D0E18ull,
-                                         0x3FF4D55C9633557Cull, 0xBFFE8D0B0399EE9Cull,
-                                         0x3FDC0D732AE4B3DDull, 0xBFE95ABEA9281847ull};
+    static const uint64_t expected[6] = { 0x3FFE267C87AC62EBull, 0x3FC84ABD879D0E18ull,
+                                          0x3FF4D55C9633557Cull, 0xBFFE8D0B0399EE9Cull,
+                                          0x3FDC0D732AE4B3DDull, 0xBFE95ABEA9281847ull };
     SimRng r;
     uint32_t i;
     double z = 0.0;
@@ -160,9 +160,9 @@ void test_normals_bit_exact_seed_1(void)
 
 void test_normals_bit_exact_seed_42(void)
 {
-    static const double expected[6] = {-0.7262191382447857, -0.21119691823195985,
-                                       0.2216227015035933,  0.5227716877560146,
-                                       0.46417731016247366, 0.7409788916865562};
+    static const double expected[6] = { -0.7262191382447857, -0.21119691823195985,
+                                        0.2216227015035933,  0.5227716877560146,
+                                        0.46417731016247366, 0.7409788916865562 };
     SimRng r;
     uint32_t i;
     double z = 0.0;

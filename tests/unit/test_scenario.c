@@ -67,7 +67,7 @@ void test_presets_set_paper_conditions(void)
 void test_paper_reading_percent(void)
 {
     SimConfig c;
-    const char *argv[] = {"x", "--scenario", "S10", "--paper-reading", "percent"};
+    const char *argv[] = { "x", "--scenario", "S10", "--paper-reading", "percent" };
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_OK, parse(5, argv, &c));
     TEST_ASSERT_EQUAL_DOUBLE(2e-5, c.scale[0]);
     TEST_ASSERT_EQUAL_DOUBLE(0.002, c.paperStatedError);
@@ -78,8 +78,8 @@ void test_explicit_flags_override_preset_in_any_order(void)
 {
     SimConfig a;
     SimConfig b;
-    const char *before[] = {"x", "--seed", "7", "--spin-dps=900", "--scenario", "S9"};
-    const char *after[] = {"x", "--scenario", "S9", "--seed", "7", "--spin-dps", "900"};
+    const char *before[] = { "x", "--seed", "7", "--spin-dps=900", "--scenario", "S9" };
+    const char *after[] = { "x", "--scenario", "S9", "--seed", "7", "--spin-dps", "900" };
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_OK, parse(6, before, &a));
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_OK, parse(7, after, &b));
     TEST_ASSERT_EQUAL_UINT64(7u, a.seed);
@@ -91,7 +91,7 @@ void test_explicit_flags_override_preset_in_any_order(void)
 void test_axis_scale_overrides_all_axes_scale(void)
 {
     SimConfig c;
-    const char *argv[] = {"x", "--scale-y", "0", "--scenario", "S12", "--scale", "0.004"};
+    const char *argv[] = { "x", "--scale-y", "0", "--scenario", "S12", "--scale", "0.004" };
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_OK, parse(7, argv, &c));
     TEST_ASSERT_EQUAL_DOUBLE(0.004, c.scale[0]);
     TEST_ASSERT_EQUAL_DOUBLE(0.0, c.scale[1]);
@@ -102,18 +102,18 @@ void test_axis_scale_overrides_all_axes_scale(void)
 void test_bad_command_lines(void)
 {
     SimConfig c;
-    const char *notNumber[] = {"x", "--spin-dps", "12a"};
-    const char *empty[] = {"x", "--spin-dps="};
-    const char *inf[] = {"x", "--rate-hz", "inf"};
-    const char *range[] = {"x", "--alpha-deg", "95"};
-    const char *unknown[] = {"x", "--spin", "100"};
-    const char *missing[] = {"x", "--seed"};
-    const char *negSeed[] = {"x", "--seed", "-3"};
-    const char *twice[] = {"x", "--seed", "1", "--seed", "2"};
-    const char *stray[] = {"x", "S9"};
-    const char *word[] = {"x", "--correction", "Paper"};
-    const char *nut[] = {"x", "--alpha-deg", "89", "--alpha-rate-dps", "1"};
-    const char *help[] = {"x", "--spin-dps", "zz", "--help"};
+    const char *notNumber[] = { "x", "--spin-dps", "12a" };
+    const char *empty[] = { "x", "--spin-dps=" };
+    const char *inf[] = { "x", "--rate-hz", "inf" };
+    const char *range[] = { "x", "--alpha-deg", "95" };
+    const char *unknown[] = { "x", "--spin", "100" };
+    const char *missing[] = { "x", "--seed" };
+    const char *negSeed[] = { "x", "--seed", "-3" };
+    const char *twice[] = { "x", "--seed", "1", "--seed", "2" };
+    const char *stray[] = { "x", "S9" };
+    const char *word[] = { "x", "--correction", "Paper" };
+    const char *nut[] = { "x", "--alpha-deg", "89", "--alpha-rate-dps", "1" };
+    const char *help[] = { "x", "--spin-dps", "zz", "--help" };
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_ERROR, parse(3, notNumber, &c));
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_ERROR, parse(2, empty, &c));
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_ERROR, parse(3, inf, &c));
@@ -145,8 +145,8 @@ void test_extra_flags_go_to_the_caller(void)
     SimConfig c;
     char err[128];
     uint32_t n = 0u;
-    const char *argv[] = {"x", "--json", "a.json", "--scenario", "S1"};
-    const char *bad[] = {"x", "--csv", "a.csv"};
+    const char *argv[] = { "x", "--json", "a.json", "--scenario", "S1" };
+    const char *bad[] = { "x", "--csv", "a.csv" };
     SimConfigDefault(&c);
     TEST_ASSERT_EQUAL_INT(SIM_ARGS_OK,
                           SimParseArgs(5, (char **)argv, &c, extraCounter, &n, err, sizeof err));
@@ -203,7 +203,7 @@ void test_ideal_run_has_tiny_errors_and_aligned_updates(void)
 {
     SimConfig c;
     SimResult r;
-    Counter k = {0u, 0u, 0u};
+    Counter k = { 0u, 0u, 0u };
     SimConfigDefault(&c);
     c.arwDpsRtHz = 0.0;
     c.precision = SIM_PRECISION_F64;
@@ -270,7 +270,7 @@ void test_bias_shows_as_spin_drift_without_rejects(void)
 {
     SimConfig c;
     SimResult r;
-    Counter k = {0u, 0u, 0u};
+    Counter k = { 0u, 0u, 0u };
     SimConfigDefault(&c);
     c.arwDpsRtHz = 0.0;
     c.durationS = 1.0;

@@ -11,7 +11,7 @@
 #include "unity.h"
 
 #define PI_D 3.14159265358979323846
-#define DEG (PI_D / 180.0)
+#define DEG  (PI_D / 180.0)
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -25,10 +25,10 @@ static SimArgsResult parseN(int argc, const char **argv, SimConfig *cfg)
     return SimParseArgs(argc, (char **)argv, cfg, NULL, NULL, lastErr, sizeof lastErr);
 }
 
-#define PARSE(cfg, ...)                                                                           \
-    do {                                                                                          \
-        const char *av_[] = {"x", __VA_ARGS__};                                                   \
-        result = parseN((int)(sizeof av_ / sizeof av_[0]), av_, (cfg));                           \
+#define PARSE(cfg, ...)                                                                            \
+    do {                                                                                           \
+        const char *av_[] = { "x", __VA_ARGS__ };                                                  \
+        result = parseN((int)(sizeof av_ / sizeof av_[0]), av_, (cfg));                            \
     } while (0)
 
 void test_envelope_presets(void)
@@ -75,12 +75,12 @@ void test_envelope_presets(void)
 
 void test_every_envelope_preset_passes_the_checks(void)
 {
-    static const char *const names[] = {"F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9"};
+    static const char *const names[] = { "F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9" };
     uint32_t i;
     for (i = 0u; i < 9u; ++i) {
         SimConfig c;
         SimArgsResult result;
-        const char *av[] = {"x", "--scenario", names[i]};
+        const char *av[] = { "x", "--scenario", names[i] };
         result = parseN(3, av, &c);
         TEST_ASSERT_EQUAL_INT_MESSAGE(SIM_ARGS_OK, result, lastErr);
     }

@@ -12,14 +12,14 @@
 #include "unity.h"
 
 #define PI_D 3.14159265358979323846
-#define DEG (PI_D / 180.0)
+#define DEG  (PI_D / 180.0)
 
 void setUp(void) {}
 void tearDown(void) {}
 
 static TruthMotion staticMotion(void)
 {
-    TruthMotion m = {0};
+    TruthMotion m = { 0 };
     m.precession0Deg = 30.0;
     m.spin0Deg = -50.0;
     m.alpha0Deg = 5.0;
@@ -30,7 +30,7 @@ static TruthMotion staticMotion(void)
 
 static TruthMotion dynamicMotion(void)
 {
-    TruthMotion m = {0};
+    TruthMotion m = { 0 };
     m.precession0Deg = 10.0;
     m.spin0Deg = 20.0;
     m.alpha0Deg = 5.0;
@@ -56,7 +56,7 @@ void test_static_rates_match_eq2_written_here(void)
     const TruthMotion m = staticMotion();
     TruthModel model;
     TruthState s;
-    const double times[4] = {0.0, 0.123, 1.5, 7.25};
+    const double times[4] = { 0.0, 0.123, 1.5, 7.25 };
     uint32_t i;
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
     TEST_ASSERT_EQUAL_UINT32(1u, TruthIsStatic(&model));
@@ -64,7 +64,8 @@ void test_static_rates_match_eq2_written_here(void)
         const double t = times[i];
         const double omega = 180.0 * DEG;
         const double alpha = 5.0 * DEG;
-        const double phi = (30.0 - (-50.0)) * DEG + (180.0 - 1440.0) * DEG * t; /* φ0 = δ1_0 − δ3_0 */
+        const double phi =
+            (30.0 - (-50.0)) * DEG + (180.0 - 1440.0) * DEG * t; /* φ0 = δ1_0 − δ3_0 */
         TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthAtTime(&model, t, 0.0, &s));
         TEST_ASSERT_DOUBLE_WITHIN(1e-13, omega * (cos(alpha) - 1.0) + 1440.0 * DEG, s.bodyRates.x);
         TEST_ASSERT_DOUBLE_WITHIN(1e-13, -omega * cos(phi) * sin(alpha), s.bodyRates.y);
@@ -92,7 +93,8 @@ void test_static_eq2_agrees_with_eq3_to_1e12(void)
         angles.precession = SimTurnsFracRad(&s.precession);
         angles.nutation = s.nutationRad;
         angles.spin = SimTurnsFracRad(&s.spin);
-        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattBodyRatesFromCone_f64(&angles, &s.coneRates, &eq3));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK,
+                              ConeattBodyRatesFromCone_f64(&angles, &s.coneRates, &eq3));
         worst = fmax(worst, fabs(eq3.x - s.bodyRates.x));
         worst = fmax(worst, fabs(eq3.y - s.bodyRates.y));
         worst = fmax(worst, fabs(eq3.z - s.bodyRates.z));
@@ -147,7 +149,7 @@ void test_dynamic_rates_match_central_difference(void)
 {
     const TruthMotion m = dynamicMotion();
     TruthModel model;
-    const double times[4] = {0.3, 7.77, 31.25, 55.5};
+    const double times[4] = { 0.3, 7.77, 31.25, 55.5 };
     const double h = 1e-4;
     uint32_t i;
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
@@ -222,8 +224,8 @@ void test_long_run_whole_turns(void)
 
 void test_turns_helpers(void)
 {
-    const SimTurns a = {1000000, 0.25};
-    const SimTurns b = {999998, 0.75};
+    const SimTurns a = { 1000000, 0.25 };
+    const SimTurns b = { 999998, 0.75 };
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.5, SimTurnsDiff(&a, &b));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 0.5 * PI_D, SimTurnsFracRad(&a));
     TEST_ASSERT_DOUBLE_WITHIN(1e-8, 2.0 * PI_D * 1000000.25, SimTurnsToRad(&a));

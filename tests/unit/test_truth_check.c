@@ -23,7 +23,7 @@
 #include "truth.h"
 #include "unity.h"
 
-#define PI_D 3.14159265358979323846
+#define PI_D     3.14159265358979323846
 #define TWO_PI_D 6.28318530717958647692
 
 void setUp(void) {}
@@ -45,7 +45,7 @@ static Q qmul(Q a, Q b)
 
 static Q qaxis(double angle, int axis)
 {
-    Q r = {cos(angle / 2.0), 0.0, 0.0, 0.0};
+    Q r = { cos(angle / 2.0), 0.0, 0.0, 0.0 };
     const double s = sin(angle / 2.0);
     if (axis == 0) {
         r.x = s;
@@ -70,7 +70,7 @@ static Q coneQuat(const TruthState *s)
 /* angle (rad) of the rotation between two unit quaternions */
 static double qangle(Q a, Q b)
 {
-    const Q conj = {a.w, -a.x, -a.y, -a.z};
+    const Q conj = { a.w, -a.x, -a.y, -a.z };
     const Q e = qmul(conj, b);
     return 2.0 * atan2(sqrt(e.x * e.x + e.y * e.y + e.z * e.z), fabs(e.w));
 }
@@ -85,7 +85,7 @@ static void truthAt(const TruthModel *m, uint64_t k, double rate, TruthState *ou
 }
 
 typedef struct {
-    double ws;    /* ωx */
+    double ws;     /* ωx */
     double vy, vz; /* ωy, ωz */
 } Rates;
 
@@ -105,7 +105,7 @@ static Q pdot(Q p, double s, Rates w)
 {
     const double c = cos(s);
     const double sn = sin(s);
-    const Q v = {0.0, 0.0, w.vy * c - w.vz * sn, w.vy * sn + w.vz * c};
+    const Q v = { 0.0, 0.0, w.vy * c - w.vz * sn, w.vy * sn + w.vz * c };
     Q r = qmul(p, v);
     r.w *= 0.5;
     r.x *= 0.5;
@@ -201,12 +201,30 @@ static void checkPreset(const char *name)
     TEST_ASSERT_TRUE_MESSAGE(worst < 1e-6, name);
 }
 
-void test_F1_static_truth_integrates_to_its_attitude(void) { checkPreset("F1"); }
-void test_F2_damping_truth_integrates_to_its_attitude(void) { checkPreset("F2"); }
-void test_F3_ripple_truth_integrates_to_its_attitude(void) { checkPreset("F3"); }
-void test_F4_dynamic_start_truth_integrates_to_its_attitude(void) { checkPreset("F4"); }
-void test_F6_spin_decay_truth_integrates_to_its_attitude(void) { checkPreset("F6"); }
-void test_F7_gravity_turn_truth_integrates_to_its_attitude(void) { checkPreset("F7"); }
+void test_F1_static_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F1");
+}
+void test_F2_damping_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F2");
+}
+void test_F3_ripple_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F3");
+}
+void test_F4_dynamic_start_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F4");
+}
+void test_F6_spin_decay_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F6");
+}
+void test_F7_gravity_turn_truth_integrates_to_its_attitude(void)
+{
+    checkPreset("F7");
+}
 
 /* The integrator itself: halving the step moves the F3 result by less than 1e-8 rad over 10 s. */
 void test_integrator_converges(void)

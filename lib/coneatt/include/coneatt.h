@@ -51,27 +51,27 @@
 
 /** One status enum for the whole library. Every error leaves the state exactly as it was. */
 typedef enum {
-    CONEATT_OK = 0,                     /**< success */
-    CONEATT_ERR_NULL_POINTER = 1,       /**< a pointer argument was NULL */
-    CONEATT_ERR_NOT_INITIALISED = 2,    /**< state never initialised, or corrupted (guard word wrong,
+    CONEATT_OK = 0,                   /**< success */
+    CONEATT_ERR_NULL_POINTER = 1,     /**< a pointer argument was NULL */
+    CONEATT_ERR_NOT_INITIALISED = 2,  /**< state never initialised, or corrupted (guard word wrong,
                                          * a field out of range, NaN or ±Inf) */
-    CONEATT_ERR_INVALID_SETTINGS = 3,   /**< a settings field out of range or non-finite, or a derived
+    CONEATT_ERR_INVALID_SETTINGS = 3, /**< a settings field out of range or non-finite, or a derived
                                          * value (e.g. cot of the reference nutation) overflows */
-    CONEATT_ERR_NON_FINITE_INPUT = 4,   /**< a rate was NaN or ±Inf: sample dropped */
-    CONEATT_ERR_SINGULAR_NUTATION = 5,  /**< sin δ2 fell below the limit during the step: precession
+    CONEATT_ERR_NON_FINITE_INPUT = 4, /**< a rate was NaN or ±Inf: sample dropped */
+    CONEATT_ERR_SINGULAR_NUTATION = 5, /**< sin δ2 fell below the limit during the step: precession
                                          * undefined (eq. 4 divides by sin δ2); step dropped */
-    CONEATT_ERR_INPUT_RANGE = 6,        /**< |rate| above settings.maxRateRadps, or the step would take
+    CONEATT_ERR_INPUT_RANGE = 6,     /**< |rate| above settings.maxRateRadps, or the step would take
                                          * an angle beyond what the state can hold (non-finite, or
                                          * more revolutions than int32): sample dropped */
-    CONEATT_ERR_TOO_FEW_SAMPLES = 7,    /**< rest-bias window shorter than its settings' minimum */
-    CONEATT_ERR_NOT_AT_REST = 8         /**< rest-bias window holds a rate above its settings' limit */
+    CONEATT_ERR_TOO_FEW_SAMPLES = 7, /**< rest-bias window shorter than its settings' minimum */
+    CONEATT_ERR_NOT_AT_REST = 8      /**< rest-bias window holds a rate above its settings' limit */
 } ConeattStatus;
 
 /** Roll-correction mode. */
 typedef enum {
-    CONEATT_CORRECTION_NONE = 0,        /**< plain RK4 on the gyro rates */
-    CONEATT_CORRECTION_PAPER = 1,       /**< radial-gyro roll correction, paper eqs. (15)–(26) */
-    CONEATT_CORRECTION_ROBUST = 2       /**< estimate the longitudinal scale error k and feed ωx/(1+k̂)
+    CONEATT_CORRECTION_NONE = 0,  /**< plain RK4 on the gyro rates */
+    CONEATT_CORRECTION_PAPER = 1, /**< radial-gyro roll correction, paper eqs. (15)–(26) */
+    CONEATT_CORRECTION_ROBUST = 2 /**< estimate the longitudinal scale error k and feed ωx/(1+k̂)
                                          * back: static-cone-gated estimator on the paper's
                                          * innovation, cone-centre estimator otherwise
                                          * (coneatt_robust.inc, docs/ROBUST.md) */
@@ -79,24 +79,25 @@ typedef enum {
 
 /** Robust mode: state of the static-cone gate (the monitor on the radial rate |ω_r|). */
 typedef enum {
-    CONEATT_ROBUST_GATE_WARMUP = 0,     /**< first block not complete yet */
-    CONEATT_ROBUST_GATE_OPEN = 1,       /**< every block so far static: the static estimator runs */
-    CONEATT_ROBUST_GATE_CLOSED = 2,     /**< a block failed after >= 1 static block: estimate frozen */
-    CONEATT_ROBUST_GATE_REFUSED = 3     /**< the first block already failed: no static estimate */
+    CONEATT_ROBUST_GATE_WARMUP = 0, /**< first block not complete yet */
+    CONEATT_ROBUST_GATE_OPEN = 1,   /**< every block so far static: the static estimator runs */
+    CONEATT_ROBUST_GATE_CLOSED = 2, /**< a block failed after >= 1 static block: estimate frozen */
+    CONEATT_ROBUST_GATE_REFUSED = 3 /**< the first block already failed: no static estimate */
 } ConeattRobustGate;
 
 /** Robust mode: which estimate of k is fed back. */
 typedef enum {
-    CONEATT_ROBUST_SOURCE_NONE = 0,     /**< no estimate trusted yet: k̂ = 0 (uncorrected) */
-    CONEATT_ROBUST_SOURCE_STATIC = 1,   /**< static-cone estimator, gate open */
-    CONEATT_ROBUST_SOURCE_CENTRE = 2,   /**< cone-centre estimator */
-    CONEATT_ROBUST_SOURCE_FROZEN = 3    /**< the static estimate frozen when the gate closed */
+    CONEATT_ROBUST_SOURCE_NONE = 0,   /**< no estimate trusted yet: k̂ = 0 (uncorrected) */
+    CONEATT_ROBUST_SOURCE_STATIC = 1, /**< static-cone estimator, gate open */
+    CONEATT_ROBUST_SOURCE_CENTRE = 2, /**< cone-centre estimator */
+    CONEATT_ROBUST_SOURCE_FROZEN = 3  /**< the static estimate frozen when the gate closed */
 } ConeattRobustSource;
 
 /** Sensor filter of a gyro axis, as the flight computer knows it (coneatt_prefilter.h). */
 typedef enum {
-    CONEATT_GYRO_FILTER_NONE = 0,       /**< no filter to compensate */
-    CONEATT_GYRO_FILTER_BUTTERWORTH2 = 1 /**< 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
+    CONEATT_GYRO_FILTER_NONE = 0, /**< no filter to compensate */
+    CONEATT_GYRO_FILTER_BUTTERWORTH2 =
+        1 /**< 2nd-order Butterworth low-pass, ωc²/(s² + √2ωc·s + ωc²) */
 } ConeattGyroFilterType;
 
 /** @brief Human-readable name of a status.

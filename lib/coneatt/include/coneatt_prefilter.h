@@ -138,7 +138,8 @@ ConeattStatus ConeattRestBiasInitialise_f32(ConeattRestBiasState_f32 *state,
  *         CONEATT_ERR_NON_FINITE_INPUT (NaN/Inf in rates); CONEATT_ERR_INPUT_RANGE (already
  *         UINT32_MAX samples: the count would wrap)
  */
-ConeattStatus ConeattRestBiasAdd_f32(ConeattRestBiasState_f32 *state, const ConeattVector3_f32 *rates);
+ConeattStatus ConeattRestBiasAdd_f32(ConeattRestBiasState_f32 *state,
+                                     const ConeattVector3_f32 *rates);
 
 /**
  * @brief Mean, its standard error and the sample standard deviation per axis.
@@ -171,7 +172,8 @@ extern const ConeattRestBiasSettings_f64 coneattRestBiasSettingsDefault_f64;
 ConeattStatus ConeattRestBiasInitialise_f64(ConeattRestBiasState_f64 *state,
                                             const ConeattRestBiasSettings_f64 *settings);
 /** Float64 twin: @copydoc ConeattRestBiasAdd_f32 */
-ConeattStatus ConeattRestBiasAdd_f64(ConeattRestBiasState_f64 *state, const ConeattVector3_f64 *rates);
+ConeattStatus ConeattRestBiasAdd_f64(ConeattRestBiasState_f64 *state,
+                                     const ConeattVector3_f64 *rates);
 /** Float64 twin: @copydoc ConeattRestBiasFinish_f32 */
 ConeattStatus ConeattRestBiasFinish_f64(const ConeattRestBiasState_f64 *state,
                                         ConeattRestBiasResult_f64 *result);

@@ -64,14 +64,14 @@ typedef struct {
                                 * is compensated; bit 4: the x filter is compensated; bit 5:
                                 * frequency on; bit 6: settled; bit 7: offsets being removed */
     CA_NAME(ConeattPrefilterSettings) settings; /**< a copy of the settings it was started with */
-    CA_REAL sampleIntervalS;    /**< Δt = 1/fs (s) */
-    CA_REAL fitIntervalS;       /**< K·Δt (s) */
-    CA_REAL compARe;            /**< radial compensation X = A·r + B·conj(r), at ν̂ of the last fit
+    CA_REAL sampleIntervalS;                    /**< Δt = 1/fs (s) */
+    CA_REAL fitIntervalS;                       /**< K·Δt (s) */
+    CA_REAL compARe;         /**< radial compensation X = A·r + B·conj(r), at ν̂ of the last fit
                                  * sample (different y/z filters): Re A */
-    CA_REAL compAIm;            /**< Im A */
-    CA_REAL compBRe;            /**< Re B */
-    CA_REAL compBIm;            /**< Im B */
-    CA_REAL lambdaPerRadian;    /**< 1 − λ per radian of phasor turn: 1/(2π N) */
+    CA_REAL compAIm;         /**< Im A */
+    CA_REAL compBRe;         /**< Re B */
+    CA_REAL compBIm;         /**< Im B */
+    CA_REAL lambdaPerRadian; /**< 1 − λ per radian of phasor turn: 1/(2π N) */
     CA_REAL minOneMinusLambda;  /**< lower bound of 1 − λ: K·Δt / maxOffsetWindowS */
     CA_REAL frequencyPerRadian; /**< EMA gain per radian of turn: 1/(2π Nν), Nν =
                                  * frequencyWindowRevolutions */

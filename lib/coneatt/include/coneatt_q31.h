@@ -33,9 +33,9 @@
 #include "coneatt.h"
 
 #define CONEATT_Q31_RATE_FRAC_BITS 20
-#define CONEATT_Q31_RATE_ONE ((int32_t)1048576) /* 1 rad/s = 2^CONEATT_Q31_RATE_FRAC_BITS */
-#define CONEATT_Q31_TRIG_ONE ((int32_t)1073741824) /* 1.0 in Q30 = 2^30 */
-#define CONEATT_Q31_QUARTER_TURN UINT32_C(0x40000000)                   /* 90° as a binary angle */
+#define CONEATT_Q31_RATE_ONE       ((int32_t)1048576) /* 1 rad/s = 2^CONEATT_Q31_RATE_FRAC_BITS */
+#define CONEATT_Q31_TRIG_ONE       ((int32_t)1073741824) /* 1.0 in Q30 = 2^30 */
+#define CONEATT_Q31_QUARTER_TURN   UINT32_C(0x40000000)  /* 90° as a binary angle */
 
 /** A body-frame vector of rates, int32 Q20 rad/s. x = longitudinal axis, y and z radial. */
 typedef struct {
@@ -61,14 +61,14 @@ typedef struct {
 
 /** Settings of the q31 twin (start from coneattSettingsDefault_q31). */
 typedef struct {
-    uint32_t sampleRateHz;          /**< gyro sample rate fs (Hz), a whole number in [1, 1,000,000] */
-    ConeattCone_q31 initial;        /**< cone attitude at the first sample (binary angles) */
-    ConeattCorrection correction;   /**< CONEATT_CORRECTION_NONE or CONEATT_CORRECTION_PAPER */
-    uint32_t referenceNutation;     /**< δ2 of eq. (22), binary angle: give the initial nutation */
-    uint32_t nutationLimit;         /**< sin δ2 must stay >= sin(limit); (0, 45°] as a binary angle */
-    int32_t minRadialRate;          /**< Q20 rad/s, >= 0: below it the radial phase is not
+    uint32_t sampleRateHz;        /**< gyro sample rate fs (Hz), a whole number in [1, 1,000,000] */
+    ConeattCone_q31 initial;      /**< cone attitude at the first sample (binary angles) */
+    ConeattCorrection correction; /**< CONEATT_CORRECTION_NONE or CONEATT_CORRECTION_PAPER */
+    uint32_t referenceNutation;   /**< δ2 of eq. (22), binary angle: give the initial nutation */
+    uint32_t nutationLimit; /**< sin δ2 must stay >= sin(limit); (0, 45°] as a binary angle */
+    int32_t minRadialRate;  /**< Q20 rad/s, >= 0: below it the radial phase is not
                                      * observable and the correction of that step is skipped */
-    int32_t maxRate;                /**< Q20 rad/s, > 0: inputs with |ω| above it are rejected */
+    int32_t maxRate;        /**< Q20 rad/s, > 0: inputs with |ω| above it are rejected */
 } ConeattSettings_q31;
 
 /** Defaults, the float twins' defaults in these formats: fs = 1000 Hz; δ1 = 0, δ2 = 5°, δ3 = 0;
@@ -85,39 +85,39 @@ typedef struct {
 
 /** The reported attitude. */
 typedef struct {
-    uint32_t sampleIndex;           /**< index (from 0) of the sample this attitude belongs to */
-    ConeattAngle_q31 precession;    /**< δ1 total */
-    uint32_t nutation;              /**< δ2, binary angle (2^-32 turn; the low part dropped) */
-    ConeattAngle_q31 spin;          /**< δ3 total roll */
+    uint32_t sampleIndex;        /**< index (from 0) of the sample this attitude belongs to */
+    ConeattAngle_q31 precession; /**< δ1 total */
+    uint32_t nutation;           /**< δ2, binary angle (2^-32 turn; the low part dropped) */
+    ConeattAngle_q31 spin;       /**< δ3 total roll */
 } ConeattAttitude_q31;
 
 /** The state (128 bytes). Caller-allocated; treat the fields as private. */
 typedef struct {
-    uint32_t guard;                 /**< set by ConeattInitialise_q31; detects misuse */
-    uint8_t correction;             /**< ConeattCorrection */
-    uint8_t samplesInStep;          /**< 0, 1 or 2 samples of the current step */
-    uint8_t stepShift;              /**< h/6 per Q20 unit in 2^-48 turn = stepMant·2^-stepShift */
-    uint8_t corrShift;              /**< Δε (2^-48 turn) to Δε/h (Q20) = corrMant·2^-corrShift */
-    int64_t cacheLessX;             /**< sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
-    uint32_t cachePhase;            /**< sample k's radial phase (binary angle), when cacheValid */
-    uint32_t cacheValid;            /**< 1: the two above were computed from sampleK (PAPER only) */
-    int32_t maxRate;                /**< settings.maxRate (Q20 rad/s) */
-    int32_t minRadialRate;          /**< settings.minRadialRate (Q20 rad/s) */
-    int32_t sinNutationLimit;       /**< sin of settings.nutationLimit (Q30) */
-    uint32_t stepMant;              /**< mantissa of the h/6 constant, [2^31, 2^32) */
-    uint32_t corrMant;              /**< mantissa of the Δε/h constant, [2^31, 2^32) */
-    uint32_t cotMant;               /**< |cot(reference nutation)| = cotMant·2^-cotShift */
-    uint8_t cotShift;               /**< exponent of cotMant */
-    uint8_t cotNegative;            /**< 1: reference nutation above 90° (cot < 0) */
-    uint16_t nutationLow;           /**< δ2 below `nutation`, 2^-48 turn */
-    uint32_t nutation;              /**< δ2, 2^-32 turn */
-    ConeattAngle_q31 precession;    /**< δ1 */
-    ConeattAngle_q31 spin;          /**< δ3 */
-    ConeattAngle_q31 rollCorrection;/**< Σ Δε applied to δ3 so far, eqs. (25)–(26) */
-    ConeattVector3_q31 sampleK;     /**< sample k: start of the current RK4 step */
-    ConeattVector3_q31 sampleMid;   /**< sample k+1 */
-    uint32_t sampleIndex;           /**< index of the attitude (sample k) */
-    uint32_t correctionSkips;       /**< steps whose radial phase was unobservable */
+    uint32_t guard;              /**< set by ConeattInitialise_q31; detects misuse */
+    uint8_t correction;          /**< ConeattCorrection */
+    uint8_t samplesInStep;       /**< 0, 1 or 2 samples of the current step */
+    uint8_t stepShift;           /**< h/6 per Q20 unit in 2^-48 turn = stepMant·2^-stepShift */
+    uint8_t corrShift;           /**< Δε (2^-48 turn) to Δε/h (Q20) = corrMant·2^-corrShift */
+    int64_t cacheLessX;          /**< sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
+    uint32_t cachePhase;         /**< sample k's radial phase (binary angle), when cacheValid */
+    uint32_t cacheValid;         /**< 1: the two above were computed from sampleK (PAPER only) */
+    int32_t maxRate;             /**< settings.maxRate (Q20 rad/s) */
+    int32_t minRadialRate;       /**< settings.minRadialRate (Q20 rad/s) */
+    int32_t sinNutationLimit;    /**< sin of settings.nutationLimit (Q30) */
+    uint32_t stepMant;           /**< mantissa of the h/6 constant, [2^31, 2^32) */
+    uint32_t corrMant;           /**< mantissa of the Δε/h constant, [2^31, 2^32) */
+    uint32_t cotMant;            /**< |cot(reference nutation)| = cotMant·2^-cotShift */
+    uint8_t cotShift;            /**< exponent of cotMant */
+    uint8_t cotNegative;         /**< 1: reference nutation above 90° (cot < 0) */
+    uint16_t nutationLow;        /**< δ2 below `nutation`, 2^-48 turn */
+    uint32_t nutation;           /**< δ2, 2^-32 turn */
+    ConeattAngle_q31 precession; /**< δ1 */
+    ConeattAngle_q31 spin;       /**< δ3 */
+    ConeattAngle_q31 rollCorrection; /**< Σ Δε applied to δ3 so far, eqs. (25)–(26) */
+    ConeattVector3_q31 sampleK;      /**< sample k: start of the current RK4 step */
+    ConeattVector3_q31 sampleMid;    /**< sample k+1 */
+    uint32_t sampleIndex;            /**< index of the attitude (sample k) */
+    uint32_t correctionSkips;        /**< steps whose radial phase was unobservable */
 } ConeattState_q31;
 
 /** Checks the settings and sets the state to the initial attitude; on error the state is not

@@ -36,44 +36,44 @@
 #undef CA_DEG
 
 #if defined(CA_TWIN) && (CA_TWIN == 32)
-#define CA_REAL float
+#define CA_REAL       float
 #define CA_NAME(name) name##_f32
 #define CA_C(literal) literal##f
-#define CA_SIN sinf
-#define CA_COS cosf
-#define CA_ATAN2 atan2f
-#define CA_SQRT sqrtf
-#define CA_FMA fmaf
-#define CA_FABS fabsf
-#define CA_NEXTAFTER nextafterf
-#define CA_MAX FLT_MAX
-#define CA_EPS FLT_EPSILON
-#define CA_TINY nextafterf(0.0f, 1.0f)
+#define CA_SIN        sinf
+#define CA_COS        cosf
+#define CA_ATAN2      atan2f
+#define CA_SQRT       sqrtf
+#define CA_FMA        fmaf
+#define CA_FABS       fabsf
+#define CA_NEXTAFTER  nextafterf
+#define CA_MAX        FLT_MAX
+#define CA_EPS        FLT_EPSILON
+#define CA_TINY       nextafterf(0.0f, 1.0f)
 /* 2π and π split into a float head and the rounding error of that head (rad). */
-#define CA_TWO_PI_HI 6.28318548202514648438f
-#define CA_TWO_PI_LO (-1.748455600074497e-7f)
-#define CA_PI_HI 3.14159274101257324219f
+#define CA_TWO_PI_HI  6.28318548202514648438f
+#define CA_TWO_PI_LO  (-1.748455600074497e-7f)
+#define CA_PI_HI      3.14159274101257324219f
 #define CA_INV_TWO_PI 0.159154943091895335769f
-#define CA_DEG 0.0174532925199432957692f
+#define CA_DEG        0.0174532925199432957692f
 #elif defined(CA_TWIN) && (CA_TWIN == 64)
-#define CA_REAL double
+#define CA_REAL       double
 #define CA_NAME(name) name##_f64
 #define CA_C(literal) literal
-#define CA_SIN sin
-#define CA_COS cos
-#define CA_ATAN2 atan2
-#define CA_SQRT sqrt
-#define CA_FMA fma
-#define CA_FABS fabs
-#define CA_NEXTAFTER nextafter
-#define CA_MAX DBL_MAX
-#define CA_EPS DBL_EPSILON
-#define CA_TINY nextafter(0.0, 1.0)
-#define CA_TWO_PI_HI 6.283185307179586
-#define CA_TWO_PI_LO 2.4492935982947064e-16
-#define CA_PI_HI 3.141592653589793
+#define CA_SIN        sin
+#define CA_COS        cos
+#define CA_ATAN2      atan2
+#define CA_SQRT       sqrt
+#define CA_FMA        fma
+#define CA_FABS       fabs
+#define CA_NEXTAFTER  nextafter
+#define CA_MAX        DBL_MAX
+#define CA_EPS        DBL_EPSILON
+#define CA_TINY       nextafter(0.0, 1.0)
+#define CA_TWO_PI_HI  6.283185307179586
+#define CA_TWO_PI_LO  2.4492935982947064e-16
+#define CA_PI_HI      3.141592653589793
 #define CA_INV_TWO_PI 0.15915494309189535
-#define CA_DEG 0.017453292519943295
+#define CA_DEG        0.017453292519943295
 #elif defined(CA_TWIN)
 #error "coneatt_twin.h: CA_TWIN must be 32 or 64"
 #endif

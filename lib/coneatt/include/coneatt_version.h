@@ -23,8 +23,8 @@
 #define CONEATT_VERSION_STRING "0.2.0"
 
 /** The version as one number, 0x00MMmmpp (major, minor, patch: one byte each). */
-#define CONEATT_VERSION                                                                   \
-    ((((uint32_t)CONEATT_VERSION_MAJOR) << 16u) | (((uint32_t)CONEATT_VERSION_MINOR) << 8u) |  \
+#define CONEATT_VERSION                                                                            \
+    ((((uint32_t)CONEATT_VERSION_MAJOR) << 16u) | (((uint32_t)CONEATT_VERSION_MINOR) << 8u) |      \
      ((uint32_t)CONEATT_VERSION_PATCH))
 
 #endif /* CONEATT_VERSION_H */

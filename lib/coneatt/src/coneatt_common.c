@@ -1,7 +1,8 @@
 /* coneatt_common.c — the parts shared by every precision twin. */
 #include "coneatt.h"
 
-const char *ConeattStatusName(ConeattStatus status) {
+const char *ConeattStatusName(ConeattStatus status)
+{
     switch (status) {
     case CONEATT_OK: return "ok";
     case CONEATT_ERR_NULL_POINTER: return "null_pointer";
@@ -16,10 +17,12 @@ const char *ConeattStatusName(ConeattStatus status) {
     }
 }
 
-uint32_t ConeattVersion(void) {
+uint32_t ConeattVersion(void)
+{
     return CONEATT_VERSION;
 }
 
-const char *ConeattVersionString(void) {
+const char *ConeattVersionString(void)
+{
     return CONEATT_VERSION_STRING;
 }

@@ -10,7 +10,7 @@
 #include "coneatt_twin.h"
 /* the update's sin/cos/atan2 are the library's own (coneatt_math.inc); only the public helpers of
  * eqs. (3)/(4), which take any angle, use the C library's */
-#define CA_OWN_MATH 1
+#define CA_OWN_MATH    1
 #define CA_ROUND_TURNS 12582912.0f /* 1.5·2^23: (t + M) − M rounds |t| < 2^22 to an integer */
 #if defined(__ARM_FEATURE_FMA) || defined(FP_FAST_FMAF)
 #define CA_FAST_FMA 1 /* fmaf is one instruction (Cortex-M4F/M7: vfma.f32) */

@@ -13,7 +13,7 @@
 
 #define CA_TWIN 64
 #include "coneatt_twin.h"
-#define CA_OWN_MATH 0 /* the reference twin: the C library's sin, cos, atan2 */
+#define CA_OWN_MATH    0                  /* the reference twin: the C library's sin, cos, atan2 */
 #define CA_ROUND_TURNS 6755399441055744.0 /* 1.5·2^52 */
 #if defined(FP_FAST_FMA)
 #define CA_FAST_FMA 1

@@ -29,7 +29,8 @@
 /* ---- error-free transformations ------------------------------------------------------------- */
 
 /* s + e == a + b exactly (Knuth's TwoSum, valid for any magnitudes). */
-static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e) {
+static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e)
+{
     const CA_REAL sum = a + b;
     const CA_REAL bVirtual = sum - a;
     const CA_REAL aVirtual = sum - bVirtual;
@@ -39,7 +40,8 @@ static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e)
 
 /* hi + lo ≈ (aHi + aLo)·(bHi + bLo), with the head product's rounding error kept exactly (fma). */
 static void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo, CA_REAL *hi,
-                             CA_REAL *lo) {
+                             CA_REAL *lo)
+{
     const CA_REAL p = aHi * bHi;
     *hi = p;
     *lo = CA_FMA(aHi, bHi, -p) + (aHi * bLo + aLo * bHi);
@@ -51,7 +53,8 @@ static void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo,
  * |x / 2π| < 2^30 and false returned otherwise (x NaN included), so the caller refuses the step
  * instead of converting out of range, which is undefined behaviour (C99 6.3.1.4). */
 #define CA_MAX_TURNS CA_C(1073741824.0) /* 2^30 */
-static bool CA_NAME(NearestTurns)(CA_REAL x, int32_t *n) {
+static bool CA_NAME(NearestTurns)(CA_REAL x, int32_t *n)
+{
     const CA_REAL turns = x * CA_INV_TWO_PI;
     if (!(CA_FABS(turns) < CA_MAX_TURNS)) {
         *n = 0;
@@ -62,7 +65,8 @@ static bool CA_NAME(NearestTurns)(CA_REAL x, int32_t *n) {
 }
 
 /* hi + lo − n·2π, exactly up to the last rounding of lo. */
-CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) {
+CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo)
+{
     const CA_REAL nReal = (CA_REAL)n;
     const CA_REAL turnsHi = nReal * CA_TWO_PI_HI;
     const CA_REAL turnsErr = CA_FMA(nReal, CA_TWO_PI_HI, -turnsHi);
@@ -74,7 +78,9 @@ CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo) 
 }
 
 /* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
-CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL sum, CA_REAL sumLow) {
+CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL sum,
+                                          CA_REAL sumLow)
+{
     int64_t revolutions = (int64_t)angle->revolutions;
     CA_REAL s = sum;
     CA_REAL lo = sumLow;
@@ -105,7 +111,8 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) *angle, CA_REAL 
  * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
  * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
  * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
-static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL incHi, CA_REAL incLo) {
+static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) * angle, CA_REAL incHi, CA_REAL incLo)
+{
     CA_REAL s;
     CA_REAL e;
     CA_REAL lo;
@@ -126,7 +133,8 @@ static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) *angle, CA_REAL in
     return CA_NAME(AngleAddWrap)(angle, s, lo);
 }
 
-CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL value) {
+CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) * angle, CA_REAL value)
+{
     angle->revolutions = 0;
     angle->angle = CA_C(0.0);
     angle->angleLow = CA_C(0.0);
@@ -134,7 +142,8 @@ CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) *angle, CA_REAL valu
     (void)CA_NAME(AngleAdd)(angle, value, CA_C(0.0));
 }
 
-double CA_NAME(ConeattAngleToDouble)(const CA_NAME(ConeattAngle) *angle) {
+double CA_NAME(ConeattAngleToDouble)(const CA_NAME(ConeattAngle) * angle)
+{
     if (angle == NULL) {
         return 0.0;
     }
@@ -145,13 +154,14 @@ double CA_NAME(ConeattAngleToDouble)(const CA_NAME(ConeattAngle) *angle) {
 /* ---- the equations ------------------------------------------------------------------------- */
 
 static bool CA_NAME(IsFinite)(CA_REAL x);
-static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v);
-static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c);
+static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) * v);
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c);
 
 /* Eq. (3): body rates from the cone attitude (δ1, δ2, δ3) and its rates. */
-ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angles,
-                                                const CA_NAME(ConeattCone) *coneRates,
-                                                CA_NAME(ConeattVector3) *bodyRates) {
+ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) * angles,
+                                                const CA_NAME(ConeattCone) * coneRates,
+                                                CA_NAME(ConeattVector3) * bodyRates)
+{
     CA_REAL phase;
     CA_REAL cosPhase;
     CA_REAL sinPhase;
@@ -180,11 +190,10 @@ ConeattStatus CA_NAME(ConeattBodyRatesFromCone)(const CA_NAME(ConeattCone) *angl
 /* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 − δ3 and the nutation δ2
  * given by their cosines and sines. The spin rate is returned WITHOUT its ωx term (spinRateLessX = δ3' − ωx) so the caller can
  * integrate the large ωx term in extended precision. Fails when sin δ2 < sinNutationLimit. */
-static inline ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA_REAL sinPhase,
-                                                     CA_REAL cosNutation, CA_REAL sinNutation,
-                                                     const CA_NAME(ConeattVector3) *w,
-                                                     CA_REAL sinNutationLimit,
-                                                     CA_NAME(ConeattCone) *rates) {
+static inline ConeattStatus CA_NAME(ConeRatesFromBodySplit)(
+    CA_REAL cosPhase, CA_REAL sinPhase, CA_REAL cosNutation, CA_REAL sinNutation,
+    const CA_NAME(ConeattVector3) * w, CA_REAL sinNutationLimit, CA_NAME(ConeattCone) * rates)
+{
     CA_REAL minusInPlane; /* −(cos φ·ωy + sin φ·ωz) */
     if (!(sinNutation >= sinNutationLimit)) {
         return CONEATT_ERR_SINGULAR_NUTATION;
@@ -197,10 +206,11 @@ static inline ConeattStatus CA_NAME(ConeRatesFromBodySplit)(CA_REAL cosPhase, CA
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angles,
-                                                const CA_NAME(ConeattVector3) *bodyRates,
+ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) * angles,
+                                                const CA_NAME(ConeattVector3) * bodyRates,
                                                 CA_REAL sinNutationLimit,
-                                                CA_NAME(ConeattCone) *coneRates) {
+                                                CA_NAME(ConeattCone) * coneRates)
+{
     CA_NAME(ConeattCone) rates;
     ConeattStatus status;
     if (angles == NULL || bodyRates == NULL || coneRates == NULL) {
@@ -231,13 +241,15 @@ ConeattStatus CA_NAME(ConeattConeRatesFromBody)(const CA_NAME(ConeattCone) *angl
 /* Eq. (15): the radial phase δ1 − δ3 seen by the radial gyros, atan(ωz/ωy), taken with atan2 so
  * the quadrant is kept. The true phase is this plus π when δ1' > 0 (eq. 14: (ωy, ωz) =
  * −δ1' sin δ2 (cos φ, sin φ)); the constant offset cancels in the increments eq. (16) sums. */
-static CA_INLINE CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) *w) {
+static CA_INLINE CA_REAL CA_NAME(RadialPhase)(const CA_NAME(ConeattVector3) * w)
+{
     return CA_NAME(Atan2)(w->z, w->y);
 }
 
 /* RadialPhase out of line: sample k's phase when the previous step did not leave it (the first
  * step, or after an uncorrected one). */
-CA_COLD static CA_REAL CA_NAME(RadialPhaseCold)(const CA_NAME(ConeattVector3) *w) {
+CA_COLD static CA_REAL CA_NAME(RadialPhaseCold)(const CA_NAME(ConeattVector3) * w)
+{
     return CA_NAME(RadialPhase)(w);
 }
 
@@ -245,7 +257,8 @@ CA_COLD static CA_REAL CA_NAME(RadialPhaseCold)(const CA_NAME(ConeattVector3) *w
  * δ1'cos δ2 = ±sqrt(ωy² + ωz²)/tan δ2 and the sign of ωx (eq. 20), δ2 the reference nutation;
  * radialSq = ωy² + ωz². */
 static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(CA_REAL radialSq, CA_REAL wx,
-                                                CA_REAL cotReferenceNutation) {
+                                                CA_REAL cotReferenceNutation)
+{
     const CA_REAL precessionCosNutation = CA_SQRT(radialSq) * cotReferenceNutation;
     return wx >= CA_C(0.0) ? -precessionCosNutation : precessionCosNutation;
 }
@@ -256,8 +269,9 @@ static CA_REAL CA_NAME(PhaseRateIntegrandLessX)(CA_REAL radialSq, CA_REAL wx,
  * eq. (22), predicted = −(Sum 2 integrand) integrated over the interval, so the unwrap holds even
  * past π per sample. False when the predicted increment is beyond the turn arithmetic
  * (NearestTurns): no unwrap. */
-static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB, CA_REAL predicted,
-                                          CA_REAL *hi, CA_REAL *lo) {
+static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phaseB,
+                                                    CA_REAL predicted, CA_REAL *hi, CA_REAL *lo)
+{
     CA_REAL d;
     CA_REAL e;
     int32_t turns;
@@ -285,22 +299,23 @@ static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phas
 /* The three samples of one RK4 step and the Simpson sum of their ωx, h/6·(ωx_k + 4ωx_k+1 + ωx_k+2),
  * as hi + lo: RK4 weights the middle sample 4/6 (K2 and K3) and the ends 1/6. */
 typedef struct {
-    const CA_NAME(ConeattVector3) *w0; /* sample k */
-    const CA_NAME(ConeattVector3) *w1; /* sample k+1 */
-    const CA_NAME(ConeattVector3) *w2; /* sample k+2 */
+    const CA_NAME(ConeattVector3) * w0; /* sample k */
+    const CA_NAME(ConeattVector3) * w1; /* sample k+1 */
+    const CA_NAME(ConeattVector3) * w2; /* sample k+2 */
     CA_REAL spinFromXHi;
     CA_REAL spinFromXLo;
 } CA_NAME(StepSamples);
 
-static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) *st, CA_NAME(StepSamples) *s) {
+static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) * st, CA_NAME(StepSamples) * s)
+{
     CA_REAL a;
     CA_REAL ea;
     CA_REAL sumHi;
     CA_REAL eb;
     CA_NAME(TwoSum)(s->w0->x, s->w2->x, &a, &ea);
     CA_NAME(TwoSum)(a, CA_C(4.0) * s->w1->x, &sumHi, &eb);
-    CA_NAME(TwoProd)(st->stepSixthHi, st->stepSixthLo, sumHi, ea + eb, &s->spinFromXHi,
-                     &s->spinFromXLo);
+    CA_NAME(TwoProd)
+    (st->stepSixthHi, st->stepSixthLo, sumHi, ea + eb, &s->spinFromXHi, &s->spinFromXLo);
 }
 
 /* Eqs. (27)–(31): one RK4 step of h = 2/fs. K1 at sample k, K2 and K3 at the middle sample k+1
@@ -322,12 +337,11 @@ typedef struct {
 /* One RK4 stage: (cos, sin) of φ and δ2 in from[] turned by the offsets dPhase, dNutation into
  * at[], then eq. (4) on sample w; *phaseRate = φ' = δ1' − δ3' at the stage, the correction
  * included. */
-static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL from[4], CA_REAL dPhase,
-                                                 CA_REAL dNutation, const CA_NAME(ConeattVector3) *w,
-                                                 CA_REAL sinNutationLimit,
-                                                 CA_REAL spinCorrectionRate, CA_REAL at[4],
-                                                 CA_NAME(ConeattCone) *k, CA_REAL *phaseRate,
-                                                 bool phaseTurnSmall) {
+static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(
+    const CA_REAL from[4], CA_REAL dPhase, CA_REAL dNutation, const CA_NAME(ConeattVector3) * w,
+    CA_REAL sinNutationLimit, CA_REAL spinCorrectionRate, CA_REAL at[4], CA_NAME(ConeattCone) * k,
+    CA_REAL *phaseRate, bool phaseTurnSmall)
+{
     ConeattStatus status;
     bool turned;
     at[0] = from[0];
@@ -346,13 +360,14 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(const CA_REAL from[4], CA_REAL 
     return status;
 }
 
-static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
-                                      const CA_NAME(StepSamples) *s, CA_REAL spinCorrectionRate,
-                                      CA_NAME(Rk4Increment) *inc) {
+static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
+                                      const CA_NAME(StepSamples) * s, CA_REAL spinCorrectionRate,
+                                      CA_NAME(Rk4Increment) * inc)
+{
     const CA_REAL halfStep = st->sampleIntervalS; /* h/2 */
     const CA_REAL step = CA_C(2.0) * halfStep;
-    const CA_REAL phase0 = (st->precession.angle - st->spin.angle) +
-                           (st->precession.angleLow - st->spin.angleLow);
+    const CA_REAL phase0 =
+        (st->precession.angle - st->spin.angle) + (st->precession.angleLow - st->spin.angleLow);
     CA_REAL start[4]; /* cos φ, sin φ, cos δ2, sin δ2 at the step start */
     CA_REAL at2[4];   /* the same at stage 2 */
     CA_REAL at[4];    /* at stages 3, 4 */
@@ -384,13 +399,14 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
     if (status != CONEATT_OK) {
         return status;
     }
-    status = CA_NAME(Rk4Stage)(at2, halfStep * (rate2 - rate1), halfStep * (k2.nutation - k1.nutation),
-                               s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3, true);
+    status =
+        CA_NAME(Rk4Stage)(at2, halfStep * (rate2 - rate1), halfStep * (k2.nutation - k1.nutation),
+                          s->w1, st->sinNutationLimit, spinCorrectionRate, at, &k3, &rate3, true);
     if (status != CONEATT_OK) {
         return status;
     }
-    status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2,
-                               st->sinNutationLimit, spinCorrectionRate, at, &k4, &rate4, false);
+    status = CA_NAME(Rk4Stage)(start, step * rate3, step * k3.nutation, s->w2, st->sinNutationLimit,
+                               spinCorrectionRate, at, &k4, &rate4, false);
     if (status != CONEATT_OK) {
         return status;
     }
@@ -408,8 +424,9 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) *st,
 
 /* Sum 2 of eq. (22) over one step: ∫(δ3' − δ1')dt = h/6·Σ(ωx − ±|ω_r|/tan δ2) (Simpson, the same
  * quadrature RK4 applies to ωx), as hi + lo. lessX[i] is the integrand without ωx at sample i. */
-static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(StepSamples) *s,
-                              const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo) {
+static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
+                              const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo)
+{
     const CA_REAL radialSum = lessX[0] + CA_C(4.0) * lessX[1] + lessX[2];
     const CA_REAL radialHi = st->stepSixthHi * radialSum;
     const CA_REAL radialLo = CA_FMA(st->stepSixthHi, radialSum, -radialHi);
@@ -421,8 +438,8 @@ static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) *st, const CA_NAME(Ste
 /* What RollErrorStep found about the radial phase of sample k+2 (kept for the next step, whose
  * sample k it is). */
 typedef struct {
-    CA_REAL phaseEnd;  /* eq. (15) at sample k+2 */
-    bool phaseEndSet;  /* false: not computed (correction off, or |ω_r| too small) */
+    CA_REAL phaseEnd; /* eq. (15) at sample k+2 */
+    bool phaseEndSet; /* false: not computed (correction off, or |ω_r| too small) */
 } CA_NAME(RadialEnd);
 
 /* Eqs. (25)–(26): the roll error of this step, Δε = ΔSum1 + ΔSum2, with ΔSum1 the unwrapped radial
@@ -434,8 +451,9 @@ typedef struct {
  * unwrapped once with the gyro-predicted increment over both intervals (trapezoids): the same
  * sum as two unwrapped increments whenever each is within π of its prediction. The phase at k is
  * the previous step's phase at k+2, kept in the state: one atan2 per step. */
-static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAME(StepSamples) *s,
-                                   CA_NAME(RadialEnd) *end, CA_REAL *hi, CA_REAL *lo) {
+static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
+                                   CA_NAME(RadialEnd) * end, CA_REAL *hi, CA_REAL *lo)
+{
     const CA_REAL minSq = st->minRadialRateSq;
     const CA_REAL r0 = s->w0->y * s->w0->y + s->w0->z * s->w0->z;
     const CA_REAL r1 = s->w1->y * s->w1->y + s->w1->z * s->w1->z;
@@ -490,7 +508,7 @@ static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) *st, const CA_NAM
 }
 
 static bool CA_NAME(IsFinite)(CA_REAL x);
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state);
 
 /* ---- the robust correction (CONEATT_CORRECTION_ROBUST) ------------------------------------- */
 #include "coneatt_robust.inc"
@@ -498,40 +516,43 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state);
 /* ---- settings, state ----------------------------------------------------------------------- */
 
 const CA_NAME(ConeattSettings) CA_NAME(coneattSettingsDefault) = {
-    CA_C(1000.0),                                        /* sampleRateHz */
-    {CA_C(0.0), CA_C(5.0) * CA_DEG, CA_C(0.0)},          /* initial δ1, δ2, δ3 */
-    CONEATT_CORRECTION_PAPER,                            /* correction */
-    CA_C(5.0) * CA_DEG,                                  /* referenceNutationRad */
-    CA_C(0.05) * CA_DEG,                                 /* nutationLimitRad */
-    CA_C(1.0e-3),                                        /* minRadialRateRadps */
-    CA_C(2000.0),                                        /* maxRateRadps */
+    CA_C(1000.0),                                 /* sampleRateHz */
+    { CA_C(0.0), CA_C(5.0) * CA_DEG, CA_C(0.0) }, /* initial δ1, δ2, δ3 */
+    CONEATT_CORRECTION_PAPER,                     /* correction */
+    CA_C(5.0) * CA_DEG,                           /* referenceNutationRad */
+    CA_C(0.05) * CA_DEG,                          /* nutationLimitRad */
+    CA_C(1.0e-3),                                 /* minRadialRateRadps */
+    CA_C(2000.0),                                 /* maxRateRadps */
     /* robust (see coneatt_api.inc); designated, so that the prefilter settings left out are
      * zero: "the prefilter's defaults" */
-    .robust = {.blockS = CA_C(0.05),           /* s */
-               .gateSigmas = CA_C(5.0),
-               .gateDriftK = CA_C(2.0e-7),
-               .acceptRelSigma = CA_C(0.1),
-               .maxScaleError = CA_C(0.02),
-               .centreResidRel = CA_C(0.25),
-               .centreResidAbs = CA_C(5.0e-7),
-               .centreAgreeRel = CA_C(0.2),
-               .radialLowPassS = CA_C(0.01),   /* s */
-               .maxRateShare = CA_C(0.25),
-               .centreSigmas = CA_C(3.0),
-               .centreRevolutions = 4u,
-               .usePrefilter = 0u}
+    .robust = { .blockS = CA_C(0.05), /* s */
+                .gateSigmas = CA_C(5.0),
+                .gateDriftK = CA_C(2.0e-7),
+                .acceptRelSigma = CA_C(0.1),
+                .maxScaleError = CA_C(0.02),
+                .centreResidRel = CA_C(0.25),
+                .centreResidAbs = CA_C(5.0e-7),
+                .centreAgreeRel = CA_C(0.2),
+                .radialLowPassS = CA_C(0.01), /* s */
+                .maxRateShare = CA_C(0.25),
+                .centreSigmas = CA_C(3.0),
+                .centreRevolutions = 4u,
+                .usePrefilter = 0u }
 };
 
-static bool CA_NAME(IsFinite)(CA_REAL x) {
+static bool CA_NAME(IsFinite)(CA_REAL x)
+{
     return isfinite(x) != 0;
 }
 
-static bool CA_NAME(CorrectionValid)(ConeattCorrection mode) {
+static bool CA_NAME(CorrectionValid)(ConeattCorrection mode)
+{
     return mode == CONEATT_CORRECTION_NONE || mode == CONEATT_CORRECTION_PAPER ||
            mode == CONEATT_CORRECTION_ROBUST;
 }
 
-CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
+CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) * c)
+{
     const CA_REAL quarterPi = CA_C(0.25) * CA_PI_HI;
     CA_REAL sinLimit;
     CA_REAL sinX;
@@ -577,8 +598,9 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) *c) {
     return true;
 }
 
-CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
-                                         const CA_NAME(ConeattSettings) *settings) {
+CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) * state,
+                                                 const CA_NAME(ConeattSettings) * settings)
+{
     CA_NAME(ConeattState) st;
     CA_REAL threeFs;
     CA_REAL residual;
@@ -605,7 +627,8 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
     st.stepSixthLo = residual / threeFs;
     st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     /* stored as cot: eq. (22) divides by tan δ2 */
-    (void)CA_NAME(SinCos)(settings->referenceNutationRad, &sinX, &cosX); /* in domain: SettingsValid */
+    (void)CA_NAME(SinCos)(settings->referenceNutationRad, &sinX,
+                          &cosX); /* in domain: SettingsValid */
     st.cotReferenceNutation = cosX / sinX;
     (void)CA_NAME(SinCos)(settings->nutationLimitRad, &sinX, &cosX);
     st.sinNutationLimit = sinX;
@@ -649,15 +672,17 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) *state,
 #if CA_FAST_FMA
 #define CA_FINITE_ACC(acc, x) ((acc) = CA_FMA((x), CA_C(0.0), (acc)))
 #else
-#define CA_FINITE_ACC(acc, x) ((acc) = (acc) + (x) * CA_C(0.0))
+#define CA_FINITE_ACC(acc, x) ((acc) = (acc) + (x)*CA_C(0.0))
 #endif
 
 /* Finite checks of the pure functions' inputs and outputs (eqs. 3, 4; issue 11). */
-static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) *v) {
+static bool CA_NAME(VectorFinite)(const CA_NAME(ConeattVector3) * v)
+{
     return CA_NAME(IsFinite)(v->x) && CA_NAME(IsFinite)(v->y) && CA_NAME(IsFinite)(v->z);
 }
 
-static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c) {
+static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
+{
     return CA_NAME(IsFinite)(c->precession) && CA_NAME(IsFinite)(c->nutation) &&
            CA_NAME(IsFinite)(c->spin);
 }
@@ -676,7 +701,8 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) *c) {
 #endif
 
 #if CA_STATE_ASM
-static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
+static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
+{
     uint32_t finite;
     __asm__("vmov     s14, %[zero]\n\t"
             "vmov     s15, %[zero]\n\t"
@@ -713,14 +739,14 @@ static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *sta
             "movne    %[ok], #0"
             : [ok] "=r"(finite)
             : [a] "r"(&state->stepSixthHi), [b] "r"(&state->precession.angle),
-              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle),
-              [zero] "r"(0u)
+              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle), [zero] "r"(0u)
             : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s14", "s15", "cc",
               "memory");
     return finite != 0u;
 }
 #else
-static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
+static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
+{
     CA_REAL acc = CA_C(0.0);
     CA_FINITE_ACC(acc, state->stepSixthHi);
     CA_FINITE_ACC(acc, state->stepSixthLo);
@@ -752,7 +778,8 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) *state) {
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
  * values cannot be told from right ones here; a step they drive out of range is refused by
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *state) {
+static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) * state)
+{
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
            CA_NAME(StateRealsFinite)(state) &&
@@ -761,15 +788,17 @@ static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) *sta
 }
 
 /* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
-static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) *state) {
+static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state)
+{
     return CA_NAME(StateValidInline)(state);
 }
 
-ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
-                                     const CA_NAME(ConeattVector3) *rates) {
+ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
+                                     const CA_NAME(ConeattVector3) * rates)
+{
     CA_NAME(ConeattVector3) w;
     CA_NAME(StepSamples) samples;
-    CA_NAME(StepSamples) integrated;   /* what the RK4 integrates (robust: ωx fed back) */
+    CA_NAME(StepSamples) integrated; /* what the RK4 integrates (robust: ωx fed back) */
     CA_NAME(ConeattVector3) fedBack[3];
     CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
     bool restorePrefilter = false;
@@ -802,7 +831,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         }
         return CONEATT_ERR_INPUT_RANGE;
     }
-    if (state->correction == CONEATT_CORRECTION_ROBUST && state->robust.settings.usePrefilter != 0u) {
+    if (state->correction == CONEATT_CORRECTION_ROBUST &&
+        state->robust.settings.usePrefilter != 0u) {
         /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
          * restores its state, so every error leaves the whole state unchanged */
         CA_NAME(ConeattVector3) clean;
@@ -903,9 +933,9 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
         /* the estimators cannot fail: they run on the committed step, in place */
         CA_NAME(ConeattRobustState) *rob = &state->robust;
         CA_NAME(RobustStaticStep)(state, &samples, rob);
-        CA_NAME(RobustCentreStep)(state, rob, &precession, nutation, inc.precessionInc,
-                                  samples.spinFromXHi + samples.spinFromXLo,
-                                  CA_SQRT(w.y * w.y + w.z * w.z));
+        CA_NAME(RobustCentreStep)
+        (state, rob, &precession, nutation, inc.precessionInc,
+         samples.spinFromXHi + samples.spinFromXLo, CA_SQRT(w.y * w.y + w.z * w.z));
         CA_NAME(RobustChooseK)(state, &samples, rob);
     }
     state->sampleK = w;
@@ -917,7 +947,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, ConeattCorrection mode) {
+ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) * state, ConeattCorrection mode)
+{
     if (state == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -939,8 +970,9 @@ ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) *state, Coneat
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
-                                            ConeattCorrection *current, ConeattCorrection *next) {
+ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) * state,
+                                            ConeattCorrection *current, ConeattCorrection *next)
+{
     if (state == NULL || current == NULL || next == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -952,8 +984,9 @@ ConeattStatus CA_NAME(ConeattGetCorrection)(const CA_NAME(ConeattState) *state,
     return CONEATT_OK;
 }
 
-CA_COLD ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *state,
-                                          CA_NAME(ConeattAttitude) *attitude) {
+CA_COLD ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) * state,
+                                                  CA_NAME(ConeattAttitude) * attitude)
+{
     if (state == NULL || attitude == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -967,9 +1000,10 @@ CA_COLD ConeattStatus CA_NAME(ConeattGetAttitude)(const CA_NAME(ConeattState) *s
     return CONEATT_OK;
 }
 
-CA_COLD ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) *state,
-                                                CA_NAME(ConeattAngle) *correction,
-                                                uint32_t *skippedSteps) {
+CA_COLD ConeattStatus CA_NAME(ConeattGetRollCorrection)(const CA_NAME(ConeattState) * state,
+                                                        CA_NAME(ConeattAngle) * correction,
+                                                        uint32_t *skippedSteps)
+{
     if (state == NULL || correction == NULL || skippedSteps == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }

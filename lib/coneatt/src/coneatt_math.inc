@@ -51,19 +51,19 @@
  * must still compute deterministically and finitely. Every physical angle (φ = δ1 − δ3 in
  * [−2π, 2π], the nutation in (0, π), the stage offsets) takes the fast path. */
 #define CA_SINCOS_FAST_ARG CA_C(2.0e5)
-#define CA_SINCOS_MAX_ARG CA_C(6.7e9)
-#define CA_QUARTER_PI CA_C(0.785398163397448309616)
+#define CA_SINCOS_MAX_ARG  CA_C(6.7e9)
+#define CA_QUARTER_PI      CA_C(0.785398163397448309616)
 
 #if CA_OWN_MATH
 
 /* π/2 = CA_PIO2_HI + CA_PIO2_LO (float head, then the float of the rest) */
-#define CA_PIO2_HI 1.57079637050628662109f
-#define CA_PIO2_LO (-4.37113900018624283e-8f)
+#define CA_PIO2_HI     1.57079637050628662109f
+#define CA_PIO2_LO     (-4.37113900018624283e-8f)
 #define CA_TWO_OVER_PI 0.636619772367581343076f
 #define CA_ROUND_MAGIC 12582912.0f /* 1.5·2^23: (t + M) − M rounds |t| < 2^22 to an integer */
 /* 2π = hi + lo */
-#define CA_MATH_TWO_PI_HI 6.28318548202514648438f
-#define CA_MATH_TWO_PI_LO (-1.748455600074497e-7f)
+#define CA_MATH_TWO_PI_HI  6.28318548202514648438f
+#define CA_MATH_TWO_PI_LO  (-1.748455600074497e-7f)
 #define CA_MATH_INV_TWO_PI 0.159154943091895335769f
 
 /* sin r = r + r³(S1 + r²(S2 + r² S3)), relative error 4.5e-9 on [0, π/4] before rounding;
@@ -77,7 +77,8 @@
 
 /* sin r and cos r − 1 for |r| <= π/4 (a little beyond is fine: the fit interval is 2 % wider).
  * cos − 1 is returned rather than cos so a rotation by a small r keeps its precision. */
-static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1)
+{
     const CA_REAL z = r * r;
     const CA_REAL ps = CA_FMA(z, CA_FMA(z, CA_S3, CA_S2), CA_S1);
     const CA_REAL pc = CA_FMA(z, CA_FMA(z, CA_FMA(z, CA_C3, CA_C2), CA_C1), CA_C(-0.5));
@@ -87,7 +88,8 @@ static CA_INLINE void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1)
 
 /* x − 2π·(nearest whole turn), for CA_SINCOS_FAST_ARG < |x| <= CA_SINCOS_MAX_ARG: the head
  * product is rounded once by the fma, the result is below 2π plus a few rad. */
-CA_COLD static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
+CA_COLD static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x)
+{
     /* whole turns toward zero (|x/2π| < 1.07e9 fits int32): the rest is below one turn */
     const CA_REAL n = (CA_REAL)(int32_t)(x * CA_MATH_INV_TWO_PI);
     return CA_FMA(-n, CA_MATH_TWO_PI_LO, CA_FMA(-n, CA_MATH_TWO_PI_HI, x));
@@ -96,7 +98,8 @@ CA_COLD static CA_REAL CA_NAME(ReduceTurns)(CA_REAL x) {
 /* sin x and cos x for |x| <= CA_SINCOS_FAST_ARG (callers check): x = n·π/2 + r with |r| <= π/4,
  * n the nearest integer to x·2/π, r from the two-part π/2 (the first fma is exact: |x − n·hi| < 1
  * is a multiple of ulp(x) ≥ 2^-24). */
-static CA_INLINE void CA_NAME(SinCosReduced)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+static CA_INLINE void CA_NAME(SinCosReduced)(CA_REAL x, CA_REAL *s, CA_REAL *c)
+{
     const CA_REAL nReal = (x * CA_TWO_OVER_PI + CA_ROUND_MAGIC) - CA_ROUND_MAGIC;
     const CA_REAL r = CA_FMA(-nReal, CA_PIO2_LO, CA_FMA(-nReal, CA_PIO2_HI, x));
     const uint32_t quadrant = (uint32_t)(int32_t)nReal; /* two's complement: low bits = n mod 4 */
@@ -120,7 +123,8 @@ static CA_INLINE void CA_NAME(SinCosReduced)(CA_REAL x, CA_REAL *s, CA_REAL *c) 
 
 /* sin x and cos x; above CA_SINCOS_FAST_ARG whole turns are taken out first (ReduceTurns). False
  * (and 0, 1 out) when |x| > CA_SINCOS_MAX_ARG or x is NaN. */
-static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c)
+{
     CA_REAL reduced = x;
     if (!(CA_FABS(x) <= CA_SINCOS_FAST_ARG)) {
         if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
@@ -137,7 +141,8 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
 /* SinCos of two angles (the RK4 step start's φ and δ2) in one call: both on the fast path share
  * the polynomial's coefficients. */
 static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
-                                CA_REAL *c2) {
+                                CA_REAL *c2)
+{
     if ((CA_FABS(x1) <= CA_SINCOS_FAST_ARG) && (CA_FABS(x2) <= CA_SINCOS_FAST_ARG)) {
         CA_NAME(SinCosReduced)(x1, s1, c1);
         CA_NAME(SinCosReduced)(x2, s2, c2);
@@ -147,16 +152,17 @@ static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2
 }
 
 /* atan a = a + a³(A1 + a²(A2 + a²(A3 + a² A4))) on [0, tan(π/8)], relative error 2.1e-8. */
-#define CA_A1 (-3.333294631e-1f)
-#define CA_A2 1.997758983e-1f
-#define CA_A3 (-1.387626796e-1f)
-#define CA_A4 8.048829725e-2f
+#define CA_A1       (-3.333294631e-1f)
+#define CA_A2       1.997758983e-1f
+#define CA_A3       (-1.387626796e-1f)
+#define CA_A4       8.048829725e-2f
 #define CA_TAN_PI_8 0.414213562373095048802f
 
 /* atan2(y, x) in [−π, π], one division: the ratio of the smaller to the larger magnitude is
  * brought below tan(π/8) with atan(n/d) = π/4 + atan((n − d)/(n + d)) before dividing.
  * atan2(0, 0) = 0; the sign of a zero y is not looked at (atan2(−0, −1) = +π). */
-static CA_INLINE CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
+static CA_INLINE CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x)
+{
     const CA_REAL ax = CA_FABS(x);
     const CA_REAL ay = CA_FABS(y);
     const bool swap = ay > ax;
@@ -189,13 +195,15 @@ static CA_INLINE CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
 
 #else /* the float64 twin: the C library, same domains */
 
-static inline void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1) {
+static inline void CA_NAME(SinCosKernel)(CA_REAL r, CA_REAL *s, CA_REAL *cm1)
+{
     const CA_REAL h = CA_SIN(CA_C(0.5) * r);
     *s = CA_SIN(r);
     *cm1 = CA_C(-2.0) * h * h; /* cos r − 1 without cancellation */
 }
 
-static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
+static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c)
+{
     if (!(CA_FABS(x) <= CA_SINCOS_MAX_ARG)) {
         *s = CA_C(0.0);
         *c = CA_C(1.0);
@@ -207,11 +215,13 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c) {
 }
 
 static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
-                                CA_REAL *c2) {
+                                CA_REAL *c2)
+{
     return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
 }
 
-static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
+static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x)
+{
     return CA_ATAN2(y, x);
 }
 
@@ -224,7 +234,8 @@ static CA_REAL CA_NAME(Atan2)(CA_REAL y, CA_REAL x) {
  * (c, s): it adds c·(cos d − 1) − s·sin d to c), beyond by a full SinCos of d. False (c, s
  * untouched) when d is beyond SinCos's domain. Out of line; the RK4 stages call the inline
  * RotateSmall / RotateMid, which take their own case inline and come here for the others. */
-CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s)
+{
     CA_REAL sd;
     CA_REAL cm1;
     const CA_REAL c0 = *c;
@@ -253,7 +264,8 @@ CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
 }
 
 /* RotateAny with its |d| <= 2^-10 case inline (the nutation's stage offsets, stage 3's phase). */
-static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s)
+{
     if (CA_FABS(d) <= CA_ROTATE_SMALL) {
         const CA_REAL c0 = *c;
         const CA_REAL s0 = *s;
@@ -267,7 +279,8 @@ static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
 
 /* RotateAny with its |d| <= π/4 case inline, by the kernel (the phase's stage offsets at stages 2
  * and 4, h/2·φ' and h·φ'). */
-static CA_INLINE bool CA_NAME(RotateMid)(CA_REAL d, CA_REAL *c, CA_REAL *s) {
+static CA_INLINE bool CA_NAME(RotateMid)(CA_REAL d, CA_REAL *c, CA_REAL *s)
+{
     if (CA_FABS(d) <= CA_QUARTER_PI) {
         const CA_REAL c0 = *c;
         const CA_REAL s0 = *s;

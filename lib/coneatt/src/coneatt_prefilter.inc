@@ -7,53 +7,54 @@
  */
 
 #define CA_PREFILTER_GUARD UINT32_C(0x50524546) /* "PREF" */
-#define CA_RESTBIAS_GUARD UINT32_C(0x52455354)  /* "REST" */
+#define CA_RESTBIAS_GUARD  UINT32_C(0x52455354) /* "REST" */
 
-#define CA_PF_READY UINT32_C(1)          /* the offset fit spans enough of a turn */
-#define CA_PF_HAVE_PREV UINT32_C(2)      /* prevX / prevRadial hold the previous sample */
+#define CA_PF_READY         UINT32_C(1)  /* the offset fit spans enough of a turn */
+#define CA_PF_HAVE_PREV     UINT32_C(2)  /* prevX / prevRadial hold the previous sample */
 #define CA_PF_RADIAL_DIFFER UINT32_C(4)  /* y and z filters differ: widely-linear inverse */
 #define CA_PF_RADIAL_FILTER UINT32_C(8)  /* a radial filter is compensated */
-#define CA_PF_X_FILTER UINT32_C(16)      /* the x filter's delay is compensated */
-#define CA_PF_FREQUENCY_ON UINT32_C(32) /* the radial frequency is being tracked */
-#define CA_PF_SETTLED UINT32_C(64)      /* a half-full window agreed with νc: the fit has settled */
-#define CA_PF_REMOVING UINT32_C(128)    /* the offsets are being removed from the output */
-#define CA_PF_FLAGS_MASK UINT32_C(255)
+#define CA_PF_X_FILTER      UINT32_C(16) /* the x filter's delay is compensated */
+#define CA_PF_FREQUENCY_ON  UINT32_C(32) /* the radial frequency is being tracked */
+#define CA_PF_SETTLED       UINT32_C(64) /* a half-full window agreed with νc: the fit has settled */
+#define CA_PF_REMOVING      UINT32_C(128) /* the offsets are being removed from the output */
+#define CA_PF_FLAGS_MASK    UINT32_C(255)
 
 /* The reference step e^{iν̂KΔt} is recomputed with sin/cos every CA_PF_BLOCK fit steps, or sooner
  * when ν̂ has moved by more than CA_PF_MAX_STEP_DELTA rad per fit step; in between it is corrected
  * to second order, e^{iν̂KΔt} = e^{iν̂0KΔt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)KΔt, error |Δ|³/6 < 2e-7 rad. */
-#define CA_PF_BLOCK 8u
+#define CA_PF_BLOCK          8u
 #define CA_PF_MAX_DECIMATION 64u
 #define CA_PF_MAX_STEP_DELTA CA_C(0.01)
 /* The fit is used once S0² − |S1|² >= CA_PF_READY_RATIO·S0² (about half a turn in the window). */
 #define CA_PF_READY_RATIO CA_C(0.5)
 /* λ never below 1 − CA_PF_MAX_ONE_MINUS_LAMBDA (a window of at least 2 samples). */
 #define CA_PF_MAX_ONE_MINUS_LAMBDA CA_C(0.5)
-#define CA_SQRT2 CA_C(1.41421356237309504880)
+#define CA_SQRT2                   CA_C(1.41421356237309504880)
 
 const CA_NAME(ConeattPrefilterSettings) CA_NAME(coneattPrefilterSettingsDefault) = {
-    CA_C(1000.0),                                           /* sampleRateHz */
-    {CA_C(0.0), CA_C(0.0), CA_C(0.0)},                      /* restBiasRadps */
-    {{CONEATT_GYRO_FILTER_NONE, CA_C(0.0)},
-     {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)},
-     {CONEATT_GYRO_FILTER_NONE, CA_C(0.0)}},                /* filter x, y, z */
-    true,                                                   /* removeRadialOffsets */
-    8u,                                                     /* fitDecimation */
-    CA_C(2.0),                                              /* offsetWindowRevolutions */
-    CA_C(2.0),                                              /* maxOffsetWindowS */
-    CA_C(2.0),                                              /* frequencyWindowRevolutions */
-    CA_C(0.05),                                             /* frequencyMinWindowS */
-    CA_C(1.0e-3),                                           /* restartFraction */
-    CA_C(1.0e-3),                                           /* minRadialRateRadps */
-    CA_C(2000.0)                                            /* maxRateRadps */
+    CA_C(1000.0),                        /* sampleRateHz */
+    { CA_C(0.0), CA_C(0.0), CA_C(0.0) }, /* restBiasRadps */
+    { { CONEATT_GYRO_FILTER_NONE, CA_C(0.0) },
+      { CONEATT_GYRO_FILTER_NONE, CA_C(0.0) },
+      { CONEATT_GYRO_FILTER_NONE, CA_C(0.0) } }, /* filter x, y, z */
+    true,                                        /* removeRadialOffsets */
+    8u,                                          /* fitDecimation */
+    CA_C(2.0),                                   /* offsetWindowRevolutions */
+    CA_C(2.0),                                   /* maxOffsetWindowS */
+    CA_C(2.0),                                   /* frequencyWindowRevolutions */
+    CA_C(0.05),                                  /* frequencyMinWindowS */
+    CA_C(1.0e-3),                                /* restartFraction */
+    CA_C(1.0e-3),                                /* minRadialRateRadps */
+    CA_C(2000.0)                                 /* maxRateRadps */
 };
 
 const CA_NAME(ConeattRestBiasSettings) CA_NAME(coneattRestBiasSettingsDefault) = {
-    1000u,                                                  /* minSamples */
-    CA_C(0.174532925199432957692)                           /* maxRestRateRadps: 10 °/s */
+    1000u,                        /* minSamples */
+    CA_C(0.174532925199432957692) /* maxRestRateRadps: 10 °/s */
 };
 
-static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettings) *c) {
+static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettings) * c)
+{
     CA_REAL dt;
     uint32_t i;
     if (!CA_NAME(IsFinite)(c->sampleRateHz) || !(c->sampleRateHz >= CA_C(1.0)) ||
@@ -62,7 +63,8 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
     }
     dt = CA_C(1.0) / c->sampleRateHz;
     for (i = 0u; i < 3u; i++) {
-        if (!CA_NAME(IsFinite)(c->restBiasRadps[i]) || !(CA_FABS(c->restBiasRadps[i]) <= CA_C(10.0))) {
+        if (!CA_NAME(IsFinite)(c->restBiasRadps[i]) ||
+            !(CA_FABS(c->restBiasRadps[i]) <= CA_C(10.0))) {
             return false;
         }
         if (c->filter[i].type == CONEATT_GYRO_FILTER_BUTTERWORTH2) {
@@ -79,19 +81,23 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
     if (c->fitDecimation < 1u || c->fitDecimation > CA_PF_MAX_DECIMATION) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->offsetWindowRevolutions) || !(c->offsetWindowRevolutions >= CA_C(0.5)) ||
+    if (!CA_NAME(IsFinite)(c->offsetWindowRevolutions) ||
+        !(c->offsetWindowRevolutions >= CA_C(0.5)) ||
         !(c->offsetWindowRevolutions <= CA_C(1000.0))) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->maxOffsetWindowS) || !(c->maxOffsetWindowS >= CA_C(4.0) * (CA_REAL)c->fitDecimation * dt) ||
+    if (!CA_NAME(IsFinite)(c->maxOffsetWindowS) ||
+        !(c->maxOffsetWindowS >= CA_C(4.0) * (CA_REAL)c->fitDecimation * dt) ||
         !(c->maxOffsetWindowS <= CA_C(1000.0))) {
         return false;
     }
     if (!CA_NAME(IsFinite)(c->frequencyWindowRevolutions) ||
-        !(c->frequencyWindowRevolutions >= CA_C(0.5)) || !(c->frequencyWindowRevolutions <= CA_C(1000.0))) {
+        !(c->frequencyWindowRevolutions >= CA_C(0.5)) ||
+        !(c->frequencyWindowRevolutions <= CA_C(1000.0))) {
         return false;
     }
-    if (!CA_NAME(IsFinite)(c->frequencyMinWindowS) || !(c->frequencyMinWindowS >= CA_C(2.0) * (CA_REAL)c->fitDecimation * dt) ||
+    if (!CA_NAME(IsFinite)(c->frequencyMinWindowS) ||
+        !(c->frequencyMinWindowS >= CA_C(2.0) * (CA_REAL)c->fitDecimation * dt) ||
         !(c->frequencyMinWindowS <= c->maxOffsetWindowS)) {
         return false;
     }
@@ -113,29 +119,33 @@ static bool CA_NAME(PrefilterSettingsValid)(const CA_NAME(ConeattPrefilterSettin
 /* Guard, flags, and every real the update reads: one finiteness test of their sum (a NaN or an
  * infinity anywhere makes the sum non-finite; finite fields of a valid state are far below the
  * float range, so the sum cannot overflow). */
-static bool CA_NAME(PrefilterStateValid)(const CA_NAME(ConeattPrefilterState) *s) {
+static bool CA_NAME(PrefilterStateValid)(const CA_NAME(ConeattPrefilterState) * s)
+{
     const CA_NAME(ConeattPrefilterSettings) *c = &s->settings;
     CA_REAL sum;
     if (s->guard != CA_PREFILTER_GUARD || (s->flags & ~CA_PF_FLAGS_MASK) != 0u ||
         s->blockCount > CA_PF_BLOCK || s->settings.fitDecimation == 0u ||
-        s->settings.fitDecimation > CA_PF_MAX_DECIMATION || s->fitPhase >= s->settings.fitDecimation) {
+        s->settings.fitDecimation > CA_PF_MAX_DECIMATION ||
+        s->fitPhase >= s->settings.fitDecimation) {
         return false;
     }
     sum = c->sampleRateHz + c->restBiasRadps[0] + c->restBiasRadps[1] + c->restBiasRadps[2] +
           c->minRadialRateRadps + c->maxRateRadps + s->sampleIntervalS + s->lambdaPerRadian +
-          s->minOneMinusLambda + s->frequencyPerRadian + s->maxFrequencyGain + s->groupDelayX + s->inverseCutoff[0] +
-          s->inverseCutoff[1] + s->prevX + s->prevRadial[0] + s->prevRadial[1] + s->coningRate + s->coningRateFast + s->restartConingRate +
+          s->minOneMinusLambda + s->frequencyPerRadian + s->maxFrequencyGain + s->groupDelayX +
+          s->inverseCutoff[0] + s->inverseCutoff[1] + s->prevX + s->prevRadial[0] +
+          s->prevRadial[1] + s->coningRate + s->coningRateFast + s->restartConingRate +
           s->radialFrequency + s->refStepNu + s->stepRe + s->stepIm + s->phasorRe + s->phasorIm +
           s->offsetRe + s->offsetIm + s->offsetLagRe + s->offsetLagIm + s->offsetSlopeRe +
-          s->offsetSlopeIm + s->fitIntervalS +
-          s->compARe + s->compAIm + s->compBRe + s->compBIm + s->s0 + s->s1Re + s->s1Im + s->r0Re + s->r0Im + s->r1Re +
-          s->r1Im;
+          s->offsetSlopeIm + s->fitIntervalS + s->compARe + s->compAIm + s->compBRe + s->compBIm +
+          s->s0 + s->s1Re + s->s1Im + s->r0Re + s->r0Im + s->r1Re + s->r1Im;
     return CA_NAME(IsFinite)(sum) && CA_FABS(c->maxRateRadps) <= CA_C(1.0e5) &&
            CA_FABS(s->s0) <= CA_C(1.0e12);
 }
 
-ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState) *state,
-                                                  const CA_NAME(ConeattPrefilterSettings) *settings) {
+ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState) * state,
+                                                  const CA_NAME(ConeattPrefilterSettings) *
+                                                      settings)
+{
     CA_NAME(ConeattPrefilterState) st;
     const CA_REAL twoPi = CA_TWO_PI_HI;
     uint32_t i;
@@ -152,9 +162,11 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
     st.settings = *settings;
     st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     st.lambdaPerRadian = CA_C(1.0) / (twoPi * settings->offsetWindowRevolutions);
-    st.minOneMinusLambda = (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->maxOffsetWindowS;
+    st.minOneMinusLambda =
+        (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->maxOffsetWindowS;
     st.frequencyPerRadian = CA_C(1.0) / (twoPi * settings->frequencyWindowRevolutions);
-    st.maxFrequencyGain = (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->frequencyMinWindowS;
+    st.maxFrequencyGain =
+        (CA_REAL)settings->fitDecimation * st.sampleIntervalS / settings->frequencyMinWindowS;
     st.groupDelayX = CA_C(0.0);
     if (settings->filter[0].type == CONEATT_GYRO_FILTER_BUTTERWORTH2) {
         st.groupDelayX = CA_SQRT2 / (twoPi * settings->filter[0].cutoffHz);
@@ -215,7 +227,8 @@ ConeattStatus CA_NAME(ConeattPrefilterInitialise)(CA_NAME(ConeattPrefilterState)
 
 /* 1/H(iν) of the 2nd-order Butterworth with 1/ωc = inverseCutoff: (1 − u²) + i√2·u, u = ν/ωc;
  * 1 without a filter (inverseCutoff 0). */
-static void CA_NAME(ButterworthInverse)(CA_REAL nu, CA_REAL inverseCutoff, CA_REAL *re, CA_REAL *im) {
+static void CA_NAME(ButterworthInverse)(CA_REAL nu, CA_REAL inverseCutoff, CA_REAL *re, CA_REAL *im)
+{
     const CA_REAL u = nu * inverseCutoff;
     *re = CA_C(1.0) - u * u;
     *im = CA_SQRT2 * u;
@@ -224,7 +237,8 @@ static void CA_NAME(ButterworthInverse)(CA_REAL nu, CA_REAL inverseCutoff, CA_RE
 /* Step 3's coefficients at ν: the compensated phasor is X = A·r + B·conj(r). Equal radial filters:
  * A = 1/H(iν), B = 0. Different ones: A = conj(S)/(|S|² − |D|²), B = −conj(D)/(|S|² − |D|²),
  * S = (Hy + Hz)/2, D = (Hy − Hz)/2. */
-static void CA_NAME(CompensationCoefficients)(CA_NAME(ConeattPrefilterState) *s, CA_REAL nu) {
+static void CA_NAME(CompensationCoefficients)(CA_NAME(ConeattPrefilterState) * s, CA_REAL nu)
+{
     CA_REAL gyRe;
     CA_REAL gyIm;
     CA_NAME(ButterworthInverse)(nu, s->inverseCutoff[0], &gyRe, &gyIm);
@@ -258,9 +272,9 @@ static void CA_NAME(CompensationCoefficients)(CA_NAME(ConeattPrefilterState) *s,
             return;
         }
         den = CA_C(0.5) / den;
-        s->compARe = (hyRe + hzRe) * den;   /* conj(S)/den */
+        s->compARe = (hyRe + hzRe) * den; /* conj(S)/den */
         s->compAIm = -(hyIm + hzIm) * den;
-        s->compBRe = -(hyRe - hzRe) * den;  /* −conj(D)/den */
+        s->compBRe = -(hyRe - hzRe) * den; /* −conj(D)/den */
         s->compBIm = (hyIm - hzIm) * den;
     }
 }
@@ -268,8 +282,9 @@ static void CA_NAME(CompensationCoefficients)(CA_NAME(ConeattPrefilterState) *s,
 /* The work of a fit sample (every settings.fitDecimation-th sample, K): the reference step
  * q^K = e^{iν̂KΔt}, the radial compensation coefficients at ν̂, the offset fit, the radial
  * frequency. (y, z) are the compensated radial rates of this sample; returns nothing, cannot fail. */
-static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL wx, CA_REAL y,
-                                      CA_REAL z) {
+static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) * s, CA_REAL wx, CA_REAL y,
+                                      CA_REAL z)
+{
     const CA_REAL kdt = s->fitIntervalS; /* K·Δt */
     const bool havePrevFit = (s->flags & CA_PF_HAVE_PREV) != 0u;
     CA_REAL nu = s->coningRate - wx;
@@ -281,7 +296,8 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
 
     /* q^K: sin/cos every CA_PF_BLOCK fit steps (or when ν̂ has moved), else corrected to second
      * order: e^{iν̂KΔt} = e^{iν̂0KΔt}·(1 − Δ²/2 + iΔ), Δ = (ν̂ − ν̂0)KΔt, error |Δ|³/6 */
-    if (s->blockCount == 0u || s->blockCount >= CA_PF_BLOCK || CA_FABS(delta) > CA_PF_MAX_STEP_DELTA) {
+    if (s->blockCount == 0u || s->blockCount >= CA_PF_BLOCK ||
+        CA_FABS(delta) > CA_PF_MAX_STEP_DELTA) {
         const CA_REAL angle = nu * kdt;
         /* the library's own SinCos (coneatt_math.inc); |angle| <= (|ωx| + |νc|)·KΔt stays far
          * inside its domain, and outside it the step would be 1 (no rotation), not NaN */
@@ -325,12 +341,12 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
          * restartFraction·|ν̂| since the fit started, they no longer match the model (a leak of
          * ≈ |a|·Δν/|ν|): forget them (at most once per half window) and start again from the
          * current offset */
-        if (s->s0 * oneMinusLambda >= CA_C(0.5) &&
-            !(CA_FABS(s->coningRate - s->restartConingRate) > s->settings.restartFraction * CA_FABS(nu))) {
+        if (s->s0 * oneMinusLambda >= CA_C(0.5) && !(CA_FABS(s->coningRate - s->restartConingRate) >
+                                                     s->settings.restartFraction * CA_FABS(nu))) {
             s->flags |= CA_PF_SETTLED;
         }
-        if (s->s0 * oneMinusLambda >= CA_C(0.5) &&
-            CA_FABS(s->coningRate - s->restartConingRate) > s->settings.restartFraction * CA_FABS(nu)) {
+        if (s->s0 * oneMinusLambda >= CA_C(0.5) && CA_FABS(s->coningRate - s->restartConingRate) >
+                                                       s->settings.restartFraction * CA_FABS(nu)) {
             s->s0 = CA_C(0.0);
             s->s1Re = CA_C(0.0);
             s->s1Im = CA_C(0.0);
@@ -370,7 +386,8 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
             if ((s->flags & CA_PF_READY) != 0u) {
                 /* ō += (1 − λ)(o − ō), kept as the small lag o − ō: lag ← λ·(lag + δo); Brown's
                  * trend per fit step is (1 − λ)/λ·lag, per sample that over K */
-                const CA_REAL trend = oneMinusLambda / (lambda * (CA_REAL)s->settings.fitDecimation);
+                const CA_REAL trend =
+                    oneMinusLambda / (lambda * (CA_REAL)s->settings.fitDecimation);
                 s->offsetLagRe = lambda * (s->offsetLagRe + doRe);
                 s->offsetLagIm = lambda * (s->offsetLagIm + doIm);
                 s->offsetSlopeRe = trend * s->offsetLagRe;
@@ -383,11 +400,14 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
                  * ≈ |a|·δ/|ν| of the coning into o, so a small early o is more likely leak than
                  * offset and the raw signal is the better output; a large one (a 0.1° tilt at
                  * 100,000 °/s: 175 °/s on a 16 °/s signal) is removed at once. */
-                const CA_REAL aRe = (s->s0 * s->r1Re - (s->s1Re * s->r0Re + s->s1Im * s->r0Im)) * inv;
-                const CA_REAL aIm = (s->s0 * s->r1Im - (s->s1Re * s->r0Im - s->s1Im * s->r0Re)) * inv;
+                const CA_REAL aRe =
+                    (s->s0 * s->r1Re - (s->s1Re * s->r0Re + s->s1Im * s->r0Im)) * inv;
+                const CA_REAL aIm =
+                    (s->s0 * s->r1Im - (s->s1Re * s->r0Im - s->s1Im * s->r0Re)) * inv;
                 const CA_REAL oRe = s->offsetRe + s->offsetLagRe;
                 const CA_REAL oIm = s->offsetIm + s->offsetLagIm;
-                if ((s->flags & CA_PF_SETTLED) != 0u || oRe * oRe + oIm * oIm > aRe * aRe + aIm * aIm) {
+                if ((s->flags & CA_PF_SETTLED) != 0u ||
+                    oRe * oRe + oIm * oIm > aRe * aRe + aIm * aIm) {
                     s->flags |= CA_PF_REMOVING;
                 }
             }
@@ -401,7 +421,8 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
 
     /* the radial frequency: ε = arg(r_n·conj(r_n−K)·conj(q^K)) ≈ Im/Re of it, the measured
      * phase increment over the K samples less the predicted one; νc follows (ν̂ + ε/(KΔt)) + ωx */
-    if (havePrevFit && ((s->flags & CA_PF_FREQUENCY_ON) != 0u || !s->settings.removeRadialOffsets)) {
+    if (havePrevFit &&
+        ((s->flags & CA_PF_FREQUENCY_ON) != 0u || !s->settings.removeRadialOffsets)) {
         const CA_REAL minSq = s->settings.minRadialRateRadps * s->settings.minRadialRateRadps;
         const CA_REAL prRe = s->prevRadial[0];
         const CA_REAL prIm = s->prevRadial[1];
@@ -432,8 +453,8 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
                 /* two cascaded stages: a single EMA passes the phase wobble of an elliptical
                  * phasor or of a residual offset, at ν and 2ν, as a rate ripple of about
                  * wobble/window; the second stage divides it by ~|ν|·window */
-                s->coningRateFast += gain * ((s->coningRate - s->coningRateFast) +
-                                             (z2Im / z2Re) / kdt);
+                s->coningRateFast +=
+                    gain * ((s->coningRate - s->coningRateFast) + (z2Im / z2Re) / kdt);
                 s->coningRate += gain * (s->coningRateFast - s->coningRate);
             }
         }
@@ -449,9 +470,10 @@ static void CA_NAME(PrefilterFitStep)(CA_NAME(ConeattPrefilterState) *s, CA_REAL
     }
 }
 
-ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *state,
-                                              const CA_NAME(ConeattVector3) *raw,
-                                              CA_NAME(ConeattVector3) *out) {
+ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) * state,
+                                              const CA_NAME(ConeattVector3) * raw,
+                                              CA_NAME(ConeattVector3) * out)
+{
     CA_NAME(ConeattPrefilterState) *s = state;
     CA_REAL x;
     CA_REAL y;
@@ -480,7 +502,8 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     /* one comparison per axis catches NaN as well (it compares false) */
     if (!(CA_FABS(raw->x) <= maxRate) || !(CA_FABS(raw->y) <= maxRate) ||
         !(CA_FABS(raw->z) <= maxRate)) {
-        if (!CA_NAME(IsFinite)(raw->x) || !CA_NAME(IsFinite)(raw->y) || !CA_NAME(IsFinite)(raw->z)) {
+        if (!CA_NAME(IsFinite)(raw->x) || !CA_NAME(IsFinite)(raw->y) ||
+            !CA_NAME(IsFinite)(raw->z)) {
             return CONEATT_ERR_NON_FINITE_INPUT;
         }
         return CA_NAME(IsFinite)(maxRate) ? CONEATT_ERR_INPUT_RANGE : CONEATT_ERR_NOT_INITIALISED;
@@ -550,8 +573,9 @@ ConeattStatus CA_NAME(ConeattPrefilterUpdate)(CA_NAME(ConeattPrefilterState) *st
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilterState) *state,
-                                                    CA_NAME(ConeattPrefilterEstimates) *estimates) {
+ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilterState) * state,
+                                                    CA_NAME(ConeattPrefilterEstimates) * estimates)
+{
     CA_NAME(ConeattPrefilterEstimates) e;
     CA_REAL det;
     if (state == NULL || estimates == NULL) {
@@ -567,8 +591,8 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
     e.offsetRadps[1] = state->offsetIm + state->offsetLagIm;
     {
         /* the offset removed from the last sample, m samples after its fit sample */
-        const uint32_t last = (state->fitPhase != 0u) ? state->fitPhase - 1u
-                                                      : state->settings.fitDecimation - 1u;
+        const uint32_t last =
+            (state->fitPhase != 0u) ? state->fitPhase - 1u : state->settings.fitDecimation - 1u;
         const CA_REAL m = (CA_REAL)last;
         e.offsetRadps[0] += m * state->offsetSlopeRe;
         e.offsetRadps[1] += m * state->offsetSlopeIm;
@@ -587,7 +611,8 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
         uint32_t i;
         for (i = 0u; i < 2u; i++) {
             CA_REAL m;
-            CA_NAME(ButterworthInverse)(state->radialFrequency, state->inverseCutoff[i], &g[i][0], &g[i][1]);
+            CA_NAME(ButterworthInverse)
+            (state->radialFrequency, state->inverseCutoff[i], &g[i][0], &g[i][1]);
             m = CA_C(1.0) / (g[i][0] * g[i][0] + g[i][1] * g[i][1]);
             h[i][0] = g[i][0] * m;
             h[i][1] = -g[i][1] * m;
@@ -610,9 +635,11 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
     if (e.ready && det > CA_C(0.0)) {
         /* a = (S0·R1 − conj(S1)·R0) / det, of the re-centred sums */
         const CA_REAL aRe =
-            (state->s0 * state->r1Re - (state->s1Re * state->r0Re + state->s1Im * state->r0Im)) / det;
+            (state->s0 * state->r1Re - (state->s1Re * state->r0Re + state->s1Im * state->r0Im)) /
+            det;
         const CA_REAL aIm =
-            (state->s0 * state->r1Im - (state->s1Re * state->r0Im - state->s1Im * state->r0Re)) / det;
+            (state->s0 * state->r1Im - (state->s1Re * state->r0Im - state->s1Im * state->r0Re)) /
+            det;
         e.coningAmplitudeRadps = CA_SQRT(aRe * aRe + aIm * aIm);
     }
     *estimates = e;
@@ -621,12 +648,14 @@ ConeattStatus CA_NAME(ConeattPrefilterGetEstimates)(const CA_NAME(ConeattPrefilt
 
 /* ---- pre-launch rest biases ----------------------------------------------------------------- */
 
-static bool CA_NAME(RestBiasSettingsValid)(const CA_NAME(ConeattRestBiasSettings) *c) {
+static bool CA_NAME(RestBiasSettingsValid)(const CA_NAME(ConeattRestBiasSettings) * c)
+{
     return c->minSamples >= 2u && CA_NAME(IsFinite)(c->maxRestRateRadps) &&
            c->maxRestRateRadps > CA_C(0.0) && c->maxRestRateRadps <= CA_C(1.0e5);
 }
 
-static bool CA_NAME(RestBiasStateValid)(const CA_NAME(ConeattRestBiasState) *s) {
+static bool CA_NAME(RestBiasStateValid)(const CA_NAME(ConeattRestBiasState) * s)
+{
     CA_REAL sum = s->settings.maxRestRateRadps;
     uint32_t i;
     if (s->guard != CA_RESTBIAS_GUARD || !CA_NAME(RestBiasSettingsValid)(&s->settings) ||
@@ -639,8 +668,9 @@ static bool CA_NAME(RestBiasStateValid)(const CA_NAME(ConeattRestBiasState) *s) 
     return CA_NAME(IsFinite)(sum);
 }
 
-ConeattStatus CA_NAME(ConeattRestBiasInitialise)(CA_NAME(ConeattRestBiasState) *state,
-                                                 const CA_NAME(ConeattRestBiasSettings) *settings) {
+ConeattStatus CA_NAME(ConeattRestBiasInitialise)(CA_NAME(ConeattRestBiasState) * state,
+                                                 const CA_NAME(ConeattRestBiasSettings) * settings)
+{
     CA_NAME(ConeattRestBiasState) st;
     uint32_t i;
     if (state == NULL || settings == NULL) {
@@ -665,7 +695,8 @@ ConeattStatus CA_NAME(ConeattRestBiasInitialise)(CA_NAME(ConeattRestBiasState) *
 }
 
 /* sum + low += v (Neumaier's compensated summation: the error of every addition kept in low). */
-static void CA_NAME(CompensatedAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL v) {
+static void CA_NAME(CompensatedAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL v)
+{
     const CA_REAL t = *sum + v;
     if (CA_FABS(*sum) >= CA_FABS(v)) {
         *low += (*sum - t) + v;
@@ -675,8 +706,9 @@ static void CA_NAME(CompensatedAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL v) {
     *sum = t;
 }
 
-ConeattStatus CA_NAME(ConeattRestBiasAdd)(CA_NAME(ConeattRestBiasState) *state,
-                                          const CA_NAME(ConeattVector3) *rates) {
+ConeattStatus CA_NAME(ConeattRestBiasAdd)(CA_NAME(ConeattRestBiasState) * state,
+                                          const CA_NAME(ConeattVector3) * rates)
+{
     CA_REAL w[3];
     bool moving = false;
     uint32_t i;
@@ -722,8 +754,9 @@ ConeattStatus CA_NAME(ConeattRestBiasAdd)(CA_NAME(ConeattRestBiasState) *state,
     return CONEATT_OK;
 }
 
-ConeattStatus CA_NAME(ConeattRestBiasFinish)(const CA_NAME(ConeattRestBiasState) *state,
-                                             CA_NAME(ConeattRestBiasResult) *result) {
+ConeattStatus CA_NAME(ConeattRestBiasFinish)(const CA_NAME(ConeattRestBiasState) * state,
+                                             CA_NAME(ConeattRestBiasResult) * result)
+{
     CA_NAME(ConeattRestBiasResult) r;
     CA_REAL n;
     uint32_t i;

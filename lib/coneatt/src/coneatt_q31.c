@@ -54,10 +54,10 @@
 #define Q31_GUARD 0x51333143u /* "Q31C" */
 
 /* Bounds (see the table above). */
-#define Q31_RATE_BOUND (INT64_C(1) << 34)      /* cone rates K, Δε/h (Q20) */
-#define Q31_T48_BOUND (INT64_C(1) << 62)       /* angle increments (T48) */
-#define Q31_LESSX_BOUND (INT64_C(1) << 58)     /* Sum 2 integrand (Q24) */
-#define Q31_TURN_T48 (INT64_C(1) << 48)
+#define Q31_RATE_BOUND  (INT64_C(1) << 34) /* cone rates K, Δε/h (Q20) */
+#define Q31_T48_BOUND   (INT64_C(1) << 62) /* angle increments (T48) */
+#define Q31_LESSX_BOUND (INT64_C(1) << 58) /* Sum 2 integrand (Q24) */
+#define Q31_TURN_T48    (INT64_C(1) << 48)
 
 /* ---- integer helpers --------------------------------------------------------------------------- */
 
@@ -65,55 +65,78 @@
  * implementation-defined; gcc and clang (the project's compilers) shift arithmetically, and the
  * bit-identical target test and the dense grids of the unit test would show anything else
  * (docs/MISRA.md, MD-10.1). */
-static int64_t Asr64(int64_t v, uint32_t s) {
+static int64_t Asr64(int64_t v, uint32_t s)
+{
     return v >> s;
 }
 
 /* round(v / 2^s) (halves up), 1 <= s <= 62, |v| < 2^62. */
-static int64_t RoundAsr64(int64_t v, uint32_t s) {
+static int64_t RoundAsr64(int64_t v, uint32_t s)
+{
     return Asr64(v + (INT64_C(1) << (s - 1u)), s);
 }
 
-static uint64_t AbsU64(int64_t v) {
+static uint64_t AbsU64(int64_t v)
+{
     return (v < 0) ? ((uint64_t)0 - (uint64_t)v) : (uint64_t)v;
 }
 
 /* The two's-complement value of a 32-bit pattern (well-defined for every input). */
-static int32_t WrapInt32(uint32_t v) {
+static int32_t WrapInt32(uint32_t v)
+{
     return (v <= (uint32_t)INT32_MAX) ? (int32_t)v : (-(int32_t)(~v) - 1);
 }
 
-static uint32_t Clz32(uint32_t v) {
+static uint32_t Clz32(uint32_t v)
+{
     uint32_t n = 0u;
     uint32_t x = v;
     if (x == 0u) {
         return 32u;
     }
-    if ((x & 0xFFFF0000u) == 0u) { n += 16u; x <<= 16; }
-    if ((x & 0xFF000000u) == 0u) { n += 8u; x <<= 8; }
-    if ((x & 0xF0000000u) == 0u) { n += 4u; x <<= 4; }
-    if ((x & 0xC0000000u) == 0u) { n += 2u; x <<= 2; }
-    if ((x & 0x80000000u) == 0u) { n += 1u; }
+    if ((x & 0xFFFF0000u) == 0u) {
+        n += 16u;
+        x <<= 16;
+    }
+    if ((x & 0xFF000000u) == 0u) {
+        n += 8u;
+        x <<= 8;
+    }
+    if ((x & 0xF0000000u) == 0u) {
+        n += 4u;
+        x <<= 4;
+    }
+    if ((x & 0xC0000000u) == 0u) {
+        n += 2u;
+        x <<= 2;
+    }
+    if ((x & 0x80000000u) == 0u) {
+        n += 1u;
+    }
     return n;
 }
 
-static uint32_t Clz64(uint64_t v) {
+static uint32_t Clz64(uint64_t v)
+{
     const uint32_t hi = (uint32_t)(v >> 32);
     return (hi != 0u) ? Clz32(hi) : (32u + Clz32((uint32_t)v));
 }
 
 /* 32x32 -> 64-bit products (one SMULL/UMULL on Armv7-M, a libgcc call on Armv6-M). */
-static uint64_t MulU32(uint32_t a, uint32_t b) {
+static uint64_t MulU32(uint32_t a, uint32_t b)
+{
     return (uint64_t)a * (uint64_t)b;
 }
 
-static int64_t MulS32(int32_t a, int32_t b) {
+static int64_t MulS32(int32_t a, int32_t b)
+{
     return (int64_t)a * (int64_t)b;
 }
 
 /* *out = round(a·m / 2^sh) (magnitude rounded half up, sign applied after), 0 <= sh <= 90, exact
  * (the 96-bit product is formed from 32x32 partial products). False when |result| >= 2^62. */
-static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
+static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out)
+{
     const uint64_t ua = AbsU64(a);
     if ((ua >> 32) == 0u) {
         /* |a| < 2^32: the product fits 64 bits (the common case, same result as below) */
@@ -135,9 +158,9 @@ static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
         return true;
     }
     const uint64_t pLo = MulU32((uint32_t)(ua & 0xFFFFFFFFu), m);
-    const uint64_t pHi = MulU32((uint32_t)(ua >> 32), m);    /* < 2^63 */
-    const uint64_t hi = pHi + (pLo >> 32);                   /* bits 32..95 of the product */
-    const uint32_t lo = (uint32_t)pLo;                       /* bits 0..31 */
+    const uint64_t pHi = MulU32((uint32_t)(ua >> 32), m); /* < 2^63 */
+    const uint64_t hi = pHi + (pLo >> 32);                /* bits 32..95 of the product */
+    const uint32_t lo = (uint32_t)pLo;                    /* bits 0..31 */
     uint64_t r;
     if (sh >= 32u) {
         const uint32_t t = sh - 32u;
@@ -170,7 +193,8 @@ static bool MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out) {
 }
 
 /* round(v / 2^k) for k >= 0, v·2^-k for k < 0 (k in [-63, 127]); false when the result >= 2^62. */
-static bool ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out) {
+static bool ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out)
+{
     uint64_t r;
     if (k >= 64) {
         r = 0u;
@@ -199,42 +223,60 @@ static bool ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out) {
 /* Table + Taylor: a = a0 + d with a0 the nearest of 64 points per quadrant (|d| <= 0.0123 rad),
  * sin(a0 + d) = sin a0·cos d + cos a0·sin d, cos d = 1 - d²/2 + d⁴/24, sin d = d - d³/6
  * (truncation < 3e-12). d and the Taylor terms in Q31 rad. */
-void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
+void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30)
+{
     /* sin(k·90°/64), k = 0..64, Q30 (round(sin·2^30); checked against libm by the unit test) */
     static const int32_t kSinQ30[65] = {
-        0, 26350943, 52686014, 78989349, 105245103, 131437462, 157550647, 183568930, 209476638,
-        235258165, 260897982, 286380643, 311690799, 336813204, 361732726, 386434353, 410903207,
-        435124548, 459083786, 482766489, 506158392, 529245404, 552013618, 574449320, 596538995,
-        618269338, 639627258, 660599890, 681174602, 701339000, 721080937, 740388522, 759250125,
-        777654384, 795590213, 813046808, 830013654, 846480531, 862437520, 877875009, 892783698,
-        907154608, 920979082, 934248793, 946955747, 959092290, 970651112, 981625251, 992008094,
+        0,          26350943,   52686014,   78989349,   105245103,  131437462,  157550647,
+        183568930,  209476638,  235258165,  260897982,  286380643,  311690799,  336813204,
+        361732726,  386434353,  410903207,  435124548,  459083786,  482766489,  506158392,
+        529245404,  552013618,  574449320,  596538995,  618269338,  639627258,  660599890,
+        681174602,  701339000,  721080937,  740388522,  759250125,  777654384,  795590213,
+        813046808,  830013654,  846480531,  862437520,  877875009,  892783698,  907154608,
+        920979082,  934248793,  946955747,  959092290,  970651112,  981625251,  992008094,
         1001793390, 1010975242, 1019548121, 1027506862, 1034846671, 1041563127, 1047652185,
         1053110176, 1057933813, 1062120190, 1065666786, 1068571464, 1070832474, 1072448455,
-        1073418433, 1073741824};
+        1073418433, 1073741824
+    };
     const uint32_t quadrant = angle >> 30;
     const uint32_t r = angle & 0x3FFFFFFFu;
-    const uint32_t idx = (r + 0x800000u) >> 24;            /* 0..64 */
-    const int32_t d = (int32_t)r - (int32_t)(idx << 24);             /* [-2^23, 2^23] BAM */
-    const int32_t dRad = (int32_t)RoundAsr64(MulS32(d, Q31_PI_Q29), 29);    /* Q31 rad = d·π, < 2^25 */
-    const int32_t d2 = (int32_t)RoundAsr64(MulS32(dRad, dRad), 31);         /* Q31, < 3.3e5 */
-    const int32_t d4 = (int32_t)RoundAsr64(MulS32(d2, d2), 31);             /* Q31, <= 51 */
+    const uint32_t idx = (r + 0x800000u) >> 24;                          /* 0..64 */
+    const int32_t d = (int32_t)r - (int32_t)(idx << 24);                 /* [-2^23, 2^23] BAM */
+    const int32_t dRad = (int32_t)RoundAsr64(MulS32(d, Q31_PI_Q29), 29); /* Q31 rad = d·π, < 2^25 */
+    const int32_t d2 = (int32_t)RoundAsr64(MulS32(dRad, dRad), 31);      /* Q31, < 3.3e5 */
+    const int32_t d4 = (int32_t)RoundAsr64(MulS32(d2, d2), 31);          /* Q31, <= 51 */
     const int32_t d4over24 = (int32_t)RoundAsr64(MulS32(d4, 89478485), 31); /* d⁴/24: 2^31/24 */
     const int32_t oneMinusCosD = (int32_t)RoundAsr64((int64_t)d2, 1u) - d4over24; /* Q31, >= 0 */
-    const int32_t d2over6 = (int32_t)RoundAsr64(MulS32(d2, 715827883), 32); /* d²/6: 2^32/6 */
+    const int32_t d2over6 = (int32_t)RoundAsr64(MulS32(d2, 715827883), 32);     /* d²/6: 2^32/6 */
     const int32_t sinD = dRad - (int32_t)RoundAsr64(MulS32(dRad, d2over6), 31); /* Q31 */
     const int32_t s0 = kSinQ30[idx];
     const int32_t c0 = kSinQ30[64u - idx];
-    int64_t s = (int64_t)s0 - RoundAsr64(MulS32(s0, oneMinusCosD), 31) +
-                RoundAsr64(MulS32(c0, sinD), 31);
-    int64_t c = (int64_t)c0 - RoundAsr64(MulS32(c0, oneMinusCosD), 31) -
-                RoundAsr64(MulS32(s0, sinD), 31);
+    int64_t s =
+        (int64_t)s0 - RoundAsr64(MulS32(s0, oneMinusCosD), 31) + RoundAsr64(MulS32(c0, sinD), 31);
+    int64_t c =
+        (int64_t)c0 - RoundAsr64(MulS32(c0, oneMinusCosD), 31) - RoundAsr64(MulS32(s0, sinD), 31);
     int64_t t;
-    if (s > (INT64_C(1) << 30)) { s = INT64_C(1) << 30; }
-    if (c > (INT64_C(1) << 30)) { c = INT64_C(1) << 30; }
+    if (s > (INT64_C(1) << 30)) {
+        s = INT64_C(1) << 30;
+    }
+    if (c > (INT64_C(1) << 30)) {
+        c = INT64_C(1) << 30;
+    }
     switch (quadrant) {
-    case 1u: t = s; s = c; c = -t; break;
-    case 2u: s = -s; c = -c; break;
-    case 3u: t = s; s = -c; c = t; break;
+    case 1u:
+        t = s;
+        s = c;
+        c = -t;
+        break;
+    case 2u:
+        s = -s;
+        c = -c;
+        break;
+    case 3u:
+        t = s;
+        s = -c;
+        c = t;
+        break;
     default: break;
     }
     if (sinQ30 != NULL) {
@@ -251,12 +293,15 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30) {
  * use >> on a signed value: implementation-defined in C99, arithmetic on every compiler this
  * project builds with (gcc, clang); the unit test's dense grid and the target test would show
  * anything else. */
-static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
+static uint32_t CordicOctant(uint32_t xx, uint32_t yy)
+{
     /* atan(2^-i) as binary angles, i = 0..29 (round(atan(2^-i)·2^32/2π)) */
-    static const uint32_t kAtanBam[30] = {
-        536870912u, 316933406u, 167458907u, 85004756u, 42667331u, 21354465u, 10679838u, 5340245u,
-        2670163u, 1335087u, 667544u, 333772u, 166886u, 83443u, 41722u, 20861u, 10430u, 5215u, 2608u,
-        1304u, 652u, 326u, 163u, 81u, 41u, 20u, 10u, 5u, 3u, 1u};
+    static const uint32_t kAtanBam[30] = { 536870912u, 316933406u, 167458907u, 85004756u, 42667331u,
+                                           21354465u,  10679838u,  5340245u,   2670163u,  1335087u,
+                                           667544u,    333772u,    166886u,    83443u,    41722u,
+                                           20861u,     10430u,     5215u,      2608u,     1304u,
+                                           652u,       326u,       163u,       81u,       41u,
+                                           20u,        10u,        5u,         3u,        1u };
     const uint32_t lz = Clz32(xx);
     int32_t x;
     int32_t y;
@@ -269,7 +314,7 @@ static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
         x = (int32_t)(xx >> (3u - lz));
         y = (int32_t)(yy >> (3u - lz));
     }
-    if (y != 0) {               /* i = 0: rotate by -45° (y > 0 in the first octant) */
+    if (y != 0) { /* i = 0: rotate by -45° (y > 0 in the first octant) */
         const int32_t x0 = x;
         x += y;
         y -= x0;
@@ -291,7 +336,8 @@ static uint32_t CordicOctant(uint32_t xx, uint32_t yy) {
     return z;
 }
 
-uint32_t ConeattAtan2_q31(int32_t y, int32_t x) {
+uint32_t ConeattAtan2_q31(int32_t y, int32_t x)
+{
     const uint32_t ax = (x < 0) ? ((uint32_t)0 - (uint32_t)x) : (uint32_t)x;
     const uint32_t ay = (y < 0) ? ((uint32_t)0 - (uint32_t)y) : (uint32_t)y;
     uint32_t a;
@@ -304,16 +350,17 @@ uint32_t ConeattAtan2_q31(int32_t y, int32_t x) {
         a = CONEATT_Q31_QUARTER_TURN - CordicOctant(ay, ax);
     }
     if (x < 0) {
-        a = 0x80000000u - a;            /* 180° - a */
+        a = 0x80000000u - a; /* 180° - a */
     }
     if (y < 0) {
-        a = (uint32_t)0 - a;                     /* -a */
+        a = (uint32_t)0 - a; /* -a */
     }
     return a;
 }
 
 /* floor(sqrt(v)) for v in [2^30, 2^32): digit by digit, 16 iterations on 32 bits. */
-static uint32_t FloorSqrt32(uint32_t v) {
+static uint32_t FloorSqrt32(uint32_t v)
+{
     uint32_t op = v;
     uint32_t res = 0u;
     uint32_t one = UINT32_C(1) << 30;
@@ -334,7 +381,8 @@ static uint32_t FloorSqrt32(uint32_t v) {
  * 2^16 of sqrt(v); one Newton step s + (v - s²)/(2s), with the quotient from a 32-bit division,
  * and a bounded correction give floor(sqrt(v)); floor(sqrt(x)) = floor(floor(sqrt(v))/2^(shift/2)),
  * then rounded with the exact remainder. */
-uint32_t ConeattSqrt_q31(uint64_t x) {
+uint32_t ConeattSqrt_q31(uint64_t x)
+{
     uint32_t shift;
     uint32_t halfShift;
     uint64_t v;
@@ -347,9 +395,9 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
     shift = Clz64(x) & ~1u;
     halfShift = shift / 2u;
     v = x << shift;
-    s = (uint64_t)FloorSqrt32((uint32_t)(v >> 32)) << 16;                /* s <= sqrt(v) */
-    rem = v - s * s;                                                     /* < 2^50 */
-    s += (uint64_t)((uint32_t)(rem >> 17) / (uint32_t)(s >> 16));        /* s >= floor(sqrt(v)) - 1 */
+    s = (uint64_t)FloorSqrt32((uint32_t)(v >> 32)) << 16;         /* s <= sqrt(v) */
+    rem = v - s * s;                                              /* < 2^50 */
+    s += (uint64_t)((uint32_t)(rem >> 17) / (uint32_t)(s >> 16)); /* s >= floor(sqrt(v)) - 1 */
     if (s > (uint64_t)UINT32_MAX) {
         s = UINT32_MAX;
     }
@@ -360,7 +408,7 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
         s++;
     }
     s >>= halfShift;
-    rem = x - s * s;                  /* x - floor(sqrt x)²; (s + 1/2)² = s² + s + 1/4 */
+    rem = x - s * s; /* x - floor(sqrt x)²; (s + 1/2)² = s² + s + 1/4 */
     if (rem > s) {
         s++;
     }
@@ -368,12 +416,14 @@ uint32_t ConeattSqrt_q31(uint64_t x) {
 }
 
 /* 2^63 - p as a signed value (p < 2^64). */
-static int64_t RemainderFromHalf(uint64_t p) {
+static int64_t RemainderFromHalf(uint64_t p)
+{
     const uint64_t half = UINT64_C(1) << 63;
     return (p <= half) ? (int64_t)(half - p) : -(int64_t)(p - half);
 }
 
-uint32_t ConeattReciprocal_q31(uint32_t m) {
+uint32_t ConeattReciprocal_q31(uint32_t m)
+{
     /* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start */
     static const uint32_t kRecipStart[64] = {
         4261672976u, 4196609266u, 4133502360u, 4072265288u, 4012816160u, 3955077798u, 3898977403u,
@@ -385,7 +435,8 @@ uint32_t ConeattReciprocal_q31(uint32_t m) {
         2581013211u, 2557003786u, 2533436930u, 2510300520u, 2487582868u, 2465272708u, 2443359173u,
         2421831779u, 2400680410u, 2379895298u, 2359467012u, 2339386442u, 2319644784u, 2300233531u,
         2281144456u, 2262369604u, 2243901281u, 2225732040u, 2207854674u, 2190262207u, 2172947881u,
-        2155905153u};
+        2155905153u
+    };
     uint64_t x;
     int64_t rem;
     uint32_t i;
@@ -395,7 +446,7 @@ uint32_t ConeattReciprocal_q31(uint32_t m) {
     x = (uint64_t)kRecipStart[(m >> 25) & 63u];
     /* Newton: x <- x + x·(2^63 - m·x)/2^63; relative error 2^-7 -> 2^-14 -> 2^-28 -> ~2^-31 (the shift of e) */
     for (i = 0u; i < 3u; i++) {
-        const int64_t e = Asr64(RemainderFromHalf((uint64_t)m * x), 32);   /* |e| < 2^25 */
+        const int64_t e = Asr64(RemainderFromHalf((uint64_t)m * x), 32); /* |e| < 2^25 */
         x = (uint64_t)((int64_t)x + Asr64((int64_t)x * e, 31));
     }
     /* exact rounding: |2^63 - m·x| <= m/2 */
@@ -413,15 +464,17 @@ uint32_t ConeattReciprocal_q31(uint32_t m) {
 
 /* ---- unbounded angles -------------------------------------------------------------------------- */
 
-static int64_t AngleT48(uint32_t angle, uint16_t low) {
+static int64_t AngleT48(uint32_t angle, uint16_t low)
+{
     return (int64_t)(((uint64_t)angle << 16) | (uint64_t)low);
 }
 
 /* angle += inc (T48, |inc| < 2^62). False, *angle untouched, when the revolutions leave int32. */
-static bool AngleAdd(ConeattAngle_q31 *angle, int64_t inc) {
+static bool AngleAdd(ConeattAngle_q31 *angle, int64_t inc)
+{
     const int64_t v = AngleT48(angle->angle, angle->angleLow) + inc;
     const int64_t turns = Asr64(v, 48u);
-    const int64_t frac = v - turns * Q31_TURN_T48;               /* [0, 2^48) */
+    const int64_t frac = v - turns * Q31_TURN_T48; /* [0, 2^48) */
     const int64_t revolutions = (int64_t)angle->revolutions + turns;
     if (revolutions > (int64_t)INT32_MAX || revolutions < (int64_t)INT32_MIN) {
         return false;
@@ -434,7 +487,8 @@ static bool AngleAdd(ConeattAngle_q31 *angle, int64_t inc) {
 
 /* ---- the equations ----------------------------------------------------------------------------- */
 
-static bool RateInt32(int64_t v, int32_t *out) {
+static bool RateInt32(int64_t v, int32_t *out)
+{
     if (v > (int64_t)INT32_MAX || v < -(int64_t)INT32_MAX) {
         return false;
     }
@@ -445,12 +499,13 @@ static bool RateInt32(int64_t v, int32_t *out) {
 /* Eq. (3): body rates from the cone attitude (δ1, δ2, δ3) and its rates. */
 ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
                                            const ConeattConeRates_q31 *coneRates,
-                                           ConeattVector3_q31 *bodyRates) {
+                                           ConeattVector3_q31 *bodyRates)
+{
     int32_t sinPhase;
     int32_t cosPhase;
     int32_t sinNutation;
     int32_t cosNutation;
-    int64_t precSin;   /* δ1'·sin δ2, Q20 */
+    int64_t precSin; /* δ1'·sin δ2, Q20 */
     int64_t x;
     int64_t y;
     int64_t z;
@@ -461,7 +516,8 @@ ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
     ConeattSinCos_q31(angles->precession - angles->spin, &sinPhase, &cosPhase);
     ConeattSinCos_q31(angles->nutation, &sinNutation, &cosNutation);
     precSin = RoundAsr64((int64_t)coneRates->precession * sinNutation, 30);
-    x = RoundAsr64((int64_t)coneRates->precession * ((int64_t)cosNutation - CONEATT_Q31_TRIG_ONE), 30) +
+    x = RoundAsr64((int64_t)coneRates->precession * ((int64_t)cosNutation - CONEATT_Q31_TRIG_ONE),
+                   30) +
         (int64_t)coneRates->spin;
     y = -RoundAsr64(precSin * cosPhase + (int64_t)coneRates->nutation * sinPhase, 30);
     z = RoundAsr64(-precSin * sinPhase + (int64_t)coneRates->nutation * cosPhase, 30);
@@ -476,7 +532,7 @@ ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
 typedef struct {
     int64_t precession;
     int64_t nutation;
-    int64_t spinLessX;   /* δ3' - ωx */
+    int64_t spinLessX; /* δ3' - ωx */
 } Q31Rates;
 
 /* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 - δ3 and the nutation δ2
@@ -486,14 +542,15 @@ typedef struct {
  * 1/sin δ2 by ConeattReciprocal_q31 on sin δ2 normalised to [2^31, 2^32). */
 static ConeattStatus ConeRatesFromBodySplit(uint32_t phase, uint32_t nutation,
                                             const ConeattVector3_q31 *w, int32_t sinNutationLimit,
-                                            Q31Rates *rates) {
+                                            Q31Rates *rates)
+{
     int32_t sinNutation;
     int32_t cosNutation;
     int32_t sinPhase;
     int32_t cosPhase;
     uint32_t lz;
     uint32_t recip;
-    int64_t inPlane;   /* Q50 */
+    int64_t inPlane; /* Q50 */
     int64_t precession;
     int64_t spinLessX;
     ConeattSinCos_q31(nutation, &sinNutation, &cosNutation);
@@ -502,14 +559,15 @@ static ConeattStatus ConeRatesFromBodySplit(uint32_t phase, uint32_t nutation,
     }
     ConeattSinCos_q31(phase, &sinPhase, &cosPhase);
     inPlane = MulS32(cosPhase, w->y) + MulS32(sinPhase, w->z);
-    lz = Clz32((uint32_t)sinNutation);                         /* 1..31 */
+    lz = Clz32((uint32_t)sinNutation);                          /* 1..31 */
     recip = ConeattReciprocal_q31((uint32_t)sinNutation << lz); /* 1/sin δ2 = recip·2^(lz-33) */
     /* δ1' = -inPlane·2^-30·recip·2^(lz-33) in Q20 */
-    if (!MulShift(-inPlane, recip, 63u - lz, &precession) ||
-        precession >= Q31_RATE_BOUND || precession <= -Q31_RATE_BOUND) {
+    if (!MulShift(-inPlane, recip, 63u - lz, &precession) || precession >= Q31_RATE_BOUND ||
+        precession <= -Q31_RATE_BOUND) {
         return CONEATT_ERR_INPUT_RANGE;
     }
-    if (!MulShift(precession, (uint32_t)((int64_t)CONEATT_Q31_TRIG_ONE - cosNutation), 30u, &spinLessX)) {
+    if (!MulShift(precession, (uint32_t)((int64_t)CONEATT_Q31_TRIG_ONE - cosNutation), 30u,
+                  &spinLessX)) {
         return CONEATT_ERR_INPUT_RANGE;
     }
     rates->precession = precession;
@@ -521,7 +579,8 @@ static ConeattStatus ConeRatesFromBodySplit(uint32_t phase, uint32_t nutation,
 ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
                                            const ConeattVector3_q31 *bodyRates,
                                            int32_t sinNutationLimitQ30,
-                                           ConeattConeRates_q31 *coneRates) {
+                                           ConeattConeRates_q31 *coneRates)
+{
     Q31Rates rates;
     ConeattConeRates_q31 out;
     ConeattStatus status;
@@ -544,16 +603,18 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
 
 /* Eq. (15): the radial phase δ1 - δ3 seen by the radial gyros, atan2(ωz, ωy) (binary angle; the
  * constant offset of π cancels in the increments of eq. 16, as in coneatt_impl.inc). */
-static uint32_t RadialPhase(const ConeattVector3_q31 *w) {
+static uint32_t RadialPhase(const ConeattVector3_q31 *w)
+{
     return ConeattAtan2_q31(w->z, w->y);
 }
 
 /* Eqs. (20)–(22): the integrand of Sum 2 without ωx, ∓|ω_r|·cot δ2ref (sign of ωx, eq. 20), Q24.
  * |ω_r| = sqrt(ωy² + ωz²) from the square normalised to [2^62, 2^64) (32 significant bits). */
 static bool PhaseRateIntegrandLessX(const ConeattState_q31 *st, const ConeattVector3_q31 *w,
-                                    uint64_t radialSq, int64_t *lessX) {
-    const uint32_t shift = Clz64(radialSq) & ~1u;                /* even */
-    const uint32_t root = ConeattSqrt_q31(radialSq << shift);    /* |ω_r|·2^(shift/2), Q20 */
+                                    uint64_t radialSq, int64_t *lessX)
+{
+    const uint32_t shift = Clz64(radialSq) & ~1u;             /* even */
+    const uint32_t root = ConeattSqrt_q31(radialSq << shift); /* |ω_r|·2^(shift/2), Q20 */
     const uint64_t product = MulU32(root, st->cotMant);
     uint64_t magnitude;
     bool negative;
@@ -569,23 +630,26 @@ static bool PhaseRateIntegrandLessX(const ConeattState_q31 *st, const ConeattVec
 
 /* Eq. (16): the increment from radial phase a to b (T48), its 2π ambiguity resolved with the
  * increment predicted from the gyro integral of eq. (22) (T48). */
-static int64_t RadialPhaseIncrement(uint32_t phaseA, uint32_t phaseB, int64_t predicted) {
-    const int64_t d = (int64_t)WrapInt32(phaseB - phaseA) * INT64_C(65536);   /* |d| <= 2^47 */
+static int64_t RadialPhaseIncrement(uint32_t phaseA, uint32_t phaseB, int64_t predicted)
+{
+    const int64_t d = (int64_t)WrapInt32(phaseB - phaseA) * INT64_C(65536); /* |d| <= 2^47 */
     const int64_t turns = Asr64((predicted - d) + (Q31_TURN_T48 / 2), 48u);
     return d + turns * Q31_TURN_T48;
 }
 
 /* Increment (T48) of `sum` rates (Q20 rad/s, weights of h/6) over h/6: sum·stepConstant. */
 static bool StepIncrement(const ConeattState_q31 *st, int64_t sum, uint32_t extraShift,
-                          int64_t *inc) {
+                          int64_t *inc)
+{
     return MulShift(sum, st->stepMant, (uint32_t)st->stepShift + extraShift, inc);
 }
 
 /* Sum 2 of eq. (22) over one step, T48: h/6·Σ(ωx - ±|ω_r|/tan δ2), Simpson weights 1, 4, 1 (the
  * quadrature RK4 applies to ωx). simpsonX = ωx0 + 4ωx1 + ωx2 (Q20), lessX in Q24. */
 static bool Sum2Step(const ConeattState_q31 *st, int64_t simpsonX, const int64_t lessX[3],
-                     int64_t *sum2) {
-    const int64_t total = simpsonX * 16 + lessX[0] + 4 * lessX[1] + lessX[2];   /* Q24 */
+                     int64_t *sum2)
+{
+    const int64_t total = simpsonX * 16 + lessX[0] + 4 * lessX[1] + lessX[2]; /* Q24 */
     return StepIncrement(st, total, 4u, sum2);
 }
 
@@ -600,7 +664,8 @@ typedef struct {
 } Q31Radial;
 
 static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31 *w, uint64_t minSq,
-                            Q31Radial *out) {
+                            Q31Radial *out)
+{
     const uint64_t radialSq = (uint64_t)MulS32(w->y, w->y) + (uint64_t)MulS32(w->z, w->z);
     if (!(radialSq > minSq)) {
         return 0;
@@ -617,7 +682,8 @@ static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31
  * radial phase not observable, correction skipped; -1: a value out of its format
  * (CONEATT_ERR_INPUT_RANGE). *last gets sample k+2's per-sample values when they were computed. */
 static int32_t RollErrorStep(const ConeattState_q31 *st, const ConeattVector3_q31 *const w[3],
-                             int64_t simpsonX, int64_t *err, Q31Radial *last) {
+                             int64_t simpsonX, int64_t *err, Q31Radial *last)
+{
     const uint64_t minSq = (uint64_t)((int64_t)st->minRadialRate * st->minRadialRate);
     Q31Radial r[3];
     int64_t lessX[3];
@@ -643,7 +709,8 @@ static int32_t RollErrorStep(const ConeattState_q31 *st, const ConeattVector3_q3
          * Δt = 3·(h/6): -1.5·(g_i + g_i+1)·(h/6) */
         const int64_t gSum = (((int64_t)w[i]->x + w[i + 1u]->x) * 16) + lessX[i] + lessX[i + 1u];
         int64_t t;
-        if (!StepIncrement(st, gSum, 4u, &t) || t >= (Q31_T48_BOUND / 2) || t <= -(Q31_T48_BOUND / 2)) {
+        if (!StepIncrement(st, gSum, 4u, &t) || t >= (Q31_T48_BOUND / 2) ||
+            t <= -(Q31_T48_BOUND / 2)) {
             return -1;
         }
         sum1 += RadialPhaseIncrement(r[i].phase, r[i + 1u].phase, -(t + RoundAsr64(t, 1u)));
@@ -669,16 +736,19 @@ typedef struct {
 
 /* round(inc·sixths / 2^16) modulo 2^32: a stage offset (T48 per h/6 times the sixths of h) as a
  * binary angle; exact modulo one turn for any inc. */
-static uint32_t StageOffset(int64_t inc, uint64_t sixths) {
-    const uint64_t frac = (uint64_t)inc & 0xFFFFFFFFFFFFu;         /* inc modulo one turn */
+static uint32_t StageOffset(int64_t inc, uint64_t sixths)
+{
+    const uint64_t frac = (uint64_t)inc & 0xFFFFFFFFFFFFu; /* inc modulo one turn */
     return (uint32_t)(((frac * sixths) + 0x8000u) >> 16);
 }
 
 static ConeattStatus Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q31 *const w[3],
-                             int64_t correctionRate, Q31Increment *inc) {
-    static const uint32_t stageSample[4] = {0u, 1u, 1u, 2u};
-    static const uint64_t stageOffsetSixths[4] = {0u, 3u, 3u, 6u};  /* 0, h/2, h/2, h in units of h/6 */
-    static const int64_t stageWeight[4] = {1, 2, 2, 1};
+                             int64_t correctionRate, Q31Increment *inc)
+{
+    static const uint32_t stageSample[4] = { 0u, 1u, 1u, 2u };
+    static const uint64_t stageOffsetSixths[4] = { 0u, 3u, 3u,
+                                                   6u }; /* 0, h/2, h/2, h in units of h/6 */
+    static const int64_t stageWeight[4] = { 1, 2, 2, 1 };
     const uint32_t phase0 = st->precession.angle - st->spin.angle;
     int64_t phaseRate = 0;
     int64_t nutationRate = 0;
@@ -728,26 +798,28 @@ static ConeattStatus Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q3
 /* ---- settings, state --------------------------------------------------------------------------- */
 
 const ConeattSettings_q31 coneattSettingsDefault_q31 = {
-    1000u,                               /* sampleRateHz */
-    {0u, 59652324u, 0u},                 /* initial δ1, δ2 = 5°, δ3 (binary angles) */
-    CONEATT_CORRECTION_PAPER,            /* correction */
-    59652324u,                           /* referenceNutation: 5° */
-    596523u,                             /* nutationLimit: 0.05° */
-    1049,                                /* minRadialRate: 1e-3 rad/s in Q20 */
-    2097152000                           /* maxRate: 2000 rad/s in Q20 */
+    1000u,                    /* sampleRateHz */
+    { 0u, 59652324u, 0u },    /* initial δ1, δ2 = 5°, δ3 (binary angles) */
+    CONEATT_CORRECTION_PAPER, /* correction */
+    59652324u,                /* referenceNutation: 5° */
+    596523u,                  /* nutationLimit: 0.05° */
+    1049,                     /* minRadialRate: 1e-3 rad/s in Q20 */
+    2097152000                /* maxRate: 2000 rad/s in Q20 */
 };
 
 #define Q31_INV_TWO_PI_Q64 2935890503282001226u /* round(2^64/2π) */
-#define Q31_PI_Q30 3373259426u                  /* round(π·2^30) */
-#define Q31_MAX_RATE_HZ 1000000u
+#define Q31_PI_Q30         3373259426u          /* round(π·2^30) */
+#define Q31_MAX_RATE_HZ    1000000u
 
-static int32_t SinQ30(uint32_t angle) {
+static int32_t SinQ30(uint32_t angle)
+{
     int32_t s;
     ConeattSinCos_q31(angle, &s, NULL);
     return s;
 }
 
-static bool SettingsValid(const ConeattSettings_q31 *c, int32_t *sinLimit) {
+static bool SettingsValid(const ConeattSettings_q31 *c, int32_t *sinLimit)
+{
     if (c->sampleRateHz < 1u || c->sampleRateHz > Q31_MAX_RATE_HZ) {
         return false;
     }
@@ -772,7 +844,8 @@ static bool SettingsValid(const ConeattSettings_q31 *c, int32_t *sinLimit) {
 }
 
 /* v = mant·2^-(32 - s)... : the normalised 32-bit mantissa of v (> 0) and s = bitlength - 32. */
-static void Normalise(uint64_t v, uint32_t *mant, int32_t *s) {
+static void Normalise(uint64_t v, uint32_t *mant, int32_t *s)
+{
     const int32_t bits = 64 - (int32_t)Clz64(v);
     const int32_t excess = bits - 32;
     uint64_t m;
@@ -781,7 +854,7 @@ static void Normalise(uint64_t v, uint32_t *mant, int32_t *s) {
     } else {
         m = v << (uint32_t)(-excess);
     }
-    if (m > (uint64_t)UINT32_MAX) {   /* rounding carried into bit 32 */
+    if (m > (uint64_t)UINT32_MAX) { /* rounding carried into bit 32 */
         m >>= 1;
         *s = excess + 1;
     } else {
@@ -792,7 +865,8 @@ static void Normalise(uint64_t v, uint32_t *mant, int32_t *s) {
 
 static bool StateValid(const ConeattState_q31 *s);
 
-ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettings_q31 *settings) {
+ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettings_q31 *settings)
+{
     ConeattState_q31 st;
     int32_t sinLimit = 0;
     int32_t sinRef;
@@ -857,7 +931,8 @@ ConeattStatus ConeattInitialise_q31(ConeattState_q31 *state, const ConeattSettin
     return CONEATT_OK;
 }
 
-static bool SampleValid(const ConeattVector3_q31 *v, int32_t maxRate) {
+static bool SampleValid(const ConeattVector3_q31 *v, int32_t maxRate)
+{
     return v->x >= -maxRate && v->x <= maxRate && v->y >= -maxRate && v->y <= maxRate &&
            v->z >= -maxRate && v->z <= maxRate;
 }
@@ -865,7 +940,8 @@ static bool SampleValid(const ConeattVector3_q31 *v, int32_t maxRate) {
 /* The guard word and every field an update relies on for its ranges: a state corrupted after
  * ConeattInitialise_q31 (a stray write, a bit flip) with a value out of its format is refused
  * (CONEATT_ERR_NOT_INITIALISED). Values in range but wrong cannot be told from right ones. */
-static bool StateValid(const ConeattState_q31 *s) {
+static bool StateValid(const ConeattState_q31 *s)
+{
     return s->guard == Q31_GUARD && s->samplesInStep <= 2u &&
            (s->correction == (uint8_t)CONEATT_CORRECTION_NONE ||
             s->correction == (uint8_t)CONEATT_CORRECTION_PAPER) &&
@@ -875,10 +951,12 @@ static bool StateValid(const ConeattState_q31 *s) {
            s->corrShift >= 38u && s->corrShift <= 58u && s->cotShift <= 64u &&
            (s->cotMant == 0u || s->cotMant >= 0x80000000u) && s->cotNegative <= 1u &&
            SampleValid(&s->sampleK, s->maxRate) && SampleValid(&s->sampleMid, s->maxRate) &&
-           s->cacheValid <= 1u && s->cacheLessX < Q31_LESSX_BOUND && s->cacheLessX > -Q31_LESSX_BOUND;
+           s->cacheValid <= 1u && s->cacheLessX < Q31_LESSX_BOUND &&
+           s->cacheLessX > -Q31_LESSX_BOUND;
 }
 
-ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates) {
+ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q31 *rates)
+{
     ConeattVector3_q31 w;
     const ConeattVector3_q31 *samples[3];
     Q31Increment inc;
@@ -887,12 +965,12 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     ConeattAngle_q31 correction;
     int64_t simpsonX;
     int64_t simpsonInc;
-    int64_t err = 0;        /* Δε of this step, eqs. (25)–(26), T48 */
+    int64_t err = 0; /* Δε of this step, eqs. (25)–(26), T48 */
     int64_t correctionRate = 0;
     int64_t nutation;
     ConeattStatus status;
     bool skipped = false;
-    Q31Radial next;         /* sample k+2's correction values, cached for the next step */
+    Q31Radial next; /* sample k+2's correction values, cached for the next step */
     next.lessX = 0;
     next.phase = 0u;
     next.valid = 0u;
@@ -928,7 +1006,7 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
             return CONEATT_ERR_INPUT_RANGE;
         }
         if (r == 0) {
-            skipped = true;     /* radial phase not observable: no correction this step */
+            skipped = true; /* radial phase not observable: no correction this step */
             err = 0;
         } else if (!MulShift(err, state->corrMant, state->corrShift, &correctionRate) ||
                    correctionRate >= Q31_RATE_BOUND || correctionRate <= -Q31_RATE_BOUND) {
@@ -950,10 +1028,10 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     nutation = AngleT48(state->nutation, state->nutationLow) + inc.nutation;
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate - Δε (eq. 26); each term
      * < 2^62, the sum checked by AngleAdd's range only if it is formed safely: */
-    if (simpsonInc + inc.spinLessX >= Q31_T48_BOUND || simpsonInc + inc.spinLessX <= -Q31_T48_BOUND ||
-        !AngleAdd(&correction, err) || !AngleAdd(&precession, inc.precession) ||
-        !AngleAdd(&spin, simpsonInc + inc.spinLessX) || !AngleAdd(&spin, -err) ||
-        nutation < 0 || nutation >= Q31_TURN_T48) {
+    if (simpsonInc + inc.spinLessX >= Q31_T48_BOUND ||
+        simpsonInc + inc.spinLessX <= -Q31_T48_BOUND || !AngleAdd(&correction, err) ||
+        !AngleAdd(&precession, inc.precession) || !AngleAdd(&spin, simpsonInc + inc.spinLessX) ||
+        !AngleAdd(&spin, -err) || nutation < 0 || nutation >= Q31_TURN_T48) {
         return CONEATT_ERR_INPUT_RANGE;
     }
 
@@ -975,7 +1053,8 @@ ConeattStatus ConeattUpdate_q31(ConeattState_q31 *state, const ConeattVector3_q3
     return CONEATT_OK;
 }
 
-ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttitude_q31 *attitude) {
+ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttitude_q31 *attitude)
+{
     if (state == NULL || attitude == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
@@ -990,7 +1069,8 @@ ConeattStatus ConeattGetAttitude_q31(const ConeattState_q31 *state, ConeattAttit
 }
 
 ConeattStatus ConeattGetRollCorrection_q31(const ConeattState_q31 *state,
-                                           ConeattAngle_q31 *correction, uint32_t *skippedSteps) {
+                                           ConeattAngle_q31 *correction, uint32_t *skippedSteps)
+{
     if (state == NULL || correction == NULL || skippedSteps == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }

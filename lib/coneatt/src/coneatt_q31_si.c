@@ -13,7 +13,8 @@
 static const double kTwoPi = 6.283185307179586476925;
 static const double kTurnBam = 4294967296.0; /* 2^32 */
 
-int32_t ConeattQ31RateFromRadps(double radps) {
+int32_t ConeattQ31RateFromRadps(double radps)
+{
     const double q = radps * (double)CONEATT_Q31_RATE_ONE;
     if (!(q == q)) {
         return 0;
@@ -27,18 +28,20 @@ int32_t ConeattQ31RateFromRadps(double radps) {
     return (int32_t)lround(q);
 }
 
-double ConeattQ31RateToRadps(int32_t rate) {
+double ConeattQ31RateToRadps(int32_t rate)
+{
     return (double)rate / (double)CONEATT_Q31_RATE_ONE;
 }
 
-uint32_t ConeattQ31AngleFromRad(double rad) {
+uint32_t ConeattQ31AngleFromRad(double rad)
+{
     double turns;
     double bam;
     if (!isfinite(rad)) {
         return 0u;
     }
     turns = rad / kTwoPi;
-    turns -= floor(turns);                       /* [0, 1] */
+    turns -= floor(turns); /* [0, 1] */
     bam = nearbyint(turns * kTurnBam);
     if (bam >= kTurnBam) {
         bam -= kTurnBam;
@@ -46,23 +49,28 @@ uint32_t ConeattQ31AngleFromRad(double rad) {
     return (uint32_t)bam;
 }
 
-double ConeattQ31AngleToRad(uint32_t angle) {
+double ConeattQ31AngleToRad(uint32_t angle)
+{
     return (double)angle / kTurnBam * kTwoPi;
 }
 
-double ConeattQ31AngleTotalRad(const ConeattAngle_q31 *angle) {
+double ConeattQ31AngleTotalRad(const ConeattAngle_q31 *angle)
+{
     if (angle == NULL) {
         return 0.0;
     }
     return ((double)angle->revolutions + (double)angle->angle / kTurnBam +
-            (double)angle->angleLow / (kTurnBam * 65536.0)) * kTwoPi;
+            (double)angle->angleLow / (kTurnBam * 65536.0)) *
+           kTwoPi;
 }
 
-static int FitsRate(double radps) {
+static int FitsRate(double radps)
+{
     return isfinite(radps) && fabs(radps) * (double)CONEATT_Q31_RATE_ONE < 2147483647.0;
 }
 
-ConeattStatus ConeattQ31SettingsFromF64(const ConeattSettings_f64 *in, ConeattSettings_q31 *out) {
+ConeattStatus ConeattQ31SettingsFromF64(const ConeattSettings_f64 *in, ConeattSettings_q31 *out)
+{
     ConeattSettings_q31 s;
     if (in == NULL || out == NULL) {
         return CONEATT_ERR_NULL_POINTER;

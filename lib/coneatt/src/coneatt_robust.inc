@@ -40,21 +40,23 @@
 /* *sum += x with Kahan's compensation in *low: the revolution integrals add ~10^4 terms whose
  * sum is a small difference of large parts (a circle integrates to ~0), which float32 would
  * otherwise lose and the float64 twin would not. */
-static void CA_NAME(KahanAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL x) {
+static void CA_NAME(KahanAdd)(CA_REAL *sum, CA_REAL *low, CA_REAL x)
+{
     const CA_REAL y = x - *low;
     const CA_REAL t = *sum + y;
     *low = (t - *sum) - y;
     *sum = t;
 }
 
-static bool CA_NAME(RobustSettingsValid)(const CA_NAME(ConeattRobustSettings) *r) {
-    const CA_REAL v[11] = {r->blockS,          r->gateSigmas,     r->gateDriftK,
-                           r->acceptRelSigma,  r->maxScaleError,  r->centreResidRel,
-                           r->centreResidAbs,  r->centreAgreeRel, r->radialLowPassS,
-                           r->centreSigmas,    r->maxRateShare};
+static bool CA_NAME(RobustSettingsValid)(const CA_NAME(ConeattRobustSettings) * r)
+{
+    const CA_REAL v[11] = { r->blockS,         r->gateSigmas,     r->gateDriftK,
+                            r->acceptRelSigma, r->maxScaleError,  r->centreResidRel,
+                            r->centreResidAbs, r->centreAgreeRel, r->radialLowPassS,
+                            r->centreSigmas,   r->maxRateShare };
     uint32_t i;
-    if (r->centreRevolutions < 1u || r->centreRevolutions > 1000u || !(r->centreSigmas >= CA_C(0.0)) ||
-        !(r->centreSigmas <= CA_C(100.0))) {
+    if (r->centreRevolutions < 1u || r->centreRevolutions > 1000u ||
+        !(r->centreSigmas >= CA_C(0.0)) || !(r->centreSigmas <= CA_C(100.0))) {
         return false;
     }
     if (!(r->maxRateShare > CA_C(0.0)) || !(r->maxRateShare <= CA_C(1.0))) {
@@ -76,7 +78,8 @@ static bool CA_NAME(RobustSettingsValid)(const CA_NAME(ConeattRobustSettings) *r
            r->radialLowPassS <= CA_C(10.0);
 }
 
-static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) *r) {
+static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) * r)
+{
     r->blockN = 0u;
     r->eLocal = CA_C(0.0);
     r->xLocal = CA_C(0.0);
@@ -90,8 +93,8 @@ static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) *r) {
 }
 
 /* Initial robust state. fs and the initial attitude come from the (validated) settings. */
-static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
-                                const CA_NAME(ConeattSettings) *c) {
+static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) * r, const CA_NAME(ConeattSettings) * c)
+{
     /* one step = 2 samples; at least 4 steps per block */
     const CA_REAL steps = c->robust.blockS * c->sampleRateHz * CA_C(0.5);
     (void)memset(r, 0, sizeof(*r));
@@ -113,9 +116,10 @@ static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) *r,
 }
 
 /* Every real of the robust state finite, the enums in range (corruption check, robust mode). */
-static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) *r) {
-    const CA_REAL v[12] = {r->kApplied, r->kStatic,  r->kCentre, r->m0Re,   r->m0Im,  r->m1Re,
-                           r->m1Im,     r->m2Re,     r->m2Im,    r->aRe,    r->bRe,   r->phase};
+static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) * r)
+{
+    const CA_REAL v[12] = { r->kApplied, r->kStatic, r->kCentre, r->m0Re, r->m0Im, r->m1Re,
+                            r->m1Im,     r->m2Re,    r->m2Im,    r->aRe,  r->bRe,  r->phase };
     uint32_t i;
     if (r->gate > 3u || r->source > 3u || r->blockSteps < 4u || r->blockN > r->blockSteps) {
         return false;
@@ -129,8 +133,9 @@ static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) *r) {
 }
 
 /* End of a static block: the gate, then commit or roll back. */
-static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
-                                    CA_NAME(ConeattRobustState) *r) {
+static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) * st,
+                                    CA_NAME(ConeattRobustState) * r)
+{
     const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     const CA_REAL n = (CA_REAL)r->blockN;
     const CA_REAL meanDr = r->sumR / n;
@@ -140,16 +145,16 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
     const CA_REAL noiseVar = r->sumDR2 / (CA_C(2.0) * (nDiff > CA_C(1.0) ? nDiff : CA_C(1.0)));
     /* the |ω_r| change that would bias k by gateDriftK if it were a nutation change */
     const CA_REAL wxBlock = CA_FABS(r->xLocal) / (n * CA_C(2.0) * st->sampleIntervalS);
-    const CA_REAL biasDrift = cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->robust.alpha0)) *
-                              CA_C(0.5) * wxBlock;
-    const bool steady =
-        var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) + biasDrift * biasDrift;
+    const CA_REAL biasDrift =
+        cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->robust.alpha0)) * CA_C(0.5) * wxBlock;
+    const bool steady = var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) +
+                                   biasDrift * biasDrift;
     /* the block's own slope of E on X: in a static cone every block has the same one (k); a
      * nutation ripple changes the innovation rate by R·Δcot α within a fraction of its period */
     const CA_REAL sxx = r->sumXX - r->sumX * (r->sumX / n);
     const CA_REAL sxe = r->sumXE - r->sumX * (r->sumE / n);
-    const CA_REAL radialNow = (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) ? r->radial0 + meanDr
-                                                                               : r->radial0;
+    const CA_REAL radialNow =
+        (r->gate == (uint32_t)CONEATT_ROBUST_GATE_WARMUP) ? r->radial0 + meanDr : r->radial0;
     const CA_REAL phaseVar = noiseVar / (radialNow > CA_C(0.0) ? radialNow * radialNow : CA_C(1.0));
     const CA_REAL kBlock = sxx > CA_C(0.0) ? sxe / sxx : CA_C(0.0);
     const CA_REAL kBlockVar = sxx > CA_C(0.0) ? phaseVar / sxx : CA_C(0.0);
@@ -197,14 +202,14 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
             r->pendingDE = (r->spanEHi - r->meanE0) + r->spanELo + r->sumE / n;
             r->pendingDX = (r->spanXHi - r->meanX0) + r->spanXLo + r->sumX / n;
             r->pendingN = r->blockN;
-            if (CA_FABS(r->pendingDX) > CA_C(0.0) && r->radial0 > CA_C(0.0) && wxBlock > CA_C(0.0)) {
+            if (CA_FABS(r->pendingDX) > CA_C(0.0) && r->radial0 > CA_C(0.0) &&
+                wxBlock > CA_C(0.0)) {
                 /* noise makes |ω_r| read high by σ²/(2|ω_r|) (two axes), which eq. (22) turns
                  * into a k bias of −σ²·cot α0/(2|ω_r|·|ωx|): add it back */
                 r->pendingK = r->pendingDE / r->pendingDX +
                               r->noiseVar0 * r->cotAlpha0 / (CA_C(2.0) * r->radial0 * wxBlock);
-                r->pendingSigma =
-                    CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
-                    (r->radial0 * CA_FABS(r->pendingDX));
+                r->pendingSigma = CA_SQRT(r->noiseVar0 * (CA_C(1.0) / n0 + CA_C(1.0) / n)) /
+                                  (r->radial0 * CA_FABS(r->pendingDX));
             } else {
                 r->pendingN = 0u;
             }
@@ -223,9 +228,10 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) *st,
 }
 
 /* The static estimator's share of one step, on the RAW samples (before the feedback). */
-static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
-                                      const CA_NAME(StepSamples) *raw,
-                                      CA_NAME(ConeattRobustState) *r) {
+static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) * st,
+                                      const CA_NAME(StepSamples) * raw,
+                                      CA_NAME(ConeattRobustState) * r)
+{
     CA_NAME(RadialEnd) radialEnd; /* the phase at sample k+2 is not kept in robust mode */
     CA_REAL hi;
     CA_REAL lo;
@@ -272,7 +278,8 @@ static void CA_NAME(RobustStaticStep)(const CA_NAME(ConeattState) *st,
 /* ∂α̂/∂κ (g) and half the second derivative (h) of the self-consistent nutation
  * α̂(κ) = atan(R/(R cot α + B κ)), B = s·ωx: α̂(κ) ≈ α − g κ + h κ². */
 static void CA_NAME(RobustLibrationGain)(CA_REAL radial, CA_REAL cotAlpha, CA_REAL b, CA_REAL *g,
-                                         CA_REAL *h) {
+                                         CA_REAL *h)
+{
     const CA_REAL a = radial * cotAlpha;
     const CA_REAL rho2 = a * a + radial * radial;
     if (!(rho2 > CA_C(0.0))) {
@@ -285,11 +292,11 @@ static void CA_NAME(RobustLibrationGain)(CA_REAL radial, CA_REAL cotAlpha, CA_RE
 }
 
 /* The initial libration, booked once block 0 has given R and ωx at the start. */
-static void CA_NAME(RobustBookStart)(CA_NAME(ConeattRobustState) *r, CA_REAL radial) {
+static void CA_NAME(RobustBookStart)(CA_NAME(ConeattRobustState) * r, CA_REAL radial)
+{
     CA_REAL g;
     CA_REAL h;
-    CA_NAME(RobustLibrationGain)(radial, r->cotAlpha0, r->precessionSign * r->wx0, &g,
-                                 &h);
+    CA_NAME(RobustLibrationGain)(radial, r->cotAlpha0, r->precessionSign * r->wx0, &g, &h);
     /* α − α̂(k) ≈ g k − h k², phased on δ1(0) */
     r->m1Re += g * r->cosP0;
     r->m1Im += g * r->sinP0;
@@ -311,9 +318,10 @@ static void CA_NAME(RobustBookStart)(CA_NAME(ConeattRobustState) *r, CA_REAL rad
 }
 
 /* Choose k̂ for this step and book a change of it in the centre model. */
-static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
-                                   const CA_NAME(StepSamples) *raw,
-                                   CA_NAME(ConeattRobustState) *r) {
+static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) * st,
+                                   const CA_NAME(StepSamples) * raw,
+                                   CA_NAME(ConeattRobustState) * r)
+{
     const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
     const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
@@ -322,7 +330,8 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
                             r->kStaticSigma <= cfg->acceptRelSigma * CA_FABS(r->kStatic) &&
                             CA_FABS(r->kStatic) <= cfg->maxScaleError &&
                             CA_FABS(r->kStatic) * wxAbs <= coningShare;
-    const bool centreGood = r->centreTrusted != 0u && CA_FABS(r->kCentreTrusted) * wxAbs <= coningShare;
+    const bool centreGood =
+        r->centreTrusted != 0u && CA_FABS(r->kCentreTrusted) * wxAbs <= coningShare;
     /* a committed static estimate exists (committed blocks give σ > 0) */
     const bool staticKnown = r->kStaticSigma > CA_C(0.0);
     const CA_REAL ss2 = r->kStaticSigma * r->kStaticSigma;
@@ -398,9 +407,8 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
             /* the true nutation now: δ2 less the libration the model predicts at this phase,
              * Re(M(k)·e^{−iδ1}), is the equilibrium under κ = k − k̂_old; then
              * cot α = cot α̂ − B κ/R */
-            const CA_REAL libration =
-                (r->m0Re + (r->m1Re + r->m2Re * k) * k) * cosNow +
-                (r->m0Im + (r->m1Im + r->m2Im * k) * k) * sinNow;
+            const CA_REAL libration = (r->m0Re + (r->m1Re + r->m2Re * k) * k) * cosNow +
+                                      (r->m0Im + (r->m1Im + r->m2Im * k) * k) * sinNow;
             const CA_REAL equilibrium = st->nutation - libration;
             const CA_REAL sinE = CA_SIN(equilibrium);
             if (sinE > CA_C(0.0)) {
@@ -425,9 +433,10 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) *st,
 }
 
 /* The centre estimate at the end of a precession revolution. */
-static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
-                                         CA_NAME(ConeattRobustState) *r, const CA_REAL mw[12],
-                                         const CA_REAL mwPrev[12]) {
+static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) * st,
+                                         CA_NAME(ConeattRobustState) * r, const CA_REAL mw[12],
+                                         const CA_REAL mwPrev[12])
+{
     const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
     const CA_REAL twoPi = CA_TWO_PI_HI;
     CA_REAL cRe;
@@ -498,8 +507,8 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
         const CA_REAL agree = cfg->centreAgreeRel * CA_FABS(k) + cfg->centreResidAbs;
         /* the radial-rate noise walks the estimated axis by σ·sqrt(Δt·t) (p-plane), i.e. by
          * that over |∂(centre)/∂k| = scale·|J| in k */
-        const CA_REAL walk = CA_SQRT(r->noiseVar * st->sampleIntervalS * r->elapsedS) /
-                             (scale * CA_SQRT(j2));
+        const CA_REAL walk =
+            CA_SQRT(r->noiseVar * st->sampleIntervalS * r->elapsedS) / (scale * CA_SQRT(j2));
         r->kCentre = k;
         r->centreResidK = resid;
         r->centreSigma = CA_SQRT(walk * walk + resid * resid);
@@ -525,10 +534,11 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) *st,
 
 /* The centre estimator's share of one step: accumulate p = sin δ2·e^{iδ1} (new attitude) over the
  * precession travelled in this step, trapezoid in the phase u. */
-static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
-                                      CA_NAME(ConeattRobustState) *r,
-                                      const CA_NAME(ConeattAngle) *precession, CA_REAL nutation,
-                                      CA_REAL precessionInc, CA_REAL xInc, CA_REAL radial) {
+static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
+                                      CA_NAME(ConeattRobustState) * r,
+                                      const CA_NAME(ConeattAngle) * precession, CA_REAL nutation,
+                                      CA_REAL precessionInc, CA_REAL xInc, CA_REAL radial)
+{
     const CA_REAL twoPi = CA_TWO_PI_HI;
     const CA_REAL sinN = CA_SIN(nutation);
     const CA_REAL pRe = sinN * CA_COS(precession->angle + precession->angleLow);
@@ -629,9 +639,10 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) *st,
     }
 }
 
-ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *state,
-                                                CA_NAME(ConeattRobustEstimate) *estimate) {
-    const CA_NAME(ConeattRobustState) *r;
+ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) * state,
+                                                CA_NAME(ConeattRobustEstimate) * estimate)
+{
+    const CA_NAME(ConeattRobustState) * r;
     CA_NAME(ConeattRobustEstimate) e;
     if (state == NULL || estimate == NULL) {
         return CONEATT_ERR_NULL_POINTER;
@@ -656,9 +667,7 @@ ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) *sta
     case (uint32_t)CONEATT_ROBUST_SOURCE_CENTRE:
         e.kVariance = r->centreSigma * r->centreSigma;
         break;
-    default:
-        e.kVariance = CA_C(-1.0);
-        break;
+    default: e.kVariance = CA_C(-1.0); break;
     }
     e.gate = (ConeattRobustGate)r->gate;
     e.source = (ConeattRobustSource)r->source;

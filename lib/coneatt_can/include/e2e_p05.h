@@ -24,15 +24,15 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#define E2E_P05_HEADER_BYTES   3u       /* CRC (2) + counter (1) */
-#define E2E_P05_MIN_LENGTH     4u       /* header + at least one payload byte (bytes) */
-#define E2E_P05_MAX_LENGTH     4096u    /* profile limit (bytes) */
-#define E2E_P05_CRC_START      0xFFFFu
+#define E2E_P05_HEADER_BYTES 3u    /* CRC (2) + counter (1) */
+#define E2E_P05_MIN_LENGTH   4u    /* header + at least one payload byte (bytes) */
+#define E2E_P05_MAX_LENGTH   4096u /* profile limit (bytes) */
+#define E2E_P05_CRC_START    0xFFFFu
 
 typedef enum {
     E2E_P05_OK = 0,
     E2E_P05_ERR_NULL_POINTER = 1,
-    E2E_P05_ERR_PARAM = 2               /* length outside [E2E_P05_MIN_LENGTH, E2E_P05_MAX_LENGTH]
+    E2E_P05_ERR_PARAM = 2 /* length outside [E2E_P05_MIN_LENGTH, E2E_P05_MAX_LENGTH]
                                          * or maxDeltaCounter 0 */
 } E2eP05Status;
 
@@ -40,27 +40,27 @@ typedef enum {
 const char *E2eP05StatusName(E2eP05Status status);
 
 typedef enum {
-    E2E_P05_CHECK_OK = 0,               /* CRC good, counter +1 */
-    E2E_P05_CHECK_INITIAL = 1,          /* CRC good, first frame since init: counter adopted */
-    E2E_P05_CHECK_OK_SOME_LOST = 2,     /* CRC good, 2 <= delta <= maxDeltaCounter */
-    E2E_P05_CHECK_REPEATED = 3,         /* CRC good, same counter as last time */
-    E2E_P05_CHECK_WRONG_SEQUENCE = 4,   /* CRC good, delta > maxDeltaCounter (incl. going back) */
-    E2E_P05_CHECK_ERROR = 5             /* wrong length or CRC mismatch: frame must be dropped */
+    E2E_P05_CHECK_OK = 0,             /* CRC good, counter +1 */
+    E2E_P05_CHECK_INITIAL = 1,        /* CRC good, first frame since init: counter adopted */
+    E2E_P05_CHECK_OK_SOME_LOST = 2,   /* CRC good, 2 <= delta <= maxDeltaCounter */
+    E2E_P05_CHECK_REPEATED = 3,       /* CRC good, same counter as last time */
+    E2E_P05_CHECK_WRONG_SEQUENCE = 4, /* CRC good, delta > maxDeltaCounter (incl. going back) */
+    E2E_P05_CHECK_ERROR = 5           /* wrong length or CRC mismatch: frame must be dropped */
 } E2eP05CheckStatus;
 
 typedef struct {
-    uint16_t dataId;                    /* 16-bit Data ID folded into the CRC */
-    uint16_t dataLength;                /* expected frame length (bytes) */
-    uint8_t maxDeltaCounter;            /* largest counter step still accepted as OK_SOME_LOST, >= 1 */
+    uint16_t dataId;         /* 16-bit Data ID folded into the CRC */
+    uint16_t dataLength;     /* expected frame length (bytes) */
+    uint8_t maxDeltaCounter; /* largest counter step still accepted as OK_SOME_LOST, >= 1 */
 } E2eP05Config;
 
 typedef struct {
-    uint8_t counter;                    /* counter of the next protected frame */
+    uint8_t counter; /* counter of the next protected frame */
 } E2eP05ProtectState;
 
 typedef struct {
-    uint8_t lastCounter;                /* counter of the last CRC-valid frame */
-    bool synchronised;                  /* false until the first CRC-valid frame */
+    uint8_t lastCounter; /* counter of the last CRC-valid frame */
+    bool synchronised;   /* false until the first CRC-valid frame */
 } E2eP05CheckState;
 
 /* CRC-16/CCITT-FALSE of `length` bytes, continuing from `startValue` (E2E_P05_CRC_START for a
@@ -68,8 +68,7 @@ typedef struct {
 uint16_t E2eP05Crc16(const uint8_t *data, uint32_t length, uint16_t startValue);
 
 /* CRC of a Profile 5 frame as the profile defines it (bytes 2..length-1, then the Data ID). */
-E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dataId,
-                              uint16_t *crc);
+E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dataId, uint16_t *crc);
 
 E2eP05Status E2eP05ProtectInit(E2eP05ProtectState *state);
 
@@ -82,7 +81,7 @@ E2eP05Status E2eP05CheckInit(E2eP05CheckState *state);
 
 /* Checks a received frame and reports the result in *result. Returns E2E_P05_OK whenever the
  * arguments were usable (whatever the frame's verdict). */
-E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state,
-                         const uint8_t *data, uint16_t length, E2eP05CheckStatus *result);
+E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state, const uint8_t *data,
+                         uint16_t length, E2eP05CheckStatus *result);
 
 #endif /* E2E_P05_H */

@@ -39,29 +39,29 @@
 #include "hal_can.h"
 
 /* ---- identifiers, lengths, Data IDs ---------------------------------------------------- */
-#define PROTOCOL_ID_COMMAND        0x0A0u
-#define PROTOCOL_ID_GYRO_FD        0x100u
-#define PROTOCOL_ID_GYRO_CLASSIC   0x101u
-#define PROTOCOL_ID_ATTITUDE       0x200u
-#define PROTOCOL_ID_STATUS         0x300u
-#define PROTOCOL_ID_TRUTH          0x380u
-#define PROTOCOL_ID_END_OF_RUN     0x3F0u
+#define PROTOCOL_ID_COMMAND      0x0A0u
+#define PROTOCOL_ID_GYRO_FD      0x100u
+#define PROTOCOL_ID_GYRO_CLASSIC 0x101u
+#define PROTOCOL_ID_ATTITUDE     0x200u
+#define PROTOCOL_ID_STATUS       0x300u
+#define PROTOCOL_ID_TRUTH        0x380u
+#define PROTOCOL_ID_END_OF_RUN   0x3F0u
 
-#define PROTOCOL_LEN_COMMAND       16u
-#define PROTOCOL_LEN_GYRO_FD       64u
-#define PROTOCOL_LEN_GYRO_CLASSIC  8u
-#define PROTOCOL_LEN_ATTITUDE      32u
-#define PROTOCOL_LEN_STATUS        64u
-#define PROTOCOL_LEN_TRUTH         32u
-#define PROTOCOL_LEN_END_OF_RUN    8u
+#define PROTOCOL_LEN_COMMAND      16u
+#define PROTOCOL_LEN_GYRO_FD      64u
+#define PROTOCOL_LEN_GYRO_CLASSIC 8u
+#define PROTOCOL_LEN_ATTITUDE     32u
+#define PROTOCOL_LEN_STATUS       64u
+#define PROTOCOL_LEN_TRUTH        32u
+#define PROTOCOL_LEN_END_OF_RUN   8u
 
-#define PROTOCOL_DATA_ID_BASE      0xC000u  /* Data ID = base | identifier */
+#define PROTOCOL_DATA_ID_BASE 0xC000u /* Data ID = base | identifier */
 
 #define PROTOCOL_GYRO_FD_MAX_SAMPLES 5u
-#define PROTOCOL_RATE_BITS         28u
-#define PROTOCOL_RATE_MAX          134217727L      /* 2^27 - 1 (0.001 °/s) */
-#define PROTOCOL_RATE_MIN          (-134217728L)   /* -2^27 */
-#define PROTOCOL_RATE_DEG_PER_LSB  0.001           /* °/s per count */
+#define PROTOCOL_RATE_BITS           28u
+#define PROTOCOL_RATE_MAX            134217727L    /* 2^27 - 1 (0.001 °/s) */
+#define PROTOCOL_RATE_MIN            (-134217728L) /* -2^27 */
+#define PROTOCOL_RATE_DEG_PER_LSB    0.001         /* °/s per count */
 #define PROTOCOL_ANGLE64_RAD_PER_LSB 1e-9          /* rad */
 #define PROTOCOL_ANGLE32_RAD_PER_LSB 1e-8          /* rad */
 
@@ -69,30 +69,30 @@
  * Bit a (a = 0, 1, 2) is axis a saturated. Ports that map them onto hal_gyro.h's
  * HAL_GYRO_AXIS_* masks do so axis by axis through ProtocolGyroSatFlag(axis),
  * not by the values happening to coincide. */
-#define PROTOCOL_GYRO_SAT_X        0x01u
-#define PROTOCOL_GYRO_SAT_Y        0x02u
-#define PROTOCOL_GYRO_SAT_Z        0x04u
-#define PROTOCOL_GYRO_FAULT        0x08u
+#define PROTOCOL_GYRO_SAT_X 0x01u
+#define PROTOCOL_GYRO_SAT_Y 0x02u
+#define PROTOCOL_GYRO_SAT_Z 0x04u
+#define PROTOCOL_GYRO_FAULT 0x08u
 
 /* Attitude.Flags bits */
-#define PROTOCOL_ATT_VALID         0x01u  /* initialised and no unrecovered error */
-#define PROTOCOL_ATT_GAP_FILLED    0x02u  /* samples substituted since the previous frame */
-#define PROTOCOL_ATT_SATURATED     0x04u  /* a saturated sample was used since the previous frame */
-#define PROTOCOL_ATT_LIBRARY_ERROR 0x08u  /* the library rejected a sample/step since then */
-#define PROTOCOL_ATT_LARGE_GAP     0x10u  /* a gap too long to fill: time base compromised */
-#define PROTOCOL_ATT_FINAL         0x20u  /* last frame of the run (after EndOfRun) */
+#define PROTOCOL_ATT_VALID         0x01u /* initialised and no unrecovered error */
+#define PROTOCOL_ATT_GAP_FILLED    0x02u /* samples substituted since the previous frame */
+#define PROTOCOL_ATT_SATURATED     0x04u /* a saturated sample was used since the previous frame */
+#define PROTOCOL_ATT_LIBRARY_ERROR 0x08u /* the library rejected a sample/step since then */
+#define PROTOCOL_ATT_LARGE_GAP     0x10u /* a gap too long to fill: time base compromised */
+#define PROTOCOL_ATT_FINAL         0x20u /* last frame of the run (after EndOfRun) */
 
 typedef enum {
     PROTOCOL_OK = 0,
     PROTOCOL_ERR_NULL_POINTER = 1,
-    PROTOCOL_ERR_UNKNOWN_ID = 2,       /* not a coneatt identifier (or extended id) */
-    PROTOCOL_ERR_WRONG_KIND = 3,       /* decoder called with a frame of another kind */
-    PROTOCOL_ERR_WRONG_LENGTH = 4,     /* length differs from the fixed frame length */
-    PROTOCOL_ERR_WRONG_FORMAT = 5,     /* FD flag differs from the frame's definition */
-    PROTOCOL_ERR_CRC = 6,              /* E2E CRC mismatch */
-    PROTOCOL_ERR_RANGE = 7,            /* a field out of range (encode or decode), reserved bit set,
+    PROTOCOL_ERR_UNKNOWN_ID = 2,   /* not a coneatt identifier (or extended id) */
+    PROTOCOL_ERR_WRONG_KIND = 3,   /* decoder called with a frame of another kind */
+    PROTOCOL_ERR_WRONG_LENGTH = 4, /* length differs from the fixed frame length */
+    PROTOCOL_ERR_WRONG_FORMAT = 5, /* FD flag differs from the frame's definition */
+    PROTOCOL_ERR_CRC = 6,          /* E2E CRC mismatch */
+    PROTOCOL_ERR_RANGE = 7,        /* a field out of range (encode or decode), reserved bit set,
                                         * unknown command code */
-    PROTOCOL_ERR_INTERNAL = 8          /* E2E library refused the parameters (a bug) */
+    PROTOCOL_ERR_INTERNAL = 8      /* E2E library refused the parameters (a bug) */
 } ProtocolStatus;
 
 /* Human-readable name of a status (static string, never NULL). */
@@ -114,57 +114,57 @@ typedef enum {
 /* GyroFd: consecutive samples firstSequence, firstSequence+1, ... */
 typedef struct {
     uint32_t firstSequence;
-    uint8_t count;                                             /* 1..5 */
-    int32_t rate[PROTOCOL_GYRO_FD_MAX_SAMPLES][3];             /* x, y, z (0.001 °/s) */
-    uint8_t flags[PROTOCOL_GYRO_FD_MAX_SAMPLES];               /* PROTOCOL_GYRO_SAT_* | FAULT */
+    uint8_t count;                                 /* 1..5 */
+    int32_t rate[PROTOCOL_GYRO_FD_MAX_SAMPLES][3]; /* x, y, z (0.001 °/s) */
+    uint8_t flags[PROTOCOL_GYRO_FD_MAX_SAMPLES];   /* PROTOCOL_GYRO_SAT_* | FAULT */
 } ProtocolGyroBlock;
 
 /* GyroClassic: one axis of one sample. */
 typedef struct {
-    uint8_t sequenceLow;               /* sample sequence number mod 256 */
-    uint8_t axis;                      /* 0 = x, 1 = y, 2 = z */
-    uint8_t flags;                     /* PROTOCOL_GYRO_SAT_X (this axis saturated) | FAULT */
-    int32_t rate;                      /* 0.001 °/s */
+    uint8_t sequenceLow; /* sample sequence number mod 256 */
+    uint8_t axis;        /* 0 = x, 1 = y, 2 = z */
+    uint8_t flags;       /* PROTOCOL_GYRO_SAT_X (this axis saturated) | FAULT */
+    int32_t rate;        /* 0.001 °/s */
 } ProtocolGyroAxis;
 
 typedef struct {
-    uint8_t correctionMode;            /* coneatt.h's ConeattCorrection: 0 none, 1 paper */
-    uint32_t sampleIndex;              /* sample index (since reset) the attitude belongs to */
-    int64_t precession;                /* δ1, total (1e-9 rad) */
-    int32_t nutation;                  /* δ2 (1e-8 rad) */
-    int64_t spin;                      /* δ3, total roll incl. revolutions (1e-9 rad) */
-    uint8_t flags;                     /* PROTOCOL_ATT_* */
-    uint8_t health;                    /* ProtocolHealth */
-    uint16_t substitutedSamples;       /* samples substituted since the previous frame (saturates) */
+    uint8_t correctionMode;      /* coneatt.h's ConeattCorrection: 0 none, 1 paper */
+    uint32_t sampleIndex;        /* sample index (since reset) the attitude belongs to */
+    int64_t precession;          /* δ1, total (1e-9 rad) */
+    int32_t nutation;            /* δ2 (1e-8 rad) */
+    int64_t spin;                /* δ3, total roll incl. revolutions (1e-9 rad) */
+    uint8_t flags;               /* PROTOCOL_ATT_* */
+    uint8_t health;              /* ProtocolHealth */
+    uint16_t substitutedSamples; /* samples substituted since the previous frame (saturates) */
 } ProtocolAttitude;
 
 typedef struct {
-    uint8_t scenarioId;                /* scenario number (S1 = 1), 0 = unknown */
-    uint32_t sampleIndex;              /* sample index the truth belongs to */
-    int64_t precession;                /* δ1 total (1e-9 rad) */
-    int32_t nutation;                  /* δ2 (1e-8 rad) */
-    int64_t spin;                      /* δ3 total (1e-9 rad) */
+    uint8_t scenarioId;   /* scenario number (S1 = 1), 0 = unknown */
+    uint32_t sampleIndex; /* sample index the truth belongs to */
+    int64_t precession;   /* δ1 total (1e-9 rad) */
+    int32_t nutation;     /* δ2 (1e-8 rad) */
+    int64_t spin;         /* δ3 total (1e-9 rad) */
 } ProtocolTruth;
 
 typedef enum {
     PROTOCOL_HEALTH_OK = 0,
-    PROTOCOL_HEALTH_DEGRADED = 1,      /* running, but samples were substituted/rejected recently */
-    PROTOCOL_HEALTH_FAULT = 2,         /* no valid attitude (library error, gyro fault, large gap) */
-    PROTOCOL_HEALTH_WAITING = 3        /* no gyro data yet since start/reset */
+    PROTOCOL_HEALTH_DEGRADED = 1, /* running, but samples were substituted/rejected recently */
+    PROTOCOL_HEALTH_FAULT = 2,    /* no valid attitude (library error, gyro fault, large gap) */
+    PROTOCOL_HEALTH_WAITING = 3   /* no gyro data yet since start/reset */
 } ProtocolHealth;
 
 typedef enum {
     PROTOCOL_CMD_NONE = 0,
-    PROTOCOL_CMD_RESET = 1,            /* re-initialise at the given cone attitude */
-    PROTOCOL_CMD_SET_CORRECTION = 2,   /* switch correction mode (continuous attitude) */
-    PROTOCOL_CMD_SET_OUTPUT_RATE = 3,  /* attitude frames per second, 0 = every update */
-    PROTOCOL_CMD_REQUEST_STATUS = 4,   /* send a Status frame now */
-    PROTOCOL_CMD_CONFIGURE = 5         /* sample rate, reference nutation, output rate, mode;
+    PROTOCOL_CMD_RESET = 1,           /* re-initialise at the given cone attitude */
+    PROTOCOL_CMD_SET_CORRECTION = 2,  /* switch correction mode (continuous attitude) */
+    PROTOCOL_CMD_SET_OUTPUT_RATE = 3, /* attitude frames per second, 0 = every update */
+    PROTOCOL_CMD_REQUEST_STATUS = 4,  /* send a Status frame now */
+    PROTOCOL_CMD_CONFIGURE = 5        /* sample rate, reference nutation, output rate, mode;
                                         * re-initialises at the current initial attitude */
 } ProtocolCommandCode;
 
 typedef enum {
-    PROTOCOL_CMD_RESULT_NONE = 0,      /* no command yet */
+    PROTOCOL_CMD_RESULT_NONE = 0, /* no command yet */
     PROTOCOL_CMD_RESULT_ACCEPTED = 1,
     PROTOCOL_CMD_RESULT_REJECTED_RANGE = 2,   /* a value out of range */
     PROTOCOL_CMD_RESULT_REJECTED_COUNTER = 3, /* repeated or out-of-sequence alive counter */
@@ -176,18 +176,18 @@ typedef enum {
 #define PROTOCOL_SAMPLE_RATE_MAX_HZ 100000u
 
 typedef struct {
-    uint8_t code;                      /* ProtocolCommandCode */
+    uint8_t code; /* ProtocolCommandCode */
     /* RESET */
-    int32_t initialPrecession;         /* δ1 (1e-8 rad), |.| <= 2π */
-    int32_t initialNutation;           /* δ2 (1e-8 rad), (0, π) */
-    int32_t initialSpin;               /* δ3 (1e-8 rad), |.| <= 2π */
+    int32_t initialPrecession; /* δ1 (1e-8 rad), |.| <= 2π */
+    int32_t initialNutation;   /* δ2 (1e-8 rad), (0, π) */
+    int32_t initialSpin;       /* δ3 (1e-8 rad), |.| <= 2π */
     /* SET_CORRECTION, CONFIGURE */
-    uint8_t correctionMode;            /* 0 none, 1 paper */
+    uint8_t correctionMode; /* 0 none, 1 paper */
     /* SET_OUTPUT_RATE, CONFIGURE */
-    uint16_t outputRateHz;             /* Hz, 0 = every update */
+    uint16_t outputRateHz; /* Hz, 0 = every update */
     /* CONFIGURE */
-    uint32_t sampleRateHz;             /* Hz, 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
-    int32_t referenceNutation;         /* 1e-8 rad, 0 = use the initial nutation, else (0, π/2) */
+    uint32_t sampleRateHz;     /* Hz, 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
+    int32_t referenceNutation; /* 1e-8 rad, 0 = use the initial nutation, else (0, π/2) */
 } ProtocolCommand;
 
 /* The version of the frame layouts (every frame of lib/coneatt_can/coneatt.dbc, whose VERSION string
@@ -197,56 +197,56 @@ typedef struct {
 #define PROTOCOL_VERSION 2u
 
 typedef struct {
-    uint8_t health;                    /* ProtocolHealth */
-    uint32_t uptimeMs;                 /* ms since start */
-    uint32_t samplesProcessed;         /* samples fed to the library (incl. substituted) */
-    uint32_t crcErrors;                /* frames dropped for a bad CRC (commands + gyro) */
-    uint32_t frameErrors;              /* wrong length/format/reserved bits, unknown ids */
-    uint32_t counterErrors;            /* E2E counter jumps/repeats (commands + gyro) */
-    uint32_t lostSamples;              /* sequence numbers never received */
+    uint8_t health;            /* ProtocolHealth */
+    uint32_t uptimeMs;         /* ms since start */
+    uint32_t samplesProcessed; /* samples fed to the library (incl. substituted) */
+    uint32_t crcErrors;        /* frames dropped for a bad CRC (commands + gyro) */
+    uint32_t frameErrors;      /* wrong length/format/reserved bits, unknown ids */
+    uint32_t counterErrors;    /* E2E counter jumps/repeats (commands + gyro) */
+    uint32_t lostSamples;      /* sequence numbers never received */
     uint32_t duplicateSamples;
     uint32_t outOfOrderSamples;
-    uint32_t saturations;              /* saturated samples */
-    uint32_t gyroFaults;               /* fault samples + gyro HAL errors */
-    uint32_t busErrors;                /* CAN error reports + rx overflow drops + bus-off events */
+    uint32_t saturations; /* saturated samples */
+    uint32_t gyroFaults;  /* fault samples + gyro HAL errors */
+    uint32_t busErrors;   /* CAN error reports + rx overflow drops + bus-off events */
     uint32_t rejectedCommands;
-    uint32_t libraryErrors;            /* coneatt calls that returned an error */
-    uint32_t txErrors;                 /* sends that failed or found the queue full */
-    uint8_t lastCommand;               /* ProtocolCommandCode, 4 bits */
-    uint8_t lastCommandResult;         /* ProtocolCommandResult, 4 bits */
-    uint8_t busState;                  /* HalCanBusState, 2 bits */
-    uint8_t correctionMode;            /* 2 bits (coneatt.h's ConeattCorrection) */
-    uint8_t protocolVersion;           /* PROTOCOL_VERSION of the sender, 4 bits */
-    uint8_t txErrorCounter;            /* TEC */
-    uint8_t rxErrorCounter;            /* REC */
+    uint32_t libraryErrors;    /* coneatt calls that returned an error */
+    uint32_t txErrors;         /* sends that failed or found the queue full */
+    uint8_t lastCommand;       /* ProtocolCommandCode, 4 bits */
+    uint8_t lastCommandResult; /* ProtocolCommandResult, 4 bits */
+    uint8_t busState;          /* HalCanBusState, 2 bits */
+    uint8_t correctionMode;    /* 2 bits (coneatt.h's ConeattCorrection) */
+    uint8_t protocolVersion;   /* PROTOCOL_VERSION of the sender, 4 bits */
+    uint8_t txErrorCounter;    /* TEC */
+    uint8_t rxErrorCounter;    /* REC */
 } ProtocolStatusFrame;
 
 typedef struct {
-    uint8_t reason;                    /* 0 = scenario complete, 1 = aborted */
-    uint32_t samplesSent;              /* gyro samples sent (= last sequence + 1) */
+    uint8_t reason;       /* 0 = scenario complete, 1 = aborted */
+    uint32_t samplesSent; /* gyro samples sent (= last sequence + 1) */
 } ProtocolEndOfRun;
 
 /* Every payload, one per frame kind (the member named after the kind). */
 typedef union {
-    ProtocolCommand command;           /* PROTOCOL_FRAME_COMMAND */
-    ProtocolGyroBlock gyroFd;          /* PROTOCOL_FRAME_GYRO_FD */
-    ProtocolGyroAxis gyroClassic;      /* PROTOCOL_FRAME_GYRO_CLASSIC */
-    ProtocolAttitude attitude;         /* PROTOCOL_FRAME_ATTITUDE */
-    ProtocolStatusFrame status;        /* PROTOCOL_FRAME_STATUS */
-    ProtocolTruth truth;               /* PROTOCOL_FRAME_TRUTH */
-    ProtocolEndOfRun endOfRun;         /* PROTOCOL_FRAME_END_OF_RUN */
+    ProtocolCommand command;      /* PROTOCOL_FRAME_COMMAND */
+    ProtocolGyroBlock gyroFd;     /* PROTOCOL_FRAME_GYRO_FD */
+    ProtocolGyroAxis gyroClassic; /* PROTOCOL_FRAME_GYRO_CLASSIC */
+    ProtocolAttitude attitude;    /* PROTOCOL_FRAME_ATTITUDE */
+    ProtocolStatusFrame status;   /* PROTOCOL_FRAME_STATUS */
+    ProtocolTruth truth;          /* PROTOCOL_FRAME_TRUTH */
+    ProtocolEndOfRun endOfRun;    /* PROTOCOL_FRAME_END_OF_RUN */
 } ProtocolPayload;
 
 /* A decoded frame: its kind, the E2E counter verdict and the payload of that kind. */
 typedef struct {
-    ProtocolFrameKind kind;            /* PROTOCOL_FRAME_KIND_COUNT: identifier not a coneatt one */
-    E2eP05CheckStatus counter;         /* INITIAL/OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE */
+    ProtocolFrameKind kind;    /* PROTOCOL_FRAME_KIND_COUNT: identifier not a coneatt one */
+    E2eP05CheckStatus counter; /* INITIAL/OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE */
     ProtocolPayload payload;
 } ProtocolMessage;
 
 /* Set of frame kinds for ProtocolDecode. */
-#define PROTOCOL_KIND_BIT(kind)    (1u << (uint32_t)(kind))
-#define PROTOCOL_KINDS_ALL         ((1u << (uint32_t)PROTOCOL_FRAME_KIND_COUNT) - 1u)
+#define PROTOCOL_KIND_BIT(kind) (1u << (uint32_t)(kind))
+#define PROTOCOL_KINDS_ALL      ((1u << (uint32_t)PROTOCOL_FRAME_KIND_COUNT) - 1u)
 
 /* ---- E2E state ------------------------------------------------------------------------- */
 typedef struct {
@@ -371,7 +371,7 @@ static inline ProtocolStatus ProtocolDecodeKind(ProtocolRxState *rx, const HalCa
             status = ProtocolDecodeTruth(rx, frame, &payload->truth, counter);
         }
         break;
-    default:                           /* PROTOCOL_FRAME_END_OF_RUN */
+    default: /* PROTOCOL_FRAME_END_OF_RUN */
         if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN)) != 0u) {
             status = ProtocolDecodeEndOfRun(rx, frame, &payload->endOfRun, counter);
         }
@@ -403,15 +403,15 @@ static inline ProtocolStatus ProtocolDecode(ProtocolRxState *rx, const HalCanFra
 
 /* ---- GyroClassic reassembly: three axis frames -> one sample ------------------------------ */
 typedef struct {
-    bool haveSequence;                 /* a full sequence number has been established */
-    uint32_t lastSequence;             /* sequence of the last completed (or started) sample */
+    bool haveSequence;     /* a full sequence number has been established */
+    uint32_t lastSequence; /* sequence of the last completed (or started) sample */
     bool collecting;
-    uint32_t sequence;                 /* sample being collected */
-    uint8_t axesPresent;               /* bit a = axis a received */
+    uint32_t sequence;   /* sample being collected */
+    uint8_t axesPresent; /* bit a = axis a received */
     int32_t rate[3];
     uint8_t flags;
-    uint32_t incompleteSamples;        /* samples abandoned with an axis missing */
-    uint32_t repeatedAxes;             /* an axis received twice for the same sample */
+    uint32_t incompleteSamples; /* samples abandoned with an axis missing */
+    uint32_t repeatedAxes;      /* an axis received twice for the same sample */
 } ProtocolClassicAssembler;
 
 ProtocolStatus ProtocolClassicAssemblerInit(ProtocolClassicAssembler *assembler);

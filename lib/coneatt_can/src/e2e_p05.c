@@ -9,10 +9,10 @@ static uint16_t CrcNibble(uint16_t crc, uint8_t nibble)
 {
     /* CRC-16/CCITT-FALSE, one nibble at a time: entry n is the CRC register contribution of the
      * nibble n shifted through polynomial 0x1021. */
-    static const uint16_t crcNibbleTable[16] = {
-        0x0000u, 0x1021u, 0x2042u, 0x3063u, 0x4084u, 0x50A5u, 0x60C6u, 0x70E7u,
-        0x8108u, 0x9129u, 0xA14Au, 0xB16Bu, 0xC18Cu, 0xD1ADu, 0xE1CEu, 0xF1EFu
-    };
+    static const uint16_t crcNibbleTable[16] = { 0x0000u, 0x1021u, 0x2042u, 0x3063u,
+                                                 0x4084u, 0x50A5u, 0x60C6u, 0x70E7u,
+                                                 0x8108u, 0x9129u, 0xA14Au, 0xB16Bu,
+                                                 0xC18Cu, 0xD1ADu, 0xE1CEu, 0xF1EFu };
     uint8_t index = (uint8_t)(((unsigned)(crc >> 12) ^ nibble) & 0x0Fu);
     return (uint16_t)(((unsigned)crc << 4) ^ crcNibbleTable[index]);
 }
@@ -37,8 +37,7 @@ static bool LengthValid(uint16_t length)
     return (length >= E2E_P05_MIN_LENGTH) && (length <= E2E_P05_MAX_LENGTH);
 }
 
-E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dataId,
-                              uint16_t *crc)
+E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dataId, uint16_t *crc)
 {
     uint8_t idBytes[2];
     uint16_t value;
@@ -98,8 +97,8 @@ E2eP05Status E2eP05CheckInit(E2eP05CheckState *state)
     return E2E_P05_OK;
 }
 
-E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state,
-                         const uint8_t *data, uint16_t length, E2eP05CheckStatus *result)
+E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state, const uint8_t *data,
+                         uint16_t length, E2eP05CheckStatus *result)
 {
     uint16_t crc = 0u;
     uint16_t received;

@@ -16,7 +16,7 @@ typedef struct {
     uint32_t id;
     uint8_t length;
     bool fd;
-    uint8_t maxDeltaCounter;           /* E2E check: largest counter step accepted as "some lost" */
+    uint8_t maxDeltaCounter; /* E2E check: largest counter step accepted as "some lost" */
 } FrameDef;
 
 static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
@@ -32,61 +32,60 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
 /* ---- bit positions ---------------------------------------------------------------------- */
 
 /* GyroFd */
-#define GFD_FIRST_SEQUENCE     24u     /* 32 bits */
-#define GFD_COUNT              56u     /* 4 bits */
-#define GFD_RESERVED_A         60u     /* 4 bits */
-#define GFD_FLAGS              64u     /* 4 bits per sample: sat x, y, z, fault */
-#define GFD_RATES              84u     /* 28 bits per axis, 84 per sample */
-#define GFD_RESERVED_B         504u    /* 8 bits */
+#define GFD_FIRST_SEQUENCE 24u  /* 32 bits */
+#define GFD_COUNT          56u  /* 4 bits */
+#define GFD_RESERVED_A     60u  /* 4 bits */
+#define GFD_FLAGS          64u  /* 4 bits per sample: sat x, y, z, fault */
+#define GFD_RATES          84u  /* 28 bits per axis, 84 per sample */
+#define GFD_RESERVED_B     504u /* 8 bits */
 
 /* GyroClassic */
-#define GCL_SEQUENCE           24u     /* 8 bits */
-#define GCL_AXIS               32u     /* 2 bits (multiplexer) */
-#define GCL_SATURATED          34u
-#define GCL_FAULT              35u
-#define GCL_RATE               36u     /* 28 bits */
+#define GCL_SEQUENCE  24u /* 8 bits */
+#define GCL_AXIS      32u /* 2 bits (multiplexer) */
+#define GCL_SATURATED 34u
+#define GCL_FAULT     35u
+#define GCL_RATE      36u /* 28 bits */
 
 /* Attitude and Truth */
-#define ATT_MODE               24u     /* 8 bits (Truth: ScenarioId) */
-#define ATT_SAMPLE_INDEX       32u     /* 32 bits */
-#define ATT_PRECESSION         64u     /* 64 bits */
-#define ATT_NUTATION           128u    /* 32 bits */
-#define ATT_SPIN               160u    /* 64 bits */
-#define ATT_FLAGS              224u    /* 8 bits (Truth: reserved, 32 bits) */
-#define ATT_HEALTH             232u    /* 8 bits */
-#define ATT_SUBSTITUTED        240u    /* 16 bits */
-#define ATT_FLAGS_KNOWN        0x3Fu
+#define ATT_MODE         24u  /* 8 bits (Truth: ScenarioId) */
+#define ATT_SAMPLE_INDEX 32u  /* 32 bits */
+#define ATT_PRECESSION   64u  /* 64 bits */
+#define ATT_NUTATION     128u /* 32 bits */
+#define ATT_SPIN         160u /* 64 bits */
+#define ATT_FLAGS        224u /* 8 bits (Truth: reserved, 32 bits) */
+#define ATT_HEALTH       232u /* 8 bits */
+#define ATT_SUBSTITUTED  240u /* 16 bits */
+#define ATT_FLAGS_KNOWN  0x3Fu
 
 /* Status */
-#define ST_HEALTH              24u
-#define ST_COUNTERS            32u     /* 14 x 32 bits, uptime first */
-#define ST_COUNTER_COUNT       14u
-#define ST_LAST_COMMAND        480u    /* 4 bits */
-#define ST_LAST_RESULT         484u    /* 4 bits */
-#define ST_BUS_STATE           488u    /* 2 bits */
-#define ST_MODE                490u    /* 2 bits */
-#define ST_PROTOCOL_VERSION    492u    /* 4 bits */
-#define ST_TEC                 496u
-#define ST_REC                 504u
+#define ST_HEALTH           24u
+#define ST_COUNTERS         32u /* 14 x 32 bits, uptime first */
+#define ST_COUNTER_COUNT    14u
+#define ST_LAST_COMMAND     480u /* 4 bits */
+#define ST_LAST_RESULT      484u /* 4 bits */
+#define ST_BUS_STATE        488u /* 2 bits */
+#define ST_MODE             490u /* 2 bits */
+#define ST_PROTOCOL_VERSION 492u /* 4 bits */
+#define ST_TEC              496u
+#define ST_REC              504u
 
 /* Command */
-#define CMD_CODE               24u
-#define CMD_ARG0               32u
-#define CMD_ARG1               64u
-#define CMD_ARG2               96u
-#define CMD_CFG_RATE           96u     /* 16 bits */
-#define CMD_CFG_MODE           112u    /* 8 bits */
-#define CMD_CFG_RESERVED       120u    /* 8 bits */
+#define CMD_CODE         24u
+#define CMD_ARG0         32u
+#define CMD_ARG1         64u
+#define CMD_ARG2         96u
+#define CMD_CFG_RATE     96u  /* 16 bits */
+#define CMD_CFG_MODE     112u /* 8 bits */
+#define CMD_CFG_RESERVED 120u /* 8 bits */
 
 /* EndOfRun */
-#define EOR_REASON             24u
-#define EOR_SAMPLES            32u
+#define EOR_REASON  24u
+#define EOR_SAMPLES 32u
 
 /* Angle limits (1e-8 rad) */
-#define ANGLE32_TWO_PI         628318531L
-#define ANGLE32_PI             314159265L
-#define ANGLE32_HALF_PI        157079633L
-
+#define ANGLE32_TWO_PI  628318531L
+#define ANGLE32_PI      314159265L
+#define ANGLE32_HALF_PI 157079633L
 
 /* ---- bit helpers -------------------------------------------------------------------------- */
 static void PutBits(uint8_t *data, uint32_t start, uint32_t length, uint64_t value)
@@ -124,9 +123,9 @@ static uint64_t GetBits(const uint8_t *data, uint32_t start, uint32_t length)
 static int64_t GetSigned(const uint8_t *data, uint32_t start, uint32_t length)
 {
     uint64_t raw = GetBits(data, start, length);
-    const uint32_t signBit = length - 1u;       /* callers pass 1 <= length <= 64 */
+    const uint32_t signBit = length - 1u; /* callers pass 1 <= length <= 64 */
     if ((length < 64u) && (((raw >> signBit) & 1u) != 0u)) {
-        raw |= ~(((uint64_t)1u << length) - 1u);   /* sign extension */
+        raw |= ~(((uint64_t)1u << length) - 1u); /* sign extension */
     }
     return (int64_t)raw;
 }
@@ -207,8 +206,9 @@ static ProtocolStatus CheckFrame(const ProtocolRxState *rx, ProtocolFrameKind ki
     return PROTOCOL_OK;
 }
 
-static void CommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind, const E2eP05CheckState *newState,
-                        ProtocolCounterCheck verdict, ProtocolCounterCheck *counter)
+static void CommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind,
+                        const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
+                        ProtocolCounterCheck *counter)
 {
     rx->counters[kind] = *newState;
     *counter = verdict;
@@ -259,9 +259,15 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
 
 const char *ProtocolStatusName(ProtocolStatus status)
 {
-    static const char *const names[] = {
-        "ok", "null pointer", "unknown identifier", "wrong frame kind", "wrong length",
-        "wrong format (FD flag)", "CRC mismatch", "value out of range", "internal error" };
+    static const char *const names[] = { "ok",
+                                         "null pointer",
+                                         "unknown identifier",
+                                         "wrong frame kind",
+                                         "wrong length",
+                                         "wrong format (FD flag)",
+                                         "CRC mismatch",
+                                         "value out of range",
+                                         "internal error" };
     const uint32_t i = (uint32_t)status;
     return (i < sizeof(names) / sizeof(names[0])) ? names[i] : "unknown protocol status";
 }
@@ -352,7 +358,7 @@ static bool GyroBlockValid(const ProtocolGyroBlock *block)
                 return false;
             }
             if ((i >= block->count) && (block->rate[i][a] != 0)) {
-                return false;              /* unused slots must be zero */
+                return false; /* unused slots must be zero */
             }
         }
         if ((i >= block->count) && (block->flags[i] != 0u)) {
@@ -365,7 +371,7 @@ static bool GyroBlockValid(const ProtocolGyroBlock *block)
 bool ProtocolGyroAxisValid(const ProtocolGyroAxis *axis)
 {
     return (axis->axis <= 2u) &&
-           ((axis->flags & (uint8_t)~(PROTOCOL_GYRO_SAT_X | PROTOCOL_GYRO_FAULT)) == 0u) &&
+           ((axis->flags & (uint8_t) ~(PROTOCOL_GYRO_SAT_X | PROTOCOL_GYRO_FAULT)) == 0u) &&
            RateValid(axis->rate);
 }
 
@@ -394,18 +400,15 @@ static bool CommandValid(const ProtocolCommand *command)
     case PROTOCOL_CMD_RESET:
         return Angle2PiValid(command->initialPrecession) && Angle2PiValid(command->initialSpin) &&
                (command->initialNutation > 0) && (command->initialNutation < ANGLE32_PI);
-    case PROTOCOL_CMD_SET_CORRECTION:
-        return command->correctionMode <= 1u;
+    case PROTOCOL_CMD_SET_CORRECTION: return command->correctionMode <= 1u;
     case PROTOCOL_CMD_SET_OUTPUT_RATE:
-    case PROTOCOL_CMD_REQUEST_STATUS:
-        return true;
+    case PROTOCOL_CMD_REQUEST_STATUS: return true;
     case PROTOCOL_CMD_CONFIGURE:
         return (command->sampleRateHz >= 1u) &&
                (command->sampleRateHz <= PROTOCOL_SAMPLE_RATE_MAX_HZ) &&
                (command->referenceNutation >= 0) &&
                (command->referenceNutation < ANGLE32_HALF_PI) && (command->correctionMode <= 1u);
-    default:
-        return false;
+    default: return false;
     }
 }
 
@@ -513,8 +516,9 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
     (void)memset(&out, 0, sizeof(out));
     out.sequenceLow = GetU8(frame->data, GCL_SEQUENCE, 8u);
     out.axis = GetU8(frame->data, GCL_AXIS, 2u);
-    out.flags = (uint8_t)((GetBits(frame->data, GCL_SATURATED, 1u) != 0u ? PROTOCOL_GYRO_SAT_X : 0u) |
-                          (GetBits(frame->data, GCL_FAULT, 1u) != 0u ? PROTOCOL_GYRO_FAULT : 0u));
+    out.flags =
+        (uint8_t)((GetBits(frame->data, GCL_SATURATED, 1u) != 0u ? PROTOCOL_GYRO_SAT_X : 0u) |
+                  (GetBits(frame->data, GCL_FAULT, 1u) != 0u ? PROTOCOL_GYRO_FAULT : 0u));
     out.rate = GetS32(frame->data, GCL_RATE, PROTOCOL_RATE_BITS);
     if (!ProtocolGyroAxisValid(&out)) {
         return PROTOCOL_ERR_RANGE;
@@ -753,8 +757,7 @@ ProtocolStatus ProtocolEncodeCommand(ProtocolTxState *tx, const ProtocolCommand 
         PutBits(frame->data, CMD_CFG_RATE, 16u, command->outputRateHz);
         PutBits(frame->data, CMD_CFG_MODE, 8u, command->correctionMode);
         break;
-    default:                           /* REQUEST_STATUS: no argument */
-        break;
+    default: /* REQUEST_STATUS: no argument */ break;
     }
     return FinishFrame(tx, PROTOCOL_FRAME_COMMAND, frame);
 }
@@ -804,9 +807,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
         out.outputRateHz = (uint16_t)GetBits(frame->data, CMD_ARG0, 16u);
         tailZero = CommandTailZero(frame->data, CMD_ARG0 + 16u);
         break;
-    case PROTOCOL_CMD_REQUEST_STATUS:
-        tailZero = CommandTailZero(frame->data, CMD_ARG0);
-        break;
+    case PROTOCOL_CMD_REQUEST_STATUS: tailZero = CommandTailZero(frame->data, CMD_ARG0); break;
     case PROTOCOL_CMD_CONFIGURE:
         out.sampleRateHz = GetU32(frame->data, CMD_ARG0, 32u);
         out.referenceNutation = GetS32(frame->data, CMD_ARG1, 32u);
@@ -814,9 +815,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
         out.correctionMode = GetU8(frame->data, CMD_CFG_MODE, 8u);
         tailZero = CommandTailZero(frame->data, CMD_CFG_RESERVED);
         break;
-    default:
-        tailZero = false;
-        break;
+    default: tailZero = false; break;
     }
     if (!tailZero || !CommandValid(&out)) {
         return PROTOCOL_ERR_RANGE;
@@ -889,27 +888,19 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
     case PROTOCOL_FRAME_COMMAND:
         status = ProtocolEncodeCommand(tx, &payload->command, frame);
         break;
-    case PROTOCOL_FRAME_GYRO_FD:
-        status = ProtocolEncodeGyroFd(tx, &payload->gyroFd, frame);
-        break;
+    case PROTOCOL_FRAME_GYRO_FD: status = ProtocolEncodeGyroFd(tx, &payload->gyroFd, frame); break;
     case PROTOCOL_FRAME_GYRO_CLASSIC:
         status = ProtocolEncodeGyroClassic(tx, &payload->gyroClassic, frame);
         break;
     case PROTOCOL_FRAME_ATTITUDE:
         status = ProtocolEncodeAttitude(tx, &payload->attitude, frame);
         break;
-    case PROTOCOL_FRAME_STATUS:
-        status = ProtocolEncodeStatus(tx, &payload->status, frame);
-        break;
-    case PROTOCOL_FRAME_TRUTH:
-        status = ProtocolEncodeTruth(tx, &payload->truth, frame);
-        break;
+    case PROTOCOL_FRAME_STATUS: status = ProtocolEncodeStatus(tx, &payload->status, frame); break;
+    case PROTOCOL_FRAME_TRUTH: status = ProtocolEncodeTruth(tx, &payload->truth, frame); break;
     case PROTOCOL_FRAME_END_OF_RUN:
         status = ProtocolEncodeEndOfRun(tx, &payload->endOfRun, frame);
         break;
-    default:
-        status = PROTOCOL_ERR_RANGE;
-        break;
+    default: status = PROTOCOL_ERR_RANGE; break;
     }
     return status;
 }

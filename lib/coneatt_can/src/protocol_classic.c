@@ -28,7 +28,7 @@ static uint32_t UnwrapSequence(const ProtocolClassicAssembler *assembler, uint8_
     expected = assembler->lastSequence + 1u;
     delta = (int32_t)(int8_t)(uint8_t)(low - (uint8_t)(expected & 0xFFu));
     unwrapped = (int64_t)expected + delta;
-    return (uint32_t)unwrapped;        /* modulo 2^32: the sequence wraps */
+    return (uint32_t)unwrapped; /* modulo 2^32: the sequence wraps */
 }
 
 ProtocolStatus ProtocolClassicAssemblerAdd(ProtocolClassicAssembler *assembler,
@@ -45,7 +45,8 @@ ProtocolStatus ProtocolClassicAssemblerAdd(ProtocolClassicAssembler *assembler,
         return PROTOCOL_ERR_RANGE;
     }
     *complete = false;
-    sequence = assembler->collecting ? assembler->sequence : UnwrapSequence(assembler, axis->sequenceLow);
+    sequence =
+        assembler->collecting ? assembler->sequence : UnwrapSequence(assembler, axis->sequenceLow);
     if (assembler->collecting && ((uint8_t)(sequence & 0xFFu) != axis->sequenceLow)) {
         /* a new sample started before the previous one was complete */
         assembler->incompleteSamples++;

@@ -45,9 +45,9 @@ ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps)
     return PROTOCOL_OK;
 }
 
-#define TWO_PI_NRAD_INT   6283185307LL   /* 2π·1e9, integer part */
-#define TWO_PI_NRAD_FRAC  179586477LL    /* fractional part of 2π·1e9, times 1e9 */
-#define MAX_REVOLUTIONS   1400000000L    /* |revolutions| for which 2π·rev·1e9 fits an int64 */
+#define TWO_PI_NRAD_INT  6283185307LL /* 2π·1e9, integer part */
+#define TWO_PI_NRAD_FRAC 179586477LL  /* fractional part of 2π·1e9, times 1e9 */
+#define MAX_REVOLUTIONS  1400000000L  /* |revolutions| for which 2π·rev·1e9 fits an int64 */
 
 /* ---- float-only fixed-point conversions (the flight path: no double arithmetic) ------------- */
 
@@ -71,15 +71,15 @@ static int64_t ScaledFixed(float x, uint32_t scale, uint32_t fracBits)
     uint64_t p;
     int64_t magnitude;
     if (biased != 0u) {
-        mant |= 0x800000u;                        /* normal: implicit bit; value mant·2^(e-150) */
+        mant |= 0x800000u; /* normal: implicit bit; value mant·2^(e-150) */
     } else {
-        biased = 1u;                              /* subnormal: mant·2^-149 */
+        biased = 1u; /* subnormal: mant·2^-149 */
     }
-    p = (uint64_t)mant * (uint64_t)scale;         /* < 2^24 · 2^30 */
+    p = (uint64_t)mant * (uint64_t)scale; /* < 2^24 · 2^30 */
     shift = (int32_t)biased - 150;
     shift += (int32_t)fracBits;
     if (shift >= 0) {
-        p <<= (uint32_t)shift;                    /* fits: bounded by the caller */
+        p <<= (uint32_t)shift; /* fits: bounded by the caller */
     } else if (shift > -63) {
         const uint32_t s = (uint32_t)(-shift);
         const uint64_t half = UINT64_C(1) << (s - 1u);
@@ -102,8 +102,8 @@ static int64_t RoundFixed(int64_t fixed, uint32_t fracBits)
     return negative ? -value : value;
 }
 
-#define ANGLE64_FRAC_BITS 20u   /* |wrapped| <= 1000 rad: 1e12 · 2^20 < 2^63 */
-#define ANGLE32_FRAC_BITS 30u   /* |rad| <= 21.47: 2.2e9 · 2^30 < 2^63 */
+#define ANGLE64_FRAC_BITS 20u /* |wrapped| <= 1000 rad: 1e12 · 2^20 < 2^63 */
+#define ANGLE32_FRAC_BITS 30u /* |rad| <= 21.47: 2.2e9 · 2^30 < 2^63 */
 
 ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float angleLow,
                                         int64_t *value)
@@ -115,7 +115,7 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
     }
     if ((revolutions > MAX_REVOLUTIONS) || (revolutions < -MAX_REVOLUTIONS) ||
         !(fabsf(angle) <= 1000.0f) || !(fabsf(angleLow) <= 1000.0f)) {
-        return PROTOCOL_ERR_RANGE;     /* non-finite, or not a wrapped angle */
+        return PROTOCOL_ERR_RANGE; /* non-finite, or not a wrapped angle */
     }
     fixed = ScaledFixed(angle, 1000000000u, ANGLE64_FRAC_BITS) +
             ScaledFixed(angleLow, 1000000000u, ANGLE64_FRAC_BITS);
@@ -164,7 +164,8 @@ ProtocolStatus ProtocolAngle32FromRadF(float rad, int32_t *value)
     if (!(rad <= 21.47f) || !(rad >= -21.47f)) {
         return PROTOCOL_ERR_RANGE;
     }
-    *value = (int32_t)RoundFixed(ScaledFixed(rad, 100000000u, ANGLE32_FRAC_BITS), ANGLE32_FRAC_BITS);
+    *value =
+        (int32_t)RoundFixed(ScaledFixed(rad, 100000000u, ANGLE32_FRAC_BITS), ANGLE32_FRAC_BITS);
     return PROTOCOL_OK;
 }
 
@@ -205,24 +206,24 @@ ProtocolStatus ProtocolRadFFromAngle32(int32_t value, float *rad)
         *rad = 0.0f;
         return PROTOCOL_OK;
     }
-    k = 52u - BitLength64(magnitude);              /* magnitude·2^k in [2^51, 2^52) */
+    k = 52u - BitLength64(magnitude); /* magnitude·2^k in [2^51, 2^52) */
     scaled = magnitude << k;
-    q = scaled / 100000000u;                       /* in [2^24.4, 2^25.4) */
+    q = scaled / 100000000u; /* in [2^24.4, 2^25.4) */
     rest = scaled % 100000000u;
     qBits = BitLength64(q);
     if ((qBits < 25u) || (qBits > 26u)) {
-        return PROTOCOL_ERR_INTERNAL;              /* cannot happen: the bounds above */
+        return PROTOCOL_ERR_INTERNAL; /* cannot happen: the bounds above */
     }
-    drop = qBits - 24u;                            /* 1 or 2 */
+    drop = qBits - 24u; /* 1 or 2 */
     mant = (uint32_t)(q >> drop);
     firstDropped = drop - 1u;
     lowBits = q >> firstDropped;
-    roundUp = (lowBits & UINT64_C(1)) != 0u;      /* the first dropped bit: at least a half */
+    roundUp = (lowBits & UINT64_C(1)) != 0u; /* the first dropped bit: at least a half */
     below = q & ((UINT64_C(1) << firstDropped) - UINT64_C(1));
     if (roundUp && (below == 0u) && (rest == 0u) && ((mant & 1u) == 0u)) {
-        roundUp = false;                           /* exactly a half: to even */
+        roundUp = false; /* exactly a half: to even */
     }
-    exponent = (int32_t)drop - (int32_t)k;         /* value = mant·2^exponent */
+    exponent = (int32_t)drop - (int32_t)k; /* value = mant·2^exponent */
     if (roundUp) {
         mant++;
         if (mant == 0x1000000u) {

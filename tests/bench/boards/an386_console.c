@@ -2,6 +2,7 @@
 #include "bench_board.h"
 #include "semihost.h"
 
-void BenchBoardPuts(const char *text) {
+void BenchBoardPuts(const char *text)
+{
     SemihostPuts(text);
 }

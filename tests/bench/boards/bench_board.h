@@ -22,12 +22,12 @@ void SysTick_Handler(void);
 int main(void);
 
 /* Armv7-M system registers (same addresses on M3, M4 and M7). */
-#define BENCH_SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define BENCH_SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define BENCH_SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-#define BENCH_SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
-#define BENCH_SCB_VTOR (*(volatile uint32_t *)0xE000ED08u)
-#define BENCH_SCB_CPACR (*(volatile uint32_t *)0xE000ED88u)
+#define BENCH_SYST_CSR       (*(volatile uint32_t *)0xE000E010u)
+#define BENCH_SYST_RVR       (*(volatile uint32_t *)0xE000E014u)
+#define BENCH_SYST_CVR       (*(volatile uint32_t *)0xE000E018u)
+#define BENCH_SCB_ICSR       (*(volatile uint32_t *)0xE000ED04u)
+#define BENCH_SCB_VTOR       (*(volatile uint32_t *)0xE000ED08u)
+#define BENCH_SCB_CPACR      (*(volatile uint32_t *)0xE000ED88u)
 #define BENCH_ICSR_PENDSTSET (1u << 26)
 
 #endif /* BENCH_BOARD_H */

@@ -21,7 +21,8 @@ void BenchResetHandler(void) __attribute__((noreturn));
 void BenchDefaultHandler(void) __attribute__((noreturn));
 
 /* The image may define SysTick_Handler; otherwise SysTick ends the run like any other exception. */
-__attribute__((weak)) void SysTick_Handler(void) {
+__attribute__((weak)) void SysTick_Handler(void)
+{
     BenchDefaultHandler();
 }
 
@@ -35,46 +36,42 @@ typedef struct {
 
 extern const BenchVectorTable benchVectorTable;
 
-__attribute__((section(".bench_vectors"), used))
-const BenchVectorTable benchVectorTable = {
+__attribute__((section(".bench_vectors"), used)) const BenchVectorTable benchVectorTable = {
     &__bench_stack_top,
     {
-        BenchResetHandler,   /* 1 reset */
-        BenchDefaultHandler, /* 2 NMI */
-        BenchDefaultHandler, /* 3 HardFault */
-        BenchDefaultHandler, /* 4 MemManage */
-        BenchDefaultHandler, /* 5 BusFault */
-        BenchDefaultHandler, /* 6 UsageFault */
-        NULL, NULL, NULL, NULL,
-        BenchDefaultHandler, /* 11 SVCall */
-        BenchDefaultHandler, /* 12 DebugMonitor */
-        NULL,
-        BenchDefaultHandler, /* 14 PendSV */
-        SysTick_Handler      /* 15 SysTick */
+        BenchResetHandler,                           /* 1 reset */
+        BenchDefaultHandler,                         /* 2 NMI */
+        BenchDefaultHandler,                         /* 3 HardFault */
+        BenchDefaultHandler,                         /* 4 MemManage */
+        BenchDefaultHandler,                         /* 5 BusFault */
+        BenchDefaultHandler,                         /* 6 UsageFault */
+        NULL, NULL, NULL, NULL, BenchDefaultHandler, /* 11 SVCall */
+        BenchDefaultHandler,                         /* 12 DebugMonitor */
+        NULL, BenchDefaultHandler,                   /* 14 PendSV */
+        SysTick_Handler                              /* 15 SysTick */
     },
-    {
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
-        BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler
-    }
+    { BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler,
+      BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler, BenchDefaultHandler }
 };
 
 /* ---- semihosting (Arm semihosting specification: BKPT 0xAB, r0 = operation, r1 = block) ----
  * The console is the special file ":tt" opened for writing (mode 4, "w"): QEMU sends it to its own
  * stdout. (SYS_WRITE0 would go to QEMU's stderr.) */
-#define BENCH_SH_SYS_OPEN 0x01u
-#define BENCH_SH_SYS_WRITE 0x05u
-#define BENCH_SH_SYS_EXIT 0x18u
+#define BENCH_SH_SYS_OPEN          0x01u
+#define BENCH_SH_SYS_WRITE         0x05u
+#define BENCH_SH_SYS_EXIT          0x18u
 #define BENCH_SH_SYS_EXIT_EXTENDED 0x20u
-#define BENCH_SH_APPLICATION_EXIT 0x20026u
-#define BENCH_SH_MODE_WRITE 4u
+#define BENCH_SH_APPLICATION_EXIT  0x20026u
+#define BENCH_SH_MODE_WRITE        4u
 
-static uint32_t BenchSemihost(uint32_t operation, const void *block) {
+static uint32_t BenchSemihost(uint32_t operation, const void *block)
+{
     register uint32_t r0 __asm__("r0") = operation;
     register const void *r1 __asm__("r1") = block;
     __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
@@ -83,7 +80,8 @@ static uint32_t BenchSemihost(uint32_t operation, const void *block) {
 
 static uint32_t benchConsole = 0xFFFFFFFFu;
 
-void BenchBoardPuts(const char *text) {
+void BenchBoardPuts(const char *text)
+{
     uint32_t len = 0u;
     uint32_t block[3];
     while (text[len] != '\0') {
@@ -103,15 +101,17 @@ void BenchBoardPuts(const char *text) {
 }
 
 static void BenchExit(int status) __attribute__((noreturn));
-static void BenchExit(int status) {
-    const uint32_t block[2] = {BENCH_SH_APPLICATION_EXIT, (uint32_t)status};
+static void BenchExit(int status)
+{
+    const uint32_t block[2] = { BENCH_SH_APPLICATION_EXIT, (uint32_t)status };
     (void)BenchSemihost(BENCH_SH_SYS_EXIT_EXTENDED, block);
     (void)BenchSemihost(BENCH_SH_SYS_EXIT, (const void *)(uintptr_t)BENCH_SH_APPLICATION_EXIT);
     for (;;) {
     }
 }
 
-void BenchResetHandler(void) {
+void BenchResetHandler(void)
+{
     uint32_t *dst;
     const uint32_t *src;
 #if defined(__ARM_FP)
@@ -129,7 +129,8 @@ void BenchResetHandler(void) {
     BenchExit(main());
 }
 
-void BenchDefaultHandler(void) {
+void BenchDefaultHandler(void)
+{
     uint32_t ipsr;
     char text[] = "bench board: exception 000\n";
     const uint32_t at = (uint32_t)sizeof text - 5u;

@@ -19,16 +19,16 @@ void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfte
     sq->resyncAfter = (resyncAfter >= 1u) ? resyncAfter : 1u;
 }
 
-#define CPY_REAL float
-#define CPY_NAME(name) name##_f32
+#define CPY_REAL              float
+#define CPY_NAME(name)        name##_f32
 #define CONEATT_NAME_OF(name) name##_f32
 #include "pyloop_impl.inc"
 #undef CPY_REAL
 #undef CPY_NAME
 #undef CONEATT_NAME_OF
 
-#define CPY_REAL double
-#define CPY_NAME(name) name##_f64
+#define CPY_REAL              double
+#define CPY_NAME(name)        name##_f64
 #define CONEATT_NAME_OF(name) name##_f64
 #include "pyloop_impl.inc"
 #undef CPY_REAL
@@ -39,13 +39,13 @@ void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfte
  * (ConeattQ31RateFromRadps, as coneatt-sim does); fills interpolated in double before that;
  * the attitude out in rad through the SI helpers (wrapped part with revolutions = 0, as
  * coneatt-sim's run loop reads it). */
-static void Record_q31(const ConeattState_q31 *st, const CpyOutputs *out, uint64_t i,
-                       int8_t status, uint8_t flags, uint64_t fed, uint32_t mustRead);
+static void Record_q31(const ConeattState_q31 *st, const CpyOutputs *out, uint64_t i, int8_t status,
+                       uint8_t flags, uint64_t fed, uint32_t mustRead);
 static ConeattStatus Feed_q31(ConeattState_q31 *st, const double r[3], CpyCounters *c);
 
 #define CPY_OWN_FEED
-#define CPY_REAL double
-#define CPY_NAME(name) name##_q31
+#define CPY_REAL              double
+#define CPY_NAME(name)        name##_q31
 #define CONEATT_NAME_OF(name) name##_q31
 #include "pyloop_impl.inc"
 #undef CPY_REAL
@@ -53,8 +53,8 @@ static ConeattStatus Feed_q31(ConeattState_q31 *st, const double r[3], CpyCounte
 #undef CONEATT_NAME_OF
 #undef CPY_OWN_FEED
 
-static void Record_q31(const ConeattState_q31 *st, const CpyOutputs *out, uint64_t i,
-                       int8_t status, uint8_t flags, uint64_t fed, uint32_t mustRead)
+static void Record_q31(const ConeattState_q31 *st, const CpyOutputs *out, uint64_t i, int8_t status,
+                       uint8_t flags, uint64_t fed, uint32_t mustRead)
 {
     ConeattAttitude_q31 a;
     ConeattAngle_q31 wrapped;
@@ -123,7 +123,7 @@ static ConeattStatus Feed_q31(ConeattState_q31 *st, const double r[3], CpyCounte
     ConeattVector3_q31 v;
     ConeattStatus s;
     if (!isfinite(r[0]) || !isfinite(r[1]) || !isfinite(r[2])) {
-        c->rejected += 1u;          /* no NaN in Q20: refused as the float twins refuse it */
+        c->rejected += 1u; /* no NaN in Q20: refused as the float twins refuse it */
         return CONEATT_ERR_NON_FINITE_INPUT;
     }
     v.x = ConeattQ31RateFromRadps(r[0]);

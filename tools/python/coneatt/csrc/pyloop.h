@@ -29,23 +29,23 @@
 #include "coneatt.h"
 
 /* per-row flags */
-#define CPY_FLAG_FILLED      1u   /* a gap before this row was filled by interpolation */
-#define CPY_FLAG_LARGE_GAP   2u   /* a gap before this row was too long: not filled */
-#define CPY_FLAG_DUPLICATE   4u   /* row dropped: sequence number already fed */
+#define CPY_FLAG_FILLED       1u  /* a gap before this row was filled by interpolation */
+#define CPY_FLAG_LARGE_GAP    2u  /* a gap before this row was too long: not filled */
+#define CPY_FLAG_DUPLICATE    4u  /* row dropped: sequence number already fed */
 #define CPY_FLAG_OUT_OF_ORDER 8u  /* row dropped: sequence number older than the last fed */
-#define CPY_FLAG_RESYNC      16u  /* the stream was re-taken at this row */
-#define CPY_FLAG_REJECTED    32u  /* the library refused this row's sample (status says why) */
-#define CPY_FLAG_FILL_FAILED 64u  /* the library refused a fill sample before this row */
+#define CPY_FLAG_RESYNC       16u /* the stream was re-taken at this row */
+#define CPY_FLAG_REJECTED     32u /* the library refused this row's sample (status says why) */
+#define CPY_FLAG_FILL_FAILED  64u /* the library refused a fill sample before this row */
 
 /* row status when the row's own sample never reached the library (dropped) */
 #define CPY_STATUS_DROPPED (-1)
 
 typedef struct {
-    uint64_t rows;           /* input rows consumed */
-    uint64_t fed;            /* samples the library accepted (fills included) */
-    uint64_t filled;         /* of those, interpolated fills */
-    uint64_t lost;           /* sequence numbers seen missing */
-    uint64_t rejected;       /* library refusals (rows and fills) */
+    uint64_t rows;     /* input rows consumed */
+    uint64_t fed;      /* samples the library accepted (fills included) */
+    uint64_t filled;   /* of those, interpolated fills */
+    uint64_t lost;     /* sequence numbers seen missing */
+    uint64_t rejected; /* library refusals (rows and fills) */
     uint64_t duplicates;
     uint64_t outOfOrder;
     uint64_t largeGaps;
@@ -53,30 +53,30 @@ typedef struct {
 } CpyCounters;
 
 typedef struct {
-    uint32_t maxGapFill;     /* longest gap filled (samples); firmware default 256 */
-    uint32_t resyncAfter;    /* consecutive older numbers before re-taking the stream; 16 */
+    uint32_t maxGapFill;  /* longest gap filled (samples); firmware default 256 */
+    uint32_t resyncAfter; /* consecutive older numbers before re-taking the stream; 16 */
     uint32_t haveLast;
     uint32_t lastSequence;
     uint32_t accountedAhead; /* numbers after lastSequence already counted lost */
     uint32_t backwardRun;
-    double lastRates[3];     /* the last accepted sample (in the working precision) */
-    uint64_t accepted;       /* samples the library accepted since its initialisation (through
+    double lastRates[3]; /* the last accepted sample (in the working precision) */
+    uint64_t accepted;   /* samples the library accepted since its initialisation (through
                               * CpyRun, or counted by the caller): tells when the attitude moves */
 } CpySequencer;
 
 /* Output arrays, each NULL or n long. */
 typedef struct {
-    uint32_t *index;          /* attitude sample index (library count, fills included) */
-    double *precession;       /* δ1 total (rad) = 2π·rev + (angle + angleLow) */
-    double *nutation;         /* δ2 (rad) */
-    double *spin;             /* δ3 total (rad) */
-    int32_t *precessionRev;   /* δ1 whole revolutions */
-    double *precessionRad;    /* δ1 wrapped part angle + angleLow (rad) */
+    uint32_t *index;        /* attitude sample index (library count, fills included) */
+    double *precession;     /* δ1 total (rad) = 2π·rev + (angle + angleLow) */
+    double *nutation;       /* δ2 (rad) */
+    double *spin;           /* δ3 total (rad) */
+    int32_t *precessionRev; /* δ1 whole revolutions */
+    double *precessionRad;  /* δ1 wrapped part angle + angleLow (rad) */
     int32_t *spinRev;
     double *spinRad;
-    int8_t *status;           /* the library's status for this row's sample, or CPY_STATUS_DROPPED */
-    uint8_t *flags;           /* CPY_FLAG_* */
-    uint64_t *fedAfter;       /* samples the library accepted since initialisation, after this
+    int8_t *status;     /* the library's status for this row's sample, or CPY_STATUS_DROPPED */
+    uint8_t *flags;     /* CPY_FLAG_* */
+    uint64_t *fedAfter; /* samples the library accepted since initialisation, after this
                                * row (CpySequencer.accepted) */
 } CpyOutputs;
 

@@ -50,7 +50,7 @@ static uint32_t CPY_NAME(MayHaveMoved)(uint64_t base, uint64_t fedBefore, uint64
 }
 
 #if !defined(CPY_OWN_FEED) /* the q31 twin brings its own Record and Feed (pyloop.c) */
-static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) *st, const CpyOutputs *out,
+static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) * st, const CpyOutputs *out,
                              uint64_t i, int8_t status, uint8_t flags, uint64_t fed,
                              uint32_t mustRead)
 {
@@ -108,7 +108,7 @@ static void CPY_NAME(Record)(const CONEATT_NAME_OF(ConeattState) *st, const CpyO
     }
 }
 
-static ConeattStatus CPY_NAME(Feed)(CONEATT_NAME_OF(ConeattState) *st, const CPY_REAL r[3],
+static ConeattStatus CPY_NAME(Feed)(CONEATT_NAME_OF(ConeattState) * st, const CPY_REAL r[3],
                                     CpyCounters *c)
 {
     CONEATT_NAME_OF(ConeattVector3) v;
@@ -137,7 +137,7 @@ static void CPY_NAME(Accept)(CpySequencer *sq, uint32_t sequence, const CPY_REAL
 }
 
 /* the first sample of a stream (or after a resync) */
-static ConeattStatus CPY_NAME(FeedFirst)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *sq,
+static ConeattStatus CPY_NAME(FeedFirst)(CONEATT_NAME_OF(ConeattState) * st, CpySequencer *sq,
                                          uint32_t sequence, const CPY_REAL r[3], CpyCounters *c)
 {
     const ConeattStatus s = CPY_NAME(Feed)(st, r, c);
@@ -149,7 +149,7 @@ static ConeattStatus CPY_NAME(FeedFirst)(CONEATT_NAME_OF(ConeattState) *st, CpyS
     return s;
 }
 
-ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *sq,
+ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) * st, CpySequencer *sq,
                                const CPY_REAL *rates, const uint32_t *sequence,
                                uint32_t firstImplicit, uint64_t n, int32_t stopOnError,
                                const CpyOutputs *out, CpyCounters *c)
@@ -235,8 +235,8 @@ ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *
                             sq->lastRates[0] = (double)fill[0];
                             sq->lastRates[1] = (double)fill[1];
                             sq->lastRates[2] = (double)fill[2];
-                            sq->accountedAhead = (sq->accountedAhead > 0u) ? (sq->accountedAhead - 1u)
-                                                                           : 0u;
+                            sq->accountedAhead =
+                                (sq->accountedAhead > 0u) ? (sq->accountedAhead - 1u) : 0u;
                             c->filled += 1u;
                             flags = (uint8_t)(flags | CPY_FLAG_FILLED);
                         }
@@ -257,8 +257,9 @@ ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) *st, CpySequencer *
             }
         }
         sq->accepted = acceptedBefore + c->fed;
-        CPY_NAME(Record)(st, out, i, rowStatus, flags, sq->accepted,
-                         CPY_NAME(MayHaveMoved)(acceptedBefore, fedBefore, c->fed));
+        CPY_NAME(Record)
+        (st, out, i, rowStatus, flags, sq->accepted,
+         CPY_NAME(MayHaveMoved)(acceptedBefore, fedBefore, c->fed));
         if ((fail != CONEATT_OK) && (stopOnError != 0)) {
             return fail;
         }

@@ -12,7 +12,7 @@
 #include "scenario.h"
 #include "truth.h"
 
-#define CPY_TWO_PI 6.28318530717958647692
+#define CPY_TWO_PI     6.28318530717958647692
 #define CPY_RAD_TO_DEG (180.0 / 3.14159265358979323846)
 
 /* x − 2π·round(x / 2π), as host_sim/run.c wraps */

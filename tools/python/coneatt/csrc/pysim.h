@@ -10,12 +10,12 @@
 #include <stdint.h>
 
 typedef struct {
-    uint64_t count;            /* samples of the run */
+    uint64_t count; /* samples of the run */
     double rateHz;
-    int32_t correction;        /* ConeattCorrection */
-    int32_t precision;         /* 0 f32, 1 f64 */
-    double initial[3];         /* library initial precession, nutation, spin (rad) and */
-    double referenceNutation;  /* reference nutation, as coneatt-sim sets them */
+    int32_t correction;       /* ConeattCorrection */
+    int32_t precision;        /* 0 f32, 1 f64 */
+    double initial[3];        /* library initial precession, nutation, spin (rad) and */
+    double referenceNutation; /* reference nutation, as coneatt-sim sets them */
 } CpySimInfo;
 
 /* Parses argv (argv[0] = program name) like coneatt-sim; 0, or -1 with a message in err. */
