@@ -86,7 +86,7 @@ DEPS_QUICK := tools/deps.sh --quick
 # `N passed, N failed` line still comes, with a non-zero exit.
 TEST_BUILD_FAILED := $(BUILD)/test/build-failed
 
-.PHONY: all help deps test sim paper bench firmware size target-test clean unit-tests \
+.PHONY: format format-check all help deps test sim paper bench firmware size target-test clean unit-tests \
         _test-build _firmware-build _target-test-build _sim _paper _bench
 
 all: $(HOST_BINS)                                   ## host build: library (f32 + f64 twin), simulators, tools; build/compile_commands.json
@@ -140,6 +140,14 @@ bench:                                              ## benchmarks registered by 
 	+@$(MAKE) --no-print-directory _bench
 _bench: $(BENCH_DEPS)
 	@$(if $(strip $(BENCH_DEPS)),:,echo "make bench: nothing registered in BENCH_DEPS yet")
+
+# The C sources follow .clang-format (clang-format 14, Debian's clang-format, installed by deps.sh).
+FORMAT_FILES = git ls-files -z '*.c' '*.h' '*.inc'
+format:                                             ## reformat every tracked C source in place with .clang-format
+	@$(FORMAT_FILES) | xargs -0 clang-format -i --style=file
+
+format-check:                                       ## fail (listing the files) if a tracked C source differs from .clang-format
+	@$(FORMAT_FILES) | xargs -0 clang-format --dry-run -Werror --style=file
 
 deps:                                               ## install what is missing: apt packages, Unity+CMock, .venv, vcan VM
 	tools/deps.sh

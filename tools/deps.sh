@@ -25,7 +25,7 @@ ROOT=$PWD
 
 APT_PACKAGES=(ruby gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
               valgrind qemu-system-x86 busybox-static clang cppcheck lcov libclang-rt-14-dev clang-tidy
-              cmake pkg-config doxygen
+              cmake pkg-config doxygen clang-format
               python3-dev)   # python3-dev: Python.h for the cffi extension of `make python`
 # Doxygen's warnings differ between releases and `make docs` treats them as errors: pinned.
 DOXYGEN_VERSION=1.9.4-4
