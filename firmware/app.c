@@ -30,7 +30,8 @@ const AppSettings appSettingsDefault = {
     16u,                      /* resyncAfterOutOfOrder */
     0u,                       /* canChannel */
     1000u,                    /* commandPollPeriodUs */
-    4u                        /* maxCommandsPerPoll */
+    4u,                       /* maxCommandsPerPoll */
+    100u                      /* rejectAnswerPeriodMs */
 };
 
 /* ---- small helpers ------------------------------------------------------------------------ */
@@ -118,6 +119,7 @@ bool AppStartLibrary(App *app, const AppSettings *s)
     app->substitutedSincePublish = 0u;
     app->timeBaseBroken = false;
     app->libraryFault = false;
+    app->inFlight = false; /* only reachable before flight (the interlock) */
     return true;
 }
 
@@ -161,6 +163,7 @@ static bool Feed(App *app, const ConeattVector3_f32 *rates)
     app->libraryFault = false;
     AppInc(&app->counters.samplesProcessed);
     app->samplesFed++;
+    app->inFlight = true;
     AfterFeed(app);
     return true;
 }
@@ -205,8 +208,13 @@ static void ProcessSample(App *app, const HalGyroSample *sample)
         AppInc(&app->counters.outOfOrderSamples);
         AppNoteEvent(app, 0u);
     }
-    if (plan.resync || plan.largeGap) {
-        AppInc(plan.resync ? &app->counters.sequenceResyncs : &app->counters.largeGaps);
+    if (plan.resync) {
+        /* reported only: the stream was not taken from the backward run, the time base holds */
+        AppInc(&app->counters.sequenceResyncs);
+        AppNoteEvent(app, PROTOCOL_ATT_LARGE_GAP);
+    }
+    if (plan.largeGap) {
+        AppInc(&app->counters.largeGaps);
         AppNoteEvent(app, PROTOCOL_ATT_LARGE_GAP);
         app->timeBaseBroken = true;
     }
@@ -296,6 +304,12 @@ AppStatus AppStep(App *app, uint64_t nowUs, uint32_t gyroTimeoutMs)
         AppInc(&app->counters.gyroErrors);
         app->eventsSinceStatus = true;
         break;
+    }
+    if (app->answerDeferred && ((nowUs - app->lastRejectAnswerUs) >=
+                                (uint64_t)app->settings.rejectAnswerPeriodMs * 1000u)) {
+        app->answerDeferred = false; /* the deferred answer to the period's rejections */
+        app->statusRequested = true;
+        app->lastRejectAnswerUs = nowUs;
     }
     if (app->statusRequested ||
         ((app->settings.statusPeriodMs > 0u) &&

@@ -7,17 +7,26 @@
  * counted (AppCounters); nothing is ignored silently.
  *
  * Gyro sample sequence handling: sample_sequencer.h (gap fill by interpolation up to
- * maxGapFillSamples, duplicates and out-of-order samples dropped, resync after
- * resyncAfterOutOfOrder backward ones); every case counted here, a long gap or a resync flagged
- * LARGE_GAP (time base compromised). A SATURATED sample is used (clipped values are the best
- * available) and counted/flagged.
+ * maxGapFillSamples, duplicates and out-of-order samples dropped; a run of resyncAfterOutOfOrder
+ * backward ones is reported but never adopted, since old frames replayed look exactly like a
+ * restarted source: a restart is announced by an accepted CONFIGURE or RESET); every case counted
+ * here, a long gap (time base compromised) or a backward run flagged LARGE_GAP. A SATURATED sample
+ * is used (clipped values are the best available) and counted/flagged.
  *
  * The parts: app.c (settings, library feeding, the step), app_publish.c (attitude and status
  * frames), app_commands.c (the command channel), sample_sequencer.c (the sequence policy).
  *
  * Commands (on settings.canChannel): see protocol.h. A command with a bad CRC, wrong length, a
  * repeated/out-of-sequence alive counter or a value out of range is rejected and counted, never
- * obeyed. A Status frame follows every command (accepted or not): LastCommand/LastCommandResult.
+ * obeyed; the E2E counter is judged first (AUTOSAR Profile 5: REPEATED/WRONG_SEQUENCE reject the
+ * frame whatever its content), then the values. A Status frame answers every valid command
+ * (LastCommand/LastCommandResult); answers to rejected frames are rate-limited to one Status
+ * frame per rejectAnswerPeriodMs (the rejections in between are answered together by one
+ * deferred Status at the end of the period, counted in answersSuppressed), so garbage on the bus
+ * is not amplified.
+ * Flight-phase interlock: from the first gyro sample used after the last accepted CONFIGURE or
+ * RESET the firmware is in flight; RESET, CONFIGURE and SET_CORRECTION are then refused
+ * (REJECTED_LOCKED): an unauthenticated node cannot reset the attitude in flight.
  * SET_CORRECTION is applied by the library at its next RK4 step boundary (ConeattSetCorrection_f32),
  * the attitude, its revolutions and the sample index continuous.
  */
@@ -49,11 +58,14 @@ typedef struct {
     uint32_t commandPollPeriodUs;   /* commands polled at most this often (µs), and whenever
                                         * the gyro has no data */
     uint8_t maxCommandsPerPoll;     /* frames read per command poll, >= 1 */
+    uint32_t rejectAnswerPeriodMs;  /* at most one Status answer to a rejected command frame
+                                        * per this period (ms); 0 = answer every one */
 } AppSettings;
 
 /* Defaults: fs 1000 Hz, 100 Hz attitude, 10 Hz status, PAPER correction, δ1 = 0, δ2 = 5°,
  * δ3 = 0, reference = initial nutation, gaps up to 256 samples filled, resync after 16 backward
- * samples, channel 0, commands polled every 1000 µs, up to 4 per poll. */
+ * samples, channel 0, commands polled every 1000 µs, up to 4 per poll, at most 10 answers per
+ * second to rejected commands. */
 extern const AppSettings appSettingsDefault;
 
 typedef struct {
@@ -63,7 +75,8 @@ typedef struct {
     uint32_t lostSamples;        /* sequence numbers never received (incl. at end of run) */
     uint32_t duplicateSamples;
     uint32_t outOfOrderSamples;
-    uint32_t sequenceResyncs;
+    uint32_t sequenceResyncs; /* runs of resyncAfterOutOfOrder backward samples (never
+                                        * adopted: reported only) */
     uint32_t largeGaps;       /* gaps longer than maxGapFillSamples (not filled) */
     uint32_t saturations;     /* saturated samples */
     uint32_t gyroFaults;      /* FAULT samples */
@@ -81,7 +94,10 @@ typedef struct {
     uint32_t counterErrors;   /* command-channel E2E counter jumps/repeats */
     uint32_t commandsAccepted;
     uint32_t commandsRejected;
-    uint32_t commandsFailed; /* valid but the library refused the new settings */
+    uint32_t commandsFailed;    /* valid but the library refused the new settings */
+    uint32_t commandsLocked;    /* refused in flight (also counted in commandsRejected) */
+    uint32_t answersSuppressed; /* answers to rejected frames folded into a later, deferred
+                                        * Status frame (rate limit) */
 } AppCounters;
 
 typedef enum {
@@ -108,6 +124,7 @@ typedef struct {
     AppCounters counters;
     Sequencer sequencer; /* the sample sequence (sample_sequencer.h) */
     uint32_t samplesFed; /* samples fed since the last (re)initialisation */
+    bool inFlight;       /* a sample was used since the last CONFIGURE/RESET */
     bool haveAttitudeIndex;
     uint32_t lastAttitudeIndex; /* sample index of the last attitude seen */
     /* publishing */
@@ -130,6 +147,9 @@ typedef struct {
     uint8_t lastCommand;
     uint8_t lastCommandResult;
     bool statusRequested;
+    bool rejectAnswered; /* a rejected frame was answered at lastRejectAnswerUs */
+    bool answerDeferred; /* rejections waiting for the period's one answer */
+    uint64_t lastRejectAnswerUs;
     /* end of run */
     bool endRequested;
     uint32_t endSamplesSent;

@@ -9,18 +9,46 @@
 #include "app_internal.h"
 
 /* ---- commands ------------------------------------------------------------------------------ */
+/* The result of one command frame. A valid command is always answered at once (a Status frame
+ * follows). A rejected frame is answered at once only if no rejected frame was answered within
+ * rejectAnswerPeriodMs; otherwise its answer is deferred to the end of that period (counted in
+ * answersSuppressed), where one Status frame answers all the rejections of the period (the last
+ * one's result; every rejection counted): a flood of garbage costs at most one Status frame per
+ * period on the bus. */
 static void CommandResult(App *app, uint8_t code, ProtocolCommandResult result)
 {
     app->lastCommand = (code <= (uint8_t)PROTOCOL_CMD_CONFIGURE) ? code : 0u;
     app->lastCommandResult = (uint8_t)result;
-    app->statusRequested = true;
+    if ((result == PROTOCOL_CMD_RESULT_ACCEPTED) || (result == PROTOCOL_CMD_RESULT_FAILED)) {
+        app->statusRequested = true;
+    } else if (!app->rejectAnswered || ((app->nowUs - app->lastRejectAnswerUs) >=
+                                        (uint64_t)app->settings.rejectAnswerPeriodMs * 1000u)) {
+        app->statusRequested = true;
+        app->rejectAnswered = true;
+        app->lastRejectAnswerUs = app->nowUs;
+    } else {
+        app->answerDeferred = true;
+        AppInc(&app->counters.answersSuppressed);
+    }
     if (result == PROTOCOL_CMD_RESULT_ACCEPTED) {
         AppInc(&app->counters.commandsAccepted);
     } else if (result == PROTOCOL_CMD_RESULT_FAILED) {
         AppInc(&app->counters.commandsFailed);
     } else {
+        if (result == PROTOCOL_CMD_RESULT_REJECTED_LOCKED) {
+            AppInc(&app->counters.commandsLocked);
+        }
         AppInc(&app->counters.commandsRejected);
     }
+}
+
+/* Flight-phase interlock: once a gyro sample was used, nothing may re-initialise or change the
+ * estimator (an unauthenticated node could reset the attitude in flight). */
+static bool LockedInFlight(const App *app, uint8_t code)
+{
+    return app->inFlight &&
+           ((code == (uint8_t)PROTOCOL_CMD_RESET) || (code == (uint8_t)PROTOCOL_CMD_CONFIGURE) ||
+            (code == (uint8_t)PROTOCOL_CMD_SET_CORRECTION));
 }
 
 static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd)
@@ -30,6 +58,9 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
     float b = 0.0f;
     float c = 0.0f;
 
+    if (LockedInFlight(app, cmd->code)) {
+        return PROTOCOL_CMD_RESULT_REJECTED_LOCKED;
+    }
     switch (cmd->code) {
     case PROTOCOL_CMD_RESET:
         if ((ProtocolRadFFromAngle32(cmd->initialPrecession, &a) != PROTOCOL_OK) ||
@@ -106,7 +137,7 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
     ProtocolCounterCheck verdict;
     ProtocolStatus status;
 
-    message.counter = E2E_P05_CHECK_ERROR; /* written by the decode on success only */
+    message.counter = E2E_P05_CHECK_ERROR; /* written by the decode on success or RANGE */
     status = ProtocolDecode(&app->rx, frame,
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
                                 PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
@@ -118,22 +149,24 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
         return;
     }
     if (message.kind == PROTOCOL_FRAME_COMMAND) {
-        if (status == PROTOCOL_ERR_RANGE) {
-            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
-            return;
-        }
-        if (status != PROTOCOL_OK) {
+        if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
             CountFrameError(app, status);
             CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
             return;
         }
+        /* one rule (AUTOSAR Profile 5): a CRC-valid frame's counter is judged first, whatever
+         * its content, then its values (in the decoder or in ExecuteCommand alike) */
         if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
             AppInc(&app->counters.counterErrors);
-            CommandResult(app, message.payload.command.code, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
             return;
         }
         if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
             AppInc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
+        }
+        if (status == PROTOCOL_ERR_RANGE) {
+            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+            return;
         }
         CommandResult(app, message.payload.command.code,
                       ExecuteCommand(app, &message.payload.command));

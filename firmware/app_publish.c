@@ -174,9 +174,12 @@ void AppSendStatus(App *app)
     st.outOfOrderSamples = c->outOfOrderSamples;
     st.saturations = c->saturations;
     st.gyroFaults = AppSatAdd(c->gyroFaults, c->gyroErrors);
-    st.busErrors = AppSatAdd(AppSatAdd(AppSatAdd(bus.errorReports, bus.rxOverflowDrops),
-                                       AppSatAdd(bus.busOffEvents, gyro.overruns)),
-                             c->rxErrors);
+    /* bus errors incl. bus-off recoveries and error frames that were not our controller's own
+     * (spoofed: ignored for the state, counted here so they are seen) */
+    st.busErrors = AppSatAdd(AppSatAdd(AppSatAdd(AppSatAdd(bus.errorReports, bus.rxOverflowDrops),
+                                                 AppSatAdd(bus.busOffEvents, gyro.overruns)),
+                                       c->rxErrors),
+                             AppSatAdd(bus.busOffRecoveries, bus.ignoredErrorFrames));
     st.rejectedCommands = AppSatAdd(c->commandsRejected, c->commandsFailed);
     st.libraryErrors = c->libraryErrors;
     st.txErrors = c->txErrors;
@@ -195,6 +198,7 @@ void AppSendStatus(App *app)
     app->lastStatusUs = app->nowUs;
     app->eventsSinceStatus = false;
     app->statusRequested = false;
+    app->answerDeferred = false; /* this Status reports the last result too */
 }
 
 /* ---- the output rate ---------------------------------------------------------------------- */

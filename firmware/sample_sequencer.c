@@ -62,12 +62,11 @@ SequencerPlan SequencerPush(Sequencer *s, uint32_t sequence, bool fault,
     if (diff > HALF_RANGE) {
         plan.outOfOrder = true;
         s->backwardRun++;
-        if (s->backwardRun >= s->settings.resyncAfterOutOfOrder) {
-            /* the source restarted its numbering: take the stream from here */
+        if (s->backwardRun == s->settings.resyncAfterOutOfOrder) {
+            /* a restarted source and old frames replayed look alike: the run is reported once,
+             * never adopted (a replay would rewind the roll for good); a real restart is
+             * announced by CONFIGURE/RESET, which starts a new stream */
             plan.resync = true;
-            s->haveLast = false;
-            Offer(s, sequence, rates, true, 0u);
-            plan.feed = true;
         }
         return plan;
     }

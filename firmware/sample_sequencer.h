@@ -8,9 +8,10 @@
  *                      between the last fed sample and this one are fed first (the RK4 time step
  *                      stays 2/fs); a longer gap is not filled (largeGap: time base compromised);
  *   same as last    -> duplicate, dropped;
- *   behind          -> out of order (its slot was already filled), dropped; after
- *                      resyncAfterOutOfOrder consecutive ones the stream is taken as restarted
- *                      (resync: time base lost) and the sample is fed as a first one;
+ *   behind          -> out of order (its slot was already filled), dropped; a run of
+ *                      resyncAfterOutOfOrder in a row is reported once (resync) but never
+ *                      adopted: old frames replayed look exactly like a restarted source, so a
+ *                      restart must be announced (CONFIGURE/RESET start a new stream);
  *   fault           -> not fed; counts as missing (filled by the next gap fill).
  * A sample the library rejects (SequencerDone(false)) counts as missing too.
  *
@@ -27,7 +28,7 @@
 
 typedef struct {
     uint32_t maxGapFillSamples;     /* longest gap filled by interpolation (samples) */
-    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples before a resync, >= 1 */
+    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples reported as a resync, >= 1 */
 } SequencerSettings;
 
 /* What one pushed sample means. */
@@ -36,7 +37,8 @@ typedef struct {
     uint32_t fills; /* substitutes that will be offered before the sample */
     bool duplicate;
     bool outOfOrder;
-    bool resync;   /* the source restarted its numbering (also outOfOrder) */
+    bool resync;   /* resyncAfterOutOfOrder backward samples in a row (also outOfOrder): a
+                    * restart or a replay, reported only, the stream is not taken from here */
     bool largeGap; /* a gap too long to fill: not filled */
     bool feed;     /* the sample itself will be offered (after the fills) */
 } SequencerPlan;

@@ -45,7 +45,7 @@ ANGLE32_RAD = 1e-8                       # Nutation, command angles
 COMMAND_CODES = {"RESET": 1, "SET_CORRECTION": 2, "SET_OUTPUT_RATE": 3, "REQUEST_STATUS": 4,
                  "CONFIGURE": 5}
 COMMAND_RESULTS = {0: "NONE", 1: "ACCEPTED", 2: "REJECTED_RANGE", 3: "REJECTED_COUNTER",
-                   4: "REJECTED_FRAME", 5: "FAILED"}
+                   4: "REJECTED_FRAME", 5: "FAILED", 6: "REJECTED_LOCKED"}
 
 INTERPRETER_NOTE = ("Interpreter: the project venv, .venv/bin/python (python-can, cantools; "
                     "`make deps` makes it); `tools/<name>` works when that venv's python3 is first "
@@ -167,29 +167,55 @@ def e2e_check(frame_id, payload):
     return bool(check_profile5_crc(bytes(payload), data_id(frame_id)))
 
 
+def max_delta_counter(frame_id, db=None):
+    """E2E_MaxDeltaCounter of a frame from the DBC (its own attribute, else the attribute's
+    default): the one source the firmware's frame table is checked against
+    (tests/py/test_dbc_roundtrip.py)."""
+    db = db or load_dbc()
+    m = {x.frame_id: x for x in db.messages}.get(frame_id)
+    attr = m.dbc.attributes.get("E2E_MaxDeltaCounter") if (m is not None and m.dbc) else None
+    if attr is not None:
+        return int(attr.value)
+    definition = db.dbc.attribute_definitions.get("E2E_MaxDeltaCounter") if db.dbc else None
+    if definition is None:
+        raise ToolError("DBC has no E2E_MaxDeltaCounter attribute")
+    return int(definition.default_value)
+
+
+E2E_COUNTER_INIT = 0xFF          # the Profile 5 receiver's Counter after init
+
+
 class CounterCheck:
     """The receiver side of the E2E alive counter, per identifier, as AUTOSAR Profile 5 states it:
-    delta = (received - last) mod 256; 0 REPEATED, 1 OK, 2..max_delta OK_SOME_LOST, else
-    WRONG_SEQUENCE; the first frame is INITIAL; every frame with a good CRC updates `last`."""
+    the receiver starts with Counter = 0xFF (there is no INITIAL status); delta = (received -
+    last) mod 256; 0 REPEATED, 1 OK, 2..MaxDeltaCounter OK_SOME_LOST, else WRONG_SEQUENCE; every
+    frame with a good CRC updates `last`. MaxDeltaCounter per identifier from the DBC
+    (E2E_MaxDeltaCounter), unless max_delta is given for all."""
 
-    def __init__(self, max_delta=15):
+    def __init__(self, max_delta=None, db=None):
         self.max_delta = max_delta
+        self.db = db
+        self._max = {}
         self.last = {}
         self.verdicts = {}
 
+    def limit(self, frame_id):
+        if self.max_delta is not None:
+            return self.max_delta
+        if frame_id not in self._max:
+            self._max[frame_id] = max_delta_counter(frame_id, self.db)
+        return self._max[frame_id]
+
     def check(self, frame_id, counter):
-        if frame_id not in self.last:
-            verdict = "INITIAL"
+        delta = (counter - self.last.get(frame_id, E2E_COUNTER_INIT)) & 0xFF
+        if delta == 0:
+            verdict = "REPEATED"
+        elif delta == 1:
+            verdict = "OK"
+        elif delta <= self.limit(frame_id):
+            verdict = "OK_SOME_LOST"
         else:
-            delta = (counter - self.last[frame_id]) & 0xFF
-            if delta == 0:
-                verdict = "REPEATED"
-            elif delta == 1:
-                verdict = "OK"
-            elif delta <= self.max_delta:
-                verdict = "OK_SOME_LOST"
-            else:
-                verdict = "WRONG_SEQUENCE"
+            verdict = "WRONG_SEQUENCE"
         self.last[frame_id] = counter
         per_id = self.verdicts.setdefault(frame_id, {})
         per_id[verdict] = per_id.get(verdict, 0) + 1
@@ -197,7 +223,7 @@ class CounterCheck:
 
     def errors(self, frame_id):
         v = self.verdicts.get(frame_id, {})
-        return sum(n for k, n in v.items() if k not in ("OK", "INITIAL"))
+        return sum(n for k, n in v.items() if k != "OK")
 
 
 # ---- frames ---------------------------------------------------------------------------------

@@ -153,7 +153,7 @@ static void CountDecodeError(ProtocolStatus status)
 
 static void CountCounter(ProtocolCounterCheck verdict)
 {
-    if ((verdict != E2E_P05_CHECK_OK) && (verdict != E2E_P05_CHECK_INITIAL)) {
+    if (verdict != E2E_P05_CHECK_OK) {
         bus.diagnostics.counterErrors++;
     }
 }

@@ -8,7 +8,9 @@
  *   decode ID FD HEXDATA                 ->  ok KIND VERDICT NAME=VALUE ...|  err STATUS
  * KIND is the DBC message name (Command, GyroFd, GyroClassic, Attitude, Status, Truth, EndOfRun),
  * NAME a DBC signal name, VALUE the raw (unscaled) integer; ID is hex, FD 0/1, HEXDATA the bytes.
- * decode uses a fresh receive state per line, so VERDICT is INITIAL for a good frame.
+ * decode uses a fresh receive state per line (Counter 0xFF, as after init: AUTOSAR Profile 5 has
+ * no INITIAL status), so VERDICT is OK for counter 0, OK_SOME_LOST for 1..MaxDeltaCounter-1,
+ * REPEATED for 255 and WRONG_SEQUENCE otherwise.
  * Unknown signal names are an error ("err FIELD name"), never ignored.
  */
 #include <errno.h>
@@ -26,7 +28,7 @@ static const char *const kindNames[PROTOCOL_FRAME_KIND_COUNT] = {
     "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun"
 };
 
-static const char *const verdictNames[] = { "OK",       "INITIAL",        "OK_SOME_LOST",
+static const char *const verdictNames[] = { "OK",       "UNUSED",         "OK_SOME_LOST",
                                             "REPEATED", "WRONG_SEQUENCE", "ERROR" };
 
 static const char *const statusNames[] = { "OK",         "NULL_POINTER", "UNKNOWN_ID",

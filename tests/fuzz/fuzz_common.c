@@ -197,6 +197,18 @@ static void CheckRoundTrip(ProtocolFrameKind kind, const ProtocolPayload *p,
     FUZZ_CHECK(again.id == frame->id);
     FUZZ_CHECK(again.length == frame->length);
     FUZZ_CHECK(((again.flags ^ frame->flags) & HAL_CAN_FLAG_FD) == 0u);
+    if (kind == PROTOCOL_FRAME_GYRO_FD) {
+        /* slots past SampleCount are ignored on receive and sent as 0: the re-encoded frame
+         * decodes to the same block */
+        ProtocolRxState rx;
+        ProtocolGyroBlock block;
+        ProtocolCounterCheck verdict;
+        FUZZ_CHECK(ProtocolRxInit(&rx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolDecodeGyroFd(&rx, &again, &block, &verdict) == PROTOCOL_OK);
+        FUZZ_CHECK(memcmp(&block, &p->gyroFd, sizeof(block)) == 0);
+        FUZZ_CHECK(memcmp(again.data + 3, frame->data + 3, 5u) == 0); /* sequence, count */
+        return;
+    }
     FUZZ_CHECK(memcmp(again.data, frame->data, frame->length) == 0);
 }
 
@@ -272,6 +284,16 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
             own = st;
             ownVerdict = verdict;
         }
+        if (st == PROTOCOL_ERR_RANGE) {
+            /* good CRC, a field out of range: the counter is taken (Profile 5), nothing else */
+            FUZZ_CHECK(dk == kind);
+            FUZZ_CHECK(memcmp(&sentinel, &p, sizeof(p)) == 0);
+            FUZZ_CHECK((verdict == E2E_P05_CHECK_OK) || (verdict == E2E_P05_CHECK_OK_SOME_LOST) ||
+                       (verdict == E2E_P05_CHECK_REPEATED) ||
+                       (verdict == E2E_P05_CHECK_WRONG_SEQUENCE));
+            FUZZ_CHECK(rx->counters[k].lastCounter == frame->data[2]);
+            continue;
+        }
         if (st != PROTOCOL_OK) {
             FUZZ_CHECK(st != PROTOCOL_ERR_NULL_POINTER);
             FUZZ_CHECK(st != PROTOCOL_ERR_INTERNAL);
@@ -281,11 +303,9 @@ ProtocolStatus FuzzDecodeAll(ProtocolRxState *rx, ProtocolClassicAssembler *asse
             continue;
         }
         FUZZ_CHECK(dk == kind);
-        FUZZ_CHECK((verdict == E2E_P05_CHECK_OK) || (verdict == E2E_P05_CHECK_INITIAL) ||
-                   (verdict == E2E_P05_CHECK_OK_SOME_LOST) || (verdict == E2E_P05_CHECK_REPEATED) ||
+        FUZZ_CHECK((verdict == E2E_P05_CHECK_OK) || (verdict == E2E_P05_CHECK_OK_SOME_LOST) ||
+                   (verdict == E2E_P05_CHECK_REPEATED) ||
                    (verdict == E2E_P05_CHECK_WRONG_SEQUENCE));
-        FUZZ_CHECK((verdict == E2E_P05_CHECK_INITIAL) == !before.counters[k].synchronised);
-        FUZZ_CHECK(rx->counters[k].synchronised);
         FUZZ_CHECK(rx->counters[k].lastCounter == frame->data[2]);
         CheckRoundTrip(dk, &p, frame);
         if ((dk == PROTOCOL_FRAME_GYRO_CLASSIC) && (assembler != NULL)) {

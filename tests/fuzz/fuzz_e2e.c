@@ -3,9 +3,10 @@
  * here from the profile's description in e2e_p05.h:
  *   - CRC-16/CCITT-FALSE computed bit by bit (polynomial 0x1021, no reflection, no final XOR), over
  *     bytes 2..length-1 then the Data ID low byte, high byte;
- *   - the check's verdict: ERROR for a wrong length or CRC (state untouched), INITIAL for the first
- *     good frame, then by delta = counter - last (mod 256): 0 REPEATED, 1 OK, up to
- *     maxDeltaCounter OK_SOME_LOST, else WRONG_SEQUENCE;
+ *   - the check's verdict: ERROR for a wrong length or CRC (state untouched), else by
+ *     delta = counter - last (mod 256), last = 0xFF after init (no INITIAL status in Profile 5):
+ *     0 REPEATED, 1 OK, up to maxDeltaCounter OK_SOME_LOST, else WRONG_SEQUENCE; every good
+ *     frame's counter becomes last;
  *   - a frame protected with E2eP05Protect always passes the check's CRC.
  *
  * Input: dataId (2 bytes), dataLength (2 bytes, mod 4200), maxDeltaCounter (1), a CRC start
@@ -53,16 +54,12 @@ static bool RefLengthValid(uint16_t length)
 }
 
 typedef struct {
-    bool synchronised;
     uint8_t last;
 } RefState;
 
 static E2eP05CheckStatus RefVerdict(const RefState *s, uint8_t counter, uint8_t maxDelta)
 {
     uint8_t delta;
-    if (!s->synchronised) {
-        return E2E_P05_CHECK_INITIAL;
-    }
     delta = (uint8_t)(counter - s->last);
     if (delta == 0u) {
         return E2E_P05_CHECK_REPEATED;
@@ -98,8 +95,7 @@ int FuzzOne_e2e(const uint8_t *data, size_t size)
     configValid = (config.maxDeltaCounter != 0u) && RefLengthValid(config.dataLength);
     FUZZ_CHECK(E2eP05ProtectInit(&protect) == E2E_P05_OK);
     FUZZ_CHECK(E2eP05CheckInit(&check) == E2E_P05_OK);
-    ref.synchronised = false;
-    ref.last = 0u;
+    ref.last = 0xFFu; /* the profile's receiver Counter after init */
 
     for (n = 0u; (n < MAX_RECORDS) && !FuzzReaderDone(&r); ++n) {
         const uint8_t op = FuzzReadU8(&r);
@@ -153,9 +149,8 @@ int FuzzOne_e2e(const uint8_t *data, size_t size)
             continue;
         }
         FUZZ_CHECK(result == RefVerdict(&ref, buf[2], config.maxDeltaCounter));
-        ref.synchronised = true;
         ref.last = buf[2];
-        FUZZ_CHECK(check.synchronised && (check.lastCounter == buf[2]));
+        FUZZ_CHECK(check.lastCounter == buf[2]);
     }
     /* NULL arguments are refused, never dereferenced */
     FUZZ_CHECK(E2eP05Check(NULL, &check, buf, 8u, NULL) == E2E_P05_ERR_NULL_POINTER);

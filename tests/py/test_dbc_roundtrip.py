@@ -15,6 +15,10 @@ import pytest
 
 from conftest import DBC_PATH, REPO
 
+sys.dont_write_bytecode = True       # outputs go only under build/
+sys.path.insert(0, str(REPO / "tools"))
+import coneatt_can as cc  # noqa: E402
+
 e2e = pytest.importorskip("cantools.autosar.end_to_end")
 
 FRAMES = {
@@ -169,7 +173,7 @@ def test_cantools_encode_c_decode(name, dbc, frametool):
         assert out[0] == "ok", (values, out, data.hex())
         _, kind, verdict, fields = out
         assert kind == name
-        assert verdict == "INITIAL"
+        assert verdict == spec_verdict(counter, cc.max_delta_counter(frame_id))
         assert fields.pop("Counter") == counter
         expected = {k: v for k, v in values.items() if k != "RequestStatus_Reserved"}
         assert fields == expected
@@ -286,3 +290,37 @@ def test_dbc_version_is_the_protocol_version(dbc):
     assert dbc.version == "coneatt-%d" % version
     signal = dbc.get_message_by_name("Status").get_signal_by_name("ProtocolVersion")
     assert signal.length == 4 and version < 16
+
+
+def spec_verdict(counter, max_delta):
+    """AUTOSAR Profile 5 verdict of a fresh receiver (Counter 0xFF after init, no INITIAL)."""
+    delta = (counter - 0xFF) & 0xFF
+    if delta == 0:
+        return "REPEATED"
+    if delta == 1:
+        return "OK"
+    return "OK_SOME_LOST" if delta <= max_delta else "WRONG_SEQUENCE"
+
+
+@pytest.mark.parametrize("name", sorted(FRAMES))
+def test_max_delta_counter_one_source(name, dbc, frametool):
+    """E2E_MaxDeltaCounter: the firmware's frame table, tools/coneatt_can.py and the DBC agree
+    (issue 11 item 7: the tools used 15 for every frame, the firmware 3 for commands). A fresh
+    receiver (0xFF) takes counter maxDelta - 1 (delta maxDelta) as OK_SOME_LOST and counter
+    maxDelta (delta maxDelta + 1) as WRONG_SEQUENCE; counter 0 is OK, 255 REPEATED."""
+    import cantools.autosar.end_to_end as e2e
+    msg = dbc.get_message_by_name(name)
+    frame_id, length, fd, data_id = FRAMES[name]
+    attr = msg.dbc.attributes.get("E2E_MaxDeltaCounter")
+    want = int(attr.value) if attr is not None else \
+        int(dbc.dbc.attribute_definitions["E2E_MaxDeltaCounter"].default_value)
+    assert cc.max_delta_counter(frame_id) == want
+    rng = random.Random("maxdelta-" + name)
+    values = random_values(name, rng)
+    for counter, verdict in ((0, "OK"), (want - 1, "OK_SOME_LOST" if want > 1 else "OK"),
+                             (want, "WRONG_SEQUENCE"), (255, "REPEATED")):
+        raw = msg.encode(dict(values, CRC=0, Counter=counter), scaling=False, strict=True)
+        data = e2e.apply_profile5_crc(bytes(raw), data_id)
+        out = frametool.decode(frame_id, fd, data)
+        assert out[0] == "ok" and out[2] == verdict, (counter, out[:3])
+        assert cc.CounterCheck().check(frame_id, counter) == verdict, counter

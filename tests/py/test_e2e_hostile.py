@@ -113,13 +113,6 @@ def test_spoofed_error_frames_do_not_silence_the_firmware(run):
     assert status and all(int(s["BusState"]) == 0 for s in status)
 
 
-OPEN_REPLAY = pytest.mark.xfail(
-    strict=True, reason="issue 11 items 2 and 6 open: an exact replay of the handshake's "
-    "CONFIGURE + RESET gets the RESET obeyed (the E2E counter is taken from the replayed "
-    "CONFIGURE, then the replayed RESET steps it by one)")
-
-
-@OPEN_REPLAY
 def test_firmware_lives_and_counts(run):
     fw = run["session"]["procs"]["fw"]
     assert fw["status"] == 0 and "stopped (end of run)" in fw["out"], fw
@@ -131,11 +124,26 @@ def test_firmware_lives_and_counts(run):
     assert c["lostSamples"] == 0, c
     handshake = len(run["res"]["handshake_commands"])
     assert c["commandsAccepted"] == handshake, c
+    # the replayed RESET (its counter one step after the replayed CONFIGURE's) is locked: in
+    # flight (before issue 11 item 6 (a) it was obeyed and the attitude restarted)
+    assert c["commandsLocked"] >= 1, c
     assert c["commandsRejected"] + c["commandsFailed"] >= \
         run["res"]["sent"]["replayed_commands"] + run["res"]["sent"]["forged_commands"], c
 
 
-@OPEN_REPLAY
+def test_garbage_is_not_amplified(run):
+    """Issue 11 item 5: answers to rejected command frames are rate-limited (at most one per
+    100 ms, plus the 10 Hz heartbeat) where before every rejected frame got its own Status."""
+    res, msgs = run["res"], run["msgs"]
+    t0, t1 = res["marks"]["flood"], res["marks"]["flood_end"]
+    status = in_window(msgs, t0, t1, cc.ID_STATUS)
+    bound = (10 + 10) * (t1 - t0) + 3
+    assert res["sent"]["flood"]["command"] > bound, res["sent"]["flood"]   # else no test
+    assert len(status) <= bound, (len(status), t1 - t0, res["sent"]["flood"])
+    c = counters(run["session"]["procs"]["fw"]["out"], "coneatt-fw: counters")
+    assert c["answersSuppressed"] > 0, c
+
+
 def test_nothing_obeyed_attitude_within_bounds(run):
     a = cc.LogAnalysis(run["msgs"], ignore_unknown=True)
     rows = a.errors_deg()

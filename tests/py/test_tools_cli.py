@@ -315,7 +315,9 @@ def test_inject_csv_encoding(tmp_path, frametool):
     # the firmware's own decoder (firmware/protocol.c) takes every frame as it is
     for m in msgs:
         answer = frametool.decode(m.arbitration_id, m.is_fd, bytes(m.data))
-        assert answer[0] == "ok" and answer[2] == "INITIAL", (answer, m)
+        assert answer[0] == "ok", (answer, m)
+        # a fresh receiver (Counter 0xFF): counter 0 is OK, 1 is "some lost" (1 frame missed)
+        assert answer[2] == ("OK" if m.data[2] == 0 else "OK_SOME_LOST"), (answer, m)
     first = frametool.decode(msgs[2].arbitration_id, True, bytes(msgs[2].data))[3]
     assert first["RateX0"] == 1440000 and first["FirstSequence"] == 1000
 
@@ -335,10 +337,15 @@ def test_inject_csv_radians(tmp_path):
 
 # ---- the shared module ------------------------------------------------------------------------
 def test_counter_check_rules():
+    """AUTOSAR Profile 5: the receiver starts at 0xFF, there is no INITIAL (issue 11 item 2)."""
     c = cc.CounterCheck(max_delta=3)
     assert [c.check(1, x) for x in (250, 251, 251, 253, 0, 200, 201)] == [
-        "INITIAL", "OK", "REPEATED", "OK_SOME_LOST", "OK_SOME_LOST", "WRONG_SEQUENCE", "OK"]
-    assert c.errors(1) == 4
+        "WRONG_SEQUENCE", "OK", "REPEATED", "OK_SOME_LOST", "OK_SOME_LOST", "WRONG_SEQUENCE", "OK"]
+    assert c.errors(1) == 5
+    c = cc.CounterCheck()                       # MaxDeltaCounter from the DBC: 3 for commands
+    assert [c.check(cc.ID_COMMAND, x) for x in (0, 4)] == ["OK", "WRONG_SEQUENCE"]
+    assert [c.check(cc.ID_GYRO_FD, x) for x in (0, 15, 31)] == [
+        "OK", "OK_SOME_LOST", "WRONG_SEQUENCE"]
 
 
 def test_e2e_data_id_from_dbc():

@@ -495,28 +495,31 @@ void test_swapped_pair_counts_one_fill_and_one_late(void)
     TEST_ASSERT_EQUAL_UINT32(6u, app.counters.samplesProcessed);
 }
 
-void test_restarted_stream_resyncs_after_backward_run(void)
+/* Issue 11 item 4: a burst of old gyro frames replayed (here 20 samples, more than
+ * resyncAfterOutOfOrder = 16) is reported (sequenceResyncs, LARGE_GAP flag) but never taken as a
+ * restarted source: the stream goes on where it was, nothing is declared lost, the time base and
+ * the attitude stay right. (Failed before: the replay was adopted, the real stream's samples after
+ * it counted lost and the roll rewound for good.) */
+void test_replayed_old_frames_do_not_resync(void)
 {
     uint32_t i;
-    cfg.resyncAfterOutOfOrder = 3u;
+    ProtocolAttitude a;
     Init();
-    FeedRun(0u, 20u, true);
-    ExpectRead(HAL_GYRO_OK, 0u, 0u);
-    Step();
-    ExpectRead(HAL_GYRO_OK, 1u, 0u);
-    Step();
-    ExpectRead(HAL_GYRO_OK, 2u, 0u); /* third backward: taken as restart */
-    Step();
-    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.outOfOrderSamples);
-    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.sequenceResyncs);
-    TEST_ASSERT_EQUAL_UINT32(2u, app.sequencer.lastSequence);
-    TEST_ASSERT_TRUE(app.timeBaseBroken);
-    for (i = 3u; i <= 8u; ++i) {
-        ExpectRead(HAL_GYRO_OK, i, 0u);
+    FeedRun(0u, 40u, true);
+    for (i = 0u; i < 20u; ++i) { /* samples 10..29 again */
+        ExpectRead(HAL_GYRO_OK, 10u + i, 0u);
         Step();
     }
+    TEST_ASSERT_EQUAL_UINT32(20u, app.counters.outOfOrderSamples);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.sequenceResyncs); /* reported once */
+    TEST_ASSERT_EQUAL_UINT32(40u, app.sequencer.lastSequence);
+    TEST_ASSERT_FALSE(app.timeBaseBroken);
+    FeedRun(41u, 50u, false); /* the live stream continues */
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.lostSamples);
-    TEST_ASSERT_EQUAL_UINT32(21u + 1u + 6u, app.counters.samplesProcessed);
+    TEST_ASSERT_EQUAL_UINT32(51u, app.counters.samplesProcessed);
+    a = LastAttitude();
+    TEST_ASSERT_EQUAL_UINT32(50u, a.sampleIndex);
+    TEST_ASSERT_TRUE((a.flags & PROTOCOL_ATT_LARGE_GAP) != 0u); /* the replay is flagged */
 }
 
 void test_large_gap_is_flagged_not_filled(void)

@@ -28,6 +28,7 @@ void setUp(void)
     cfg = appSettingsDefault;
     cfg.statusPeriodMs = 0u;
     cfg.commandPollPeriodUs = 1000u;
+    cfg.rejectAnswerPeriodMs = 0u; /* every rejection answered (rate limit: own test) */
     FwPoolsReset();
     now = 0u;
     memset(&app, 0, sizeof(app));
@@ -147,16 +148,13 @@ void test_reset_sets_the_initial_attitude(void)
     ProtocolCommand c = Cmd(PROTOCOL_CMD_RESET);
     HalCanFrame f;
     ProtocolAttitude a;
-    now = 0u;
-    ExpectNoCommand();
-    Feed(0u, 12u, 10u, 0u);          /* running: attitude at sample 12 */
     c.initialPrecession = 100000000; /* 1 rad */
     c.initialNutation = 20000000;    /* 0.2 rad */
     c.initialSpin = -300000000;      /* -3 rad */
     f = Encode(&c);
-    StepWithCommand(&f, true);
+    StepWithCommand(&f, true); /* before the first sample: allowed */
     AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_ACCEPTED);
-    Feed(0u, 0u, 10u, 0u); /* the stream restarts at sequence 0 */
+    Feed(0u, 0u, 10u, 0u); /* the stream starts at sequence 0 */
     a = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(0u, a.sampleIndex);
     TEST_ASSERT_INT64_WITHIN(100, 1000000000LL, a.precession);
@@ -232,7 +230,52 @@ void test_status_frame_carries_the_protocol_version(void)
     TEST_ASSERT_EQUAL_UINT8(PROTOCOL_VERSION, LastStatus().protocolVersion);
 }
 
-void test_set_correction_while_running_is_continuous(void)
+/* Issue 11 item 6 (a): the flight-phase interlock. Once a sample was used, RESET, CONFIGURE and
+ * SET_CORRECTION are refused (REJECTED_LOCKED, counted) and change nothing; SET_OUTPUT_RATE and
+ * REQUEST_STATUS still work. (Failed before: the RESET re-initialised the attitude in flight.) */
+void test_reset_configure_set_correction_locked_in_flight(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_RESET);
+    HalCanFrame f;
+    ConeattState_f32 before;
+    AppSettings settingsBefore;
+    now = 0u;
+    ExpectNoCommand();
+    Feed(0u, 12u, 10u, 0u); /* in flight */
+    before = app.library;
+    settingsBefore = app.settings;
+    c.initialNutation = 20000000;
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_REJECTED_LOCKED);
+    c = Cmd(PROTOCOL_CMD_CONFIGURE);
+    c.sampleRateHz = 2000u;
+    c.outputRateHz = 100u;
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_CONFIGURE, PROTOCOL_CMD_RESULT_REJECTED_LOCKED);
+    c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    c.correctionMode = 0u;
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_REJECTED_LOCKED);
+    TEST_ASSERT_EQUAL_MEMORY(&before, &app.library, sizeof(before));
+    TEST_ASSERT_EQUAL_MEMORY(&settingsBefore, &app.settings, sizeof(settingsBefore));
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_PAPER);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.commandsLocked);
+    TEST_ASSERT_EQUAL_UINT32(3u, LastStatus().rejectedCommands);
+    c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE); /* not locked */
+    c.outputRateHz = 50u;
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
+    Feed(13u, 14u, 0u, 0u); /* the stream goes on, indices continue */
+    TEST_ASSERT_EQUAL_UINT32(15u, app.counters.samplesProcessed);
+}
+
+/* The mode switch at a step boundary stays in the code for authenticated commands (not yet on
+ * this bus); in flight an unauthenticated SET_CORRECTION is locked (above). */
+void test_set_correction_while_running_is_locked(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
     HalCanFrame f;
@@ -252,15 +295,15 @@ void test_set_correction_while_running_is_continuous(void)
     TEST_ASSERT_EQUAL_UINT32(10u, a.sampleIndex);
     c.correctionMode = 0u;
     f = Encode(&c);
-    StepWithCommand(&f, true); /* pending until the next step boundary */
-    AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
-    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_NONE);
-    Feed(11u, 12u, 2u, 0u); /* boundary at sample 12: applied */
-    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_REJECTED_LOCKED);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_PAPER);
+    Feed(11u, 12u, 2u, 0u);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_PAPER);
     b = LastAttitude();
     TEST_ASSERT_EQUAL_UINT32(12u, b.sampleIndex);
-    TEST_ASSERT_EQUAL_UINT8(0u, b.correctionMode);
-    /* the attitude at the switch equals an uninterrupted run's (same samples, old mode) */
+    TEST_ASSERT_EQUAL_UINT8(1u, b.correctionMode);
+    /* the attitude equals an uninterrupted run's (same samples, same mode) */
     for (seq = 0u; seq <= 12u; ++seq) {
         ConeattVector3_f32 r;
         r.x = 20.0f;
@@ -300,9 +343,7 @@ void test_configure_changes_rate_and_restarts(void)
     TEST_ASSERT_EQUAL(CONEATT_CORRECTION_NONE, app.librarySettings.correction);
     TEST_ASSERT_EQUAL_FLOAT(app.settings.initialNutationRad,
                             app.librarySettings.referenceNutationRad);
-    Feed(0u, 40u, 20u, 0u);
-    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.attitudeFrames); /* 0, 20, 40 */
-    c.outputRateHz = 1001u;                                    /* > fs/2 */
+    c.outputRateHz = 1001u; /* > fs/2 */
     f = Encode(&c);
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_CONFIGURE, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
@@ -310,9 +351,11 @@ void test_configure_changes_rate_and_restarts(void)
     c.referenceNutation = 17453293; /* 10° reference */
     c.correctionMode = 1u;
     f = Encode(&c);
-    StepWithCommand(&f, true);
+    StepWithCommand(&f, true); /* still before the first sample */
     AssertResult(PROTOCOL_CMD_CONFIGURE, PROTOCOL_CMD_RESULT_ACCEPTED);
     TEST_ASSERT_FLOAT_WITHIN(1e-6f, 0.17453293f, app.librarySettings.referenceNutationRad);
+    Feed(0u, 40u, 20u, 0u);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.attitudeFrames); /* 0, 20, 40 */
 }
 
 /* ---- rejection ----------------------------------------------------------------------------- */
@@ -431,7 +474,8 @@ void test_out_of_range_value_with_good_crc_rejected(void)
     StepWithCommand(&f, true);
     AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
     TEST_ASSERT_EQUAL(CONEATT_CORRECTION_PAPER, app.librarySettings.correction);
-    f.data[3] = 9u; /* unknown command code */
+    f.data[2] = (uint8_t)(f.data[2] + 1u); /* the next counter (the first one was taken) */
+    f.data[3] = 9u;                        /* unknown command code */
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(f.data, f.length, 0xC0A0u, &crc));
     f.data[0] = (uint8_t)(crc & 0xFFu);
     f.data[1] = (uint8_t)(crc >> 8);
@@ -453,4 +497,115 @@ void test_command_polls_are_bounded_per_step(void)
     ExpectStatusFrame(); /* one status answers the batch */
     TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
     TEST_ASSERT_EQUAL_UINT32(4u, app.counters.commandsAccepted);
+}
+
+/* ---- issue 11: the E2E receiver as AUTOSAR Profile 5 specifies it, garbage not amplified ---- */
+
+static HalCanFrame Reprotect(HalCanFrame f)
+{
+    uint16_t crc = 0u;
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ComputeCrc(f.data, f.length, 0xC0A0u, &crc));
+    f.data[0] = (uint8_t)(crc & 0xFFu);
+    f.data[1] = (uint8_t)(crc >> 8);
+    return f;
+}
+
+/* Item 2: after boot the receiver's counter is 0xFF (no INITIAL status): a stale command with
+ * another counter is WRONG_SEQUENCE, not obeyed. (Failed before: the first CRC-valid command after
+ * boot ran whatever its counter.) Its counter is taken, so the sender's next one is OK. */
+void test_stale_command_after_boot_is_not_obeyed(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
+    HalCanFrame f;
+    c.outputRateHz = 20u;
+    host.counters[PROTOCOL_FRAME_COMMAND].counter = 57u; /* recorded in an earlier run */
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+    TEST_ASSERT_EQUAL_UINT16(100u, app.settings.outputRateHz);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.counterErrors);
+    f = Encode(&c); /* counter 58: in sequence */
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
+    TEST_ASSERT_EQUAL_UINT16(20u, app.settings.outputRateHz);
+}
+
+void test_first_command_with_counter_zero_is_ok(void)
+{
+    HalCanFrame f = EncodeCmd(PROTOCOL_CMD_REQUEST_STATUS); /* counter 0 = 0xFF + 1 */
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_REQUEST_STATUS, PROTOCOL_CMD_RESULT_ACCEPTED);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.counterErrors);
+}
+
+/* Item 3: a frame with a good CRC and a field out of range consumes its counter (the standard's
+ * rule, wherever the range check sits): a valid command reusing that counter is REPEATED, and the
+ * next counter is plain OK, not "some lost". (Failed before on both counts.) */
+void test_range_rejected_frame_consumes_its_counter(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    HalCanFrame bad;
+    HalCanFrame f;
+    uint8_t used;
+    c.correctionMode = 0u;
+    bad = Encode(&c);
+    used = bad.data[2];
+    bad.data[4] = 7u; /* mode 7: decoder range error */
+    bad = Reprotect(bad);
+    StepWithCommand(&bad, true);
+    AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+    c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
+    c.outputRateHz = 20u;
+    host.counters[PROTOCOL_FRAME_COMMAND].counter = used; /* reuses the rejected counter */
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+    TEST_ASSERT_EQUAL_UINT16(100u, app.settings.outputRateHz);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.counterErrors);
+    f = Encode(&c); /* used + 1 */
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.counterErrors); /* no "lost" counted */
+    /* an execution-time range error (rate > fs/2) follows the same rule */
+    c.outputRateHz = 900u;
+    f = Encode(&c);
+    used = f.data[2];
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+    c.outputRateHz = 25u;
+    host.counters[PROTOCOL_FRAME_COMMAND].counter = used;
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+}
+
+/* Item 5: a flood of rejected frames gets at most one Status frame per rejectAnswerPeriodMs (the
+ * rejections in between answered together by one deferred Status, all counted); a valid command
+ * is still answered at once. (Failed before: one Status frame per garbage frame.) */
+void test_answers_to_rejected_frames_are_rate_limited(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
+    HalCanFrame garbage;
+    HalCanFrame f;
+    uint32_t i;
+    app.settings.rejectAnswerPeriodMs = 100u;
+    c.outputRateHz = 10u;
+    garbage = Encode(&c);
+    garbage.data[5] ^= 0x10u;        /* bad CRC */
+    StepWithCommand(&garbage, true); /* the first one: answered */
+    for (i = 0u; i < 50u; ++i) {     /* 50 more within 50 ms */
+        StepWithCommand(&garbage, false);
+    }
+    TEST_ASSERT_EQUAL_UINT32(51u, app.counters.commandsRejected);
+    TEST_ASSERT_EQUAL_UINT32(50u, app.counters.answersSuppressed);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.statusFrames);
+    f = Encode(&c); /* a valid command: at once */
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
+    StepWithCommand(&garbage, false); /* deferred ... */
+    now += 100000u;                   /* ... to the end of the period */
+    StepWithCommand(NULL, true);
+    AssertResult(PROTOCOL_CMD_NONE, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+    TEST_ASSERT_EQUAL_UINT32(52u, LastStatus().rejectedCommands);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.statusFrames);
 }

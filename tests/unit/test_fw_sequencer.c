@@ -146,22 +146,33 @@ void test_duplicates_and_out_of_order_samples_are_dropped(void)
     TEST_ASSERT_EQUAL_FLOAT(3.0f, out[0]);
 }
 
-void test_consecutive_backward_samples_resync_the_stream(void)
+/* Issue 11 item 4: a run of backward samples (a replay of old frames looks exactly like a
+ * restarted source) is reported once as a resync but never adopted: nothing of it is fed, the
+ * stream goes on where it was and nothing is declared lost. (Failed before: the third backward
+ * sample was fed as the start of a new stream and lastSequence jumped back to 5.) */
+void test_backward_run_is_reported_never_adopted(void)
 {
     SequencerPlan p;
+    uint32_t i;
     (void)PushFeed(1000u, 1.0f);
     p = PushFeed(3u, 2.0f);
-    TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
+    TEST_ASSERT_TRUE(p.outOfOrder && !p.resync && !p.feed);
     p = PushFeed(4u, 2.0f);
-    TEST_ASSERT_TRUE(p.outOfOrder && !p.resync);
-    p = PushFeed(5u, 5.0f); /* the third in a row (resyncAfter = 3) */
-    TEST_ASSERT_TRUE(p.outOfOrder && p.resync && p.feed);
-    TEST_ASSERT_EQUAL_UINT32(1u, n);
-    TEST_ASSERT_EQUAL_FLOAT(5.0f, out[0]);
-    TEST_ASSERT_EQUAL_UINT32(5u, seq.lastSequence);
-    p = PushFeed(6u, 6.0f); /* and counted from there */
+    TEST_ASSERT_TRUE(p.outOfOrder && !p.resync && !p.feed);
+    p = PushFeed(5u, 5.0f); /* the third in a row (resyncAfter = 3): reported */
+    TEST_ASSERT_TRUE(p.outOfOrder && p.resync);
+    TEST_ASSERT_FALSE(p.feed);
+    TEST_ASSERT_EQUAL_UINT32(0u, n);
+    TEST_ASSERT_EQUAL_UINT32(1000u, seq.lastSequence);
+    for (i = 6u; i < 20u; ++i) { /* a long replay is reported once only */
+        p = PushFeed(i, 5.0f);
+        TEST_ASSERT_TRUE(p.outOfOrder && !p.resync && !p.feed);
+    }
+    p = PushFeed(1001u, 6.0f); /* the live stream continues */
     TEST_ASSERT_TRUE(p.feed && !p.outOfOrder);
     TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    TEST_ASSERT_EQUAL_UINT32(1u, n);
+    TEST_ASSERT_EQUAL_FLOAT(6.0f, out[0]);
 }
 
 void test_sequence_numbers_wrap_at_2_pow_32(void)

@@ -52,7 +52,7 @@ void test_gyro_fd_round_trip(void)
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolIdentify(&f, &kind));
     TEST_ASSERT_EQUAL(PROTOCOL_FRAME_GYRO_FD, kind);
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &f, &out, &v));
-    TEST_ASSERT_EQUAL(E2E_P05_CHECK_INITIAL, v);
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v); /* counter 0 after the receiver's 0xFF */
     TEST_ASSERT_EQUAL_MEMORY(&in, &out, sizeof(in));
     /* the next frame: counter +1 */
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
@@ -112,9 +112,9 @@ void test_bad_frames_rejected_and_state_unchanged(void)
     /* nothing written, counter not consumed */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v);
     TEST_ASSERT_EACH_EQUAL_HEX8(0x5A, &out, sizeof(out));
-    TEST_ASSERT_FALSE(rx.counters[PROTOCOL_FRAME_GYRO_FD].synchronised);
+    TEST_ASSERT_EQUAL_HEX8(0xFFu, rx.counters[PROTOCOL_FRAME_GYRO_FD].lastCounter);
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &good, &out, &v));
-    TEST_ASSERT_EQUAL(E2E_P05_CHECK_INITIAL, v);
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v);
 }
 
 /* Re-protects a frame after a test edited its payload (valid CRC, invalid content). */
@@ -160,7 +160,68 @@ void test_gyro_fd_field_checks(void)
     bad.data[63] = 1u; /* reserved tail */
     Reprotect(&bad);
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolDecodeGyroFd(&rx, &bad, &out, &v));
-    TEST_ASSERT_FALSE(rx.counters[PROTOCOL_FRAME_GYRO_FD].synchronised);
+    /* a good CRC: the counter was taken (Profile 5), the content refused */
+    TEST_ASSERT_EQUAL_UINT8(f.data[2], rx.counters[PROTOCOL_FRAME_GYRO_FD].lastCounter);
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_REPEATED, v); /* the same counter three times */
+}
+
+/* Issue 11 item 3: a frame with a good CRC and a field out of range has its counter committed and
+ * its verdict reported with PROTOCOL_ERR_RANGE, for every decoder alike: the same frame content
+ * fixed and sent again with the same counter is REPEATED, with the next counter OK. (Failed before:
+ * the counter was left untouched, so the reuse was accepted and the next one "some lost".) */
+void test_range_error_consumes_the_counter(void)
+{
+    ProtocolCommand c;
+    ProtocolCommand out;
+    HalCanFrame f;
+    HalCanFrame bad;
+    ProtocolCounterCheck v = E2E_P05_CHECK_ERROR;
+    memset(&c, 0, sizeof(c));
+    c.code = PROTOCOL_CMD_SET_CORRECTION;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeCommand(&tx, &c, &f)); /* counter 0 */
+    bad = f;
+    bad.data[4] = 7u; /* mode 7 */
+    Reprotect(&bad);
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolDecodeCommand(&rx, &bad, &out, &v));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v);
+    TEST_ASSERT_EQUAL_UINT8(0u, rx.counters[PROTOCOL_FRAME_COMMAND].lastCounter);
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeCommand(&rx, &f, &out, &v));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_REPEATED, v); /* same counter as the refused one */
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeCommand(&tx, &c, &f)); /* counter 1 */
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeCommand(&rx, &f, &out, &v));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v);
+}
+
+/* Issue 11 item 7: the 64-bit angles are the NEAREST 1e-9 rad of revolutions·2π + angle, not a
+ * truncation (before: up to 1.5 nrad off, about half the values not the nearest). The expected
+ * value is computed here exactly in integers: 2π·1e9 = 6283185307.179586477 (+ < 1e-9). */
+void test_angle64_from_parts_rounds_to_nearest(void)
+{
+    static const int32_t revs[] = { 1,  2,  3,  7,      100,     12345,      999999,     -1,
+                                    -2, -3, -7, -12345, -999999, 1000000000, -1000000000 };
+    uint32_t i;
+    uint32_t off = 0u;
+    for (i = 0u; i < sizeof(revs) / sizeof(revs[0]); ++i) {
+        const int64_t r = (int64_t)revs[i];
+        const int64_t units = r * 179586477LL; /* 1e-9 nrad */
+        int64_t whole = units / 1000000000LL;
+        int64_t rest = units - whole * 1000000000LL;
+        int64_t expect;
+        int64_t got = 0;
+        if (rest < 0) {
+            whole -= 1;
+            rest += 1000000000LL;
+        }
+        expect = r * 6283185307LL + whole + ((rest >= 500000000LL) ? 1 : 0);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(revs[i], 0.0f, 0.0f, &got));
+        if (got != expect) {
+            off++;
+        }
+        TEST_ASSERT_EQUAL_INT64(expect, got);
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(revs[i], 0.25f, 0.0f, &got));
+        TEST_ASSERT_EQUAL_INT64(expect + 250000000LL, got); /* 0.25 rad exactly */
+    }
+    TEST_ASSERT_EQUAL_UINT32(0u, off);
 }
 
 void test_classic_axis_round_trip_and_assembly(void)
@@ -338,7 +399,7 @@ void test_every_command_round_trip(void)
         TEST_ASSERT_EQUAL_UINT8(16u, f.length);
         TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeCommand(&rx, &f, &out, &v));
         TEST_ASSERT_EQUAL_MEMORY(&c[i], &out, sizeof(out));
-        TEST_ASSERT_EQUAL(i == 0u ? E2E_P05_CHECK_INITIAL : E2E_P05_CHECK_OK, v);
+        TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, v); /* 0 after 0xFF, then +1 each */
     }
 }
 
@@ -424,8 +485,8 @@ void test_angle_conversions(void)
     a.angleLow = 0.0f;
     TEST_ASSERT_EQUAL(PROTOCOL_OK,
                       ProtocolAngle64FromParts(a.revolutions, a.angle, a.angleLow, &v64));
-    /* 27000·2π·1e9 = 169,646,003,293,848.8 -> 169646003293848 (exact integer part), + 0.5e9 */
-    TEST_ASSERT_EQUAL_INT64(169646003293848LL + 500000000LL, v64);
+    /* 27000·2π·1e9 = 169,646,003,293,848.8 -> 169646003293849 (the nearest), + 0.5e9 */
+    TEST_ASSERT_EQUAL_INT64(169646003293849LL + 500000000LL, v64);
     a.revolutions = -1;
     a.angle = 0.0f;
     TEST_ASSERT_EQUAL(PROTOCOL_OK,
@@ -495,8 +556,15 @@ void test_angle64_from_parts_is_exactly_rounded(void)
         const float low = (i % 3u == 0u) ? 0.0f : UniformF(-1e-7f, 1e-7f);
         const int32_t revs = (int32_t)(Lcg() % 2000001u) - 1000000;
         int64_t v = 0;
-        const long long expect = revs * 6283185307LL + (revs * 179586477LL) / 1000000000LL +
-                                 llroundl(((long double)angle + (long double)low) * 1e9L);
+        /* revs·2π·1e9 = revs·6283185307 + revs·0.179586477 nrad: the fraction (units of 1e-9
+         * nrad, exact) split into whole nrad (floor) and the rest in [0, 1), which joins the
+         * angle before the one rounding to the nearest nrad (issue 11 item 7) */
+        const long long fracUnits = (long long)revs * 179586477LL;
+        const long double fracWhole = floorl((long double)fracUnits / 1e9L);
+        const long double fracRest = ((long double)fracUnits - fracWhole * 1e9L) / 1e9L;
+        const long long expect =
+            revs * 6283185307LL + (long long)fracWhole +
+            llroundl(((long double)angle + (long double)low) * 1e9L + fracRest);
         TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAngle64FromParts(revs, angle, low, &v));
         TEST_ASSERT_EQUAL_INT64(expect, v);
     }
@@ -547,4 +615,37 @@ void test_rad_f_from_angle32_is_the_nearest_float(void)
         TEST_ASSERT_TRUE(f == (float)((long double)v / 1e8L));
     }
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolRadFFromAngle32(1, NULL));
+}
+
+/* Issue 11 item 7: slots past SampleCount are ignored (the DBC cannot say they must be 0, so a
+ * DBC-conformant sender may fill them): the frame is accepted with only the used slots.
+ * (Failed before: PROTOCOL_ERR_RANGE, 77 % of a DBC-random sender's frames refused.) */
+void test_gyro_fd_unused_slots_ignored(void)
+{
+    ProtocolGyroBlock in = SampleBlock();
+    ProtocolGyroBlock out;
+    HalCanFrame f;
+    ProtocolCounterCheck v = E2E_P05_CHECK_ERROR;
+    uint32_t i;
+    in.count = 2u;
+    for (i = 2u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
+        memset(in.rate[i], 0, sizeof(in.rate[i]));
+        in.flags[i] = 0u;
+    }
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &in, &f));
+    for (i = 32u; i < 63u; ++i) { /* bits 256..503: rates of slots 2..4, anything */
+        f.data[i] = (uint8_t)(0xA5u ^ i);
+    }
+    f.data[9] = 0xFFu;                          /* bits 72..79: flags of slots 2 and 3 */
+    f.data[10] = (uint8_t)(f.data[10] | 0x0Fu); /* bits 80..83: flags of slot 4 */
+    Reprotect(&f);
+    memset(&out, 0x5A, sizeof(out));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeGyroFd(&rx, &f, &out, &v));
+    TEST_ASSERT_EQUAL_UINT8(2u, out.count);
+    TEST_ASSERT_EQUAL_MEMORY(in.rate[0], out.rate[0], sizeof(out.rate[0]));
+    TEST_ASSERT_EQUAL_MEMORY(in.rate[1], out.rate[1], sizeof(out.rate[1]));
+    for (i = 2u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
+        TEST_ASSERT_EQUAL_INT32(0, out.rate[i][0]);
+        TEST_ASSERT_EQUAL_UINT8(0u, out.flags[i]);
+    }
 }

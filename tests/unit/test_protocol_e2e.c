@@ -100,7 +100,7 @@ void test_check_counter_state_machine(void)
     E2eP05Config c = Config(0xBEEFu, 8u, 3u);
     E2eP05CheckState s;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
-    TEST_ASSERT_EQUAL(E2E_P05_CHECK_INITIAL, CheckWith(&c, &s, 200u));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, CheckWith(&c, &s, 200u)); /* 0xFF -> 200 */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, CheckWith(&c, &s, 201u));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_REPEATED, CheckWith(&c, &s, 201u));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK_SOME_LOST, CheckWith(&c, &s, 203u));   /* delta 2 */
@@ -122,7 +122,7 @@ void test_check_errors_leave_state_untouched(void)
     uint32_t bit;
 
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
-    TEST_ASSERT_EQUAL(E2E_P05_CHECK_INITIAL, CheckWith(&c, &s, 10u));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, CheckWith(&c, &s, 10u)); /* taken anyway */
     p.counter = 11u;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 8u));
     for (bit = 0u; bit < 64u; ++bit) { /* every single-bit error is caught */
@@ -165,4 +165,55 @@ void test_check_parameter_errors(void)
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Check(&c, NULL, d, 8u, &result));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05CheckInit(NULL));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05ProtectInit(NULL));
+}
+
+/* Issue 11 item 2: the receiver as AUTOSAR Profile 5 specifies it: Counter = 0xFF after init, no
+ * INITIAL status, the counter taken from every CRC-valid frame. (Failed before: INITIAL for any
+ * first frame, so a stale frame was accepted after every start.) */
+void test_check_starts_at_0xff_without_initial(void)
+{
+    E2eP05Config c = Config(0xC0A0u, 8u, 3u);
+    E2eP05CheckState s;
+    static const struct {
+        uint8_t counter;
+        E2eP05CheckStatus verdict;
+    } first[] = { { 0u, E2E_P05_CHECK_OK },
+                  { 1u, E2E_P05_CHECK_OK_SOME_LOST },
+                  { 2u, E2E_P05_CHECK_OK_SOME_LOST },
+                  { 3u, E2E_P05_CHECK_WRONG_SEQUENCE },
+                  { 57u, E2E_P05_CHECK_WRONG_SEQUENCE },
+                  { 255u, E2E_P05_CHECK_REPEATED } };
+    uint32_t i;
+    for (i = 0u; i < sizeof(first) / sizeof(first[0]); ++i) {
+        TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+        TEST_ASSERT_EQUAL_HEX8(0xFFu, s.lastCounter);
+        TEST_ASSERT_EQUAL(first[i].verdict, CheckWith(&c, &s, first[i].counter));
+        TEST_ASSERT_EQUAL_UINT8(first[i].counter, s.lastCounter); /* taken whatever the verdict */
+    }
+}
+
+/* The PRS example (E2E Protocol Specification, Profile 5): Data ID 0x1234, 8 bytes of zeros:
+ * counter 0 -> 1C CA 00 ..., counter 1 -> CF 8D 01 ...; both OK for a fresh receiver in order. */
+void test_prs_example_vectors(void)
+{
+    E2eP05Config c = Config(0x1234u, 8u, 1u);
+    E2eP05ProtectState p;
+    E2eP05CheckState s;
+    E2eP05CheckStatus result = E2E_P05_CHECK_ERROR;
+    uint8_t d0[8] = { 0 };
+    uint8_t d1[8] = { 0 };
+    static const uint8_t want0[8] = { 0x1C, 0xCA, 0x00, 0, 0, 0, 0, 0 };
+    static const uint8_t want1[8] = { 0xCF, 0x8D, 0x01, 0, 0, 0, 0, 0 };
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInit(&p));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d0, 8u));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d1, 8u));
+    TEST_ASSERT_EQUAL_HEX8_ARRAY(want0, d0, 8u);
+    TEST_ASSERT_EQUAL_HEX8_ARRAY(want1, d1, 8u);
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d0, 8u, &result));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, result);
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d1, 8u, &result));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, result);
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d1, 8u, &result));
+    TEST_ASSERT_EQUAL(E2E_P05_CHECK_REPEATED, result);
 }

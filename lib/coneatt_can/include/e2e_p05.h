@@ -11,10 +11,12 @@
  *   reflection, no final XOR) over bytes 2..length-1, then continued over the 16-bit Data ID,
  *   low byte first then high byte. The Data ID is not transmitted; it identifies the frame.
  *
- * The check follows the profile's counter evaluation: delta = (received - last) mod 256;
- * 0 = REPEATED, 1 = OK, 2..maxDeltaCounter = OK_SOME_LOST, above = WRONG_SEQUENCE. The first
- * frame after init (or resync) is INITIAL. A wrong length or CRC is ERROR and leaves the counter
- * state untouched.
+ * The check is the profile's (E2E_P05Check): the receiver state starts with Counter = 0xFF;
+ * delta = (received - last) mod 256; 0 = REPEATED, 1 = OK, 2..maxDeltaCounter = OK_SOME_LOST,
+ * above = WRONG_SEQUENCE; the received counter becomes `last` for EVERY frame with a good CRC,
+ * whatever its verdict. Profile 5 has no INITIAL status: the first frame after init is judged
+ * against 0xFF like any other (counter 0 is OK; a stale frame with another counter is not).
+ * A wrong length or CRC is ERROR and leaves the counter state untouched.
  *
  * Pure C99, no allocation, no I/O, caller-allocated state.
  */
@@ -40,8 +42,8 @@ typedef enum {
 const char *E2eP05StatusName(E2eP05Status status);
 
 typedef enum {
-    E2E_P05_CHECK_OK = 0,             /* CRC good, counter +1 */
-    E2E_P05_CHECK_INITIAL = 1,        /* CRC good, first frame since init: counter adopted */
+    E2E_P05_CHECK_OK = 0, /* CRC good, counter +1 */
+    /* 1 is not used: Profile 5 has no INITIAL status (the value is kept free, not reused) */
     E2E_P05_CHECK_OK_SOME_LOST = 2,   /* CRC good, 2 <= delta <= maxDeltaCounter */
     E2E_P05_CHECK_REPEATED = 3,       /* CRC good, same counter as last time */
     E2E_P05_CHECK_WRONG_SEQUENCE = 4, /* CRC good, delta > maxDeltaCounter (incl. going back) */
@@ -58,9 +60,10 @@ typedef struct {
     uint8_t counter; /* counter of the next protected frame */
 } E2eP05ProtectState;
 
+#define E2E_P05_COUNTER_INIT 0xFFu /* receiver's Counter after init (the profile's value) */
+
 typedef struct {
-    uint8_t lastCounter; /* counter of the last CRC-valid frame */
-    bool synchronised;   /* false until the first CRC-valid frame */
+    uint8_t lastCounter; /* counter of the last CRC-valid frame (0xFF after init) */
 } E2eP05CheckState;
 
 /* CRC-16/CCITT-FALSE of `length` bytes, continuing from `startValue` (E2E_P05_CRC_START for a

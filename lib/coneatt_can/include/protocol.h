@@ -169,7 +169,9 @@ typedef enum {
     PROTOCOL_CMD_RESULT_REJECTED_RANGE = 2,   /* a value out of range */
     PROTOCOL_CMD_RESULT_REJECTED_COUNTER = 3, /* repeated or out-of-sequence alive counter */
     PROTOCOL_CMD_RESULT_REJECTED_FRAME = 4,   /* bad CRC, wrong length/format, unknown code */
-    PROTOCOL_CMD_RESULT_FAILED = 5            /* valid but could not be applied (library error) */
+    PROTOCOL_CMD_RESULT_FAILED = 5,           /* valid but could not be applied (library error) */
+    PROTOCOL_CMD_RESULT_REJECTED_LOCKED = 6   /* valid, but not allowed in flight (RESET, CONFIGURE,
+                                               * SET_CORRECTION once a gyro sample was used) */
 } ProtocolCommandResult;
 
 #define PROTOCOL_OUTPUT_RATE_MAX_HZ 65535u
@@ -240,7 +242,7 @@ typedef union {
 /* A decoded frame: its kind, the E2E counter verdict and the payload of that kind. */
 typedef struct {
     ProtocolFrameKind kind;    /* PROTOCOL_FRAME_KIND_COUNT: identifier not a coneatt one */
-    E2eP05CheckStatus counter; /* INITIAL/OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE */
+    E2eP05CheckStatus counter; /* OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE */
     ProtocolPayload payload;
 } ProtocolMessage;
 
@@ -257,13 +259,16 @@ typedef struct {
     E2eP05CheckState counters[PROTOCOL_FRAME_KIND_COUNT];
 } ProtocolRxState;
 
-/* Result of one decode: the E2E counter verdict (INITIAL/OK/OK_SOME_LOST/REPEATED/
- * WRONG_SEQUENCE) when the decode returned PROTOCOL_OK. */
+/* Result of one decode: the E2E counter verdict (OK/OK_SOME_LOST/REPEATED/WRONG_SEQUENCE), set
+ * when the decode returned PROTOCOL_OK and also when it returned PROTOCOL_ERR_RANGE: a frame with
+ * a good CRC has its counter taken (AUTOSAR Profile 5) before its fields are judged, so a range
+ * error consumes the counter like any other CRC-valid frame (one rule, wherever the range check
+ * sits). Every other error leaves the receive state and *counter untouched. */
 typedef E2eP05CheckStatus ProtocolCounterCheck;
 
 ProtocolStatus ProtocolTxInit(ProtocolTxState *tx);
 ProtocolStatus ProtocolRxInit(ProtocolRxState *rx);
-/* Forgets the receive counter of one frame kind (next frame is INITIAL), e.g. after a reset. */
+/* Sets the receive counter of one frame kind back to its initial 0xFF (as after init). */
 ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind);
 
 /* Frame kind from the identifier (PROTOCOL_ERR_UNKNOWN_ID for anything else). */

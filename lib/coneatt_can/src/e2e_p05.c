@@ -92,8 +92,7 @@ E2eP05Status E2eP05CheckInit(E2eP05CheckState *state)
     if (state == NULL) {
         return E2E_P05_ERR_NULL_POINTER;
     }
-    state->lastCounter = 0u;
-    state->synchronised = false;
+    state->lastCounter = E2E_P05_COUNTER_INIT;
     return E2E_P05_OK;
 }
 
@@ -122,9 +121,7 @@ E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state, co
         *result = E2E_P05_CHECK_ERROR;
         return E2E_P05_OK;
     }
-    if (!state->synchronised) {
-        *result = E2E_P05_CHECK_INITIAL;
-    } else {
+    {
         const uint8_t delta = (uint8_t)(data[2] - state->lastCounter);
         if (delta == 0u) {
             *result = E2E_P05_CHECK_REPEATED;
@@ -136,8 +133,7 @@ E2eP05Status E2eP05Check(const E2eP05Config *config, E2eP05CheckState *state, co
             *result = E2E_P05_CHECK_WRONG_SEQUENCE;
         }
     }
-    state->lastCounter = data[2];
-    state->synchronised = true;
+    state->lastCounter = data[2]; /* every CRC-valid frame, whatever its verdict */
     return E2E_P05_OK;
 }
 

@@ -214,6 +214,17 @@ static void CommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind,
     *counter = verdict;
 }
 
+/* A frame with a good CRC and a field out of range: the E2E check has judged it (Profile 5 takes
+ * the counter of every CRC-valid frame), so the counter is committed and its verdict reported;
+ * only then is the content refused. One rule whether a range check sits here or in the caller. */
+static ProtocolStatus RangeError(ProtocolRxState *rx, ProtocolFrameKind kind,
+                                 const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
+                                 ProtocolCounterCheck *counter)
+{
+    CommitFrame(rx, kind, newState, verdict, counter);
+    return PROTOCOL_ERR_RANGE;
+}
+
 /* ---- init / identify ---------------------------------------------------------------------- */
 ProtocolStatus ProtocolTxInit(ProtocolTxState *tx)
 {
@@ -384,7 +395,7 @@ static bool AttitudeValid(const ProtocolAttitude *attitude)
 static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
-           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_FAILED) &&
+           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_LOCKED) &&
            (status->busState <= 3u) && (status->correctionMode <= 1u) &&
            (status->protocolVersion <= 15u);
 }
@@ -460,19 +471,21 @@ ProtocolStatus ProtocolDecodeGyroFd(ProtocolRxState *rx, const HalCanFrame *fram
     }
     if ((GetBits(frame->data, GFD_RESERVED_A, 4u) != 0u) ||
         (GetBits(frame->data, GFD_RESERVED_B, 8u) != 0u)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
     }
     (void)memset(&out, 0, sizeof(out));
     out.firstSequence = GetU32(frame->data, GFD_FIRST_SEQUENCE, 32u);
     out.count = GetU8(frame->data, GFD_COUNT, 4u);
-    for (i = 0u; i < PROTOCOL_GYRO_FD_MAX_SAMPLES; ++i) {
+    /* only the slots SampleCount says are used are read: a DBC-conformant sender may put any
+     * value in the others (the DBC cannot express "0 past SampleCount"), so they are ignored */
+    for (i = 0u; (i < PROTOCOL_GYRO_FD_MAX_SAMPLES) && (i < out.count); ++i) {
         out.flags[i] = GetU8(frame->data, GFD_FLAGS + 4u * i, 4u);
         for (a = 0u; a < 3u; ++a) {
             out.rate[i][a] = GetS32(frame->data, GyroRateBit(i, a), PROTOCOL_RATE_BITS);
         }
     }
     if (!GyroBlockValid(&out)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
     }
     *block = out;
     CommitFrame(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
@@ -521,7 +534,7 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
                   (GetBits(frame->data, GCL_FAULT, 1u) != 0u ? PROTOCOL_GYRO_FAULT : 0u));
     out.rate = GetS32(frame->data, GCL_RATE, PROTOCOL_RATE_BITS);
     if (!ProtocolGyroAxisValid(&out)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
     }
     *axis = out;
     CommitFrame(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
@@ -582,7 +595,7 @@ ProtocolStatus ProtocolDecodeAttitude(ProtocolRxState *rx, const HalCanFrame *fr
     out.health = GetU8(frame->data, ATT_HEALTH, 8u);
     out.substitutedSamples = (uint16_t)GetBits(frame->data, ATT_SUBSTITUTED, 16u);
     if (!AttitudeValid(&out)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
     }
     *attitude = out;
     CommitFrame(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
@@ -617,7 +630,7 @@ ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame
         return status;
     }
     if (GetBits(frame->data, ATT_FLAGS, 32u) != 0u) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_TRUTH, &newState, verdict, counter);
     }
     (void)memset(&out, 0, sizeof(out));
     out.scenarioId = GetU8(frame->data, ATT_MODE, 8u);
@@ -720,7 +733,7 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
     out.txErrorCounter = GetU8(frame->data, ST_TEC, 8u);
     out.rxErrorCounter = GetU8(frame->data, ST_REC, 8u);
     if (!StatusValid(&out)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
     }
     *status = out;
     CommitFrame(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
@@ -818,7 +831,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
     default: tailZero = false; break;
     }
     if (!tailZero || !CommandValid(&out)) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
     }
     *command = out;
     CommitFrame(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
@@ -860,7 +873,7 @@ ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *fr
     out.reason = GetU8(frame->data, EOR_REASON, 8u);
     out.samplesSent = GetU32(frame->data, EOR_SAMPLES, 32u);
     if (out.reason > 1u) {
-        return PROTOCOL_ERR_RANGE;
+        return RangeError(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
     }
     *endOfRun = out;
     CommitFrame(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
@@ -904,3 +917,6 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
     }
     return status;
 }
+int64_t fracUnits;
+int64_t fracWhole;
+int64_t fracRest;

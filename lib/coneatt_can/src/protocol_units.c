@@ -110,6 +110,9 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
 {
     int64_t revs;
     int64_t fixed;
+    int64_t fracUnits;
+    int64_t fracWhole;
+    int64_t fracRest;
     if (value == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
@@ -119,9 +122,19 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
     }
     fixed = ScaledFixed(angle, 1000000000u, ANGLE64_FRAC_BITS) +
             ScaledFixed(angleLow, 1000000000u, ANGLE64_FRAC_BITS);
+    /* value = revs·2π·1e9 + wrapped, rounded once to the nearest nrad: revs·FRAC (units of
+     * 1e-9 nrad, exact in int64) is split into whole nrad (floor) and a remainder in [0, 1) nrad
+     * that joins the wrapped part (in nrad·2^20) before the one rounding */
     revs = (int64_t)revolutions;
-    *value = revs * TWO_PI_NRAD_INT + (revs * TWO_PI_NRAD_FRAC) / 1000000000LL +
-             RoundFixed(fixed, ANGLE64_FRAC_BITS);
+    fracUnits = revs * TWO_PI_NRAD_FRAC;
+    fracWhole = fracUnits / 1000000000LL;
+    fracRest = fracUnits - fracWhole * 1000000000LL;
+    if (fracRest < 0) {
+        fracWhole -= 1;
+        fracRest += 1000000000LL;
+    }
+    fixed += (fracRest * (1LL << ANGLE64_FRAC_BITS)) / 1000000000LL;
+    *value = revs * TWO_PI_NRAD_INT + fracWhole + RoundFixed(fixed, ANGLE64_FRAC_BITS);
     return PROTOCOL_OK;
 }
 
