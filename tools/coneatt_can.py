@@ -183,6 +183,15 @@ def max_delta_counter(frame_id, db=None):
 
 
 E2E_COUNTER_INIT = 0xFF          # the Profile 5 receiver's Counter after init
+_UNKNOWN_ID = -1                 # key of the attribute's default (identifiers not in the DBC)
+
+
+def max_delta_table(db=None):
+    """{frame_id: E2E_MaxDeltaCounter} of every DBC frame, plus the default under -1."""
+    db = db or load_dbc()
+    table = {m.frame_id: max_delta_counter(m.frame_id, db) for m in db.messages}
+    table[_UNKNOWN_ID] = max_delta_counter(_UNKNOWN_ID, db)
+    return table
 
 
 class CounterCheck:
@@ -190,21 +199,22 @@ class CounterCheck:
     the receiver starts with Counter = 0xFF (there is no INITIAL status); delta = (received -
     last) mod 256; 0 REPEATED, 1 OK, 2..MaxDeltaCounter OK_SOME_LOST, else WRONG_SEQUENCE; every
     frame with a good CRC updates `last`. MaxDeltaCounter per identifier from the DBC
-    (E2E_MaxDeltaCounter), unless max_delta is given for all."""
+    (E2E_MaxDeltaCounter), unless max_delta is given for all.
+
+    The DBC is read here, in the constructor, never in check(): tools/log calls check() in
+    python-can's receive thread, and a first DBC load there (seconds in the emulated guest)
+    stalled the recording long enough for its drain to end with frames still queued."""
 
     def __init__(self, max_delta=None, db=None):
         self.max_delta = max_delta
-        self.db = db
-        self._max = {}
+        self._max = max_delta_table(db) if max_delta is None else {}
         self.last = {}
         self.verdicts = {}
 
     def limit(self, frame_id):
         if self.max_delta is not None:
             return self.max_delta
-        if frame_id not in self._max:
-            self._max[frame_id] = max_delta_counter(frame_id, self.db)
-        return self._max[frame_id]
+        return self._max.get(frame_id, self._max[_UNKNOWN_ID])
 
     def check(self, frame_id, counter):
         delta = (counter - self.last.get(frame_id, E2E_COUNTER_INIT)) & 0xFF

@@ -348,6 +348,22 @@ def test_counter_check_rules():
         "OK", "OK_SOME_LOST", "WRONG_SEQUENCE"]
 
 
+
+def test_counter_check_reads_the_dbc_only_when_made(monkeypatch):
+    """tools/log runs check() in python-can's receive thread: a first DBC load there stalled the
+    recording for seconds in the guest and its drain ended with run B's frames still queued
+    (test_e2e_scenario run B). The DBC is read when the checker is made, never in check()."""
+    c = cc.CounterCheck()
+
+    def no_dbc(*args, **kwargs):
+        raise AssertionError("DBC read inside check()")
+    monkeypatch.setattr(cc, "load_dbc", no_dbc)
+    monkeypatch.setattr(cc, "max_delta_counter", no_dbc)
+    assert [c.check(cc.ID_STATUS, x) for x in (0, 5, 100)] == [
+        "OK", "OK_SOME_LOST", "WRONG_SEQUENCE"]
+    assert [c.check(cc.ID_COMMAND, x) for x in (0, 4)] == ["OK", "WRONG_SEQUENCE"]
+    assert c.check(0x7FF, 9) == "OK_SOME_LOST"          # not in the DBC: the default, 15
+
 def test_e2e_data_id_from_dbc():
     db = cc.load_dbc()
     for m in db.messages:
