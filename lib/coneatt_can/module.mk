@@ -3,7 +3,8 @@
 # (coneatt.dbc; tools/coneatt.dbc is a link to it). Pure C99, no I/O; it depends on
 # hal/include/hal_can.h (the frame type) and nothing else (include set: mk/layers.mk).
 # Used by the firmware, the host ports (hal/linux/hal_gyro_bus.c), the host programs and tests.
-CONEATT_CAN_SRCS     := lib/coneatt_can/src/protocol.c lib/coneatt_can/src/protocol_classic.c \
+CONEATT_CAN_SRCS     := lib/coneatt_can/src/protocol.c lib/coneatt_can/src/protocol_telemetry.c \
+                        lib/coneatt_can/src/protocol_command.c lib/coneatt_can/src/protocol_classic.c \
                         lib/coneatt_can/src/protocol_units.c lib/coneatt_can/src/e2e_p05.c
 CONEATT_CAN_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_CAN_SRCS))
 CONEATT_CAN_M4F_OBJS := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(CONEATT_CAN_SRCS))

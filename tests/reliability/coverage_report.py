@@ -35,6 +35,8 @@ PARTS = [
     ("firmware", "firmware/app_commands.gcda", "app_commands.c"),
     ("firmware", "firmware/sample_sequencer.gcda", "sample_sequencer.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol.gcda", "protocol.c"),
+    ("lib/coneatt_can", "lib/coneatt_can/src/protocol_telemetry.gcda", "protocol_telemetry.c"),
+    ("lib/coneatt_can", "lib/coneatt_can/src/protocol_command.gcda", "protocol_command.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol_classic.gcda", "protocol_classic.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol_units.gcda", "protocol_units.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/e2e_p05.gcda", "e2e_p05.c"),

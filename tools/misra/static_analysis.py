@@ -64,7 +64,8 @@ def glob(pattern):
 
 
 def units():
-    can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/protocol_classic.c",
+    can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/protocol_telemetry.c",
+           "lib/coneatt_can/src/protocol_command.c", "lib/coneatt_can/src/protocol_classic.c",
            "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/e2e_p05.c"]
     fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
                "firmware/sample_sequencer.c"] + can
