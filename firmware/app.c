@@ -204,7 +204,7 @@ static void ProcessSample(App *app, const HalGyroSample *sample)
         AppInc(&app->counters.duplicateSamples);
         AppNoteEvent(app, 0u);
     }
-    if (plan.outOfOrder) {
+    if (plan.outOfOrder || plan.heldAhead) {
         AppInc(&app->counters.outOfOrderSamples);
         AppNoteEvent(app, 0u);
     }

@@ -9,7 +9,9 @@
  * Gyro sample sequence handling: sample_sequencer.h (gap fill by interpolation up to
  * maxGapFillSamples, duplicates and out-of-order samples dropped; a run of resyncAfterOutOfOrder
  * backward ones is reported but never adopted, since old frames replayed look exactly like a
- * restarted source: a restart is announced by an accepted CONFIGURE or RESET); every case counted
+ * restarted source: a restart is announced by an accepted CONFIGURE or RESET; a jump ahead
+ * beyond maxGapFillSamples is believed only once resyncAfterOutOfOrder consecutive samples
+ * continue it, the ones before dropped as out of order); every case counted
  * here, a long gap (time base compromised) or a backward run flagged LARGE_GAP. A SATURATED sample
  * is used (clipped values are the best available) and counted/flagged.
  *
@@ -53,7 +55,9 @@ typedef struct {
     float initialSpinRad;           /* δ3 at sample 0 (rad) */
     float referenceNutationRad;     /* eq. (22) reference δ2 (rad); 0 = the initial nutation */
     uint32_t maxGapFillSamples;     /* longest gap filled by interpolation (samples) */
-    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples before a resync */
+    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples reported as a resync;
+                                        * consecutive samples confirming a jump ahead beyond
+                                        * maxGapFillSamples */
     uint8_t canChannel;             /* HAL CAN channel for commands and published frames */
     uint32_t commandPollPeriodUs;   /* commands polled at most this often (µs), and whenever
                                         * the gyro has no data */
@@ -74,24 +78,24 @@ typedef struct {
     uint32_t substitutedSamples; /* interpolated fills fed */
     uint32_t lostSamples;        /* sequence numbers never received (incl. at end of run) */
     uint32_t duplicateSamples;
-    uint32_t outOfOrderSamples;
-    uint32_t sequenceResyncs; /* runs of resyncAfterOutOfOrder backward samples (never
+    uint32_t outOfOrderSamples; /* behind, or too far ahead and not (yet) confirmed */
+    uint32_t sequenceResyncs;   /* runs of resyncAfterOutOfOrder backward samples (never
                                         * adopted: reported only) */
-    uint32_t largeGaps;       /* gaps longer than maxGapFillSamples (not filled) */
-    uint32_t saturations;     /* saturated samples */
-    uint32_t gyroFaults;      /* FAULT samples */
-    uint32_t gyroErrors;      /* HalGyroRead/GetDiagnostics errors */
-    uint32_t libraryErrors;   /* coneatt calls returning an error */
-    uint32_t attitudeUpdates; /* RK4 updates seen */
-    uint32_t attitudeFrames;  /* attitude frames sent */
-    uint32_t statusFrames;    /* status frames sent */
-    uint32_t txErrors;        /* sends that failed or hit a full queue */
-    uint32_t txRetries;       /* queued frames sent on a later step */
-    uint32_t txDropped;       /* queued frames replaced by a newer one before sending */
-    uint32_t rxErrors;        /* HalCanReceive/GetBusStatus errors */
-    uint32_t crcErrors;       /* command-channel frames with a bad CRC */
-    uint32_t frameErrors;     /* command-channel frames: wrong length/format/unknown id */
-    uint32_t counterErrors;   /* command-channel E2E counter jumps/repeats */
+    uint32_t largeGaps;         /* gaps longer than maxGapFillSamples (not filled) */
+    uint32_t saturations;       /* saturated samples */
+    uint32_t gyroFaults;        /* FAULT samples */
+    uint32_t gyroErrors;        /* HalGyroRead/GetDiagnostics errors */
+    uint32_t libraryErrors;     /* coneatt calls returning an error */
+    uint32_t attitudeUpdates;   /* RK4 updates seen */
+    uint32_t attitudeFrames;    /* attitude frames sent */
+    uint32_t statusFrames;      /* status frames sent */
+    uint32_t txErrors;          /* sends that failed or hit a full queue */
+    uint32_t txRetries;         /* queued frames sent on a later step */
+    uint32_t txDropped;         /* queued frames replaced by a newer one before sending */
+    uint32_t rxErrors;          /* HalCanReceive/GetBusStatus errors */
+    uint32_t crcErrors;         /* command-channel frames with a bad CRC */
+    uint32_t frameErrors;       /* command-channel frames: wrong length/format/unknown id */
+    uint32_t counterErrors;     /* command-channel E2E counter jumps/repeats */
     uint32_t commandsAccepted;
     uint32_t commandsRejected;
     uint32_t commandsFailed;    /* valid but the library refused the new settings */

@@ -71,15 +71,29 @@ SequencerPlan SequencerPush(Sequencer *s, uint32_t sequence, bool fault,
         return plan;
     }
     s->backwardRun = 0u;
-    if (diff > 1u) {
-        const uint32_t gap = diff - 1u;
-        plan.lost = NewlyLost(s, diff);
-        if (gap > s->settings.maxGapFillSamples) {
-            plan.largeGap = true;
+    if ((diff - 1u) > s->settings.maxGapFillSamples) {
+        /* too far ahead to fill: believed only when resyncAfterOutOfOrder consecutive samples
+         * continue it (a frame delivered early, ahead of frames still to come, or one forged
+         * far ahead, must not break the time base; a source that really skipped continues) */
+        if ((s->aheadRun > 0u) && (sequence == s->aheadNext)) {
+            s->aheadRun++;
         } else {
-            plan.fills = gap;
+            s->aheadRun = 1u;
         }
+        s->aheadNext = sequence + 1u;
+        if (s->aheadRun < s->settings.resyncAfterOutOfOrder) {
+            plan.heldAhead = true;
+            return plan;
+        }
+        plan.largeGap = true;
+        plan.lost = NewlyLost(s, diff);
+    } else if (diff > 1u) {
+        plan.lost = NewlyLost(s, diff);
+        plan.fills = diff - 1u;
+    } else {
+        /* the next one */
     }
+    s->aheadRun = 0u;
     Offer(s, sequence, rates, false, plan.fills);
     plan.feed = true;
     return plan;

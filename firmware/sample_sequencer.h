@@ -6,7 +6,12 @@
  *   next expected   -> fed;
  *   ahead by g+1    -> g samples lost: g <= maxGapFillSamples: g substitutes interpolated linearly
  *                      between the last fed sample and this one are fed first (the RK4 time step
- *                      stays 2/fs); a longer gap is not filled (largeGap: time base compromised);
+ *                      stays 2/fs); a longer gap is not filled, and is believed only when
+ *                      resyncAfterOutOfOrder consecutive samples continue it (heldAhead until
+ *                      then: dropped, not fed; the one that confirms it is fed, largeGap: time
+ *                      base compromised). A frame delivered early, ahead of frames still to come
+ *                      (seen on vcan under a flood), or a single frame forged far ahead, then
+ *                      costs a few filled samples instead of the time base;
  *   same as last    -> duplicate, dropped;
  *   behind          -> out of order (its slot was already filled), dropped; a run of
  *                      resyncAfterOutOfOrder in a row is reported once (resync) but never
@@ -28,7 +33,9 @@
 
 typedef struct {
     uint32_t maxGapFillSamples;     /* longest gap filled by interpolation (samples) */
-    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples reported as a resync, >= 1 */
+    uint32_t resyncAfterOutOfOrder; /* consecutive backward samples reported as a resync, and
+                                     * consecutive samples that confirm a jump ahead beyond
+                                     * maxGapFillSamples, >= 1 */
 } SequencerSettings;
 
 /* What one pushed sample means. */
@@ -37,10 +44,11 @@ typedef struct {
     uint32_t fills; /* substitutes that will be offered before the sample */
     bool duplicate;
     bool outOfOrder;
-    bool resync;   /* resyncAfterOutOfOrder backward samples in a row (also outOfOrder): a
+    bool resync;    /* resyncAfterOutOfOrder backward samples in a row (also outOfOrder): a
                     * restart or a replay, reported only, the stream is not taken from here */
-    bool largeGap; /* a gap too long to fill: not filled */
-    bool feed;     /* the sample itself will be offered (after the fills) */
+    bool largeGap;  /* a gap too long to fill, confirmed: not filled, the sample fed */
+    bool heldAhead; /* too far ahead, not (yet) confirmed: dropped */
+    bool feed;      /* the sample itself will be offered (after the fills) */
 } SequencerPlan;
 
 /* Caller-allocated; treat the fields as private (the firmware reads haveLast). */
@@ -51,6 +59,8 @@ typedef struct {
     ConeattVector3_f32 lastRates; /* its rates (rad/s) */
     uint32_t accountedAhead;      /* offsets after lastSequence already counted as missing */
     uint32_t backwardRun;         /* consecutive out-of-order samples */
+    uint32_t aheadRun;            /* consecutive samples continuing an unconfirmed far jump */
+    uint32_t aheadNext;           /* the sequence that would continue it */
     /* the sample being offered */
     bool active;
     bool first;       /* fed as the first sample of a stream */

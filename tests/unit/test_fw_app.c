@@ -526,17 +526,20 @@ void test_large_gap_is_flagged_not_filled(void)
 {
     ProtocolAttitude a;
     cfg.maxGapFillSamples = 4u;
+    cfg.resyncAfterOutOfOrder = 3u;
     Init();
     FeedRun(0u, 0u, true);
-    ExpectRead(HAL_GYRO_OK, 6u, 0u); /* gap of 5 > 4 */
+    ExpectRead(HAL_GYRO_OK, 6u, 0u); /* gap of 5 > 4: held until 3 in a row continue it */
     Step();
-    TEST_ASSERT_EQUAL_UINT32(5u, app.counters.lostSamples);
-    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.substitutedSamples);
-    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.largeGaps);
     ExpectRead(HAL_GYRO_OK, 7u, 0u);
     Step();
-    ExpectRead(HAL_GYRO_OK, 8u, 0u);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.largeGaps);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.outOfOrderSamples);
+    ExpectRead(HAL_GYRO_OK, 8u, 0u); /* confirmed: 1..7 lost */
     Step();
+    TEST_ASSERT_EQUAL_UINT32(7u, app.counters.lostSamples);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.substitutedSamples);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.largeGaps);
     ExpectRead(HAL_GYRO_OK, 9u, 0u);
     Step();
     ExpectRead(HAL_GYRO_OK, 10u, 0u);

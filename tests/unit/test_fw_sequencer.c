@@ -113,17 +113,57 @@ void test_gap_longer_than_the_limit_is_not_filled(void)
 {
     SequencerPlan p;
     (void)PushFeed(0u, 1.0f);
-    p = PushFeed(6u, 3.0f); /* 5 lost > 4 */
-    TEST_ASSERT_TRUE(p.largeGap);
-    TEST_ASSERT_EQUAL_UINT32(5u, p.lost);
+    p = PushFeed(6u, 3.0f); /* 5 lost > 4: believed once 3 in a row (resyncAfter) continue it */
+    TEST_ASSERT_TRUE(p.heldAhead && !p.feed && !p.largeGap);
+    TEST_ASSERT_EQUAL_UINT32(0u, n);
+    p = PushFeed(7u, 3.0f);
+    TEST_ASSERT_TRUE(p.heldAhead && !p.feed);
+    p = PushFeed(8u, 3.0f); /* the third: confirmed, 1..7 lost (6, 7 dropped while held) */
+    TEST_ASSERT_TRUE(p.largeGap && !p.heldAhead);
+    TEST_ASSERT_EQUAL_UINT32(7u, p.lost);
     TEST_ASSERT_EQUAL_UINT32(0u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(1u, n);
     TEST_ASSERT_EQUAL_FLOAT(3.0f, out[0]);
-    /* a gap exactly at the limit is filled */
-    p = PushFeed(11u, 8.0f);
+    TEST_ASSERT_EQUAL_UINT32(8u, seq.lastSequence);
+    /* a gap exactly at the limit is filled at once */
+    p = PushFeed(13u, 8.0f);
     TEST_ASSERT_FALSE(p.largeGap);
     TEST_ASSERT_EQUAL_UINT32(4u, p.fills);
     TEST_ASSERT_EQUAL_UINT32(5u, n);
+}
+
+/* A frame delivered early (seen on vcan under a flood: 3 GyroFd frames 365 samples ahead arrived
+ * before the 73 frames between), or one forged far ahead: dropped, the stream goes on where it
+ * was, and the early samples' slots are filled when the stream reaches them. (Failed before: the
+ * jump was adopted at once, the late frames were then behind, dropped, and the gap was never
+ * filled: the time base broke, 1,157 deg of attitude error in test_e2e_hostile.) */
+void test_a_far_jump_not_continued_is_not_believed(void)
+{
+    SequencerPlan p;
+    uint32_t i;
+    (void)PushFeed(100u, 1.0f);
+    for (i = 0u; i < 2u; ++i) { /* 2 early samples far ahead (resyncAfter = 3) */
+        p = PushFeed(500u + i, 9.0f);
+        TEST_ASSERT_TRUE(p.heldAhead && !p.feed);
+        TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    }
+    p = PushFeed(101u, 2.0f); /* the stream resumes where it was */
+    TEST_ASSERT_TRUE(p.feed && !p.largeGap && !p.outOfOrder);
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    TEST_ASSERT_EQUAL_UINT32(1u, n);
+    TEST_ASSERT_EQUAL_UINT32(101u, seq.lastSequence);
+    p = PushFeed(500u, 9.0f); /* a new run of the far jump starts from one again */
+    TEST_ASSERT_TRUE(p.heldAhead);
+    p = PushFeed(102u, 3.0f);
+    TEST_ASSERT_TRUE(p.feed && (p.lost == 0u));
+    /* non-consecutive far samples never confirm each other */
+    p = PushFeed(600u, 9.0f);
+    TEST_ASSERT_TRUE(p.heldAhead);
+    p = PushFeed(700u, 9.0f);
+    TEST_ASSERT_TRUE(p.heldAhead);
+    p = PushFeed(800u, 9.0f);
+    TEST_ASSERT_TRUE(p.heldAhead && !p.largeGap);
+    TEST_ASSERT_EQUAL_UINT32(102u, seq.lastSequence);
 }
 
 void test_duplicates_and_out_of_order_samples_are_dropped(void)
