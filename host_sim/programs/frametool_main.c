@@ -25,7 +25,7 @@
 #define MAX_TOKENS     128
 
 static const char *const kindNames[PROTOCOL_FRAME_KIND_COUNT] = {
-    "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun"
+    "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun", "AuthCommand"
 };
 
 static const char *const verdictNames[] = { "OK",       "UNUSED",         "OK_SOME_LOST",
@@ -44,7 +44,7 @@ static const char *StatusName(ProtocolStatus status)
 }
 
 /* ---- a tiny name/value table ------------------------------------------------------------- */
-typedef enum { F_U8, F_U16, F_U32, F_S32, F_S64, F_BIT } FieldType;
+typedef enum { F_U8, F_U16, F_U32, F_S32, F_S64, F_BIT, F_LE32 } FieldType; /* F_LE32: 4 bytes */
 
 typedef struct {
     char name[40];
@@ -100,6 +100,15 @@ static int SetField(const Field *f, int64_t v)
         *(int32_t *)f->target = (int32_t)v;
         break;
     case F_S64: *(int64_t *)f->target = v; break;
+    case F_LE32:
+        if ((v < 0) || (v > (int64_t)UINT32_MAX)) {
+            return -1;
+        }
+        ((uint8_t *)f->target)[0] = (uint8_t)v;
+        ((uint8_t *)f->target)[1] = (uint8_t)(v >> 8);
+        ((uint8_t *)f->target)[2] = (uint8_t)(v >> 16);
+        ((uint8_t *)f->target)[3] = (uint8_t)(v >> 24);
+        break;
     case F_BIT:
         if ((v != 0) && (v != 1)) {
             return -1;
@@ -124,6 +133,11 @@ static int64_t GetField(const Field *f)
     case F_S32: return *(const int32_t *)f->target;
     case F_S64: return *(const int64_t *)f->target;
     case F_BIT: return ((*(const uint8_t *)f->target & f->bit) != 0u) ? 1 : 0;
+    case F_LE32: {
+        const uint8_t *b = (const uint8_t *)f->target;
+        return (int64_t)((uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) |
+                         ((uint32_t)b[3] << 24));
+    }
     default: return 0;
     }
 }
@@ -131,6 +145,31 @@ static int64_t GetField(const Field *f)
 /* ---- field tables per kind (over the payload union of protocol.h) -------------------------- */
 
 /* Command fields depend on the code: all are registered; decode prints only the code's own. */
+static void AddCommandFields(FieldTable *t, ProtocolCommand *c, uint8_t commandCode)
+{
+    AddField(t, "CommandCode", F_U8, &c->code, 0u);
+    if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_RESET)) {
+        AddField(t, "Reset_InitialPrecession", F_S32, &c->initialPrecession, 0u);
+        AddField(t, "Reset_InitialNutation", F_S32, &c->initialNutation, 0u);
+        AddField(t, "Reset_InitialSpin", F_S32, &c->initialSpin, 0u);
+    }
+    if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_SET_CORRECTION)) {
+        AddField(t, "SetCorrection_Mode", F_U8, &c->correctionMode, 0u);
+    }
+    if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_SET_OUTPUT_RATE)) {
+        AddField(t, "SetOutputRate_Hz", F_U16, &c->outputRateHz, 0u);
+    }
+    if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_REQUEST_STATUS)) {
+        /* the reserved byte: the protocol requires 0, so it has no storage */
+    }
+    if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_CONFIGURE)) {
+        AddField(t, "Configure_SampleRateHz", F_U32, &c->sampleRateHz, 0u);
+        AddField(t, "Configure_RefNutation", F_S32, &c->referenceNutation, 0u);
+        AddField(t, "Configure_OutputRateHz", F_U16, &c->outputRateHz, 0u);
+        AddField(t, "Configure_CorrectionMode", F_U8, &c->correctionMode, 0u);
+    }
+}
+
 static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t,
                        uint8_t commandCode)
 {
@@ -138,28 +177,12 @@ static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t
     uint32_t i;
     t->count = 0u;
     switch (kind) {
-    case PROTOCOL_FRAME_COMMAND:
-        AddField(t, "CommandCode", F_U8, &p->command.code, 0u);
-        if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_RESET)) {
-            AddField(t, "Reset_InitialPrecession", F_S32, &p->command.initialPrecession, 0u);
-            AddField(t, "Reset_InitialNutation", F_S32, &p->command.initialNutation, 0u);
-            AddField(t, "Reset_InitialSpin", F_S32, &p->command.initialSpin, 0u);
-        }
-        if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_SET_CORRECTION)) {
-            AddField(t, "SetCorrection_Mode", F_U8, &p->command.correctionMode, 0u);
-        }
-        if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_SET_OUTPUT_RATE)) {
-            AddField(t, "SetOutputRate_Hz", F_U16, &p->command.outputRateHz, 0u);
-        }
-        if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_REQUEST_STATUS)) {
-            /* the reserved byte: the protocol requires 0, so it has no storage */
-        }
-        if ((commandCode == 0u) || (commandCode == PROTOCOL_CMD_CONFIGURE)) {
-            AddField(t, "Configure_SampleRateHz", F_U32, &p->command.sampleRateHz, 0u);
-            AddField(t, "Configure_RefNutation", F_S32, &p->command.referenceNutation, 0u);
-            AddField(t, "Configure_OutputRateHz", F_U16, &p->command.outputRateHz, 0u);
-            AddField(t, "Configure_CorrectionMode", F_U8, &p->command.correctionMode, 0u);
-        }
+    case PROTOCOL_FRAME_COMMAND: AddCommandFields(t, &p->command, commandCode); break;
+    case PROTOCOL_FRAME_AUTH_COMMAND:
+        AddCommandFields(t, &p->authCommand.command, commandCode);
+        AddField(t, "Freshness", F_U32, &p->authCommand.freshness, 0u);
+        AddField(t, "MacLow", F_LE32, &p->authCommand.mac[0], 0u);
+        AddField(t, "MacHigh", F_LE32, &p->authCommand.mac[4], 0u);
         break;
     case PROTOCOL_FRAME_GYRO_FD:
         AddField(t, "FirstSequence", F_U32, &p->gyroFd.firstSequence, 0u);
@@ -376,6 +399,60 @@ static int HexNibble(char c)
     return -1;
 }
 
+/* "ID FD HEXDATA" (tok[1..3]) into *frame; false (after printing err USAGE) if malformed. */
+static bool ParseFrame(char **tok, uint32_t ntok, HalCanFrame *frame)
+{
+    size_t hexLen;
+    uint32_t i;
+    if (ntok != 4u) {
+        printf("err USAGE\n");
+        return false;
+    }
+    (void)memset(frame, 0, sizeof(*frame));
+    frame->id = (uint32_t)strtoul(tok[1], NULL, 16);
+    frame->flags = (strcmp(tok[2], "1") == 0) ? (uint8_t)(HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS) : 0u;
+    hexLen = strlen(tok[3]);
+    if (((hexLen % 2u) != 0u) || (hexLen / 2u > HAL_CAN_MAX_DATA)) {
+        printf("err USAGE\n");
+        return false;
+    }
+    for (i = 0u; i < hexLen / 2u; ++i) {
+        int hi = HexNibble(tok[3][(size_t)i * 2u]);
+        int lo = HexNibble(tok[3][(size_t)i * 2u + 1u]);
+        if ((hi < 0) || (lo < 0)) {
+            printf("err USAGE\n");
+            return false;
+        }
+        frame->data[i] = (uint8_t)((hi << 4) | lo);
+    }
+    frame->length = (uint8_t)(hexLen / 2u);
+    return true;
+}
+
+/* The SecOC DataToAuthenticator of an AuthCommand frame (what its MAC covers). */
+static void DoAuthData(char **tok, uint32_t ntok)
+{
+    HalCanFrame frame;
+    uint8_t data[PROTOCOL_AUTH_DATA_BYTES];
+    uint8_t mac[PROTOCOL_AUTH_MAC_BYTES];
+    uint32_t freshness = 0u;
+    ProtocolStatus status;
+    uint32_t i;
+    if (!ParseFrame(tok, ntok, &frame)) {
+        return;
+    }
+    status = ProtocolAuthDataOfFrame(&frame, data, &freshness, mac);
+    if (status != PROTOCOL_OK) {
+        printf("err %s\n", StatusName(status));
+        return;
+    }
+    printf("ok ");
+    for (i = 0u; i < PROTOCOL_AUTH_DATA_BYTES; ++i) {
+        printf("%02X", (unsigned)data[i]);
+    }
+    printf("\n");
+}
+
 static void DoDecode(char **tok, uint32_t ntok)
 {
     HalCanFrame frame;
@@ -386,32 +463,12 @@ static void DoDecode(char **tok, uint32_t ntok)
     ProtocolMessage message;
     ProtocolPayload p;
     FieldTable table;
-    size_t hexLen;
     uint32_t i;
     uint8_t selector = 0u;
 
-    if (ntok != 4u) {
-        printf("err USAGE\n");
+    if (!ParseFrame(tok, ntok, &frame)) {
         return;
     }
-    (void)memset(&frame, 0, sizeof(frame));
-    frame.id = (uint32_t)strtoul(tok[1], NULL, 16);
-    frame.flags = (strcmp(tok[2], "1") == 0) ? (uint8_t)(HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS) : 0u;
-    hexLen = strlen(tok[3]);
-    if (((hexLen % 2u) != 0u) || (hexLen / 2u > HAL_CAN_MAX_DATA)) {
-        printf("err USAGE\n");
-        return;
-    }
-    for (i = 0u; i < hexLen / 2u; ++i) {
-        int hi = HexNibble(tok[3][(size_t)i * 2u]);
-        int lo = HexNibble(tok[3][(size_t)i * 2u + 1u]);
-        if ((hi < 0) || (lo < 0)) {
-            printf("err USAGE\n");
-            return;
-        }
-        frame.data[i] = (uint8_t)((hi << 4) | lo);
-    }
-    frame.length = (uint8_t)(hexLen / 2u);
     if (ProtocolRxInit(&rx) != PROTOCOL_OK) {
         printf("err INTERNAL\n");
         return;
@@ -427,6 +484,8 @@ static void DoDecode(char **tok, uint32_t ntok)
     p = message.payload;
     if (kind == PROTOCOL_FRAME_COMMAND) {
         selector = p.command.code;
+    } else if (kind == PROTOCOL_FRAME_AUTH_COMMAND) {
+        selector = p.authCommand.command.code;
     } else if (kind == PROTOCOL_FRAME_GYRO_CLASSIC) {
         selector = (uint8_t)(p.gyroClassic.axis + 1u);
     } else {
@@ -450,6 +509,8 @@ int main(int argc, char **argv)
                "  encode KIND COUNTER NAME=VALUE ...  ->  ok ID LENGTH FD HEXDATA | err STATUS\n"
                "  decode ID FD HEXDATA                ->  ok KIND VERDICT NAME=VALUE ... | err "
                "STATUS\n"
+               "  authdata ID FD HEXDATA              ->  ok HEX (an AuthCommand's SecOC "
+               "DataToAuthenticator) | err STATUS\n"
                "KIND/NAME: DBC message/signal names of tools/coneatt.dbc; VALUE: raw integer.\n");
         return 0;
     }
@@ -472,6 +533,8 @@ int main(int argc, char **argv)
             DoEncode(tok, ntok);
         } else if (strcmp(tok[0], "decode") == 0) {
             DoDecode(tok, ntok);
+        } else if (strcmp(tok[0], "authdata") == 0) {
+            DoAuthData(tok, ntok);
         } else {
             printf("err USAGE\n");
         }

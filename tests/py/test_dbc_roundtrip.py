@@ -24,6 +24,7 @@ e2e = pytest.importorskip("cantools.autosar.end_to_end")
 FRAMES = {
     # name: (id, length, fd, data id)
     "Command": (0x0A0, 16, True, 0xC0A0),
+    "AuthCommand": (0x0A1, 32, True, 0xC0A1),
     "GyroFd": (0x100, 64, True, 0xC100),
     "GyroClassic": (0x101, 8, False, 0xC101),
     "Attitude": (0x200, 32, True, 0xC200),
@@ -41,6 +42,10 @@ U32 = (1 << 32) - 1
 def random_values(name, rng):
     """Raw signal values valid for both the DBC and the C protocol's range checks."""
     r = rng.randint
+    if name == "AuthCommand":
+        v = random_values("Command", rng)
+        v.update(Freshness=rng.choice([0, U32, r(0, U32)]), MacLow=r(0, U32), MacHigh=r(0, U32))
+        return v
     if name == "Command":
         code = rng.choice([1, 2, 3, 4, 5])
         v = {"CommandCode": code}

@@ -21,6 +21,8 @@
  *
  * Frames (id, length, direction)
  *   0x0A0 Command      16 B FD+BRS  host -> firmware   multiplexed by CommandCode
+ *   0x0A1 AuthCommand  32 B FD+BRS  host -> firmware   a Command authenticated SecOC-style:
+ *                                                      freshness + truncated AES-128-CMAC
  *   0x100 GyroFd       64 B FD+BRS  gyro -> firmware   up to 5 samples
  *   0x101 GyroClassic   8 B classic gyro -> firmware   one axis of one sample
  *   0x200 Attitude     32 B FD+BRS  firmware -> bus
@@ -40,6 +42,7 @@
 
 /* ---- identifiers, lengths, Data IDs ---------------------------------------------------- */
 #define PROTOCOL_ID_COMMAND      0x0A0u
+#define PROTOCOL_ID_AUTH_COMMAND 0x0A1u
 #define PROTOCOL_ID_GYRO_FD      0x100u
 #define PROTOCOL_ID_GYRO_CLASSIC 0x101u
 #define PROTOCOL_ID_ATTITUDE     0x200u
@@ -48,6 +51,7 @@
 #define PROTOCOL_ID_END_OF_RUN   0x3F0u
 
 #define PROTOCOL_LEN_COMMAND      16u
+#define PROTOCOL_LEN_AUTH_COMMAND 32u
 #define PROTOCOL_LEN_GYRO_FD      64u
 #define PROTOCOL_LEN_GYRO_CLASSIC 8u
 #define PROTOCOL_LEN_ATTITUDE     32u
@@ -106,7 +110,8 @@ typedef enum {
     PROTOCOL_FRAME_STATUS = 4,
     PROTOCOL_FRAME_TRUTH = 5,
     PROTOCOL_FRAME_END_OF_RUN = 6,
-    PROTOCOL_FRAME_KIND_COUNT = 7
+    PROTOCOL_FRAME_AUTH_COMMAND = 7,
+    PROTOCOL_FRAME_KIND_COUNT = 8
 } ProtocolFrameKind;
 
 /* ---- payloads ----------------------------------------------------------------------------- */
@@ -170,8 +175,11 @@ typedef enum {
     PROTOCOL_CMD_RESULT_REJECTED_COUNTER = 3, /* repeated or out-of-sequence alive counter */
     PROTOCOL_CMD_RESULT_REJECTED_FRAME = 4,   /* bad CRC, wrong length/format, unknown code */
     PROTOCOL_CMD_RESULT_FAILED = 5,           /* valid but could not be applied (library error) */
-    PROTOCOL_CMD_RESULT_REJECTED_LOCKED = 6   /* valid, but not allowed in flight (RESET, CONFIGURE,
-                                               * SET_CORRECTION once a gyro sample was used) */
+    PROTOCOL_CMD_RESULT_REJECTED_LOCKED = 6,  /* valid, but not allowed in flight unauthenticated
+                                               * (RESET, CONFIGURE, SET_CORRECTION once a gyro
+                                               * sample was used) */
+    PROTOCOL_CMD_RESULT_REJECTED_AUTH = 7     /* AuthCommand: wrong MAC, stale or replayed
+                                               * freshness, or no key provisioned */
 } ProtocolCommandResult;
 
 #define PROTOCOL_OUTPUT_RATE_MAX_HZ 65535u
@@ -191,6 +199,20 @@ typedef struct {
     uint32_t sampleRateHz;     /* Hz, 1..PROTOCOL_SAMPLE_RATE_MAX_HZ */
     int32_t referenceNutation; /* 1e-8 rad, 0 = use the initial nutation, else (0, π/2) */
 } ProtocolCommand;
+
+/* AuthCommand (AUTOSAR SecOC style): a Command (bytes 3..15 laid out exactly as in the Command
+ * frame), the full 32-bit freshness value (bytes 16..19) and the MAC truncated to 64 bits (bytes
+ * 20..27, first MAC byte first); bytes 28..31 reserved (0). The E2E header (bytes 0..2) protects
+ * the whole frame, MAC included. The MAC is AES-128-CMAC (RFC 4493) over the
+ * DataToAuthenticator of ProtocolAuthData: Data ID (2 bytes, big endian) | bytes 3..15 of the
+ * frame | freshness (4 bytes, big endian), truncated to its first 8 bytes. */
+#define PROTOCOL_AUTH_MAC_BYTES  8u
+#define PROTOCOL_AUTH_DATA_BYTES 19u /* 2 + 13 + 4 */
+typedef struct {
+    ProtocolCommand command;
+    uint32_t freshness; /* strictly increasing per accepted frame (the receiver keeps the last) */
+    uint8_t mac[PROTOCOL_AUTH_MAC_BYTES];
+} ProtocolAuthCommand;
 
 /* The version of the frame layouts (every frame of lib/coneatt_can/coneatt.dbc, whose VERSION string
  * is "coneatt-<PROTOCOL_VERSION>"). Sent in every Status frame, so a log says which protocol the
@@ -230,13 +252,14 @@ typedef struct {
 
 /* Every payload, one per frame kind (the member named after the kind). */
 typedef union {
-    ProtocolCommand command;      /* PROTOCOL_FRAME_COMMAND */
-    ProtocolGyroBlock gyroFd;     /* PROTOCOL_FRAME_GYRO_FD */
-    ProtocolGyroAxis gyroClassic; /* PROTOCOL_FRAME_GYRO_CLASSIC */
-    ProtocolAttitude attitude;    /* PROTOCOL_FRAME_ATTITUDE */
-    ProtocolStatusFrame status;   /* PROTOCOL_FRAME_STATUS */
-    ProtocolTruth truth;          /* PROTOCOL_FRAME_TRUTH */
-    ProtocolEndOfRun endOfRun;    /* PROTOCOL_FRAME_END_OF_RUN */
+    ProtocolCommand command;         /* PROTOCOL_FRAME_COMMAND */
+    ProtocolGyroBlock gyroFd;        /* PROTOCOL_FRAME_GYRO_FD */
+    ProtocolGyroAxis gyroClassic;    /* PROTOCOL_FRAME_GYRO_CLASSIC */
+    ProtocolAttitude attitude;       /* PROTOCOL_FRAME_ATTITUDE */
+    ProtocolStatusFrame status;      /* PROTOCOL_FRAME_STATUS */
+    ProtocolTruth truth;             /* PROTOCOL_FRAME_TRUTH */
+    ProtocolEndOfRun endOfRun;       /* PROTOCOL_FRAME_END_OF_RUN */
+    ProtocolAuthCommand authCommand; /* PROTOCOL_FRAME_AUTH_COMMAND */
 } ProtocolPayload;
 
 /* A decoded frame: its kind, the E2E counter verdict and the payload of that kind. */
@@ -299,6 +322,21 @@ ProtocolStatus ProtocolEncodeCommand(ProtocolTxState *tx, const ProtocolCommand 
                                      HalCanFrame *frame);
 ProtocolStatus ProtocolEncodeEndOfRun(ProtocolTxState *tx, const ProtocolEndOfRun *endOfRun,
                                       HalCanFrame *frame);
+/* The MAC in *auth is sent as given: compute it first over ProtocolAuthData. */
+ProtocolStatus ProtocolEncodeAuthCommand(ProtocolTxState *tx, const ProtocolAuthCommand *auth,
+                                         HalCanFrame *frame);
+
+/* The SecOC DataToAuthenticator of an AuthCommand carrying *command with this freshness (what
+ * the MAC is computed over, see ProtocolAuthCommand). PROTOCOL_ERR_RANGE for a command out of
+ * range. */
+ProtocolStatus ProtocolAuthData(const ProtocolCommand *command, uint32_t freshness,
+                                uint8_t data[PROTOCOL_AUTH_DATA_BYTES]);
+/* The same from a received AuthCommand frame's bytes, with the frame's freshness and MAC (any
+ * content: the MAC is checked before the fields are trusted, also for a frame whose decode gave
+ * PROTOCOL_ERR_RANGE). PROTOCOL_ERR_WRONG_KIND/WRONG_LENGTH for another frame. */
+ProtocolStatus ProtocolAuthDataOfFrame(const HalCanFrame *frame,
+                                       uint8_t data[PROTOCOL_AUTH_DATA_BYTES], uint32_t *freshness,
+                                       uint8_t mac[PROTOCOL_AUTH_MAC_BYTES]);
 
 /* Decodes *frame as the frame kind `kind` (the decoder of that kind below, by kind; a frame of
  * another kind gives that decoder's PROTOCOL_ERR_WRONG_KIND). */
@@ -327,6 +365,10 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
                                      ProtocolCommand *command, ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *frame,
                                       ProtocolEndOfRun *endOfRun, ProtocolCounterCheck *counter);
+/* Checks the frame (E2E, fields) but not the MAC: the receiver verifies auth->mac over
+ * ProtocolAuthData/ProtocolAuthDataOfFrame with its key. */
+ProtocolStatus ProtocolDecodeAuthCommand(ProtocolRxState *rx, const HalCanFrame *frame,
+                                         ProtocolAuthCommand *auth, ProtocolCounterCheck *counter);
 
 /* ---- decode by kind ------------------------------------------------------------------------ */
 
@@ -376,9 +418,14 @@ static inline ProtocolStatus ProtocolDecodeKind(ProtocolRxState *rx, const HalCa
             status = ProtocolDecodeTruth(rx, frame, &payload->truth, counter);
         }
         break;
-    default: /* PROTOCOL_FRAME_END_OF_RUN */
+    case PROTOCOL_FRAME_END_OF_RUN:
         if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN)) != 0u) {
             status = ProtocolDecodeEndOfRun(rx, frame, &payload->endOfRun, counter);
+        }
+        break;
+    default: /* PROTOCOL_FRAME_AUTH_COMMAND */
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_AUTH_COMMAND)) != 0u) {
+            status = ProtocolDecodeAuthCommand(rx, frame, &payload->authCommand, counter);
         }
         break;
     }

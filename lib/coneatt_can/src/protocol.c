@@ -26,7 +26,8 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
     { PROTOCOL_ID_ATTITUDE, PROTOCOL_LEN_ATTITUDE, true, 15u },
     { PROTOCOL_ID_STATUS, PROTOCOL_LEN_STATUS, true, 15u },
     { PROTOCOL_ID_TRUTH, PROTOCOL_LEN_TRUTH, true, 15u },
-    { PROTOCOL_ID_END_OF_RUN, PROTOCOL_LEN_END_OF_RUN, false, 15u }
+    { PROTOCOL_ID_END_OF_RUN, PROTOCOL_LEN_END_OF_RUN, false, 15u },
+    { PROTOCOL_ID_AUTH_COMMAND, PROTOCOL_LEN_AUTH_COMMAND, true, 3u }
 };
 
 /* ---- common encode / decode ---------------------------------------------------------------- */
@@ -264,10 +265,10 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
     case PROTOCOL_FRAME_END_OF_RUN:
         status = ProtocolEncodeEndOfRun(tx, &payload->endOfRun, frame);
         break;
+    case PROTOCOL_FRAME_AUTH_COMMAND:
+        status = ProtocolEncodeAuthCommand(tx, &payload->authCommand, frame);
+        break;
     default: status = PROTOCOL_ERR_RANGE; break;
     }
     return status;
 }
-int64_t fracUnits;
-int64_t fracWhole;
-int64_t fracRest;

@@ -98,7 +98,7 @@ static bool AttitudeValid(const ProtocolAttitude *attitude)
 static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
-           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_LOCKED) &&
+           (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_AUTH) &&
            (status->busState <= 3u) && (status->correctionMode <= 1u) &&
            (status->protocolVersion <= 15u);
 }
