@@ -100,7 +100,9 @@ bool AppStartLibrary(App *app, const AppSettings *s)
     ConeattSettings_f32 ls = LibrarySettingsFor(s, &initial, s->correction);
     ConeattState_f32 fresh;
     SequencerSettings sequence;
-    if (ConeattInitialise_f32(&fresh, &ls) != CONEATT_OK) {
+    /* the robust state is attached whatever the mode (a later SET_CORRECTION may switch into
+     * ROBUST); it is written only on success */
+    if (ConeattInitialiseRobust_f32(&fresh, &app->libraryRobust, &ls) != CONEATT_OK) {
         AppInc(&app->counters.libraryErrors);
         return false;
     }

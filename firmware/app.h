@@ -103,6 +103,7 @@ typedef struct {
     AppSettings settings;
     ConeattSettings_f32 librarySettings;
     ConeattState_f32 library;
+    ConeattRobustState_f32 libraryRobust; /* attached to library: ROBUST from SET_CORRECTION */
     ProtocolTxState tx;
     ProtocolRxState rx;
     AppCounters counters;

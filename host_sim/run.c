@@ -19,6 +19,8 @@ typedef struct {
     ConeattState_f32 s32;
     ConeattState_f64 s64;
     ConeattState_q31 s31;
+    ConeattRobustState_f32 r32; /* attached in robust mode only */
+    ConeattRobustState_f64 r64;
     ConeattPrefilterState_f32 p32;
     ConeattPrefilterState_f64 p64;
 } LibBox;
@@ -178,6 +180,9 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
         s.initial.spin = s0;
         s.correction = cfg->correction;
         s.referenceNutationRad = refNut;
+        if (s.correction == CONEATT_CORRECTION_ROBUST) {
+            return ConeattInitialiseRobust_f64(&box->s64, &box->r64, &s);
+        }
         return ConeattInitialise_f64(&box->s64, &s);
     } else {
         ConeattSettings_f32 s = coneattSettingsDefault_f32;
@@ -187,6 +192,9 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
         s.initial.spin = (float)s0;
         s.correction = cfg->correction;
         s.referenceNutationRad = (float)refNut;
+        if (s.correction == CONEATT_CORRECTION_ROBUST) {
+            return ConeattInitialiseRobust_f32(&box->s32, &box->r32, &s);
+        }
         return ConeattInitialise_f32(&box->s32, &s);
     }
 }

@@ -192,6 +192,10 @@ int main(int argc, char **argv)
     if (strcmp(mode, "--sizeof") == 0) {
         (void)printf("BENCH sizeof_state_f32 %u\n", (unsigned)sizeof(ConeattState_f32));
         (void)printf("BENCH sizeof_state_f64 %u\n", (unsigned)sizeof(ConeattState_f64));
+        (void)printf("BENCH sizeof_robust_state_f32 %u\n",
+                     (unsigned)sizeof(ConeattRobustState_f32));
+        (void)printf("BENCH sizeof_robust_state_f64 %u\n",
+                     (unsigned)sizeof(ConeattRobustState_f64));
         (void)printf("BENCH sizeof_settings_f32 %u\n", (unsigned)sizeof(ConeattSettings_f32));
         (void)printf("BENCH sizeof_baseline_state %u\n", (unsigned)sizeof(BaselineQuatState));
         return 0;

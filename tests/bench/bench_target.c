@@ -37,6 +37,7 @@
 
 static ConeattVector3_f32 benchRates[BENCH_N];
 static ConeattState_f32 benchState;
+static ConeattRobustState_f32 benchRobust; /* attached in the robust loop */
 static BaselineQuatState benchQuat;
 static volatile uint32_t benchWraps;
 
@@ -166,7 +167,11 @@ static uint64_t LoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f32 *c
 {
     uint64_t t0;
     uint64_t t1;
-    (void)ConeattInitialise_f32(&benchState, cfg);
+    if (cfg->correction == CONEATT_CORRECTION_ROBUST) {
+        (void)ConeattInitialiseRobust_f32(&benchState, &benchRobust, cfg);
+    } else {
+        (void)ConeattInitialise_f32(&benchState, cfg);
+    }
     t0 = Ticks();
     *bad += BenchRunLoop_f32(fn, &benchState, benchRates, BENCH_N);
     t1 = Ticks();
@@ -388,6 +393,7 @@ int main(void)
     PutU64("n_samples", BENCH_N);
     PutU64("n_init", BENCH_N_INIT);
     PutU64("sizeof_state_f32", sizeof(ConeattState_f32));
+    PutU64("sizeof_robust_state_f32", sizeof(ConeattRobustState_f32));
     PutU64("sizeof_settings_f32", sizeof(ConeattSettings_f32));
     PutU64("sizeof_baseline_state", sizeof(BaselineQuatState));
 

@@ -313,6 +313,7 @@ class Bench:
                 "samples_per_loop": n,
                 "empty_standin_instr": null32,
                 "sizeof_state_f32_bytes": i["sizeof_state_f32"],
+                "sizeof_robust_state_f32_bytes": i.get("sizeof_robust_state_f32", -1),
                 "sizeof_baseline_state_bytes": i["sizeof_baseline_state"],
                 "stack_high_water_update_bytes": i["stack_update_bytes"],
             }
@@ -517,6 +518,8 @@ class Bench:
         for machine, r in self.results.get("target", {}).items():
             if isinstance(r, dict) and "sizeof_state_f32_bytes" in r:
                 sizes[machine] = {"sizeof_state_f32_bytes": r["sizeof_state_f32_bytes"],
+                                  "sizeof_robust_state_f32_bytes":
+                                      r.get("sizeof_robust_state_f32_bytes", -1),
                                   "sizeof_baseline_state_bytes": r["sizeof_baseline_state_bytes"]}
         res["sizeof"] = sizes
         h = sizes["host_x86_64"]
@@ -525,6 +528,13 @@ class Bench:
             ", ".join("%s %d B" % (m, v["sizeof_state_f32_bytes"]) for m, v in sizes.items()
                       if m != "host_x86_64") or "targets not measured",
             h.get("sizeof_state_f64_bytes", "?")))
+        self.say("  sizeof(ConeattRobustState_f32) (robust mode only, attached): host %s B, %s; "
+                 "sizeof(ConeattRobustState_f64) host %s B" % (
+                     h.get("sizeof_robust_state_f32_bytes", "?"),
+                     ", ".join("%s %d B" % (m, v["sizeof_robust_state_f32_bytes"])
+                               for m, v in sizes.items() if m != "host_x86_64") or
+                     "targets not measured",
+                     h.get("sizeof_robust_state_f64_bytes", "?")))
         res["method"] = ("minimal image calling ConeattInitialise/Update/GetAttitude/GetRollCorrection "
                          "on a static state, -ffunction-sections -fdata-sections -Wl,--gc-sections, "
                          "minus the same image without the library (both newlib-nano); the delta "

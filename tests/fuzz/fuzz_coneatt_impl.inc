@@ -79,6 +79,10 @@ static void CA_NAME(Run)(FuzzReader *r)
 {
     static CA_NAME(ConeattState) st;
     CA_NAME(ConeattState) before;
+    /* the robust estimator's state, attached when the fuzzed mode is ROBUST (2) */
+    static CA_NAME(ConeattRobustState) rob;
+    static CA_NAME(ConeattRobustState) robBefore;
+    bool robust = false;
     CA_NAME(ConeattSettings) cfg = CA_NAME(coneattSettingsDefault);
     CA_NAME(ConeattVector3) last = { (CA_REAL)0.0, (CA_REAL)0.0, (CA_REAL)0.0 };
     const uint8_t fields = FuzzReadU8(r);
@@ -116,7 +120,20 @@ static void CA_NAME(Run)(FuzzReader *r)
     FUZZ_CHECK(CA_NAME(ConeattUpdate)(&st, &last) == CONEATT_ERR_NOT_INITIALISED);
     FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);
 
-    s = CA_NAME(ConeattInitialise)(&st, &cfg);
+    if (cfg.correction == CONEATT_CORRECTION_ROBUST) {
+        /* ROBUST needs a robust state: the plain initialise refuses it, state untouched */
+        FUZZ_CHECK(CA_NAME(ConeattInitialise)(&st, &cfg) == CONEATT_ERR_INVALID_SETTINGS);
+        FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0);
+        (void)memset(&rob, 0xA5, sizeof(rob));
+        (void)memcpy(&robBefore, &rob, sizeof(rob));
+        s = CA_NAME(ConeattInitialiseRobust)(&st, &rob, &cfg);
+        robust = (s == CONEATT_OK);
+        if (!robust) {
+            FUZZ_CHECK(memcmp(&rob, &robBefore, sizeof(rob)) == 0);
+        }
+    } else {
+        s = CA_NAME(ConeattInitialise)(&st, &cfg);
+    }
     FUZZ_CHECK((s == CONEATT_OK) || (s == CONEATT_ERR_INVALID_SETTINGS));
     initialised = (s == CONEATT_OK);
     if (!initialised) {
@@ -147,11 +164,15 @@ static void CA_NAME(Run)(FuzzReader *r)
         default: /* the pure functions of eqs. (3) and (4) */ CA_NAME(PureFunctions)(r); continue;
         }
         before = st;
+        if (robust) {
+            (void)memcpy(&robBefore, &rob, sizeof(rob));
+        }
         indexBefore = st.sampleIndex;
         inStepBefore = st.samplesInStep;
         s = CA_NAME(ConeattUpdate)(&st, &w);
         if (s != CONEATT_OK) {
             FUZZ_CHECK(memcmp(&st, &before, sizeof(st)) == 0); /* errors change nothing */
+            FUZZ_CHECK(!robust || memcmp(&rob, &robBefore, sizeof(rob)) == 0); /* nor there */
         }
         if (!CA_NAME(Finite3)(&w)) {
             FUZZ_CHECK(s == CONEATT_ERR_NON_FINITE_INPUT);

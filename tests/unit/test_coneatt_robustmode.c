@@ -3,7 +3,9 @@
  * the static-cone gate and its estimate, the rollback of a block that is not static (estimate
  * frozen at the committed blocks), the fallback to the cone-centre estimator where no static
  * phase exists (a nutation ripple from the start), noise only (nothing fed back), and bad input
- * (settings refused, getter misuse, corrupted estimator state, non-finite rates: state unchanged).
+ * (settings refused, getter misuse, corrupted estimator state, non-finite rates: state unchanged),
+ * the separate robust state (attach, ROBUST without one refused, the switch into ROBUST at a step
+ * boundary with fresh estimators).
  *
  * The truth is written here, independently of the library: a cone with
  *   δ1 = Ω0 t + ½ Ω' t²,  δ2 = α0 + α' t + a sin(2π f t),  δ3 = ω0 t,
@@ -16,6 +18,7 @@
 #include <string.h>
 
 #include "coneatt.h"
+#include "coneatt_prefilter.h"
 #include "unity.h"
 
 #define PI  3.14159265358979323846
@@ -91,6 +94,10 @@ static void Widen(const ConeattRobustEstimate_f32 *e, ConeattRobustEstimate_f64 
     o->radialOffsetZ = e->radialOffsetZ;
 }
 
+/* the robust states of Run (static: ~1 kB each) */
+static ConeattRobustState_f32 runRobust32;
+static ConeattRobustState_f64 runRobust64;
+
 static Outcome Run(const Case *c, ConeattCorrection correction)
 {
     Outcome out;
@@ -112,7 +119,7 @@ static Outcome Run(const Case *c, ConeattCorrection correction)
         cfg.referenceNutationRad = (float)ang[1];
         cfg.correction = correction;
         cfg.robust.usePrefilter = c->rawSamples != 0 ? 0u : 1u;
-        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s32, &cfg));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&s32, &runRobust32, &cfg));
     } else {
         ConeattSettings_f64 cfg = coneattSettingsDefault_f64;
         cfg.sampleRateHz = c->rateHz;
@@ -122,7 +129,7 @@ static Outcome Run(const Case *c, ConeattCorrection correction)
         cfg.referenceNutationRad = ang[1];
         cfg.correction = correction;
         cfg.robust.usePrefilter = c->rawSamples != 0 ? 0u : 1u;
-        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&s64, &cfg));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f64(&s64, &runRobust64, &cfg));
     }
     for (i = 0u; i < n; i++) {
         const double t = (double)i / c->rateHz;
@@ -358,9 +365,11 @@ void test_bad_robust_settings_refused(void)
     ConeattSettings_f64 good = coneattSettingsDefault_f64;
     ConeattState_f64 s;
     ConeattState_f64 before;
+    static ConeattRobustState_f64 rs;
+    static ConeattRobustState_f64 rBefore;
     size_t i;
     good.correction = CONEATT_CORRECTION_ROBUST;
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&s, &good));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f64(&s, &rs, &good));
     for (i = 0u; i < 24u; i++) {
         ConeattSettings_f64 bad = good;
         ConeattRobustSettings_f64 *r = &bad.robust;
@@ -391,18 +400,47 @@ void test_bad_robust_settings_refused(void)
         default: bad.correction = (ConeattCorrection)3; break;
         }
         memcpy(&before, &s, sizeof(s));
-        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, ConeattInitialise_f64(&s, &bad));
+        memcpy(&rBefore, &rs, sizeof(rs));
+        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                              ConeattInitialiseRobust_f64(&s, &rs, &bad));
         TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+        TEST_ASSERT_EQUAL_MEMORY(&rBefore, &rs, sizeof(rs));
+        /* a robust state attached for a later switch: its settings are checked in PAPER too */
+        if (i < 23u) {
+            bad.correction = CONEATT_CORRECTION_PAPER;
+            TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                                  ConeattInitialiseRobust_f64(&s, &rs, &bad));
+            TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+            TEST_ASSERT_EQUAL_MEMORY(&rBefore, &rs, sizeof(rs));
+        }
     }
-    /* the robust block is not looked at in the other modes */
+    /* the prefilter's own settings (embedded) refused: both states unchanged */
+    {
+        ConeattSettings_f64 bad = good;
+        bad.robust.usePrefilter = 1u;
+        bad.robust.prefilter = coneattPrefilterSettingsDefault_f64;
+        bad.robust.prefilter.sampleRateHz = 1000.0; /* replaced by the settings' own */
+        bad.robust.prefilter.offsetWindowRevolutions = -1.0;
+        memcpy(&before, &s, sizeof(s));
+        memcpy(&rBefore, &rs, sizeof(rs));
+        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                              ConeattInitialiseRobust_f64(&s, &rs, &bad));
+        TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+        TEST_ASSERT_EQUAL_MEMORY(&rBefore, &rs, sizeof(rs));
+    }
+    /* without a robust state the robust block is not looked at, and ROBUST is refused */
     {
         ConeattSettings_f32 other = coneattSettingsDefault_f32;
         ConeattState_f32 s32;
+        ConeattState_f32 b32;
         other.correction = CONEATT_CORRECTION_PAPER;
         other.robust.blockS = -1.0f;
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s32, &other));
+        memcpy(&b32, &s32, sizeof(s32));
+        other.robust.blockS = 0.05f;
         other.correction = CONEATT_CORRECTION_ROBUST;
         TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, ConeattInitialise_f32(&s32, &other));
+        TEST_ASSERT_EQUAL_MEMORY(&b32, &s32, sizeof(s32));
     }
 }
 
@@ -424,7 +462,7 @@ void test_getter_misuse(void)
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetRobustEstimate_f64(&s, &e));
     TEST_ASSERT_EQUAL_MEMORY(&eBefore, &e, sizeof(e));
     cfg.correction = CONEATT_CORRECTION_ROBUST;
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&s, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f64(&s, &runRobust64, &cfg));
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetRobustEstimate_f64(&s, &e));
     TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_GATE_WARMUP, e.gate);
     TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_SOURCE_NONE, e.source);
@@ -442,36 +480,267 @@ void test_corrupted_estimator_state_refused(void)
     uint32_t i;
     size_t b;
     size_t f;
+    static ConeattRobustState_f64 rGood;
+    static ConeattRobustState_f64 r;
+    static ConeattRobustState_f64 rBefore;
     cfg.correction = CONEATT_CORRECTION_ROBUST;
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f64(&good, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f64(&good, &rGood, &cfg));
     for (i = 0u; i < 101u; i++) {
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&good, &w));
     }
+    good.robust = &r; /* each case corrupts a copy of the robust state */
     for (b = 0u; b < 3u; b++) {
         for (f = 0u; f < 4u; f++) {
             memcpy(&s, &good, sizeof(s));
+            memcpy(&r, &rGood, sizeof(r));
             switch (f) {
-            case 0: s.robust.kApplied = bad[b]; break;
-            case 1: s.robust.m1Re = bad[b]; break;
-            case 2: s.robust.kCentre = bad[b]; break;
-            default: s.robust.phase = bad[b]; break;
+            case 0: r.kApplied = bad[b]; break;
+            case 1: r.m1Re = bad[b]; break;
+            case 2: r.kCentre = bad[b]; break;
+            default: r.phase = bad[b]; break;
             }
             {
                 ConeattState_f64 before;
                 memcpy(&before, &s, sizeof(s));
+                memcpy(&rBefore, &r, sizeof(r));
                 TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
                 TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED,
                                       ConeattGetRobustEstimate_f64(&s, &e));
                 TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+                TEST_ASSERT_EQUAL_MEMORY(&rBefore, &r, sizeof(r));
             }
         }
     }
     memcpy(&s, &good, sizeof(s));
-    s.robust.gate = 4u;
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
+    memcpy(&r, &rGood, sizeof(r));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &w)); /* the copy itself is good */
     memcpy(&s, &good, sizeof(s));
-    s.robust.blockN = s.robust.blockSteps + 1u;
+    memcpy(&r, &rGood, sizeof(r));
+    r.gate = 4u;
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
+    memcpy(&r, &rGood, sizeof(r));
+    r.blockN = r.blockSteps + 1u;
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
+    memcpy(&r, &rGood, sizeof(r));
+    r.guard ^= 1u; /* a robust state never initialised (or overwritten) */
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f64(&s, &w));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetRobustEstimate_f64(&s, &e));
+}
+
+/* ---- the separate robust state: attach, ROBUST without one, the switch into ROBUST ---------- */
+
+void test_sizeof_state_without_robust_estimator(void)
+{
+    /* none/paper users carry only a pointer: 124 B on the M4F (120 B + the pointer), 136 B on a
+     * 64-bit host (8-byte pointer and its alignment) */
+    TEST_ASSERT_TRUE(sizeof(ConeattState_f32) <= 128u + sizeof(void *));
+    TEST_ASSERT_TRUE(sizeof(ConeattRobustState_f32) > 512u);
+}
+
+void test_initialise_robust_null_pointers(void)
+{
+    ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
+    ConeattState_f32 s;
+    ConeattState_f32 before;
+    static ConeattRobustState_f32 r;
+    static ConeattRobustState_f32 rBefore;
+    memset(&s, 0x3C, sizeof(s));
+    memset(&r, 0x3C, sizeof(r));
+    memcpy(&before, &s, sizeof(s));
+    memcpy(&rBefore, &r, sizeof(r));
+    cfg.correction = CONEATT_CORRECTION_ROBUST;
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, ConeattInitialiseRobust_f32(NULL, &r, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, ConeattInitialiseRobust_f32(&s, NULL, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NULL_POINTER, ConeattInitialiseRobust_f32(&s, &r, NULL));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+    TEST_ASSERT_EQUAL_MEMORY(&rBefore, &r, sizeof(r));
+    /* ROBUST through the plain initialise: refused, nothing written */
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, ConeattInitialise_f32(&s, &cfg));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+}
+
+void test_robust_mode_without_robust_state_refused(void)
+{
+    ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
+    ConeattState_f32 s;
+    ConeattState_f32 before;
+    static ConeattRobustState_f32 r;
+    const ConeattVector3_f32 w = { 10.0f, 0.1f, -0.05f };
+    ConeattRobustEstimate_f32 e;
+    ConeattAttitude_f32 a;
+    ConeattCorrection cur;
+    ConeattCorrection next;
+    /* SetCorrection into ROBUST without a robust state: refused, state unchanged */
+    cfg.correction = CONEATT_CORRECTION_PAPER;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&s, &w));
+    memcpy(&before, &s, sizeof(s));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                          ConeattSetCorrection_f32(&s, CONEATT_CORRECTION_ROBUST));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetCorrection_f32(&s, &cur, &next));
+    TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_PAPER, next);
+    /* a state that says ROBUST (now, or from the next boundary) with no robust state attached is a
+     * bad state: every call refuses it */
+    cfg.correction = CONEATT_CORRECTION_ROBUST;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&s, &r, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&s, &w));
+    s.robust = NULL;
+    memcpy(&before, &s, sizeof(s));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f32(&s, &w));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetRobustEstimate_f32(&s, &e));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattGetAttitude_f32(&s, &a));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED,
+                          ConeattSetCorrection_f32(&s, CONEATT_CORRECTION_PAPER));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+    cfg.correction = CONEATT_CORRECTION_PAPER;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s, &cfg));
+    s.nextCorrection = CONEATT_CORRECTION_ROBUST; /* pending ROBUST, nothing attached */
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NOT_INITIALISED, ConeattUpdate_f32(&s, &w));
+}
+
+/* A static cone: PAPER first, then ROBUST from a step boundary in the middle of the run: fresh
+ * estimators that start there and find k as if the run had begun there; PAPER again and back
+ * into ROBUST: fresh once more. */
+static void SwitchIntoRobust(int usePrefilter)
+{
+    Case c = Base();
+    ConeattSettings_f64 cfg = coneattSettingsDefault_f64;
+    ConeattState_f64 s;
+    ConeattRobustEstimate_f64 e;
+    ConeattCorrection cur;
+    ConeattCorrection next;
+    ConeattAttitude_f64 a;
+    double ang[3];
+    double w[3];
+    double errAtSwitch = 0.0;
+    double err = 0.0;
+    const uint32_t n = 20000u; /* 1 s */
+    const uint32_t at = 4001u; /* odd: in the middle of a step */
+    uint32_t i;
+    c.noiseDps = 0.1;
+    rngState = 777u;
+    Truth(&c, 0.0, ang, w);
+    cfg.sampleRateHz = c.rateHz;
+    cfg.initial.nutation = ang[1];
+    cfg.referenceNutationRad = ang[1];
+    cfg.correction = CONEATT_CORRECTION_NONE;
+    cfg.robust.usePrefilter = (uint32_t)usePrefilter;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f64(&s, &runRobust64, &cfg));
+    /* no estimator while the mode is not ROBUST */
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, ConeattGetRobustEstimate_f64(&s, &e));
+    for (i = 0u; i < n; i++) {
+        const double t = (double)i / c.rateHz;
+        ConeattVector3_f64 v;
+        Truth(&c, t, ang, w);
+        v.x = (1.0 + c.k) * w[0] + c.noiseDps * DEG * Gauss();
+        v.y = w[1] + c.noiseDps * DEG * Gauss();
+        v.z = w[2] + c.noiseDps * DEG * Gauss();
+        if (i == at) {
+            TEST_ASSERT_EQUAL_INT(CONEATT_OK,
+                                  ConeattSetCorrection_f64(&s, CONEATT_CORRECTION_ROBUST));
+            TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetCorrection_f64(&s, &cur, &next));
+            TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_NONE, cur); /* the step in progress */
+            TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_ROBUST, next);
+        }
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &v));
+        if (i == at + 1u) {
+            /* the boundary: ROBUST from here, its estimators fresh */
+            TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetCorrection_f64(&s, &cur, &next));
+            TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_ROBUST, cur);
+            TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetRobustEstimate_f64(&s, &e));
+            TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_GATE_WARMUP, e.gate);
+            TEST_ASSERT_EQUAL_UINT32(0u, e.blocksCommitted);
+            TEST_ASSERT_EQUAL_DOUBLE(0.0, e.kApplied);
+        }
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f64(&s, &a));
+        if (a.sampleIndex == i) {
+            err = (ConeattAngleToDouble_f64(&a.spin) - ang[2]) / DEG;
+            if (i == at + 1u) {
+                errAtSwitch = err;
+            }
+        }
+    }
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetRobustEstimate_f64(&s, &e));
+    TEST_ASSERT_TRUE(fabs(errAtSwitch) > 1.5);
+    if (usePrefilter == 0) {
+        TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_GATE_OPEN, e.gate);
+        TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_SOURCE_STATIC, e.source);
+        TEST_ASSERT_TRUE(e.blocksCommitted >= 12u);           /* 0.8 s of blocks from the switch */
+        TEST_ASSERT_DOUBLE_WITHIN(2.0e-6, 1.0e-4, e.kStatic); /* 2 % */
+        /* uncorrected the error would grow by k·ωx·0.8 s = 8° after the switch */
+        TEST_ASSERT_TRUE(fabs(err - errAtSwitch) < 2.0);
+    } else {
+        /* the prefilter started fresh at the switch: its start transient (its offset fit
+         * settles in ~0.3 s) is read by the gate, which closes; its offsets are being fitted */
+        TEST_ASSERT_TRUE(e.gate != CONEATT_ROBUST_GATE_WARMUP);
+        TEST_ASSERT_TRUE(fabs(err - errAtSwitch) < 8.5); /* never worse than uncorrected */
+    }
+    /* PAPER, then ROBUST again before any step: fresh once more */
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattSetCorrection_f64(&s, CONEATT_CORRECTION_PAPER));
+    {
+        ConeattVector3_f64 v = { (1.0 + c.k) * w[0], w[1], w[2] };
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &v));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &v));
+    }
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetCorrection_f64(&s, &cur, &next));
+    TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_PAPER, cur);
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattSetCorrection_f64(&s, CONEATT_CORRECTION_ROBUST));
+    {
+        ConeattVector3_f64 v = { (1.0 + c.k) * w[0], w[1], w[2] };
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &v));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f64(&s, &v));
+    }
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetRobustEstimate_f64(&s, &e));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_GATE_WARMUP, e.gate);
+    TEST_ASSERT_EQUAL_UINT32(0u, e.blocksCommitted);
+}
+void test_set_correction_into_robust_at_step_boundary(void)
+{
+    SwitchIntoRobust(0);
+}
+void test_set_correction_into_robust_with_prefilter(void)
+{
+    SwitchIntoRobust(1);
+}
+
+/* Before the first sample the switch takes effect at once (fresh estimators from the initial
+ * attitude): the same run as one initialised in ROBUST, bit for bit. */
+void test_set_correction_into_robust_before_first_sample(void)
+{
+    Case c = Base();
+    ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
+    ConeattState_f32 a;
+    ConeattState_f32 b;
+    static ConeattRobustState_f32 ra;
+    static ConeattRobustState_f32 rb;
+    ConeattAttitude_f32 attA;
+    ConeattAttitude_f32 attB;
+    double ang[3];
+    double w[3];
+    uint32_t i;
+    Truth(&c, 0.0, ang, w);
+    cfg.sampleRateHz = (float)c.rateHz;
+    cfg.initial.nutation = (float)ang[1];
+    cfg.referenceNutationRad = (float)ang[1];
+    cfg.correction = CONEATT_CORRECTION_ROBUST;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&a, &ra, &cfg));
+    cfg.correction = CONEATT_CORRECTION_PAPER;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&b, &rb, &cfg));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattSetCorrection_f32(&b, CONEATT_CORRECTION_ROBUST));
+    for (i = 0u; i < 6000u; i++) {
+        ConeattVector3_f32 v;
+        Truth(&c, (double)i / c.rateHz, ang, w);
+        v.x = (float)((1.0 + c.k) * w[0]);
+        v.y = (float)w[1];
+        v.z = (float)w[2];
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&a, &v));
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&b, &v));
+    }
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f32(&a, &attA));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_f32(&b, &attB));
+    TEST_ASSERT_EQUAL_MEMORY(&attA, &attB, sizeof(attA));
+    TEST_ASSERT_EQUAL_MEMORY(&ra, &rb, sizeof(ra));
 }
 
 void test_non_finite_rate_leaves_state_unchanged(void)
@@ -479,18 +748,27 @@ void test_non_finite_rate_leaves_state_unchanged(void)
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattState_f32 s;
     ConeattState_f32 before;
+    static ConeattRobustState_f32 r;
+    static ConeattRobustState_f32 rBefore;
     const ConeattVector3_f32 w = { 10.0f, 0.1f, -0.05f };
     const ConeattVector3_f32 nanRate = { NAN, 0.1f, -0.05f };
     const ConeattVector3_f32 huge = { 1.0e4f, 0.1f, -0.05f };
     uint32_t i;
+    uint32_t pre;
     cfg.correction = CONEATT_CORRECTION_ROBUST;
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_f32(&s, &cfg));
-    for (i = 0u; i < 7u; i++) { /* every step phase, mid-block */
-        memcpy(&before, &s, sizeof(s));
-        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT, ConeattUpdate_f32(&s, &nanRate));
-        TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
-        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INPUT_RANGE, ConeattUpdate_f32(&s, &huge));
-        TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
-        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&s, &w));
+    for (pre = 0u; pre < 2u; pre++) {
+        cfg.robust.usePrefilter = pre;
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&s, &r, &cfg));
+        for (i = 0u; i < 7u; i++) { /* every step phase, mid-block */
+            memcpy(&before, &s, sizeof(s));
+            memcpy(&rBefore, &r, sizeof(r));
+            TEST_ASSERT_EQUAL_INT(CONEATT_ERR_NON_FINITE_INPUT, ConeattUpdate_f32(&s, &nanRate));
+            TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+            TEST_ASSERT_EQUAL_MEMORY(&rBefore, &r, sizeof(r));
+            TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INPUT_RANGE, ConeattUpdate_f32(&s, &huge));
+            TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+            TEST_ASSERT_EQUAL_MEMORY(&rBefore, &r, sizeof(r));
+            TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_f32(&s, &w));
+        }
     }
 }

@@ -15,6 +15,12 @@
  *     for each gyro sample: status = ConeattUpdate_f32(&st, &rates);
  *     ConeattGetAttitude_f32(&st, &att);                          // cone attitude + total roll
  *
+ * The robust correction's estimator state (~870 B) is separate, so that none/paper users do not
+ * carry it: allocate a ConeattRobustState_f32 beside the state and attach it with
+ *     ConeattInitialiseRobust_f32(&st, &robust, &cfg);   // cfg.correction NONE, PAPER or ROBUST
+ * (then ConeattSetCorrection may also switch into ROBUST later). The robust state belongs to that
+ * state from then on: do not share it, and re-attach (re-initialise) a copy of the state.
+ *
  * Integration: RK4 (paper eqs. 27–31) with a step of h = 2/fs over the samples k, k+1, k+2: the
  * sample k feeds K1, the middle sample k+1 feeds K2 and K3, sample k+2 feeds K4. This is the
  * classical RK4 with its (t, t+h/2, t+h) abscissae landing exactly on samples, so it keeps fourth
@@ -27,10 +33,11 @@
  * are generated from coneatt_api.inc; every function and constant is declared below, written out
  * per twin (the compiler checks each against its definition):
  *     types      ConeattVector3, ConeattCone, ConeattSettings, ConeattAngle, ConeattAttitude,
- *                ConeattState                                                     (each _f32/_f64)
+ *                ConeattState, ConeattRobustState, ConeattRobustEstimate          (each _f32/_f64)
  *     constant   coneattSettingsDefault
- *     functions  ConeattInitialise, ConeattUpdate, ConeattGetAttitude, ConeattGetRollCorrection,
- *                ConeattSetCorrection, ConeattGetCorrection,
+ *     functions  ConeattInitialise, ConeattInitialiseRobust, ConeattUpdate, ConeattGetAttitude,
+ *                ConeattGetRollCorrection, ConeattSetCorrection, ConeattGetCorrection,
+ *                ConeattGetRobustEstimate,
  *                ConeattBodyRatesFromCone (eq. 3), ConeattConeRatesFromBody (eq. 4),
  *                ConeattAngleToDouble
  *     one only   ConeattStatusName, ConeattVersion, ConeattVersionString, the enums
@@ -138,14 +145,29 @@ const char *ConeattVersionString(void);
  * coneatt_api.inc. The same for the _f64 twin. */
 extern const ConeattSettings_f32 coneattSettingsDefault_f32;
 
-/** @brief Checks the settings and sets the state to the initial attitude. On error the state is not
- * touched.
+/** @brief Checks the settings and sets the state to the initial attitude, with no robust state
+ * attached (settings.robust is ignored). On error the state is not touched.
  * @param state    caller-allocated state to initialise
  * @param settings the settings (start from coneattSettingsDefault_f32); only read, not kept
  * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_INVALID_SETTINGS
- *         (a field out of range or non-finite, the embedded prefilter settings refused, or a
- *         derived value, e.g. the cot of the reference nutation, overflows) */
+ *         (a field out of range or non-finite, correction ROBUST (it needs
+ *         ConeattInitialiseRobust_f32), or a derived value, e.g. the cot of the reference
+ *         nutation, overflows) */
 ConeattStatus ConeattInitialise_f32(ConeattState_f32 *state, const ConeattSettings_f32 *settings);
+
+/** @brief As ConeattInitialise_f32, and attaches the caller-allocated robust estimator state,
+ * initialised from settings.robust (checked whatever settings.correction is: with NONE or PAPER
+ * the robust state waits for a ConeattSetCorrection_f32 into ROBUST). On error neither state is
+ * touched.
+ * @param state    caller-allocated state to initialise
+ * @param robust   caller-allocated robust state to initialise and attach; it must stay alive, in
+ *                 place, as long as the state is used
+ * @param settings the settings (start from coneattSettingsDefault_f32); only read
+ * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (an argument NULL); CONEATT_ERR_INVALID_SETTINGS
+ *         (as ConeattInitialise_f32, or settings.robust, its embedded prefilter settings
+ *         included, refused) */
+ConeattStatus ConeattInitialiseRobust_f32(ConeattState_f32 *state, ConeattRobustState_f32 *robust,
+                                          const ConeattSettings_f32 *settings);
 
 /** @brief Feeds one gyro sample (body rates, rad/s). Every second sample completes an RK4 step of
  * 2/fs and moves the attitude. Returns CONEATT_OK, or an error with the state left unchanged (the
@@ -183,9 +205,11 @@ ConeattStatus ConeattGetRollCorrection_f32(const ConeattState_f32 *state,
  * pending mode.
  * @param state an initialised state
  * @param mode  the mode from the next step boundary on
+ * Into ROBUST (from NONE or PAPER) the robust estimators start fresh at that boundary, from the
+ * attitude there (and the prefilter, if settings.robust.usePrefilter, from its settings).
  * @return CONEATT_OK; CONEATT_ERR_NULL_POINTER (state NULL); CONEATT_ERR_NOT_INITIALISED;
- *         CONEATT_ERR_INVALID_SETTINGS (an unknown mode, or ROBUST when the state was not
- *         initialised with ROBUST: its estimators start with the attitude) */
+ *         CONEATT_ERR_INVALID_SETTINGS (an unknown mode, or ROBUST with no robust state attached:
+ *         initialise with ConeattInitialiseRobust_f32) */
 ConeattStatus ConeattSetCorrection_f32(ConeattState_f32 *state, ConeattCorrection mode);
 
 /** @brief The mode of the step in progress (*current) and the mode from the next boundary on (*next).
@@ -242,6 +266,9 @@ double ConeattAngleToDouble_f32(const ConeattAngle_f32 *angle);
 extern const ConeattSettings_f64 coneattSettingsDefault_f64;
 /** @copydoc ConeattInitialise_f32 */
 ConeattStatus ConeattInitialise_f64(ConeattState_f64 *state, const ConeattSettings_f64 *settings);
+/** @copydoc ConeattInitialiseRobust_f32 */
+ConeattStatus ConeattInitialiseRobust_f64(ConeattState_f64 *state, ConeattRobustState_f64 *robust,
+                                          const ConeattSettings_f64 *settings);
 /** @copydoc ConeattUpdate_f32 */
 ConeattStatus ConeattUpdate_f64(ConeattState_f64 *state, const ConeattVector3_f64 *rates);
 /** @copydoc ConeattGetAttitude_f32 */

@@ -83,7 +83,8 @@ typedef struct {
     CA_NAME(ConeattCone)
     initial;                      /**< cone attitude at the first sample (rad): |δ1|, |δ3| <= 1e6,
                                     * δ2 in (0, π) with sin δ2 >= sin(nutationLimitRad) */
-    ConeattCorrection correction; /**< NONE, PAPER or ROBUST (ConeattCorrection) */
+    ConeattCorrection correction; /**< NONE, PAPER or ROBUST (ConeattCorrection; ROBUST only
+                                   * with ConeattInitialiseRobust) */
     CA_REAL referenceNutationRad; /**< δ2 used in tan δ2 of eq. (22) (rad). The correction rests
                                          * on the static cone of eq. (14): give the initial nutation
                                          * here, not a live estimate (the live δ2 makes the loop drift);
@@ -94,7 +95,11 @@ typedef struct {
                                          * (eq. 15) is not observable and the correction of that
                                          * step is skipped (counted) (rad/s), >= 0 */
     CA_REAL maxRateRadps;         /**< inputs with |ω| above this are rejected (rad/s), > 0 */
-    CA_NAME(ConeattRobustSettings) robust; /**< used only when correction == ROBUST */
+    CA_NAME(ConeattRobustSettings)
+    robust; /**< the robust estimator's settings: checked and
+                                            * kept by ConeattInitialiseRobust (whatever the
+                                            * mode: a later switch into ROBUST uses them);
+                                            * ignored by ConeattInitialise */
 } CA_NAME(ConeattSettings);
 
 /** An angle that grows without bound (total roll, total precession), kept as whole revolutions plus
@@ -114,8 +119,11 @@ typedef struct {
     CA_NAME(ConeattAngle) spin;       /**< δ3: total roll (with revolutions) */
 } CA_NAME(ConeattAttitude);
 
-/** Robust-mode estimator state (inside ConeattState; private). Complex numbers as re/im pairs. */
+/** Robust-mode estimator state: caller-allocated beside the ConeattState and attached to it by
+ * ConeattInitialiseRobust (treat the fields as private; ~870 B, so none/paper users do not carry
+ * it). Complex numbers as re/im pairs. */
 typedef struct {
+    uint32_t guard; /**< set by ConeattInitialiseRobust; detects misuse */
     /* static-cone estimator: blocks of the paper's innovation E = Σ Δε (eqs. 16, 22, 25) against
      * X = ∫ωx dt, committed while |ω_r| stays static */
     uint32_t gate;            /**< ConeattRobustGate */
@@ -206,9 +214,12 @@ typedef struct {
     uint32_t centreFrozen;       /**< 1 once centreRevolutions trusted estimates were made */
     uint32_t centreTrustedCount; /**< trusted centre estimates made */
     CA_REAL kApplied;            /**< k̂ fed back: ωx/(1 + k̂) */
-    CA_NAME(ConeattPrefilterState) prefilter; /**< usePrefilter == 1 only */
-    CA_REAL alpha0;                           /**< the initial nutation (rad) */
+    CA_REAL alpha0;              /**< the initial nutation (rad) */
+    /* last: a restart of the estimators (ConeattSetCorrection into ROBUST) clears every field
+     * above (but the block length), keeps the settings and re-initialises the prefilter from
+     * its own kept settings */
     CA_NAME(ConeattRobustSettings) settings;  /**< settings.robust, kept for the estimator */
+    CA_NAME(ConeattPrefilterState) prefilter; /**< usePrefilter == 1 only */
 } CA_NAME(ConeattRobustState);
 
 /** Robust-mode read-out (ConeattGetRobustEstimate). */
@@ -260,5 +271,7 @@ typedef struct {
     CA_NAME(ConeattVector3) sampleMid;    /**< sample k+1 */
     CA_REAL radialPhaseK;                 /**< eq. (15) at sample k, from the previous step */
     /* last: the M4F state check reads the reals above as runs of consecutive words */
-    CA_NAME(ConeattRobustState) robust; /**< correction == ROBUST only */
+    CA_NAME(ConeattRobustState) * robust; /**< the attached robust estimator state
+                                           * (ConeattInitialiseRobust); NULL: none, and the
+                                           * mode cannot be ROBUST */
 } CA_NAME(ConeattState);

@@ -598,71 +598,111 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) * c)
     return true;
 }
 
-CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) * state,
-                                                 const CA_NAME(ConeattSettings) * settings)
+static bool CA_NAME(StateCoreValid)(const CA_NAME(ConeattState) * state);
+
+/* The checked settings turned into a state (robust: the pointer to attach, or NULL) in *st only. */
+CA_COLD static ConeattStatus CA_NAME(InitialiseCore)(CA_NAME(ConeattState) * st,
+                                                     CA_NAME(ConeattRobustState) * robust,
+                                                     const CA_NAME(ConeattSettings) * settings)
 {
-    CA_NAME(ConeattState) st;
     CA_REAL threeFs;
     CA_REAL residual;
     CA_REAL sinX;
     CA_REAL cosX;
-    if (state == NULL || settings == NULL) {
-        return CONEATT_ERR_NULL_POINTER;
-    }
     if (!CA_NAME(SettingsValid)(settings)) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
-    st.guard = CA_GUARD;
-    st.correction = settings->correction;
-    st.maxRateRadps = settings->maxRateRadps;
+    if (robust == NULL && settings->correction == CONEATT_CORRECTION_ROBUST) {
+        return CONEATT_ERR_INVALID_SETTINGS; /* ROBUST needs a robust state to attach */
+    }
+    if (robust != NULL && !CA_NAME(RobustSettingsValid)(&settings->robust)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    st->guard = CA_GUARD;
+    st->correction = settings->correction;
+    st->nextCorrection = settings->correction;
+    st->maxRateRadps = settings->maxRateRadps;
     /* rates are at most 1e5 rad/s (SettingsValid), rate² at most 2e10: a larger square changes
      * nothing, and the cap keeps it finite */
-    st.minRadialRateSq = (settings->minRadialRateRadps < CA_C(1.0e15))
-                             ? settings->minRadialRateRadps * settings->minRadialRateRadps
-                             : CA_C(1.0e30);
+    st->minRadialRateSq = (settings->minRadialRateRadps < CA_C(1.0e15))
+                              ? settings->minRadialRateRadps * settings->minRadialRateRadps
+                              : CA_C(1.0e30);
     /* h/6 = 1/(3 fs) as hi + lo: the residual of the head is exact with fma */
     threeFs = CA_C(3.0) * settings->sampleRateHz;
-    st.stepSixthHi = CA_C(1.0) / threeFs;
-    residual = CA_FMA(-st.stepSixthHi, threeFs, CA_C(1.0));
-    st.stepSixthLo = residual / threeFs;
-    st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
+    st->stepSixthHi = CA_C(1.0) / threeFs;
+    residual = CA_FMA(-st->stepSixthHi, threeFs, CA_C(1.0));
+    st->stepSixthLo = residual / threeFs;
+    st->sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     /* stored as cot: eq. (22) divides by tan δ2 */
     (void)CA_NAME(SinCos)(settings->referenceNutationRad, &sinX,
                           &cosX); /* in domain: SettingsValid */
-    st.cotReferenceNutation = cosX / sinX;
+    st->cotReferenceNutation = cosX / sinX;
     (void)CA_NAME(SinCos)(settings->nutationLimitRad, &sinX, &cosX);
-    st.sinNutationLimit = sinX;
-    CA_NAME(AngleSet)(&st.precession, settings->initial.precession);
-    st.nutation = settings->initial.nutation;
-    CA_NAME(AngleSet)(&st.spin, settings->initial.spin);
-    st.sampleK.x = CA_C(0.0);
-    st.sampleK.y = CA_C(0.0);
-    st.sampleK.z = CA_C(0.0);
-    st.sampleMid = st.sampleK;
-    st.radialPhaseK = CA_C(0.0);
-    st.radialPhaseKSet = 0u;
-    st.samplesInStep = 0u;
-    st.sampleIndex = 0u;
-    CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
-    st.correctionSkips = 0u;
-    CA_NAME(RobustInit)(&st.robust, settings);
-    if (settings->correction == CONEATT_CORRECTION_ROBUST && settings->robust.usePrefilter != 0u) {
+    st->sinNutationLimit = sinX;
+    CA_NAME(AngleSet)(&st->precession, settings->initial.precession);
+    st->nutation = settings->initial.nutation;
+    CA_NAME(AngleSet)(&st->spin, settings->initial.spin);
+    st->sampleK.x = CA_C(0.0);
+    st->sampleK.y = CA_C(0.0);
+    st->sampleK.z = CA_C(0.0);
+    st->sampleMid = st->sampleK;
+    st->radialPhaseK = CA_C(0.0);
+    st->radialPhaseKSet = 0u;
+    st->samplesInStep = 0u;
+    st->sampleIndex = 0u;
+    CA_NAME(AngleSet)(&st->rollCorrection, CA_C(0.0));
+    st->correctionSkips = 0u;
+    st->robust = robust;
+    /* settings in range can still make a derived value overflow (the cot of a subnormal
+     * reference nutation is +Inf): such a state would be refused by every later call */
+    if (!CA_NAME(StateCoreValid)(st)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    return CONEATT_OK;
+}
+
+CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) * state,
+                                                 const CA_NAME(ConeattSettings) * settings)
+{
+    CA_NAME(ConeattState) st;
+    ConeattStatus status;
+    if (state == NULL || settings == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    status = CA_NAME(InitialiseCore)(&st, NULL, settings);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    *state = st;
+    return CONEATT_OK;
+}
+
+CA_COLD ConeattStatus CA_NAME(ConeattInitialiseRobust)(CA_NAME(ConeattState) * state,
+                                                       CA_NAME(ConeattRobustState) * robust,
+                                                       const CA_NAME(ConeattSettings) * settings)
+{
+    CA_NAME(ConeattState) st;
+    ConeattStatus status;
+    if (state == NULL || robust == NULL || settings == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    status = CA_NAME(InitialiseCore)(&st, robust, settings);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    if (settings->robust.usePrefilter != 0u) {
+        /* first, so that its refusal leaves the robust state unchanged (it writes only on OK) */
         CA_NAME(ConeattPrefilterSettings) pf = settings->robust.prefilter;
         if (pf.sampleRateHz == CA_C(0.0)) {
             pf = CA_NAME(coneattPrefilterSettingsDefault);
         }
         pf.sampleRateHz = settings->sampleRateHz;
         pf.maxRateRadps = settings->maxRateRadps;
-        if (CA_NAME(ConeattPrefilterInitialise)(&st.robust.prefilter, &pf) != CONEATT_OK) {
+        if (CA_NAME(ConeattPrefilterInitialise)(&robust->prefilter, &pf) != CONEATT_OK) {
             return CONEATT_ERR_INVALID_SETTINGS;
         }
     }
-    st.nextCorrection = settings->correction;
-    /* settings in range can still make a derived value overflow (the cot of a subnormal
-     * reference nutation is +Inf): such a state would be refused by every later call */
-    if (!CA_NAME(StateValid)(&st)) {
-        return CONEATT_ERR_INVALID_SETTINGS;
-    }
+    CA_NAME(RobustInit)(robust, settings);
     *state = st;
     return CONEATT_OK;
 }
@@ -780,17 +820,27 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
 static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) * state)
 {
+    /* ROBUST (now or from the next boundary) needs an attached robust state, and the robust
+     * state of the mode in use must itself be valid */
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
            CA_NAME(StateRealsFinite)(state) &&
-           ((state->correction != CONEATT_CORRECTION_ROBUST) ||
-            CA_NAME(RobustStateValid)(&state->robust));
+           ((state->correction != CONEATT_CORRECTION_ROBUST &&
+             state->nextCorrection != CONEATT_CORRECTION_ROBUST) ||
+            (state->robust != NULL && (state->correction != CONEATT_CORRECTION_ROBUST ||
+                                       CA_NAME(RobustStateValid)(state->robust))));
 }
 
 /* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state)
 {
     return CA_NAME(StateValidInline)(state);
+}
+
+/* StateValid without the attached robust state's own check (Initialise: not built yet). */
+static bool CA_NAME(StateCoreValid)(const CA_NAME(ConeattState) * state)
+{
+    return (state->guard == CA_GUARD) && CA_NAME(StateRealsFinite)(state);
 }
 
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
@@ -832,14 +882,14 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
         return CONEATT_ERR_INPUT_RANGE;
     }
     if (state->correction == CONEATT_CORRECTION_ROBUST &&
-        state->robust.settings.usePrefilter != 0u) {
+        state->robust->settings.usePrefilter != 0u) {
         /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
          * restores its state, so every error leaves the whole state unchanged */
         CA_NAME(ConeattVector3) clean;
         if (state->samplesInStep == 2u) {
-            prefilterBefore = state->robust.prefilter;
+            prefilterBefore = state->robust->prefilter;
         }
-        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust.prefilter, &w, &clean);
+        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust->prefilter, &w, &clean);
         if (status != CONEATT_OK) {
             return status;
         }
@@ -875,7 +925,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     integrated = samples;
     if (state->correction == CONEATT_CORRECTION_ROBUST) {
         /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
-        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust.kApplied);
+        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust->kApplied);
         fedBack[0] = state->sampleK;
         fedBack[1] = state->sampleMid;
         fedBack[2] = w;
@@ -892,7 +942,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
                               &inc);
     if (status != CONEATT_OK) {
         if (restorePrefilter) {
-            state->robust.prefilter = prefilterBefore;
+            state->robust->prefilter = prefilterBefore;
         }
         return status;
     }
@@ -914,7 +964,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
         if (restorePrefilter) {
-            state->robust.prefilter = prefilterBefore;
+            state->robust->prefilter = prefilterBefore;
         }
         return CONEATT_ERR_INPUT_RANGE;
     }
@@ -931,7 +981,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     }
     if (state->correction == CONEATT_CORRECTION_ROBUST) {
         /* the estimators cannot fail: they run on the committed step, in place */
-        CA_NAME(ConeattRobustState) *rob = &state->robust;
+        CA_NAME(ConeattRobustState) *rob = state->robust;
         CA_NAME(RobustStaticStep)(state, &samples, rob);
         CA_NAME(RobustCentreStep)
         (state, rob, &precession, nutation, inc.precessionInc,
@@ -943,7 +993,13 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
-    state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+    if (state->nextCorrection != state->correction) {
+        /* a step boundary (ConeattSetCorrection); into ROBUST with fresh estimators */
+        state->correction = state->nextCorrection;
+        if (state->correction == CONEATT_CORRECTION_ROBUST) {
+            CA_NAME(RobustRestart)(state);
+        }
+    }
     return CONEATT_OK;
 }
 
@@ -958,14 +1014,16 @@ ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) * state, Conea
     if (!CA_NAME(CorrectionValid)(mode)) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
-    if (mode == CONEATT_CORRECTION_ROBUST && state->correction != CONEATT_CORRECTION_ROBUST) {
-        /* the robust estimators start with the attitude (the centre model is the start's
-         * libration): choose ROBUST at ConeattInitialise */
-        return CONEATT_ERR_INVALID_SETTINGS;
+    if (mode == CONEATT_CORRECTION_ROBUST && state->robust == NULL) {
+        return CONEATT_ERR_INVALID_SETTINGS; /* no robust state attached (ConeattInitialiseRobust) */
     }
     state->nextCorrection = mode;
-    if (state->samplesInStep == 0u) {
-        state->correction = mode; /* no step begun yet: the first one uses it */
+    if (state->samplesInStep == 0u && state->correction != mode) {
+        /* no step begun yet: the first one uses it (into ROBUST: fresh estimators) */
+        state->correction = mode;
+        if (mode == CONEATT_CORRECTION_ROBUST) {
+            CA_NAME(RobustRestart)(state);
+        }
     }
     return CONEATT_OK;
 }

@@ -36,6 +36,7 @@
  */
 
 #define CA_ROBUST_GN_ITERATIONS 4u
+#define CA_ROBUST_GUARD         UINT32_C(0x524F4255) /* "ROBU" */
 
 /* *sum += x with Kahan's compensation in *low: the revolution integrals add ~10^4 terms whose
  * sum is a small difference of large parts (a circle integrates to ~0), which float32 would
@@ -92,27 +93,56 @@ static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) * r)
     r->sumDR2 = CA_C(0.0);
 }
 
-/* Initial robust state. fs and the initial attitude come from the (validated) settings. */
+/* Fresh estimators starting at the attitude (precession, nutation) (rad): every field before the
+ * settings cleared; the settings, the block length and the prefilter are the caller's. */
+static void CA_NAME(RobustStart)(CA_NAME(ConeattRobustState) * r, CA_REAL precession,
+                                 CA_REAL nutation)
+{
+    const uint32_t blockSteps = r->blockSteps;
+    (void)memset(r, 0, offsetof(CA_NAME(ConeattRobustState), settings));
+    r->guard = CA_ROBUST_GUARD;
+    r->blockSteps = blockSteps;
+    r->gate = (uint32_t)CONEATT_ROBUST_GATE_WARMUP;
+    r->source = (uint32_t)CONEATT_ROBUST_SOURCE_NONE;
+    CA_NAME(RobustBlockReset)(r);
+    r->radialPrev = CA_C(-1.0);
+    r->kStaticSigma = CA_C(-1.0);
+    r->cosP0 = CA_COS(precession);
+    r->sinP0 = CA_SIN(precession);
+    r->pRe = CA_SIN(nutation) * r->cosP0;
+    r->pIm = CA_SIN(nutation) * r->sinP0;
+    r->nutationMean = nutation;
+    r->cotAlpha0 = CA_COS(nutation) / CA_SIN(nutation);
+    r->alpha0 = nutation;
+    r->kApplied = CA_C(0.0);
+}
+
+/* Initial robust state from the (validated) settings: fs, the initial attitude, settings.robust.
+ * The prefilter is not touched (ConeattInitialiseRobust initialises it first, so that its
+ * refusal leaves the robust state unchanged). */
 static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) * r, const CA_NAME(ConeattSettings) * c)
 {
     /* one step = 2 samples; at least 4 steps per block */
     const CA_REAL steps = c->robust.blockS * c->sampleRateHz * CA_C(0.5);
-    (void)memset(r, 0, sizeof(*r));
-    r->gate = (uint32_t)CONEATT_ROBUST_GATE_WARMUP;
-    r->source = (uint32_t)CONEATT_ROBUST_SOURCE_NONE;
-    r->blockSteps = steps < CA_C(4.0) ? 4u : (steps > CA_C(1.0e8) ? 100000000u : (uint32_t)steps);
-    CA_NAME(RobustBlockReset)(r);
-    r->radialPrev = CA_C(-1.0);
-    r->kStaticSigma = CA_C(-1.0);
-    r->cosP0 = CA_COS(c->initial.precession);
-    r->sinP0 = CA_SIN(c->initial.precession);
-    r->pRe = CA_SIN(c->initial.nutation) * r->cosP0;
-    r->pIm = CA_SIN(c->initial.nutation) * r->sinP0;
-    r->nutationMean = c->initial.nutation;
-    r->cotAlpha0 = CA_COS(c->initial.nutation) / CA_SIN(c->initial.nutation);
-    r->alpha0 = c->initial.nutation;
     r->settings = c->robust;
-    r->kApplied = CA_C(0.0);
+    r->blockSteps = steps < CA_C(4.0) ? 4u : (steps > CA_C(1.0e8) ? 100000000u : (uint32_t)steps);
+    CA_NAME(RobustStart)(r, c->initial.precession, c->initial.nutation);
+}
+
+/* Restart at a switch into ROBUST (ConeattSetCorrection): fresh estimators from the attitude of
+ * the step boundary, the prefilter (if used) fresh from its kept settings. A prefilter that
+ * refuses its own kept settings was corrupted: the robust state is then marked invalid, and the
+ * next call refuses the state. */
+static void CA_NAME(RobustRestart)(const CA_NAME(ConeattState) * st)
+{
+    CA_NAME(ConeattRobustState) *r = st->robust;
+    CA_NAME(RobustStart)(r, st->precession.angle + st->precession.angleLow, st->nutation);
+    if (r->settings.usePrefilter != 0u) {
+        const CA_NAME(ConeattPrefilterSettings) pf = r->prefilter.settings;
+        if (CA_NAME(ConeattPrefilterInitialise)(&r->prefilter, &pf) != CONEATT_OK) {
+            r->guard = 0u;
+        }
+    }
 }
 
 /* Every real of the robust state finite, the enums in range (corruption check, robust mode). */
@@ -121,7 +151,8 @@ static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) * r)
     const CA_REAL v[12] = { r->kApplied, r->kStatic, r->kCentre, r->m0Re, r->m0Im, r->m1Re,
                             r->m1Im,     r->m2Re,    r->m2Im,    r->aRe,  r->bRe,  r->phase };
     uint32_t i;
-    if (r->gate > 3u || r->source > 3u || r->blockSteps < 4u || r->blockN > r->blockSteps) {
+    if (r->guard != CA_ROBUST_GUARD || r->gate > 3u || r->source > 3u || r->blockSteps < 4u ||
+        r->blockN > r->blockSteps) {
         return false;
     }
     for (i = 0u; i < 12u; i++) {
@@ -136,7 +167,7 @@ static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) * r)
 static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) * st,
                                     CA_NAME(ConeattRobustState) * r)
 {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
+    const CA_NAME(ConeattRobustSettings) *cfg = &r->settings;
     const CA_REAL n = (CA_REAL)r->blockN;
     const CA_REAL meanDr = r->sumR / n;
     const CA_REAL var = r->sumR2 / n - meanDr * meanDr;
@@ -146,7 +177,7 @@ static void CA_NAME(RobustBlockEnd)(const CA_NAME(ConeattState) * st,
     /* the |ω_r| change that would bias k by gateDriftK if it were a nutation change */
     const CA_REAL wxBlock = CA_FABS(r->xLocal) / (n * CA_C(2.0) * st->sampleIntervalS);
     const CA_REAL biasDrift =
-        cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * st->robust.alpha0)) * CA_C(0.5) * wxBlock;
+        cfg->gateDriftK * CA_FABS(CA_SIN(CA_C(2.0) * r->alpha0)) * CA_C(0.5) * wxBlock;
     const bool steady = var <= noiseVar * (CA_C(1.0) + cfg->gateSigmas * CA_SQRT(CA_C(2.0) / n)) +
                                    biasDrift * biasDrift;
     /* the block's own slope of E on X: in a static cone every block has the same one (k); a
@@ -322,7 +353,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) * st,
                                    const CA_NAME(StepSamples) * raw,
                                    CA_NAME(ConeattRobustState) * r)
 {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
+    const CA_NAME(ConeattRobustSettings) *cfg = &r->settings;
     /* |k̂·ωx| beyond maxRateShare·|Ω cos α| (= R cot α) would turn the library's cone over */
     const CA_REAL coningShare = cfg->maxRateShare * r->radialLp * r->cotAlpha0;
     const CA_REAL wxAbs = CA_FABS(raw->w0->x);
@@ -345,7 +376,7 @@ static void CA_NAME(RobustChooseK)(const CA_NAME(ConeattState) * st,
         const CA_REAL span = (CA_REAL)r->startSteps * CA_C(2.0) * st->sampleIntervalS;
         const CA_REAL omega0 = CA_FABS(r->startPrecession) / span;
         r->wx0 = r->startX / span;
-        CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(st->robust.alpha0));
+        CA_NAME(RobustBookStart)(r, omega0 * CA_SIN(r->alpha0));
         r->startBooked = 1u;
     }
     const bool gateOpen = r->gate == (uint32_t)CONEATT_ROBUST_GATE_OPEN ||
@@ -437,7 +468,7 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) * st,
                                          CA_NAME(ConeattRobustState) * r, const CA_REAL mw[12],
                                          const CA_REAL mwPrev[12])
 {
-    const CA_NAME(ConeattRobustSettings) *cfg = &st->robust.settings;
+    const CA_NAME(ConeattRobustSettings) *cfg = &r->settings;
     const CA_REAL twoPi = CA_TWO_PI_HI;
     CA_REAL cRe;
     CA_REAL cIm;
@@ -543,7 +574,7 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
     const CA_REAL sinN = CA_SIN(nutation);
     const CA_REAL pRe = sinN * CA_COS(precession->angle + precession->angleLow);
     const CA_REAL pIm = sinN * CA_SIN(precession->angle + precession->angleLow);
-    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / st->robust.settings.radialLowPassS;
+    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / r->settings.radialLowPassS;
     CA_REAL du;
     CA_REAL uMid;
     CA_REAL midRe;
@@ -653,7 +684,7 @@ ConeattStatus CA_NAME(ConeattGetRobustEstimate)(const CA_NAME(ConeattState) * st
     if (state->correction != CONEATT_CORRECTION_ROBUST) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
-    r = &state->robust;
+    r = state->robust;
     e.kApplied = r->kApplied;
     e.kStatic = r->kStatic;
     e.kStaticSigma = r->kStaticSigma;
