@@ -2,12 +2,19 @@
  * fw_test_pools.h — the CMock expectation helpers shared by the firmware unit tests
  * (test_fw_app.c, test_fw_commands.c). CMock's ReturnThruPtr copies at call time, so every value a
  * mock hands back lives in a pool that outlives the expectation; FwPoolsReset() in setUp.
- * Test-only; include after unity.h, mock_hal_can.h, mock_hal_gyro.h and app.h.
+ * Test-only. It includes what it uses (Unity's generated runner includes it before the mocks).
  */
 #ifndef FW_TEST_POOLS_H
 #define FW_TEST_POOLS_H
 
 #include <string.h>
+
+#include "unity.h"
+
+#include "mock_hal_can.h"
+#include "mock_hal_gyro.h"
+
+#include "app.h"
 
 static struct {
     HalGyroSample samples[1024];
@@ -24,6 +31,17 @@ static inline void FwPoolsReset(void)
     fwPools.samplesUsed = 0u;
     fwPools.framesUsed = 0u;
     fwPools.statusUsed = 0u;
+}
+
+/* The settings every firmware test starts from: the defaults, no status heartbeat, commands
+ * polled every commandPollPeriodUs (µs); the pools emptied and *app zeroed. */
+static inline void FwSettingsSetUp(App *app, AppSettings *cfg, uint32_t commandPollPeriodUs)
+{
+    *cfg = appSettingsDefault;
+    cfg->statusPeriodMs = 0u;
+    cfg->commandPollPeriodUs = commandPollPeriodUs;
+    FwPoolsReset();
+    memset(app, 0, sizeof(*app));
 }
 
 /* HalGyroRead returns `status`, and *sample with it when that is HAL_GYRO_OK. */

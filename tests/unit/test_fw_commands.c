@@ -25,12 +25,8 @@ static uint64_t now;
 
 void setUp(void)
 {
-    cfg = appSettingsDefault;
-    cfg.statusPeriodMs = 0u;
-    cfg.commandPollPeriodUs = 1000u;
-    FwPoolsReset();
+    FwSettingsSetUp(&app, &cfg, 1000u);
     now = 0u;
-    memset(&app, 0, sizeof(app));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
     TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
