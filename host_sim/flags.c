@@ -181,45 +181,48 @@ static const FlagDef FLAGS[] = {
 };
 #define FLAG_COUNT ((uint32_t)(sizeof FLAGS / sizeof FLAGS[0]))
 
-static double flagNumber(const SimConfig *cfg, FlagId id)
+/* The field of a number flag in *cfg (--scale, --bias: axis 0, as --help shows it); NULL for the
+ * other flags. The one map from a number flag to its setting, for --help's defaults and the
+ * parser. */
+static double *numberField(SimConfig *cfg, FlagId id)
 {
     switch (id) {
-    case F_SPIN: return cfg->motion.spinDps;
-    case F_CONING: return cfg->motion.coningDps;
-    case F_ALPHA: return cfg->motion.alpha0Deg;
-    case F_RATE: return cfg->rateHz;
-    case F_DURATION: return cfg->durationS;
-    case F_SCALE: return cfg->scale[0];
-    case F_SCALE_X: return cfg->scale[0];
-    case F_SCALE_Y: return cfg->scale[1];
-    case F_SCALE_Z: return cfg->scale[2];
-    case F_ARW: return cfg->arwDpsRtHz;
-    case F_BIAS: return cfg->biasDps[0];
-    case F_ALPHA_RATE: return cfg->motion.alphaRateDps;
-    case F_CONING_ACCEL: return cfg->motion.coningAccelDps2;
-    case F_SPIN_ACCEL: return cfg->motion.spinAccelDps2;
-    case F_RIPPLE: return cfg->motion.rippleDeg;
-    case F_RIPPLE_HZ: return cfg->motion.rippleHz;
-    case F_RIPPLE_PHASE: return cfg->motion.ripplePhaseDeg;
-    case F_PRECESSION0: return cfg->motion.precession0Deg;
-    case F_SPIN0: return cfg->motion.spin0Deg;
-    case F_SATURATION: return cfg->saturationDps;
-    case F_QUANT: return cfg->quantDps;
-    case F_BIAS_X: return cfg->biasDps[0];
-    case F_BIAS_Y: return cfg->biasDps[1];
-    case F_BIAS_Z: return cfg->biasDps[2];
-    case F_RRW: return cfg->rrwDpsRtS;
-    case F_MISALIGN_X: return cfg->misalignDeg[0];
-    case F_MISALIGN_Y: return cfg->misalignDeg[1];
-    case F_MISALIGN_Z: return cfg->misalignDeg[2];
-    case F_BANDWIDTH: return cfg->bandwidthHz;
-    case F_SATURATION_X: return cfg->saturationXDps;
-    case F_SATURATION_R: return cfg->saturationRDps;
-    case F_AXIS_RATE: return cfg->motion.axisRateDps;
-    case F_DYNAMIC_START: return cfg->motion.dynamicStartS;
-    case F_ASSUMED_BANDWIDTH: return cfg->assumedBandwidthHz;
-    case F_REST_BIAS_ERROR: return cfg->restBiasErrorDps;
-    case F_PREFILTER_WARMUP: return cfg->prefilterWarmupS;
+    case F_SPIN: return &cfg->motion.spinDps;
+    case F_CONING: return &cfg->motion.coningDps;
+    case F_ALPHA: return &cfg->motion.alpha0Deg;
+    case F_RATE: return &cfg->rateHz;
+    case F_DURATION: return &cfg->durationS;
+    case F_SCALE: return &cfg->scale[0];
+    case F_SCALE_X: return &cfg->scale[0];
+    case F_SCALE_Y: return &cfg->scale[1];
+    case F_SCALE_Z: return &cfg->scale[2];
+    case F_ARW: return &cfg->arwDpsRtHz;
+    case F_BIAS: return &cfg->biasDps[0];
+    case F_ALPHA_RATE: return &cfg->motion.alphaRateDps;
+    case F_CONING_ACCEL: return &cfg->motion.coningAccelDps2;
+    case F_SPIN_ACCEL: return &cfg->motion.spinAccelDps2;
+    case F_RIPPLE: return &cfg->motion.rippleDeg;
+    case F_RIPPLE_HZ: return &cfg->motion.rippleHz;
+    case F_RIPPLE_PHASE: return &cfg->motion.ripplePhaseDeg;
+    case F_PRECESSION0: return &cfg->motion.precession0Deg;
+    case F_SPIN0: return &cfg->motion.spin0Deg;
+    case F_SATURATION: return &cfg->saturationDps;
+    case F_QUANT: return &cfg->quantDps;
+    case F_BIAS_X: return &cfg->biasDps[0];
+    case F_BIAS_Y: return &cfg->biasDps[1];
+    case F_BIAS_Z: return &cfg->biasDps[2];
+    case F_RRW: return &cfg->rrwDpsRtS;
+    case F_MISALIGN_X: return &cfg->misalignDeg[0];
+    case F_MISALIGN_Y: return &cfg->misalignDeg[1];
+    case F_MISALIGN_Z: return &cfg->misalignDeg[2];
+    case F_BANDWIDTH: return &cfg->bandwidthHz;
+    case F_SATURATION_X: return &cfg->saturationXDps;
+    case F_SATURATION_R: return &cfg->saturationRDps;
+    case F_AXIS_RATE: return &cfg->motion.axisRateDps;
+    case F_DYNAMIC_START: return &cfg->motion.dynamicStartS;
+    case F_ASSUMED_BANDWIDTH: return &cfg->assumedBandwidthHz;
+    case F_REST_BIAS_ERROR: return &cfg->restBiasErrorDps;
+    case F_PREFILTER_WARMUP: return &cfg->prefilterWarmupS;
     case F_PREFILTER:
     case F_SCENARIO:
     case F_READING:
@@ -227,57 +230,15 @@ static double flagNumber(const SimConfig *cfg, FlagId id)
     case F_CORRECTION:
     case F_PRECISION:
     case F_COUNT:
-    default: return (double)NAN;
+    default: return NULL;
     }
 }
 
 static void setNumber(SimConfig *cfg, FlagId id, double v)
 {
-    switch (id) {
-    case F_SPIN: cfg->motion.spinDps = v; break;
-    case F_CONING: cfg->motion.coningDps = v; break;
-    case F_ALPHA: cfg->motion.alpha0Deg = v; break;
-    case F_RATE: cfg->rateHz = v; break;
-    case F_DURATION: cfg->durationS = v; break;
-    case F_ARW: cfg->arwDpsRtHz = v; break;
-    case F_ALPHA_RATE: cfg->motion.alphaRateDps = v; break;
-    case F_CONING_ACCEL: cfg->motion.coningAccelDps2 = v; break;
-    case F_SPIN_ACCEL: cfg->motion.spinAccelDps2 = v; break;
-    case F_RIPPLE: cfg->motion.rippleDeg = v; break;
-    case F_RIPPLE_HZ: cfg->motion.rippleHz = v; break;
-    case F_RIPPLE_PHASE: cfg->motion.ripplePhaseDeg = v; break;
-    case F_PRECESSION0: cfg->motion.precession0Deg = v; break;
-    case F_SPIN0: cfg->motion.spin0Deg = v; break;
-    case F_SATURATION: cfg->saturationDps = v; break;
-    case F_QUANT: cfg->quantDps = v; break;
-    case F_RRW: cfg->rrwDpsRtS = v; break;
-    case F_MISALIGN_X: cfg->misalignDeg[0] = v; break;
-    case F_MISALIGN_Y: cfg->misalignDeg[1] = v; break;
-    case F_MISALIGN_Z: cfg->misalignDeg[2] = v; break;
-    case F_BANDWIDTH: cfg->bandwidthHz = v; break;
-    case F_SATURATION_X: cfg->saturationXDps = v; break;
-    case F_SATURATION_R: cfg->saturationRDps = v; break;
-    case F_AXIS_RATE: cfg->motion.axisRateDps = v; break;
-    case F_DYNAMIC_START: cfg->motion.dynamicStartS = v; break;
-    case F_ASSUMED_BANDWIDTH: cfg->assumedBandwidthHz = v; break;
-    case F_REST_BIAS_ERROR: cfg->restBiasErrorDps = v; break;
-    case F_PREFILTER_WARMUP: cfg->prefilterWarmupS = v; break;
-    case F_PREFILTER:
-    case F_BIAS:
-    case F_BIAS_X:
-    case F_BIAS_Y:
-    case F_BIAS_Z:
-    case F_SCALE:
-    case F_SCALE_X:
-    case F_SCALE_Y:
-    case F_SCALE_Z:
-    case F_SCENARIO:
-    case F_READING:
-    case F_SEED:
-    case F_CORRECTION:
-    case F_PRECISION:
-    case F_COUNT:
-    default: break; /* handled by the caller */
+    double *field = numberField(cfg, id);
+    if (field != NULL) {
+        *field = v;
     }
 }
 
@@ -305,8 +266,9 @@ void SimPrintFlagsHelp(FILE *out)
         }
         (void)fprintf(out, "  %-34s %s", head, f->help);
         if (f->kind == K_NUMBER) {
+            const double *field = numberField(&d, f->id);
             (void)fprintf(out, " %s%g, %g], default %g", (f->minOpen != 0u) ? "(" : "[", f->min,
-                          f->max, flagNumber(&d, f->id));
+                          f->max, (field != NULL) ? *field : (double)NAN);
         } else if (f->id == F_SEED) {
             (void)fprintf(out, ", default %llu", (unsigned long long)d.seed);
         } else if (f->id == F_READING) {

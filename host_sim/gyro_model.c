@@ -12,6 +12,18 @@
 #define DPS_TO_RADPS(x) ((x) * (PI_D / 180.0))
 #define SQRT2_D         1.41421356237309504880
 
+const char *GyroStatusName(GyroStatus status)
+{
+    switch (status) {
+    case GYRO_OK: return "ok";
+    case GYRO_ERR_NULL_POINTER: return "null_pointer";
+    case GYRO_ERR_SETTINGS: return "settings";
+    case GYRO_ERR_RNG: return "rng";
+    case GYRO_ERR_INPUT: return "input";
+    default: return "unknown_status";
+    }
+}
+
 double GyroNoiseSigmaDps(double arwDpsRtHz, double sampleRateHz)
 {
     return arwDpsRtHz * sqrt(sampleRateHz);
@@ -78,7 +90,7 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     uint32_t i;
     double m[3];
     if ((model == NULL) || (config == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     for (i = 0u; i < 3u; ++i) {
         if (!isfinite(config->scale[i]) || !(config->scale[i] > -1.0) ||
@@ -128,14 +140,16 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     return GYRO_OK;
 }
 
-GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
+/* The common head of GyroModelFilterSettle/Push: checks the arguments and the rates and gives the
+ * filter's input u (the true rates through the sense axes). *active = 0: no filter (nothing to do). */
+static GyroStatus filterInput(const GyroModel *model, const ConeattVector3_f64 *trueRates,
+                              double u[3], uint32_t *active)
 {
     double w[3];
-    double u[3];
     uint32_t i;
-    GyroFilter *f;
+    *active = 0u;
     if ((model == NULL) || (trueRates == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     if (model->filtered == 0u) {
         return GYRO_OK;
@@ -149,6 +163,20 @@ GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *tru
         }
     }
     sense(model, w, u);
+    *active = 1u;
+    return GYRO_OK;
+}
+
+GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
+{
+    double u[3];
+    uint32_t i;
+    uint32_t active;
+    GyroFilter *f;
+    const GyroStatus st = filterInput(model, trueRates, u, &active);
+    if ((st != GYRO_OK) || (active == 0u)) {
+        return st;
+    }
     f = &model->filter;
     /* transposed direct form II at rest with input u and output u */
     for (i = 0u; i < 3u; ++i) {
@@ -161,25 +189,14 @@ GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *tru
 
 GyroStatus GyroModelFilterPush(GyroModel *model, const ConeattVector3_f64 *trueRates)
 {
-    double w[3];
     double u[3];
     uint32_t i;
+    uint32_t active;
     GyroFilter *f;
-    if ((model == NULL) || (trueRates == NULL)) {
-        return GYRO_ERR_NULL;
+    const GyroStatus st = filterInput(model, trueRates, u, &active);
+    if ((st != GYRO_OK) || (active == 0u)) {
+        return st;
     }
-    if (model->filtered == 0u) {
-        return GYRO_OK;
-    }
-    w[0] = trueRates->x;
-    w[1] = trueRates->y;
-    w[2] = trueRates->z;
-    for (i = 0u; i < 3u; ++i) {
-        if (!isfinite(w[i])) {
-            return GYRO_ERR_INPUT;
-        }
-    }
-    sense(model, w, u);
     f = &model->filter;
     for (i = 0u; i < 3u; ++i) {
         const double y = f->b0 * u[i] + f->z1[i];
@@ -239,7 +256,7 @@ GyroStatus GyroModelMeasure(GyroModel *model, const ConeattVector3_f64 *trueRate
     uint32_t flags = 0u;
     uint32_t clamped = 0u;
     if ((model == NULL) || (trueRates == NULL) || (out == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     w[0] = trueRates->x;
     w[1] = trueRates->y;

@@ -98,11 +98,14 @@ typedef struct {
 
 typedef enum {
     GYRO_OK = 0,
-    GYRO_ERR_NULL = 1,
+    GYRO_ERR_NULL_POINTER = 1,
     GYRO_ERR_SETTINGS = 2, /* non-finite or out-of-range setting */
     GYRO_ERR_RNG = 3,      /* the RNG failed (polar method exhausted its tries) */
     GYRO_ERR_INPUT = 4     /* a true rate was NaN/Inf */
 } GyroStatus;
+
+/* Human-readable name of a status (static string, never NULL). */
+const char *GyroStatusName(GyroStatus status);
 
 /* Checks the settings and seeds the noise RNG (and the random-walk stream). */
 GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64_t seed);

@@ -28,7 +28,7 @@ $(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(SIM_LIB_OBJS) $(CON
 
 # Unity tests (tests/unit/test_*.c). rng needs nothing else; truth, gyro and scenario use the library.
 UNIT_TESTS += test_rng test_truth test_gyro_model test_scenario test_attitude test_truth_check \
-              test_scenario_envelope
+              test_scenario_envelope test_sim_status
 test_rng_OBJS        := $(HOSTDIR)/obj/host_sim/rng.o
 test_truth_OBJS      := $(HOSTDIR)/obj/host_sim/truth.o $(HOSTDIR)/obj/host_sim/attitude.o $(CONEATT_HOST_OBJS)
 test_gyro_model_OBJS := $(HOSTDIR)/obj/host_sim/gyro_model.o $(HOSTDIR)/obj/host_sim/rng.o \
@@ -37,6 +37,7 @@ test_scenario_OBJS   := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)
 test_attitude_OBJS   := $(HOSTDIR)/obj/host_sim/attitude.o $(CONEATT_HOST_OBJS)
 test_truth_check_OBJS := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)
 test_scenario_envelope_OBJS := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)
+test_sim_status_OBJS := $(SIM_LIB_OBJS) $(CONEATT_HOST_OBJS)
 
 # ---- paper reproduction: S1-S20 (+ S5K-S8K, Table 4 as a k-sweep), JSON + CSV per run, tables
 # and figures by tools/paper_report.py (formatting and plotting only; the model is the C program).

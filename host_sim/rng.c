@@ -31,6 +31,16 @@ static const double LN2_LO = 0x1.a39ef35793c76p-33;
 /* The double just above √2: mantissas above it are halved so m lies in [√½, √2]. */
 static const double SQRT2_UP = 1.4142135623730951;
 
+const char *SimRngStatusName(SimRngStatus status)
+{
+    switch (status) {
+    case SIM_RNG_OK: return "ok";
+    case SIM_RNG_ERR_NULL_POINTER: return "null_pointer";
+    case SIM_RNG_ERR_REJECTS: return "rejects";
+    default: return "unknown_status";
+    }
+}
+
 uint64_t SimSplitMix64(uint64_t *state)
 {
     uint64_t z;
@@ -49,7 +59,7 @@ SimRngStatus SimRngSeed(SimRng *rng, uint64_t seed)
     uint64_t sm = seed;
     uint32_t i;
     if (rng == NULL) {
-        return SIM_RNG_ERR_NULL;
+        return SIM_RNG_ERR_NULL_POINTER;
     }
     for (i = 0u; i < 4u; ++i) {
         rng->s[i] = SimSplitMix64(&sm);
@@ -92,7 +102,7 @@ SimRngStatus SimRngJump(SimRng *rng)
     uint32_t b;
     uint32_t i;
     if (rng == NULL) {
-        return SIM_RNG_ERR_NULL;
+        return SIM_RNG_ERR_NULL_POINTER;
     }
     for (w = 0u; w < 4u; ++w) {
         for (b = 0u; b < 64u; ++b) {
@@ -115,7 +125,7 @@ SimRngStatus SimRngJump(SimRng *rng)
 SimRngStatus SimRngUniform(SimRng *rng, double *out)
 {
     if ((rng == NULL) || (out == NULL)) {
-        return SIM_RNG_ERR_NULL;
+        return SIM_RNG_ERR_NULL_POINTER;
     }
     *out = (double)(SimRngNextU64(rng) >> 11) * 0x1.0p-53;
     return SIM_RNG_OK;
@@ -183,7 +193,7 @@ SimRngStatus SimRngNormal(SimRng *rng, double *out)
 {
     uint32_t tries;
     if ((rng == NULL) || (out == NULL)) {
-        return SIM_RNG_ERR_NULL;
+        return SIM_RNG_ERR_NULL_POINTER;
     }
     if (rng->hasSpare != 0u) {
         rng->hasSpare = 0u;

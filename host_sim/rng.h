@@ -23,9 +23,12 @@ typedef struct {
 
 typedef enum {
     SIM_RNG_OK = 0,
-    SIM_RNG_ERR_NULL = 1,   /* a pointer argument was NULL */
+    SIM_RNG_ERR_NULL_POINTER = 1, /* a pointer argument was NULL */
     SIM_RNG_ERR_REJECTS = 2 /* polar method rejected SIM_RNG_MAX_TRIES pairs in a row (p < 1e-40) */
 } SimRngStatus;
+
+/* Human-readable name of a status (static string, never NULL). */
+const char *SimRngStatusName(SimRngStatus status);
 
 /* Bound on the polar method's rejection loop: P(all rejected) = (1 - π/4)^64 ≈ 2e-43. */
 #define SIM_RNG_MAX_TRIES 64u

@@ -90,7 +90,6 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     uint64_t n;
     uint64_t k;
     uint32_t m;
-    uint32_t i;
     double fo;
     if (!(cfg->prefilterWarmupS > 0.0)) {
         return SIM_OK;
@@ -98,17 +97,8 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
         return SIM_ERR_SETUP;
     }
-    for (i = 0u; i < 3u; ++i) {
-        gc.scale[i] = cfg->scale[i];
-        gc.biasDps[i] = cfg->biasDps[i];
-        gc.saturationDps[i] = SimSaturationAxisDps(cfg, i);
-        gc.misalignDeg[i] = cfg->misalignDeg[i];
-    }
-    gc.arwDpsRtHz = cfg->arwDpsRtHz;
-    gc.sampleRateHz = cfg->rateHz;
-    gc.quantDps = cfg->quantDps;
+    SimGyroConfigFrom(cfg, &gc);
     gc.rrwDpsRtS = 0.0; /* the run's bias walk starts at t = 0 */
-    gc.bandwidthHz = cfg->bandwidthHz;
     if (GyroModelInit(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
         return SIM_ERR_SETUP;
     }
@@ -407,7 +397,7 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     char err[160];
 
     if ((cfg == NULL) || (result == NULL)) {
-        return SIM_ERR_NULL;
+        return SIM_ERR_NULL_POINTER;
     }
     memset(&r, 0, sizeof r);
     memset(&rec, 0, sizeof rec);

@@ -145,14 +145,17 @@ typedef struct {
 
 typedef enum {
     SIM_OK = 0,
-    SIM_END = 1,       /* stream exhausted */
-    SIM_ERR_SETUP = 2, /* bad settings (truth or gyro model refused them) */
-    SIM_ERR_TRUTH = 3,
-    SIM_ERR_GYRO = 4,
-    SIM_ERR_LIBRARY = 5, /* the library refused its settings or failed twice on one sample */
-    SIM_ERR_CALLBACK = 6,
-    SIM_ERR_NULL = 7
+    SIM_ERR_NULL_POINTER = 1,
+    SIM_END = 2,       /* stream exhausted */
+    SIM_ERR_SETUP = 3, /* bad settings (truth or gyro model refused them) */
+    SIM_ERR_TRUTH = 4,
+    SIM_ERR_GYRO = 5,
+    SIM_ERR_LIBRARY = 6, /* the library refused its settings or failed twice on one sample */
+    SIM_ERR_CALLBACK = 7
 } SimStatus;
+
+/* Human-readable name of a status (static string, never NULL; stream.c). */
+const char *SimStatusName(SimStatus status);
 
 SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg);
 /* Next sample: its index, the truth at its time and the measured rates. */

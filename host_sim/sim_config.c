@@ -130,6 +130,22 @@ double SimSaturationAxisDps(const SimConfig *cfg, uint32_t axis)
     return (own > 0.0) ? own : cfg->saturationDps;
 }
 
+void SimGyroConfigFrom(const SimConfig *cfg, GyroModelConfig *gc)
+{
+    uint32_t i;
+    for (i = 0u; i < 3u; ++i) {
+        gc->scale[i] = cfg->scale[i];
+        gc->biasDps[i] = cfg->biasDps[i];
+        gc->saturationDps[i] = SimSaturationAxisDps(cfg, i);
+        gc->misalignDeg[i] = cfg->misalignDeg[i];
+    }
+    gc->arwDpsRtHz = cfg->arwDpsRtHz;
+    gc->sampleRateHz = cfg->rateHz;
+    gc->quantDps = cfg->quantDps;
+    gc->rrwDpsRtS = cfg->rrwDpsRtS;
+    gc->bandwidthHz = cfg->bandwidthHz;
+}
+
 uint64_t SimSampleCount(const SimConfig *cfg)
 {
     double n;

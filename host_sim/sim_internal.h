@@ -20,4 +20,8 @@
 /* Copies src into a SIM_NAME_LEN buffer, truncated and terminated. */
 void SimCopyName(char *dst, const char *src);
 
+/* The gyro model's settings of a run: the per-axis scale, bias, range and misalignment, the noise,
+ * quantisation, bias walk and bandwidth of *cfg. */
+void SimGyroConfigFrom(const SimConfig *cfg, GyroModelConfig *gc);
+
 #endif /* SIM_INTERNAL_H */

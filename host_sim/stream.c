@@ -10,6 +10,21 @@
 /* Feeds the filter the true rates at t = (n + j/M)/fs for j = 1..M−1 (the sample n+1 itself, j = M,
  * is pushed by the caller with the sample's own truth). Times as n·M + j over M·fs, double-double
  * inside the truth. */
+const char *SimStatusName(SimStatus status)
+{
+    switch (status) {
+    case SIM_OK: return "ok";
+    case SIM_ERR_NULL_POINTER: return "null_pointer";
+    case SIM_END: return "end";
+    case SIM_ERR_SETUP: return "setup";
+    case SIM_ERR_TRUTH: return "truth";
+    case SIM_ERR_GYRO: return "gyro";
+    case SIM_ERR_LIBRARY: return "library";
+    case SIM_ERR_CALLBACK: return "callback";
+    default: return "unknown_status";
+    }
+}
+
 static SimStatus pushBetween(SimStream *stream, uint64_t n)
 {
     const uint32_t m = stream->oversample;
@@ -64,24 +79,13 @@ static SimStatus preroll(SimStream *stream, double bandwidthHz)
 SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg)
 {
     GyroModelConfig gc;
-    uint32_t i;
     if ((stream == NULL) || (cfg == NULL)) {
-        return SIM_ERR_NULL;
+        return SIM_ERR_NULL_POINTER;
     }
     if (TruthInit(&stream->truth, &cfg->motion) != TRUTH_OK) {
         return SIM_ERR_SETUP;
     }
-    for (i = 0u; i < 3u; ++i) {
-        gc.scale[i] = cfg->scale[i];
-        gc.biasDps[i] = cfg->biasDps[i];
-        gc.saturationDps[i] = SimSaturationAxisDps(cfg, i);
-        gc.misalignDeg[i] = cfg->misalignDeg[i];
-    }
-    gc.arwDpsRtHz = cfg->arwDpsRtHz;
-    gc.sampleRateHz = cfg->rateHz;
-    gc.quantDps = cfg->quantDps;
-    gc.rrwDpsRtS = cfg->rrwDpsRtS;
-    gc.bandwidthHz = cfg->bandwidthHz;
+    SimGyroConfigFrom(cfg, &gc);
     if (GyroModelInit(&stream->gyro, &gc, cfg->seed) != GYRO_OK) {
         return SIM_ERR_SETUP;
     }
@@ -104,7 +108,7 @@ SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg)
 SimStatus SimStreamNext(SimStream *stream, uint64_t *index, TruthState *truth, GyroSample *sample)
 {
     if ((stream == NULL) || (index == NULL) || (truth == NULL) || (sample == NULL)) {
-        return SIM_ERR_NULL;
+        return SIM_ERR_NULL_POINTER;
     }
     if (stream->next >= stream->count) {
         return SIM_END;

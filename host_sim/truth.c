@@ -135,6 +135,19 @@ double SimTurnsDiff(const SimTurns *a, const SimTurns *b)
 }
 
 /* ---- model ---- */
+const char *TruthStatusName(TruthStatus status)
+{
+    switch (status) {
+    case TRUTH_OK: return "ok";
+    case TRUTH_ERR_NULL_POINTER: return "null_pointer";
+    case TRUTH_ERR_NON_FINITE: return "non_finite";
+    case TRUTH_ERR_RANGE: return "range";
+    case TRUTH_ERR_NOT_STATIC: return "not_static";
+    case TRUTH_ERR_LIBRARY: return "library";
+    default: return "unknown_status";
+    }
+}
+
 static int motionFinite(const TruthMotion *m)
 {
     return isfinite(m->precession0Deg) && isfinite(m->spin0Deg) && isfinite(m->alpha0Deg) &&
@@ -147,7 +160,7 @@ static int motionFinite(const TruthMotion *m)
 TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion)
 {
     if ((model == NULL) || (motion == NULL)) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     if (!motionFinite(motion)) {
         return TRUTH_ERR_NON_FINITE;
@@ -200,7 +213,7 @@ TruthStatus TruthStaticRatesEq2(const TruthModel *model, double tHi, double tLo,
     double alpha;
     double omega;
     if ((model == NULL) || (bodyRates == NULL)) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     if (model->isStatic == 0u) {
         return TRUTH_ERR_NOT_STATIC;
@@ -313,7 +326,7 @@ static TruthStatus truthCore(const TruthModel *model, double tHi, double tLo,
     ConeattCone_f64 angles;
     TruthState r;
     if ((model == NULL) || (out == NULL)) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     if (!isfinite(tHi) || !isfinite(tLo)) {
         return TRUTH_ERR_NON_FINITE;
@@ -402,7 +415,7 @@ TruthStatus TruthBodyRatesAt(const TruthModel *model, double tHi, double tLo,
     TruthState r;
     TruthStatus st;
     if (bodyRates == NULL) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     st = truthCore(model, tHi, tLo, NULL, 1u, &r);
     if (st == TRUTH_OK) {
@@ -433,7 +446,7 @@ TruthStatus TruthAtSampleNear(const TruthModel *model, uint64_t n, double sample
     Dd t;
     TruthStatus st;
     if ((model == NULL) || (out == NULL)) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     st = sampleTime(n, sampleRateHz, &t);
     if (st != TRUTH_OK) {
@@ -460,7 +473,7 @@ TruthStatus TruthNutationBounds(const TruthModel *model, double durationS, doubl
     double a1;
     double amp;
     if ((model == NULL) || (minRad == NULL) || (maxRad == NULL)) {
-        return TRUTH_ERR_NULL;
+        return TRUTH_ERR_NULL_POINTER;
     }
     if (!isfinite(durationS) || (durationS < 0.0)) {
         return TRUTH_ERR_RANGE;

@@ -69,12 +69,15 @@ typedef struct {
 
 typedef enum {
     TRUTH_OK = 0,
-    TRUTH_ERR_NULL = 1,
+    TRUTH_ERR_NULL_POINTER = 1,
     TRUTH_ERR_NON_FINITE = 2, /* a motion parameter or time is NaN/Inf */
     TRUTH_ERR_RANGE = 3,      /* an angle left the int64 turn range, or fs <= 0 */
     TRUTH_ERR_NOT_STATIC = 4, /* eq. (2) asked of a dynamic cone */
     TRUTH_ERR_LIBRARY = 5     /* ConeattBodyRatesFromCone_f64 returned an error */
 } TruthStatus;
+
+/* Human-readable name of a status (static string, never NULL). */
+const char *TruthStatusName(TruthStatus status);
 
 /* The prepared model (treat as private). Turn coefficients: value(t) = c[0] + c[1] t + c[2] t². */
 typedef struct {

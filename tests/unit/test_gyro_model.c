@@ -289,7 +289,7 @@ void test_invalid_settings_and_inputs(void)
     GyroModel g;
     GyroSample s;
     ConeattVector3_f64 w = vec(0.0, 0.0, 0.0);
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL, GyroModelInit(NULL, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelInit(NULL, &c, 1u));
     c.scale[1] = (double)NAN;
     TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
     c = quietConfig();
@@ -308,7 +308,7 @@ void test_invalid_settings_and_inputs(void)
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
     w.y = (double)INFINITY;
     TEST_ASSERT_EQUAL_INT(GYRO_ERR_INPUT, GyroModelMeasure(&g, &w, &s));
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL, GyroModelMeasure(&g, NULL, &s));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelMeasure(&g, NULL, &s));
 }
 
 /* ---- flight-envelope error terms: each against its formula, worked out here ---- */

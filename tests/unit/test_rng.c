@@ -93,7 +93,7 @@ void test_seed_fills_state_from_splitmix(void)
     TEST_ASSERT_EQUAL_HEX64(0xBEEB8DA1658EEC67ull, r.s[1]);
     TEST_ASSERT_EQUAL_HEX64(0xF893A2EEFB32555Eull, r.s[2]);
     TEST_ASSERT_EQUAL_HEX64(0x71C18690EE42C90Bull, r.s[3]);
-    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL, SimRngSeed(NULL, 1u));
+    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL_POINTER, SimRngSeed(NULL, 1u));
 }
 
 void test_xoshiro_outputs_seed_1(void)
@@ -133,7 +133,7 @@ void test_uniform_values_seed_7(void)
         TEST_ASSERT_EQUAL_INT(SIM_RNG_OK, SimRngUniform(&r, &u));
         TEST_ASSERT_EQUAL_HEX64(bitsOf(expected[i]), bitsOf(u));
     }
-    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL, SimRngUniform(&r, NULL));
+    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL_POINTER, SimRngUniform(&r, NULL));
 }
 
 void test_normals_bit_exact_seed_1(void)
@@ -171,7 +171,7 @@ void test_normals_bit_exact_seed_42(void)
         TEST_ASSERT_EQUAL_INT(SIM_RNG_OK, SimRngNormal(&r, &z));
         TEST_ASSERT_EQUAL_HEX64(bitsOf(expected[i]), bitsOf(z));
     }
-    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL, SimRngNormal(NULL, &z));
+    TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL_POINTER, SimRngNormal(NULL, &z));
 }
 
 void test_log_exact_values(void)

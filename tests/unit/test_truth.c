@@ -255,8 +255,8 @@ void test_errors(void)
     TruthModel model;
     TruthState s;
     ConeattVector3_f64 w;
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL, TruthInit(NULL, &m));
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL, TruthInit(&model, NULL));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInit(NULL, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInit(&model, NULL));
     m.coningDps = (double)NAN;
     TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NON_FINITE, TruthInit(&model, &m));
     m = dynamicMotion();
