@@ -140,14 +140,14 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     return GYRO_OK;
 }
 
-/* The common head of GyroModelFilterSettle/Push: checks the arguments and the rates and gives the
- * filter's input u (the true rates through the sense axes). *active = 0: no filter (nothing to do). */
-static GyroStatus filterInput(const GyroModel *model, const ConeattVector3_f64 *trueRates,
-                              double u[3], uint32_t *active)
+/* One filter step on the true rates (through the sense axes): settle = 1 sets the filter to its
+ * steady state for that input, else it advances by one input sample. No-op without a filter. */
+static GyroStatus filterStep(GyroModel *model, const ConeattVector3_f64 *trueRates, uint32_t settle)
 {
     double w[3];
+    double u[3];
     uint32_t i;
-    *active = 0u;
+    GyroFilter *f;
     if ((model == NULL) || (trueRates == NULL)) {
         return GYRO_ERR_NULL_POINTER;
     }
@@ -163,48 +163,31 @@ static GyroStatus filterInput(const GyroModel *model, const ConeattVector3_f64 *
         }
     }
     sense(model, w, u);
-    *active = 1u;
+    f = &model->filter;
+    for (i = 0u; i < 3u; ++i) {
+        if (settle != 0u) {
+            /* transposed direct form II at rest with input u and output u */
+            f->y[i] = u[i];
+            f->z1[i] = u[i] - f->b0 * u[i];
+            f->z2[i] = f->b2 * u[i] - f->a2 * u[i];
+        } else {
+            const double y = f->b0 * u[i] + f->z1[i];
+            f->z1[i] = f->b1 * u[i] - f->a1 * y + f->z2[i];
+            f->z2[i] = f->b2 * u[i] - f->a2 * y;
+            f->y[i] = y;
+        }
+    }
     return GYRO_OK;
 }
 
 GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
 {
-    double u[3];
-    uint32_t i;
-    uint32_t active;
-    GyroFilter *f;
-    const GyroStatus st = filterInput(model, trueRates, u, &active);
-    if ((st != GYRO_OK) || (active == 0u)) {
-        return st;
-    }
-    f = &model->filter;
-    /* transposed direct form II at rest with input u and output u */
-    for (i = 0u; i < 3u; ++i) {
-        f->y[i] = u[i];
-        f->z1[i] = u[i] - f->b0 * u[i];
-        f->z2[i] = f->b2 * u[i] - f->a2 * u[i];
-    }
-    return GYRO_OK;
+    return filterStep(model, trueRates, 1u);
 }
 
 GyroStatus GyroModelFilterPush(GyroModel *model, const ConeattVector3_f64 *trueRates)
 {
-    double u[3];
-    uint32_t i;
-    uint32_t active;
-    GyroFilter *f;
-    const GyroStatus st = filterInput(model, trueRates, u, &active);
-    if ((st != GYRO_OK) || (active == 0u)) {
-        return st;
-    }
-    f = &model->filter;
-    for (i = 0u; i < 3u; ++i) {
-        const double y = f->b0 * u[i] + f->z1[i];
-        f->z1[i] = f->b1 * u[i] - f->a1 * y + f->z2[i];
-        f->z2[i] = f->b2 * u[i] - f->a2 * y;
-        f->y[i] = y;
-    }
-    return GYRO_OK;
+    return filterStep(model, trueRates, 0u);
 }
 
 /* One axis after the sense/filter stage: returns the measured value, sets *clamped when the range

@@ -4,6 +4,7 @@
  * SimRngStatusName, TruthStatusName, GyroStatusName, SimStatusName. The expected names are written
  * here, not taken from the code; an unknown value names itself "unknown_status".
  */
+#include <stddef.h>
 #include <string.h>
 
 #include "gyro_model.h"
@@ -15,58 +16,71 @@
 void setUp(void) {}
 void tearDown(void) {}
 
+typedef enum { M_RNG, M_TRUTH, M_GYRO, M_SIM } Module;
+
+static const char *nameOf(Module m, int value)
+{
+    switch (m) {
+    case M_RNG: return SimRngStatusName((SimRngStatus)value);
+    case M_TRUTH: return TruthStatusName((TruthStatus)value);
+    case M_GYRO: return GyroStatusName((GyroStatus)value);
+    case M_SIM:
+    default: return SimStatusName((SimStatus)value);
+    }
+}
+
+static const struct {
+    Module module;
+    int value;
+    int expectedValue; /* -1: any (a module code) */
+    const char *name;
+} CASES[] = {
+    { M_RNG, SIM_RNG_OK, 0, "ok" },
+    { M_RNG, SIM_RNG_ERR_NULL_POINTER, 1, "null_pointer" },
+    { M_RNG, SIM_RNG_ERR_REJECTS, -1, "rejects" },
+    { M_TRUTH, TRUTH_OK, 0, "ok" },
+    { M_TRUTH, TRUTH_ERR_NULL_POINTER, 1, "null_pointer" },
+    { M_TRUTH, TRUTH_ERR_NON_FINITE, -1, "non_finite" },
+    { M_TRUTH, TRUTH_ERR_RANGE, -1, "range" },
+    { M_TRUTH, TRUTH_ERR_NOT_STATIC, -1, "not_static" },
+    { M_TRUTH, TRUTH_ERR_LIBRARY, -1, "library" },
+    { M_GYRO, GYRO_OK, 0, "ok" },
+    { M_GYRO, GYRO_ERR_NULL_POINTER, 1, "null_pointer" },
+    { M_GYRO, GYRO_ERR_SETTINGS, -1, "settings" },
+    { M_GYRO, GYRO_ERR_RNG, -1, "rng" },
+    { M_GYRO, GYRO_ERR_INPUT, -1, "input" },
+    { M_SIM, SIM_OK, 0, "ok" },
+    { M_SIM, SIM_ERR_NULL_POINTER, 1, "null_pointer" },
+    { M_SIM, SIM_END, -1, "end" },
+    { M_SIM, SIM_ERR_SETUP, -1, "setup" },
+    { M_SIM, SIM_ERR_TRUTH, -1, "truth" },
+    { M_SIM, SIM_ERR_GYRO, -1, "gyro" },
+    { M_SIM, SIM_ERR_LIBRARY, -1, "library" },
+    { M_SIM, SIM_ERR_CALLBACK, -1, "callback" },
+};
+#define CASE_COUNT (sizeof CASES / sizeof CASES[0])
+
 void test_every_status_enum_starts_ok_then_null_pointer(void)
 {
-    TEST_ASSERT_EQUAL_INT(0, SIM_RNG_OK);
-    TEST_ASSERT_EQUAL_INT(1, SIM_RNG_ERR_NULL_POINTER);
-    TEST_ASSERT_EQUAL_INT(0, TRUTH_OK);
-    TEST_ASSERT_EQUAL_INT(1, TRUTH_ERR_NULL_POINTER);
-    TEST_ASSERT_EQUAL_INT(0, GYRO_OK);
-    TEST_ASSERT_EQUAL_INT(1, GYRO_ERR_NULL_POINTER);
-    TEST_ASSERT_EQUAL_INT(0, SIM_OK);
-    TEST_ASSERT_EQUAL_INT(1, SIM_ERR_NULL_POINTER);
+    size_t i;
+    for (i = 0u; i < CASE_COUNT; ++i) {
+        if (CASES[i].expectedValue >= 0) {
+            TEST_ASSERT_EQUAL_INT_MESSAGE(CASES[i].expectedValue, CASES[i].value, CASES[i].name);
+        } else {
+            TEST_ASSERT_TRUE_MESSAGE(CASES[i].value > 1, CASES[i].name);
+        }
+    }
 }
 
-void test_rng_status_names(void)
+void test_every_status_has_its_name_and_unknown_values_are_named_so(void)
 {
-    TEST_ASSERT_EQUAL_STRING("ok", SimRngStatusName(SIM_RNG_OK));
-    TEST_ASSERT_EQUAL_STRING("null_pointer", SimRngStatusName(SIM_RNG_ERR_NULL_POINTER));
-    TEST_ASSERT_EQUAL_STRING("rejects", SimRngStatusName(SIM_RNG_ERR_REJECTS));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", SimRngStatusName((SimRngStatus)99));
-}
-
-void test_truth_status_names(void)
-{
-    TEST_ASSERT_EQUAL_STRING("ok", TruthStatusName(TRUTH_OK));
-    TEST_ASSERT_EQUAL_STRING("null_pointer", TruthStatusName(TRUTH_ERR_NULL_POINTER));
-    TEST_ASSERT_EQUAL_STRING("non_finite", TruthStatusName(TRUTH_ERR_NON_FINITE));
-    TEST_ASSERT_EQUAL_STRING("range", TruthStatusName(TRUTH_ERR_RANGE));
-    TEST_ASSERT_EQUAL_STRING("not_static", TruthStatusName(TRUTH_ERR_NOT_STATIC));
-    TEST_ASSERT_EQUAL_STRING("library", TruthStatusName(TRUTH_ERR_LIBRARY));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", TruthStatusName((TruthStatus)99));
-}
-
-void test_gyro_status_names(void)
-{
-    TEST_ASSERT_EQUAL_STRING("ok", GyroStatusName(GYRO_OK));
-    TEST_ASSERT_EQUAL_STRING("null_pointer", GyroStatusName(GYRO_ERR_NULL_POINTER));
-    TEST_ASSERT_EQUAL_STRING("settings", GyroStatusName(GYRO_ERR_SETTINGS));
-    TEST_ASSERT_EQUAL_STRING("rng", GyroStatusName(GYRO_ERR_RNG));
-    TEST_ASSERT_EQUAL_STRING("input", GyroStatusName(GYRO_ERR_INPUT));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", GyroStatusName((GyroStatus)99));
-}
-
-void test_sim_status_names(void)
-{
-    TEST_ASSERT_EQUAL_STRING("ok", SimStatusName(SIM_OK));
-    TEST_ASSERT_EQUAL_STRING("null_pointer", SimStatusName(SIM_ERR_NULL_POINTER));
-    TEST_ASSERT_EQUAL_STRING("end", SimStatusName(SIM_END));
-    TEST_ASSERT_EQUAL_STRING("setup", SimStatusName(SIM_ERR_SETUP));
-    TEST_ASSERT_EQUAL_STRING("truth", SimStatusName(SIM_ERR_TRUTH));
-    TEST_ASSERT_EQUAL_STRING("gyro", SimStatusName(SIM_ERR_GYRO));
-    TEST_ASSERT_EQUAL_STRING("library", SimStatusName(SIM_ERR_LIBRARY));
-    TEST_ASSERT_EQUAL_STRING("callback", SimStatusName(SIM_ERR_CALLBACK));
-    TEST_ASSERT_EQUAL_STRING("unknown_status", SimStatusName((SimStatus)99));
+    size_t i;
+    for (i = 0u; i < CASE_COUNT; ++i) {
+        TEST_ASSERT_EQUAL_STRING(CASES[i].name, nameOf(CASES[i].module, CASES[i].value));
+    }
+    for (i = 0u; i <= (size_t)M_SIM; ++i) {
+        TEST_ASSERT_EQUAL_STRING("unknown_status", nameOf((Module)i, 99));
+    }
 }
 
 /* the NULL-pointer code is what each module returns for a NULL argument */
