@@ -55,8 +55,9 @@ CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $
 CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)
 $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 
-UNIT_TESTS += test_coneatt_prefilter
+UNIT_TESTS += test_coneatt_prefilter test_coneatt_prefilter_rest
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
+test_coneatt_prefilter_rest_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk
 
 # Unity test of the edges of the settings' ranges (written for mutants tools/mutate found
