@@ -40,7 +40,7 @@ FUZZ_HARNESS_NAMES := gyro_fd gyro_classic command telemetry e2e gyro_bus fw_app
                       frametool sim_args
 FUZZ_HARNESS_SRCS  := $(addprefix $(FUZZ_SRC_DIR)/,fuzz_common.c fuzz_fake_can.c fuzz_protocol.c \
                         fuzz_e2e.c fuzz_gyro_bus.c fuzz_fw_app.c fuzz_coneatt.c fuzz_frametool.c \
-                        fuzz_sim_args.c fuzz_seeds.c)
+                        fuzz_sim_args.c fuzz_seeds.c fuzz_seed_writer.c)
 # What the harnesses exercise: the protocol, the firmware loop, the host gyro HAL's decode path,
 # the library (both twins) and host_sim's flag parser. No real CAN port: fuzz_fake_can.c is one.
 FUZZ_UNDER_TEST_SRCS := $(CONEATT_CAN_SRCS) $(FW_APP_SRCS) \
