@@ -1,7 +1,8 @@
 /*
  * fuzz_seeds.c — the seed corpus of every harness, built from real frames: the firmware's own
- * encoders (lib/coneatt_can/src/protocol.c, through fuzz_seed_writer.c) fed with the paper's static cone (eq. 2: 1440 deg/s spin,
- * 180 deg/s coning, alpha = 5 deg, 1 kHz) and with the commands a ground station sends; plus
+ * encoders (lib/coneatt_can, through fuzz_seed_writer.c) fed with the paper's static cone (eq. 2:
+ * 1440 deg/s spin, 180 deg/s coning, alpha = 5 deg, 1 kHz) and with the commands a ground station
+ * sends; plus
  * settings and rate streams for the library, command lines for the two text parsers. Each seed is
  * written by build/fuzz/seedgen into build/fuzz/seeds/<harness>/ and replayed by
  * test_fuzz_regressions.

@@ -70,3 +70,35 @@ def test_both_tools_ran(analysis):
     assert {"cppcheck", "clang-tidy"} <= tools, analysis["report"][-2000:]
     assert not [f for f in analysis["findings"]
                 if f["id"] in ("cppcheck-failed", "clang-tidy-failed", "cppcheck-output")]
+
+
+def _load_script():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("static_analysis_under_test", str(SCRIPT))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_cppcheck_cache_is_keyed_on_the_file_list(tmp_path, monkeypatch):
+    """A unit's cppcheck build dir follows its command line: the same files give the same dir
+    (the cache is reused), another file list (a file moved) another dir, and the stale one is
+    removed, so results of a moved file cannot come back from the cache."""
+    sa = _load_script()
+    monkeypatch.setattr(sa, "BUILD_DIR", tmp_path)
+    unit = {"name": "lib"}
+    before = ["cppcheck", "-Ilib/coneatt/include", "firmware/protocol.c", "firmware/app.c"]
+    moved = ["cppcheck", "-Ilib/coneatt/include", "lib/coneatt_can/src/protocol.c",
+             "firmware/app.c"]
+    first = sa.cppcheck_build_dir(unit, before)
+    (first / "protocol.a1").write_text("stale analysis")
+    assert sa.cppcheck_build_dir(unit, before) == first
+    assert (first / "protocol.a1").is_file(), "the cache of an unchanged unit was dropped"
+    second = sa.cppcheck_build_dir(unit, moved)
+    assert second != first
+    assert second.is_dir() and not first.exists(), "the stale cache was kept"
+    assert sorted(p.name for p in (tmp_path / "cppcheck" / "lib").iterdir()) == [second.name]
+    # an old-layout cache (files directly in the unit's dir) is removed too
+    (tmp_path / "cppcheck" / "lib" / "files.txt").write_text("old layout")
+    assert sa.cppcheck_build_dir(unit, moved) == second
+    assert not (tmp_path / "cppcheck" / "lib" / "files.txt").exists()

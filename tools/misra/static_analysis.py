@@ -141,19 +141,37 @@ def in_scope(path):
 CPPCHECK_TEMPLATE = "{file}\t{line}\t{id}\t{severity}\t{message}"
 
 
-def run_cppcheck(unit, cppcheck):
-    build = BUILD_DIR / "cppcheck" / unit["name"]
+def cppcheck_build_dir(unit, cmd):
+    """cppcheck's build dir for one unit, keyed on its command line (file list, include paths,
+    defines, options): build/static/cppcheck/<unit>/<key>. A unit's dir of another key (files
+    moved, added or removed; cppcheck would keep the moved files' results and whole-program data)
+    is removed; it is this script's own cache."""
+    key = hashlib.sha256("\0".join(cmd).encode()).hexdigest()[:16]
+    base = BUILD_DIR / "cppcheck" / unit["name"]
+    if base.is_dir():
+        for entry in base.iterdir():
+            if entry.name == key:
+                continue
+            if entry.is_dir() and not entry.is_symlink():
+                shutil.rmtree(str(entry))
+            else:
+                entry.unlink()
+    build = base / key
     build.mkdir(parents=True, exist_ok=True)
+    return build
+
+
+def run_cppcheck(unit, cppcheck):
     cmd = [cppcheck, "--addon=misra", "--std=c99", "--language=c", "--max-configs=1",
            "--enable=warning,style,performance,portability", "--inline-suppr", "-q",
            "--error-exitcode=0", "--template=" + CPPCHECK_TEMPLATE,
-           "--cppcheck-build-dir=" + str(build),
            "--platform=" + ("unix64" if unit["target"] == "host" else "unix32")]
     cmd += ["-I" + i for i in unit["inc"]]
     cmd += ["-D" + d for d in unit["defs"]]
     if unit["target"] == "m4f":
         cmd += ["-D" + d for d in ARM_DEFINES]
     cmd += unit["files"]
+    cmd.insert(1, "--cppcheck-build-dir=" + str(cppcheck_build_dir(unit, cmd)))
     r = subprocess.run(cmd, cwd=str(REPO), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True)
     findings = []
