@@ -6,16 +6,7 @@
  * strapped to normal mode). Channels 1..3 (FDCAN2/3 and beyond) are not supported by this port:
  * every function returns HAL_CAN_ERR_PARAM for them.
  *
- * Bit timing, from the 85 MHz FDCAN kernel clock (PLLQ, see stm32g4_clock.h) and the settings:
- * an integer number of time quanta per bit, sample point nearest to 80.0 % (nominal) / 75.0 %
- * (data), ties to the smallest prescaler (most tq per bit), SJW = phase segment 2. A bit rate that
- * 85 MHz cannot make exactly is refused (HAL_CAN_ERR_PARAM): 1 Mbit/s, 500/250/125 kbit/s and
- * 5 Mbit/s work; 2, 4 and 8 Mbit/s data rates do not (they need an 80 MHz kernel clock, i.e.
- * SYSCLK 160 MHz with PLLQ = 80 MHz). For the defaults:
- *   nominal 1 Mbit/s: prescaler 1, 85 tq = 1 sync + 67 (TSEG1) + 17 (TSEG2), SJW 17, SP 80.0 %
- *   data    5 Mbit/s: prescaler 1, 17 tq = 1 sync + 12 (TSEG1) +  4 (TSEG2), SJW  4, SP 76.5 %
- *   transmitter delay compensation on (data >= 1 Mbit/s): TDCO = 13 mtq (= data sample point),
- *   TDCF = 0.
+ * Bit timing: stm32g4_fdcan_timing.h (the search, from the 85 MHz kernel clock).
  * ISO CAN FD (CCCR.NISO = 0), automatic retransmission on, FD operation and bit-rate switching
  * enabled when settings.fdEnabled.
  *
@@ -52,6 +43,7 @@
 #include "hal_clock.h"
 #include "stm32g474_regs.h"
 #include "stm32g4_clock.h"
+#include "stm32g4_fdcan_timing.h"
 #include "stm32g4_timeout.h"
 
 #include <stddef.h>
@@ -82,24 +74,6 @@
 #define KNOWN_SEND_FLAGS     (HAL_CAN_FLAG_EXTENDED | HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS)
 
 typedef struct {
-    uint32_t prescaler; /* functional values (not minus 1) */
-    uint32_t tseg1;     /* prop + phase 1 (tq) */
-    uint32_t tseg2;     /* phase 2 (tq) */
-    uint32_t sjw;       /* (tq) */
-} BitTiming;
-
-typedef struct {
-    uint32_t maxPrescaler;
-    uint32_t maxTseg1;
-    uint32_t maxTseg2;
-    uint32_t maxSjw;
-    uint32_t minTq;
-} TimingLimits;
-
-static const uint8_t dlcToLength[16] = { 0u, 1u,  2u,  3u,  4u,  5u,  6u,  7u,
-                                         8u, 12u, 16u, 20u, 24u, 32u, 48u, 64u };
-
-typedef struct {
     bool open;
     bool fdEnabled;
     bool countErrors; /* settings.receiveErrorFrames */
@@ -112,87 +86,6 @@ static Channel can;
 static volatile uint32_t *RamWord(uint32_t wordOffset)
 {
     return (volatile uint32_t *)(uintptr_t)(RAM_BASE + 4u * wordOffset);
-}
-
-static bool LengthToDlc(uint8_t length, bool fd, uint32_t *dlc)
-{
-    uint32_t i;
-    if (length <= 8u) {
-        *dlc = length;
-        return true;
-    }
-    if (!fd) {
-        return false;
-    }
-    for (i = 9u; i < 16u; ++i) {
-        if (dlcToLength[i] == length) {
-            *dlc = i;
-            return true;
-        }
-    }
-    return false;
-}
-
-/* Best exact timing for `bitrate`: every prescaler that gives an integer number of tq within
- * the limits is tried; the one whose sample point is nearest to spPermille wins, ties going to
- * the smaller prescaler (more tq per bit). False if the kernel clock cannot make the rate. */
-static bool ComputeTiming(uint32_t clockHz, uint32_t bitrate, uint32_t spPermille,
-                          const TimingLimits *limits, BitTiming *out)
-{
-    uint32_t prescaler;
-    uint32_t bestError = 0xFFFFFFFFu;
-
-    if (bitrate == 0u) {
-        return false;
-    }
-    for (prescaler = 1u; prescaler <= limits->maxPrescaler; ++prescaler) {
-        uint64_t perBit = (uint64_t)prescaler * bitrate;
-        uint32_t tq;
-        uint32_t samplePoint;
-        uint32_t tseg1;
-        uint32_t tseg2;
-        uint32_t achieved;
-        uint32_t error;
-
-        if ((perBit > clockHz) || (((uint64_t)clockHz % perBit) != 0u)) {
-            continue;
-        }
-        tq = (uint32_t)((uint64_t)clockHz / perBit);
-        if ((tq < limits->minTq) || (tq > 1u + limits->maxTseg1 + limits->maxTseg2)) {
-            continue;
-        }
-        samplePoint = (tq * spPermille + 500u) / 1000u; /* tq from the bit start */
-        if (samplePoint < 2u) {
-            samplePoint = 2u;
-        }
-        if (samplePoint > tq - 1u) {
-            samplePoint = tq - 1u;
-        }
-        tseg1 = samplePoint - 1u;
-        tseg2 = tq - samplePoint;
-        if (tseg2 > limits->maxTseg2) {
-            tseg2 = limits->maxTseg2;
-            tseg1 = tq - 1u - tseg2;
-        }
-        if (tseg1 > limits->maxTseg1) {
-            tseg1 = limits->maxTseg1;
-            tseg2 = tq - 1u - tseg1;
-        }
-        if ((tseg1 < 1u) || (tseg2 < 1u) || (tseg1 > limits->maxTseg1) ||
-            (tseg2 > limits->maxTseg2)) {
-            continue;
-        }
-        achieved = (1000u * (1u + tseg1) + tq / 2u) / tq; /* permille */
-        error = (achieved > spPermille) ? (achieved - spPermille) : (spPermille - achieved);
-        if (error < bestError) {
-            bestError = error;
-            out->prescaler = prescaler;
-            out->tseg1 = tseg1;
-            out->tseg2 = tseg2;
-            out->sjw = (tseg2 < limits->maxSjw) ? tseg2 : limits->maxSjw;
-        }
-    }
-    return bestError != 0xFFFFFFFFu;
 }
 
 /* INIT = 1 (waits for the handshake), then CCE = 1: protected registers writable. */
@@ -316,10 +209,10 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
 {
     /* NBTP: NBRP 9 bits, NTSEG1 8 bits, NTSEG2 7 bits, NSJW 7 bits; DBTP: DBRP 5, DTSEG1 5,
      * DTSEG2 4, DSJW 4 bits (RM0440 §44.4.3, §44.4.8). */
-    static const TimingLimits nominalLimits = { 512u, 256u, 128u, 128u, 8u };
-    static const TimingLimits dataLimits = { 32u, 32u, 16u, 16u, 5u };
-    BitTiming nominal;
-    BitTiming data;
+    static const Stm32g4FdcanLimits nominalLimits = { 512u, 256u, 128u, 128u, 8u };
+    static const Stm32g4FdcanLimits dataLimits = { 32u, 32u, 16u, 16u, 5u };
+    Stm32g4FdcanBitTiming nominal;
+    Stm32g4FdcanBitTiming data;
     uint32_t dataBitrate;
     uint32_t dbtp;
     uint32_t tdcr = 0u;
@@ -342,10 +235,10 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     if ((dataBitrate < settings->nominalBitrate) || (dataBitrate > DATA_MAX_BITRATE)) {
         return HAL_CAN_ERR_PARAM;
     }
-    if (!ComputeTiming(STM32G4_FDCAN_KERNEL_HZ, settings->nominalBitrate, NOMINAL_SP_PERMILLE,
-                       &nominalLimits, &nominal) ||
-        !ComputeTiming(STM32G4_FDCAN_KERNEL_HZ, dataBitrate, DATA_SP_PERMILLE, &dataLimits,
-                       &data)) {
+    if (!Stm32g4FdcanTiming(STM32G4_FDCAN_KERNEL_HZ, settings->nominalBitrate, NOMINAL_SP_PERMILLE,
+                            &nominalLimits, &nominal) ||
+        !Stm32g4FdcanTiming(STM32G4_FDCAN_KERNEL_HZ, dataBitrate, DATA_SP_PERMILLE, &dataLimits,
+                            &data)) {
         return HAL_CAN_ERR_PARAM; /* not exactly reachable from 85 MHz */
     }
     if (!Stm32g4ClockIsExact()) {
@@ -515,7 +408,7 @@ HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)
     isExt = (frame->flags & HAL_CAN_FLAG_EXTENDED) != 0u;
     if (((frame->flags & (uint8_t)~KNOWN_SEND_FLAGS) != 0u) || (isFd && !can.fdEnabled) ||
         (!isFd && ((frame->flags & HAL_CAN_FLAG_BRS) != 0u)) ||
-        !LengthToDlc(frame->length, isFd, &dlc) ||
+        !Stm32g4FdcanLengthToDlc(frame->length, isFd, &dlc) ||
         (frame->id > (isExt ? HAL_CAN_EXT_ID_MAX : HAL_CAN_STD_ID_MAX))) {
         return HAL_CAN_ERR_PARAM;
     }
@@ -582,7 +475,7 @@ static bool ReadRxElement(uint32_t get, HalCanFrame *frame)
     uint32_t r1 = *RamWord(element + 1u);
     uint32_t dlc = (r1 >> ELEMENT_DLC_POS) & 0xFu;
     bool fd = (r1 & ELEMENT_FDF) != 0u;
-    uint32_t length = fd ? dlcToLength[dlc] : ((dlc > 8u) ? 8u : dlc);
+    uint32_t length = fd ? stm32g4FdcanDlcToLength[dlc] : ((dlc > 8u) ? 8u : dlc);
     uint32_t words = (length + 3u) / 4u;
     uint32_t w;
     uint32_t stampNow;

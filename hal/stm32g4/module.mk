@@ -7,7 +7,8 @@ STM32G4_DIR      := hal/stm32g4
 STM32G4_SRCS     := $(STM32G4_DIR)/stm32g4_startup.c $(STM32G4_DIR)/stm32g4_timeout.c \
                     $(STM32G4_DIR)/stm32g4_clock.c $(STM32G4_DIR)/stm32g4_spi.c \
                     $(STM32G4_DIR)/bmi088_gyro.c $(STM32G4_DIR)/hal_clock_stm32g4.c \
-                    $(STM32G4_DIR)/hal_can_stm32g4.c $(STM32G4_DIR)/hal_gyro_stm32g4.c \
+                    $(STM32G4_DIR)/stm32g4_fdcan_timing.c $(STM32G4_DIR)/hal_can_stm32g4.c \
+                    $(STM32G4_DIR)/hal_gyro_stm32g4.c \
                     $(HAL_COMMON_SRCS)
 STM32G4_OBJS     := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(STM32G4_SRCS))
 STM32G4_LDSCRIPT := $(STM32G4_DIR)/stm32g474re.ld
@@ -17,3 +18,8 @@ STM32G4_LDSCRIPT := $(STM32G4_DIR)/stm32g474re.ld
 STM32G4_LDFLAGS  := $(M4F_ARCH) --specs=nano.specs -nostartfiles -Wl,--gc-sections \
                     -Wl,--fatal-warnings -Wl,--print-memory-usage
 STM32G4_LDLIBS   := -lm -lc -lgcc
+
+# Unity test of the pure bit-timing/DLC part on the host
+UNIT_TESTS += test_stm32g4_fdcan_timing
+test_stm32g4_fdcan_timing_OBJS     := $(HOSTDIR)/obj/$(STM32G4_DIR)/stm32g4_fdcan_timing.o
+test_stm32g4_fdcan_timing_CPPFLAGS := -I$(STM32G4_DIR)
