@@ -1,0 +1,1 @@
+"""The parts of tools/vcan-vm: common (pins, cache, log), image (--setup), guest (the run)."""
