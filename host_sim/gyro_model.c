@@ -140,6 +140,21 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     return GYRO_OK;
 }
 
+/* w = the true rates as an array; 1 if one of them is NaN/Inf */
+static uint32_t ratesOf(const ConeattVector3_f64 *trueRates, double w[3])
+{
+    uint32_t i;
+    w[0] = trueRates->x;
+    w[1] = trueRates->y;
+    w[2] = trueRates->z;
+    for (i = 0u; i < 3u; ++i) {
+        if (!isfinite(w[i])) {
+            return 1u;
+        }
+    }
+    return 0u;
+}
+
 /* One filter step on the true rates (through the sense axes): settle = 1 sets the filter to its
  * steady state for that input, else it advances by one input sample. No-op without a filter. */
 static GyroStatus filterStep(GyroModel *model, const ConeattVector3_f64 *trueRates, uint32_t settle)
@@ -154,13 +169,8 @@ static GyroStatus filterStep(GyroModel *model, const ConeattVector3_f64 *trueRat
     if (model->filtered == 0u) {
         return GYRO_OK;
     }
-    w[0] = trueRates->x;
-    w[1] = trueRates->y;
-    w[2] = trueRates->z;
-    for (i = 0u; i < 3u; ++i) {
-        if (!isfinite(w[i])) {
-            return GYRO_ERR_INPUT;
-        }
+    if (ratesOf(trueRates, w) != 0u) {
+        return GYRO_ERR_INPUT;
     }
     sense(model, w, u);
     f = &model->filter;
@@ -241,13 +251,8 @@ GyroStatus GyroModelMeasure(GyroModel *model, const ConeattVector3_f64 *trueRate
     if ((model == NULL) || (trueRates == NULL) || (out == NULL)) {
         return GYRO_ERR_NULL_POINTER;
     }
-    w[0] = trueRates->x;
-    w[1] = trueRates->y;
-    w[2] = trueRates->z;
-    for (i = 0u; i < 3u; ++i) {
-        if (!isfinite(w[i])) {
-            return GYRO_ERR_INPUT;
-        }
+    if (ratesOf(trueRates, w) != 0u) {
+        return GYRO_ERR_INPUT;
     }
     if (model->filtered != 0u) {
         u[0] = model->filter.y[0];
