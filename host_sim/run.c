@@ -19,6 +19,8 @@ typedef struct {
     ConeattState_f32 s32;
     ConeattState_f64 s64;
     ConeattState_q31 s31;
+    ConeattRobustState_f32 r32; /* attached in robust mode only */
+    ConeattRobustState_f64 r64;
     ConeattPrefilterState_f32 p32;
     ConeattPrefilterState_f64 p64;
 } LibBox;
@@ -90,7 +92,6 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     uint64_t n;
     uint64_t k;
     uint32_t m;
-    uint32_t i;
     double fo;
     if (!(cfg->prefilterWarmupS > 0.0)) {
         return SIM_OK;
@@ -98,17 +99,8 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
         return SIM_ERR_SETUP;
     }
-    for (i = 0u; i < 3u; ++i) {
-        gc.scale[i] = cfg->scale[i];
-        gc.biasDps[i] = cfg->biasDps[i];
-        gc.saturationDps[i] = SimSaturationAxisDps(cfg, i);
-        gc.misalignDeg[i] = cfg->misalignDeg[i];
-    }
-    gc.arwDpsRtHz = cfg->arwDpsRtHz;
-    gc.sampleRateHz = cfg->rateHz;
-    gc.quantDps = cfg->quantDps;
+    SimGyroConfigFrom(cfg, &gc);
     gc.rrwDpsRtS = 0.0; /* the run's bias walk starts at t = 0 */
-    gc.bandwidthHz = cfg->bandwidthHz;
     if (GyroModelInit(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
         return SIM_ERR_SETUP;
     }
@@ -178,6 +170,9 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
         s.initial.spin = s0;
         s.correction = cfg->correction;
         s.referenceNutationRad = refNut;
+        if (s.correction == CONEATT_CORRECTION_ROBUST) {
+            return ConeattInitialiseRobust_f64(&box->s64, &box->r64, &s);
+        }
         return ConeattInitialise_f64(&box->s64, &s);
     } else {
         ConeattSettings_f32 s = coneattSettingsDefault_f32;
@@ -187,6 +182,9 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
         s.initial.spin = (float)s0;
         s.correction = cfg->correction;
         s.referenceNutationRad = (float)refNut;
+        if (s.correction == CONEATT_CORRECTION_ROBUST) {
+            return ConeattInitialiseRobust_f32(&box->s32, &box->r32, &s);
+        }
         return ConeattInitialise_f32(&box->s32, &s);
     }
 }
@@ -407,7 +405,7 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     char err[160];
 
     if ((cfg == NULL) || (result == NULL)) {
-        return SIM_ERR_NULL;
+        return SIM_ERR_NULL_POINTER;
     }
     memset(&r, 0, sizeof r);
     memset(&rec, 0, sizeof rec);

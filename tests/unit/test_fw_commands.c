@@ -25,13 +25,9 @@ static uint64_t now;
 
 void setUp(void)
 {
-    cfg = appSettingsDefault;
-    cfg.statusPeriodMs = 0u;
-    cfg.commandPollPeriodUs = 1000u;
+    FwSettingsSetUp(&app, &cfg, 1000u);
     cfg.rejectAnswerPeriodMs = 0u; /* every rejection answered (rate limit: own test) */
-    FwPoolsReset();
     now = 0u;
-    memset(&app, 0, sizeof(app));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
     TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
 }
