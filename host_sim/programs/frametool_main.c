@@ -104,10 +104,15 @@ static int SetField(const Field *f, int64_t v)
         if ((v < 0) || (v > (int64_t)UINT32_MAX)) {
             return -1;
         }
-        ((uint8_t *)f->target)[0] = (uint8_t)v;
-        ((uint8_t *)f->target)[1] = (uint8_t)(v >> 8);
-        ((uint8_t *)f->target)[2] = (uint8_t)(v >> 16);
-        ((uint8_t *)f->target)[3] = (uint8_t)(v >> 24);
+        {
+            const uint32_t u = (uint32_t)v;
+            uint8_t b[4];
+            b[0] = (uint8_t)u;
+            b[1] = (uint8_t)(u >> 8);
+            b[2] = (uint8_t)(u >> 16);
+            b[3] = (uint8_t)(u >> 24);
+            (void)memcpy(f->target, b, sizeof(b));
+        }
         break;
     case F_BIT:
         if ((v != 0) && (v != 1)) {
@@ -134,9 +139,12 @@ static int64_t GetField(const Field *f)
     case F_S64: return *(const int64_t *)f->target;
     case F_BIT: return ((*(const uint8_t *)f->target & f->bit) != 0u) ? 1 : 0;
     case F_LE32: {
-        const uint8_t *b = (const uint8_t *)f->target;
-        return (int64_t)((uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) |
-                         ((uint32_t)b[3] << 24));
+        uint8_t b[4];
+        uint32_t u;
+        (void)memcpy(b, f->target, sizeof(b));
+        u = (uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) |
+            ((uint32_t)b[3] << 24);
+        return (int64_t)u;
     }
     default: return 0;
     }

@@ -113,6 +113,7 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
     int64_t fracUnits;
     int64_t fracWhole;
     int64_t fracRest;
+    uint64_t restFixed;
     if (value == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
@@ -133,7 +134,8 @@ ProtocolStatus ProtocolAngle64FromParts(int32_t revolutions, float angle, float 
         fracWhole -= 1;
         fracRest += 1000000000LL;
     }
-    fixed += (fracRest * (1LL << ANGLE64_FRAC_BITS)) / 1000000000LL;
+    restFixed = ((uint64_t)fracRest << ANGLE64_FRAC_BITS) / 1000000000u;
+    fixed += (int64_t)restFixed;
     *value = revs * TWO_PI_NRAD_INT + fracWhole + RoundFixed(fixed, ANGLE64_FRAC_BITS);
     return PROTOCOL_OK;
 }
