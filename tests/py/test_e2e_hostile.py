@@ -136,7 +136,10 @@ def test_garbage_is_not_amplified(run):
     100 ms, plus the 10 Hz heartbeat) where before every rejected frame got its own Status."""
     res, msgs = run["res"], run["msgs"]
     t0, t1 = res["marks"]["flood"], res["marks"]["flood_end"]
-    status = in_window(msgs, t0, t1, cc.ID_STATUS)
+    # the firmware's Status frames only: the flood itself puts random frames on 0x300 (an earlier
+    # version counted those too: 87 "Status frames" in 4 s, 47 of them the attacker's)
+    status = [m for m in in_window(msgs, t0, t1, cc.ID_STATUS)
+              if len(m.data) == 64 and m.is_fd and cc.e2e_check(cc.ID_STATUS, bytes(m.data))]
     bound = (10 + 10) * (t1 - t0) + 3
     assert res["sent"]["flood"]["command"] > bound, res["sent"]["flood"]   # else no test
     assert len(status) <= bound, (len(status), t1 - t0, res["sent"]["flood"])
