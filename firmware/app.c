@@ -62,7 +62,8 @@ bool AppSettingsValid(const AppSettings *s)
     return (s->sampleRateHz >= 1u) && (s->sampleRateHz <= PROTOCOL_SAMPLE_RATE_MAX_HZ) &&
            AppOutputRateValid(s->outputRateHz, s->sampleRateHz) &&
            ((s->correction == CONEATT_CORRECTION_NONE) ||
-            (s->correction == CONEATT_CORRECTION_PAPER)) &&
+            (s->correction == CONEATT_CORRECTION_PAPER) ||
+            (s->correction == CONEATT_CORRECTION_ROBUST)) &&
            isfinite(s->initialPrecessionRad) && isfinite(s->initialSpinRad) &&
            isfinite(s->initialNutationRad) && (s->initialNutationRad > 0.0f) &&
            (s->initialNutationRad < PI_F) && isfinite(s->referenceNutationRad) &&

@@ -18,8 +18,10 @@
  * Commands (on settings.canChannel): see protocol.h. A command with a bad CRC, wrong length, a
  * repeated/out-of-sequence alive counter or a value out of range is rejected and counted, never
  * obeyed. A Status frame follows every command (accepted or not): LastCommand/LastCommandResult.
- * SET_CORRECTION is applied by the library at its next RK4 step boundary (ConeattSetCorrection_f32),
- * the attitude, its revolutions and the sample index continuous.
+ * SET_CORRECTION (0 none, 1 paper, 2 robust) is applied by the library at its next RK4 step
+ * boundary (ConeattSetCorrection_f32), the attitude, its revolutions and the sample index
+ * continuous. While the mode in use is ROBUST, every Status frame is followed by a RobustStatus
+ * frame with the estimator's read-out (ConeattGetRobustEstimate_f32).
  */
 #ifndef APP_H
 #define APP_H
@@ -82,6 +84,7 @@ typedef struct {
     uint32_t commandsAccepted;
     uint32_t commandsRejected;
     uint32_t commandsFailed; /* valid but the library refused the new settings */
+    uint32_t robustFrames;   /* RobustStatus frames sent (one after each Status in ROBUST) */
 } AppCounters;
 
 typedef enum {
@@ -95,7 +98,7 @@ typedef enum {
 /* Human-readable name of a status (static string, never NULL). */
 const char *AppStatusName(AppStatus status);
 
-#define APP_TX_SLOTS 2u /* queued frames: [0] attitude, [1] status */
+#define APP_TX_SLOTS 3u /* queued frames: [0] attitude, [1] status, [2] robust status */
 
 /* The state. Caller-allocated; treat the fields as private (tests read some). */
 typedef struct {

@@ -9,6 +9,15 @@
 #include "app_internal.h"
 
 /* ---- commands ------------------------------------------------------------------------------ */
+/* A protocol correction code (checked <= 2 by the caller) as the library's mode. */
+static ConeattCorrection AppCorrectionFromCode(uint8_t code)
+{
+    if (code == 0u) {
+        return CONEATT_CORRECTION_NONE;
+    }
+    return (code == 1u) ? CONEATT_CORRECTION_PAPER : CONEATT_CORRECTION_ROBUST;
+}
+
 static void CommandResult(App *app, uint8_t code, ProtocolCommandResult result)
 {
     app->lastCommand = (code <= (uint8_t)PROTOCOL_CMD_CONFIGURE) ? code : 0u;
@@ -45,16 +54,16 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
         }
         return AppStartLibrary(app, &s) ? PROTOCOL_CMD_RESULT_ACCEPTED : PROTOCOL_CMD_RESULT_FAILED;
     case PROTOCOL_CMD_SET_CORRECTION:
-        if (cmd->correctionMode > 1u) {
+        if (cmd->correctionMode > (uint8_t)CONEATT_CORRECTION_ROBUST) {
             return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
         }
         /* the library switches at its next step boundary, the attitude continuous */
-        if (ConeattSetCorrection_f32(&app->library, (ConeattCorrection)cmd->correctionMode) !=
+        if (ConeattSetCorrection_f32(&app->library, AppCorrectionFromCode(cmd->correctionMode)) !=
             CONEATT_OK) {
             AppInc(&app->counters.libraryErrors);
             return PROTOCOL_CMD_RESULT_FAILED;
         }
-        app->settings.correction = (ConeattCorrection)cmd->correctionMode;
+        app->settings.correction = AppCorrectionFromCode(cmd->correctionMode);
         app->librarySettings.correction = app->settings.correction;
         return PROTOCOL_CMD_RESULT_ACCEPTED;
     case PROTOCOL_CMD_SET_OUTPUT_RATE:
@@ -78,9 +87,11 @@ static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd
         }
         s.referenceNutationRad = a;
         s.outputRateHz = cmd->outputRateHz;
-        s.correction =
-            (cmd->correctionMode == 0u) ? CONEATT_CORRECTION_NONE : CONEATT_CORRECTION_PAPER;
-        if ((cmd->correctionMode > 1u) || !AppSettingsValid(&s)) {
+        if (cmd->correctionMode > (uint8_t)CONEATT_CORRECTION_ROBUST) {
+            return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
+        }
+        s.correction = AppCorrectionFromCode(cmd->correctionMode);
+        if (!AppSettingsValid(&s)) {
             return PROTOCOL_CMD_RESULT_REJECTED_RANGE;
         }
         return AppStartLibrary(app, &s) ? PROTOCOL_CMD_RESULT_ACCEPTED : PROTOCOL_CMD_RESULT_FAILED;

@@ -13,6 +13,7 @@
 #define APP_GUARD         0x41505031u /* "APP1" */
 #define APP_SLOT_ATTITUDE 0u          /* App.pending[] slots */
 #define APP_SLOT_STATUS   1u
+#define APP_SLOT_ROBUST   2u
 
 /* app.c: saturating counters, settings, the library */
 void AppInc(uint32_t *counter);

@@ -2,6 +2,7 @@
  * app_publish.c — what the firmware sends: the attitude and status frames, their send queue (one
  * slot per kind, retried on the next step) and the output-rate schedule. See app.h.
  */
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -13,6 +14,8 @@ static void CountSent(App *app, uint32_t slot)
 {
     if (slot == APP_SLOT_ATTITUDE) {
         AppInc(&app->counters.attitudeFrames);
+    } else if (slot == APP_SLOT_ROBUST) {
+        AppInc(&app->counters.robustFrames);
     } else {
         AppInc(&app->counters.statusFrames);
     }
@@ -143,6 +146,51 @@ void AppPublishAttitude(App *app, bool final)
     app->substitutedSincePublish = 0u;
 }
 
+/* The robust estimator's read-out as a RobustStatus frame (fields saturated at their range). */
+static bool RobustFrame(const App *app, ProtocolRobustStatus *out)
+{
+    ConeattRobustEstimate_f32 e;
+    ConeattAttitude_f32 att;
+    (void)memset(out, 0, sizeof(*out));
+    if ((ConeattGetRobustEstimate_f32(&app->library, &e) != CONEATT_OK) ||
+        (ConeattGetAttitude_f32(&app->library, &att) != CONEATT_OK)) {
+        return false;
+    }
+    out->gate = (uint8_t)((unsigned)e.gate & 3u);
+    out->source = (uint8_t)((unsigned)e.source & 3u);
+    out->sampleIndex = att.sampleIndex;
+    /* a value out of a field's range is sent saturated (the codec's RANGE result is that) */
+    (void)ProtocolScaledCountsFromF(e.kApplied, PROTOCOL_ROBUST_K_COUNTS, &out->kApplied);
+    (void)ProtocolSigmaCountsFromF((e.kVariance >= 0.0f) ? sqrtf(e.kVariance) : -1.0f,
+                                   PROTOCOL_ROBUST_K_COUNTS, &out->kSigma);
+    (void)ProtocolScaledCountsFromF(e.kStatic, PROTOCOL_ROBUST_K_COUNTS, &out->kStatic);
+    (void)ProtocolSigmaCountsFromF(e.kStaticSigma, PROTOCOL_ROBUST_K_COUNTS, &out->kStaticSigma);
+    (void)ProtocolScaledCountsFromF(e.kCentre, PROTOCOL_ROBUST_K_COUNTS, &out->kCentre);
+    (void)ProtocolScaledCountsFromF(e.centreResidK, PROTOCOL_ROBUST_K_COUNTS, &out->centreResidK);
+    out->blocksCommitted = e.blocksCommitted;
+    out->centreEstimates = e.centreEstimates;
+    (void)ProtocolScaledCountsFromF(e.radialOffsetY, PROTOCOL_ROBUST_OFFSET_COUNTS,
+                                    &out->radialOffsetY);
+    (void)ProtocolScaledCountsFromF(e.radialOffsetZ, PROTOCOL_ROBUST_OFFSET_COUNTS,
+                                    &out->radialOffsetZ);
+    return true;
+}
+
+static void SendRobust(App *app)
+{
+    ProtocolRobustStatus r;
+    HalCanFrame frame;
+    if (!RobustFrame(app, &r)) {
+        AppInc(&app->counters.libraryErrors);
+        return;
+    }
+    if (ProtocolEncodeRobust(&app->tx, &r, &frame) != PROTOCOL_OK) {
+        AppInc(&app->counters.txErrors);
+        return;
+    }
+    SendSlot(app, APP_SLOT_ROBUST, &frame);
+}
+
 void AppSendStatus(App *app)
 {
     ProtocolStatusFrame st;
@@ -192,6 +240,9 @@ void AppSendStatus(App *app)
         return;
     }
     SendSlot(app, APP_SLOT_STATUS, &frame);
+    if (st.correctionMode == (uint8_t)CONEATT_CORRECTION_ROBUST) {
+        SendRobust(app);
+    }
     app->lastStatusUs = app->nowUs;
     app->eventsSinceStatus = false;
     app->statusRequested = false;

@@ -6,7 +6,8 @@
  * Reads commands from stdin, one per line, writes one answer line per command:
  *   encode KIND COUNTER NAME=VALUE ...   ->  ok ID LENGTH FD HEXDATA      |  err STATUS
  *   decode ID FD HEXDATA                 ->  ok KIND VERDICT NAME=VALUE ...|  err STATUS
- * KIND is the DBC message name (Command, GyroFd, GyroClassic, Attitude, Status, Truth, EndOfRun),
+ * KIND is the DBC message name (Command, GyroFd, GyroClassic, Attitude, Status, Truth, EndOfRun,
+ * RobustStatus),
  * NAME a DBC signal name, VALUE the raw (unscaled) integer; ID is hex, FD 0/1, HEXDATA the bytes.
  * decode uses a fresh receive state per line, so VERDICT is INITIAL for a good frame.
  * Unknown signal names are an error ("err FIELD name"), never ignored.
@@ -23,7 +24,7 @@
 #define MAX_TOKENS     128
 
 static const char *const kindNames[PROTOCOL_FRAME_KIND_COUNT] = {
-    "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun"
+    "Command", "GyroFd", "GyroClassic", "Attitude", "Status", "Truth", "EndOfRun", "RobustStatus"
 };
 
 static const char *const verdictNames[] = { "OK",       "INITIAL",        "OK_SOME_LOST",
@@ -237,6 +238,21 @@ static void BuildTable(ProtocolFrameKind kind, ProtocolPayload *p, FieldTable *t
         AddField(t, "Precession", F_S64, &p->truth.precession, 0u);
         AddField(t, "Nutation", F_S32, &p->truth.nutation, 0u);
         AddField(t, "Spin", F_S64, &p->truth.spin, 0u);
+        break;
+    case PROTOCOL_FRAME_ROBUST:
+        AddField(t, "Gate", F_U8, &p->robust.gate, 0u);
+        AddField(t, "Source", F_U8, &p->robust.source, 0u);
+        AddField(t, "SampleIndex", F_U32, &p->robust.sampleIndex, 0u);
+        AddField(t, "KApplied", F_S32, &p->robust.kApplied, 0u);
+        AddField(t, "KSigma", F_U32, &p->robust.kSigma, 0u);
+        AddField(t, "KStatic", F_S32, &p->robust.kStatic, 0u);
+        AddField(t, "KStaticSigma", F_U32, &p->robust.kStaticSigma, 0u);
+        AddField(t, "KCentre", F_S32, &p->robust.kCentre, 0u);
+        AddField(t, "CentreResidK", F_S32, &p->robust.centreResidK, 0u);
+        AddField(t, "BlocksCommitted", F_U32, &p->robust.blocksCommitted, 0u);
+        AddField(t, "CentreEstimates", F_U32, &p->robust.centreEstimates, 0u);
+        AddField(t, "RadialOffsetY", F_S32, &p->robust.radialOffsetY, 0u);
+        AddField(t, "RadialOffsetZ", F_S32, &p->robust.radialOffsetZ, 0u);
         break;
     case PROTOCOL_FRAME_END_OF_RUN:
         AddField(t, "Reason", F_U8, &p->endOfRun.reason, 0u);

@@ -10,7 +10,8 @@ include("${CMAKE_CURRENT_LIST_DIR}/../coneatt/cmake/coneatt_version.cmake")
 coneatt_read_version(_coneatt_version)
 project(coneatt_can VERSION ${_coneatt_version} LANGUAGES C)
 
-set(CONEATT_CAN_SOURCES src/protocol.c src/protocol_classic.c src/protocol_units.c src/e2e_p05.c)
+set(CONEATT_CAN_SOURCES src/protocol.c src/protocol_classic.c src/protocol_units.c
+    src/protocol_robust.c src/e2e_p05.c)
 add_library(coneatt_can STATIC ${CONEATT_CAN_SOURCES})
 add_library(coneatt::coneatt_can ALIAS coneatt_can)
 target_include_directories(coneatt_can PUBLIC

@@ -4,7 +4,8 @@
 # hal/include/hal_can.h (the frame type) and nothing else (include set: mk/layers.mk).
 # Used by the firmware, the host ports (hal/linux/hal_gyro_bus.c), the host programs and tests.
 CONEATT_CAN_SRCS     := lib/coneatt_can/src/protocol.c lib/coneatt_can/src/protocol_classic.c \
-                        lib/coneatt_can/src/protocol_units.c lib/coneatt_can/src/e2e_p05.c
+                        lib/coneatt_can/src/protocol_units.c lib/coneatt_can/src/protocol_robust.c \
+                        lib/coneatt_can/src/e2e_p05.c
 CONEATT_CAN_OBJS     := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_CAN_SRCS))
 CONEATT_CAN_M4F_OBJS := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(CONEATT_CAN_SRCS))
 CONEATT_CAN_DBC      := lib/coneatt_can/coneatt.dbc

@@ -26,6 +26,7 @@ FRAMES = {
     "Status": (0x300, 64, True, 0xC300),
     "Truth": (0x380, 32, True, 0xC380),
     "EndOfRun": (0x3F0, 8, False, 0xC3F0),
+    "RobustStatus": (0x301, 48, True, 0xC301),
 }
 
 RATE_MIN, RATE_MAX = -(1 << 27), (1 << 27) - 1
@@ -45,14 +46,14 @@ def random_values(name, rng):
                      Reset_InitialNutation=r(1, 314159264),
                      Reset_InitialSpin=r(-628318531, 628318531))
         elif code == 2:
-            v.update(SetCorrection_Mode=r(0, 1))
+            v.update(SetCorrection_Mode=r(0, 2))
         elif code == 3:
             v.update(SetOutputRate_Hz=r(0, 65535))
         elif code == 4:
             v.update(RequestStatus_Reserved=0)
         else:
             v.update(Configure_SampleRateHz=r(1, 100000), Configure_RefNutation=r(0, 157079632),
-                     Configure_OutputRateHz=r(0, 65535), Configure_CorrectionMode=r(0, 1))
+                     Configure_OutputRateHz=r(0, 65535), Configure_CorrectionMode=r(0, 2))
         return v
     if name == "GyroFd":
         count = r(1, 5)
@@ -70,14 +71,14 @@ def random_values(name, rng):
         return {"SequenceLow": r(0, 255), "Axis": axis, "Saturated": r(0, 1), "Fault": r(0, 1),
                 "Rate" + "XYZ"[axis]: r(RATE_MIN, RATE_MAX)}
     if name == "Attitude":
-        return {"CorrectionMode": r(0, 1), "SampleIndex": r(0, U32), "Precession": r(-I64, I64),
+        return {"CorrectionMode": r(0, 2), "SampleIndex": r(0, U32), "Precession": r(-I64, I64),
                 "Nutation": r(I32_MIN, I32_MAX), "Spin": r(-I64, I64),
                 "FlagValid": r(0, 1), "FlagGapFilled": r(0, 1), "FlagSaturated": r(0, 1),
                 "FlagLibraryError": r(0, 1), "FlagLargeGap": r(0, 1), "FlagFinal": r(0, 1),
                 "Health": r(0, 3), "SubstitutedSamples": r(0, 65535)}
     if name == "Status":
         v = {"Health": r(0, 3), "LastCommand": r(0, 5), "LastCommandResult": r(0, 5),
-             "BusState": r(0, 3), "CorrectionMode": r(0, 1), "ProtocolVersion": r(0, 15),
+             "BusState": r(0, 3), "CorrectionMode": r(0, 2), "ProtocolVersion": r(0, 15),
              "TxErrorCounter": r(0, 255),
              "RxErrorCounter": r(0, 255)}
         for s in ("UptimeMs", "SamplesProcessed", "CrcErrors", "FrameErrors", "CounterErrors",
@@ -90,6 +91,14 @@ def random_values(name, rng):
                 "Nutation": r(I32_MIN, I32_MAX), "Spin": r(-I64, I64)}
     if name == "EndOfRun":
         return {"Reason": r(0, 1), "SamplesSent": r(0, U32)}
+    if name == "RobustStatus":
+        v = {"Gate": r(0, 3), "Source": r(0, 3)}
+        for s in ("SampleIndex", "KSigma", "KStaticSigma", "BlocksCommitted", "CentreEstimates"):
+            v[s] = rng.choice([0, U32, r(0, U32)])
+        for s in ("KApplied", "KStatic", "KCentre", "CentreResidK", "RadialOffsetY",
+                  "RadialOffsetZ"):
+            v[s] = rng.choice([I32_MIN, I32_MAX, r(I32_MIN, I32_MAX)])
+        return v
     raise AssertionError(name)
 
 
@@ -195,6 +204,14 @@ def test_units_and_scales(dbc, frametool):
     assert phys["Precession"] == pytest.approx(-5e-9)
     for s in ("Precession", "Spin", "Nutation"):
         assert att.get_signal_by_name(s).unit == "rad"
+    robust = dbc.get_message_by_name("RobustStatus")
+    _, _, _, data = frametool.encode("RobustStatus", 0, {"KApplied": 100_000, "KSigma": 25,
+                                                        "RadialOffsetY": -315_000_000})
+    phys = robust.decode(data, decode_choices=False)
+    assert phys["KApplied"] == pytest.approx(1e-4)            # k in 1e-9
+    assert phys["KSigma"] == pytest.approx(2.5e-8)
+    assert phys["RadialOffsetY"] == pytest.approx(-315.0)     # 1e-6 deg/s
+    assert robust.get_signal_by_name("RadialOffsetY").unit == "deg/s"
 
 
 def frame_for(frametool, name, values, counter=0):
@@ -233,6 +250,11 @@ def test_reserved_bits_and_ranges_rejected_with_good_crc(dbc, frametool):
     bad = bytearray(data)
     bad[7] = 0x00                            # SampleCount 0
     assert frametool.decode(0x100, True, with_crc("GyroFd", bad)) == ("err", "RANGE")
+    _, _, _, data = frame_for(frametool, "RobustStatus", {"Gate": 1, "Source": 2})
+    for bit in range(4, 8):                  # RobustStatus byte 3, bits 4..7 reserved
+        bad = bytearray(data)
+        bad[3] |= 1 << bit
+        assert frametool.decode(0x301, True, with_crc("RobustStatus", bad)) == ("err", "RANGE")
 
     cmd = dbc.get_message_by_name("Command")
     for values in ({"CommandCode": 2, "SetCorrection_Mode": 1},
@@ -242,7 +264,9 @@ def test_reserved_bits_and_ranges_rejected_with_good_crc(dbc, frametool):
         assert frametool.decode(0xA0, True, with_crc("Command", raw))[0] == "ok"
     raw = bytearray(cmd.encode({"CommandCode": 2, "SetCorrection_Mode": 1, "CRC": 0, "Counter": 0},
                                scaling=False))
-    raw[4] = 2                               # correction mode 2
+    raw[4] = 2                               # correction mode 2 (robust)
+    assert frametool.decode(0xA0, True, with_crc("Command", raw))[0] == "ok"
+    raw[4] = 3                               # correction mode 3: none such
     assert frametool.decode(0xA0, True, with_crc("Command", raw)) == ("err", "RANGE")
     raw[4] = 1
     raw[9] = 1                               # unused byte not zero
@@ -274,7 +298,10 @@ def test_encoder_refuses_out_of_range(frametool):
     assert frametool.encode("GyroClassic", 0, {"Axis": 3}) == ("err", "RANGE")
     assert frametool.encode("EndOfRun", 0, {"Reason": 2}) == ("err", "RANGE")
     assert frametool.encode("Status", 0, {"Health": 4}) == ("err", "RANGE")
-    assert frametool.encode("Attitude", 0, {"CorrectionMode": 2}) == ("err", "RANGE")
+    assert frametool.encode("Attitude", 0, {"CorrectionMode": 3}) == ("err", "RANGE")
+    assert frametool.encode("Status", 0, {"CorrectionMode": 3}) == ("err", "RANGE")
+    assert frametool.encode("RobustStatus", 0, {"Gate": 4}) == ("err", "RANGE")
+    assert frametool.encode("RobustStatus", 0, {"Source": 4}) == ("err", "RANGE")
     assert frametool.encode("GyroFd", 0, {"SampleCount": 1, "Bogus": 1})[0] == "err"
 
 

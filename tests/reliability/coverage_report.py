@@ -37,6 +37,7 @@ PARTS = [
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol.gcda", "protocol.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol_classic.gcda", "protocol_classic.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/protocol_units.gcda", "protocol_units.c"),
+    ("lib/coneatt_can", "lib/coneatt_can/src/protocol_robust.gcda", "protocol_robust.c"),
     ("lib/coneatt_can", "lib/coneatt_can/src/e2e_p05.gcda", "e2e_p05.c"),
 ]
 TWIN = {"coneatt_f32": "f32", "coneatt_f64": "f64"}

@@ -228,7 +228,7 @@ void test_status_frame_carries_the_protocol_version(void)
     ProtocolCommand c = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
     HalCanFrame f = Encode(&c);
     StepWithCommand(&f, true);
-    TEST_ASSERT_EQUAL_UINT8(2u, PROTOCOL_VERSION);
+    TEST_ASSERT_EQUAL_UINT8(3u, PROTOCOL_VERSION);
     TEST_ASSERT_EQUAL_UINT8(PROTOCOL_VERSION, LastStatus().protocolVersion);
 }
 

@@ -65,7 +65,8 @@ def glob(pattern):
 
 def units():
     can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/protocol_classic.c",
-           "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/e2e_p05.c"]
+           "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/protocol_robust.c",
+           "lib/coneatt_can/src/e2e_p05.c"]
     fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
                "firmware/sample_sequencer.c"] + can
     return [

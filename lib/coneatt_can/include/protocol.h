@@ -25,6 +25,8 @@
  *   0x101 GyroClassic   8 B classic gyro -> firmware   one axis of one sample
  *   0x200 Attitude     32 B FD+BRS  firmware -> bus
  *   0x300 Status       64 B FD+BRS  firmware -> bus    heartbeat and counters
+ *   0x301 RobustStatus 48 B FD+BRS  firmware -> bus    robust-mode estimator read-out, beside
+ *                                                      each Status while the mode is ROBUST
  *   0x380 Truth        32 B FD+BRS  simulator -> bus   truth cone attitude (scoring only)
  *   0x3F0 EndOfRun      8 B classic simulator -> bus
  */
@@ -44,6 +46,7 @@
 #define PROTOCOL_ID_GYRO_CLASSIC 0x101u
 #define PROTOCOL_ID_ATTITUDE     0x200u
 #define PROTOCOL_ID_STATUS       0x300u
+#define PROTOCOL_ID_ROBUST       0x301u
 #define PROTOCOL_ID_TRUTH        0x380u
 #define PROTOCOL_ID_END_OF_RUN   0x3F0u
 
@@ -52,6 +55,7 @@
 #define PROTOCOL_LEN_GYRO_CLASSIC 8u
 #define PROTOCOL_LEN_ATTITUDE     32u
 #define PROTOCOL_LEN_STATUS       64u
+#define PROTOCOL_LEN_ROBUST       48u
 #define PROTOCOL_LEN_TRUTH        32u
 #define PROTOCOL_LEN_END_OF_RUN   8u
 
@@ -106,7 +110,8 @@ typedef enum {
     PROTOCOL_FRAME_STATUS = 4,
     PROTOCOL_FRAME_TRUTH = 5,
     PROTOCOL_FRAME_END_OF_RUN = 6,
-    PROTOCOL_FRAME_KIND_COUNT = 7
+    PROTOCOL_FRAME_ROBUST = 7, /* RobustStatus */
+    PROTOCOL_FRAME_KIND_COUNT = 8
 } ProtocolFrameKind;
 
 /* ---- payloads ----------------------------------------------------------------------------- */
@@ -182,7 +187,7 @@ typedef struct {
     int32_t initialNutation;   /* δ2 (1e-8 rad), (0, π) */
     int32_t initialSpin;       /* δ3 (1e-8 rad), |.| <= 2π */
     /* SET_CORRECTION, CONFIGURE */
-    uint8_t correctionMode; /* 0 none, 1 paper */
+    uint8_t correctionMode; /* 0 none, 1 paper, 2 robust */
     /* SET_OUTPUT_RATE, CONFIGURE */
     uint16_t outputRateHz; /* Hz, 0 = every update */
     /* CONFIGURE */
@@ -193,8 +198,9 @@ typedef struct {
 /* The version of the frame layouts (every frame of lib/coneatt_can/coneatt.dbc, whose VERSION string
  * is "coneatt-<PROTOCOL_VERSION>"). Sent in every Status frame, so a log says which protocol the
  * firmware that wrote it speaks. 1: coneatt 0.1.0; 2: coneatt 0.2.0 (Status.ProtocolVersion,
- * Status.CorrectionMode 2 bits). */
-#define PROTOCOL_VERSION 2u
+ * Status.CorrectionMode 2 bits); 3: the RobustStatus frame, correction mode 2 (robust) in
+ * Command, Attitude and Status. */
+#define PROTOCOL_VERSION 3u
 
 typedef struct {
     uint8_t health;            /* ProtocolHealth */
@@ -221,6 +227,31 @@ typedef struct {
     uint8_t rxErrorCounter;    /* REC */
 } ProtocolStatusFrame;
 
+/* RobustStatus: the robust correction's estimator (coneatt.h ConeattRobustEstimate), sent by the
+ * firmware beside every Status frame while its correction mode is ROBUST. k values are fractions
+ * (measured ωx = (1 + k)·ωx) in 1e-9; a standard deviation of PROTOCOL_ROBUST_SIGMA_UNKNOWN means
+ * "none yet". Values beyond a field's range are sent saturated (the firmware's rule). */
+#define PROTOCOL_ROBUST_K_PER_LSB          1e-9        /* fraction */
+#define PROTOCOL_ROBUST_OFFSET_DPS_PER_LSB 1e-6        /* °/s */
+#define PROTOCOL_ROBUST_K_COUNTS           1e9f        /* counts per unit of k */
+#define PROTOCOL_ROBUST_OFFSET_COUNTS      57295779.5f /* counts per rad/s (1e6·180/π) */
+#define PROTOCOL_ROBUST_SIGMA_UNKNOWN      0xFFFFFFFFu
+typedef struct {
+    uint8_t gate;          /* ConeattRobustGate, 2 bits: 0 warm-up, 1 open, 2 closed, 3 refused */
+    uint8_t source;        /* ConeattRobustSource, 2 bits: 0 none, 1 static, 2 centre, 3 frozen */
+    uint32_t sampleIndex;  /* sample (since reset) of the attitude the estimate belongs to */
+    int32_t kApplied;      /* k̂ fed back now (1e-9) */
+    uint32_t kSigma;       /* its standard deviation (1e-9), or SIGMA_UNKNOWN */
+    int32_t kStatic;       /* static-cone estimate (1e-9) */
+    uint32_t kStaticSigma; /* its standard deviation (1e-9), or SIGMA_UNKNOWN */
+    int32_t kCentre;       /* last cone-centre estimate (1e-9) */
+    int32_t centreResidK;  /* its unexplained part (1e-9) */
+    uint32_t blocksCommitted; /* static blocks committed */
+    uint32_t centreEstimates; /* centre estimates made (one per precession revolution) */
+    int32_t radialOffsetY;    /* radial offset removed by the prefilter, y (1e-6 °/s) */
+    int32_t radialOffsetZ;    /* the same, z (1e-6 °/s) */
+} ProtocolRobustStatus;
+
 typedef struct {
     uint8_t reason;       /* 0 = scenario complete, 1 = aborted */
     uint32_t samplesSent; /* gyro samples sent (= last sequence + 1) */
@@ -235,6 +266,7 @@ typedef union {
     ProtocolStatusFrame status;   /* PROTOCOL_FRAME_STATUS */
     ProtocolTruth truth;          /* PROTOCOL_FRAME_TRUTH */
     ProtocolEndOfRun endOfRun;    /* PROTOCOL_FRAME_END_OF_RUN */
+    ProtocolRobustStatus robust;  /* PROTOCOL_FRAME_ROBUST */
 } ProtocolPayload;
 
 /* A decoded frame: its kind, the E2E counter verdict and the payload of that kind. */
@@ -290,6 +322,8 @@ ProtocolStatus ProtocolEncodeTruth(ProtocolTxState *tx, const ProtocolTruth *tru
                                    HalCanFrame *frame);
 ProtocolStatus ProtocolEncodeStatus(ProtocolTxState *tx, const ProtocolStatusFrame *status,
                                     HalCanFrame *frame);
+ProtocolStatus ProtocolEncodeRobust(ProtocolTxState *tx, const ProtocolRobustStatus *robust,
+                                    HalCanFrame *frame);
 ProtocolStatus ProtocolEncodeCommand(ProtocolTxState *tx, const ProtocolCommand *command,
                                      HalCanFrame *frame);
 ProtocolStatus ProtocolEncodeEndOfRun(ProtocolTxState *tx, const ProtocolEndOfRun *endOfRun,
@@ -318,6 +352,8 @@ ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame
                                    ProtocolTruth *truth, ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *frame,
                                     ProtocolStatusFrame *status, ProtocolCounterCheck *counter);
+ProtocolStatus ProtocolDecodeRobust(ProtocolRxState *rx, const HalCanFrame *frame,
+                                    ProtocolRobustStatus *robust, ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *frame,
                                      ProtocolCommand *command, ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -364,6 +400,11 @@ static inline ProtocolStatus ProtocolDecodeKind(ProtocolRxState *rx, const HalCa
     case PROTOCOL_FRAME_STATUS:
         if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_STATUS)) != 0u) {
             status = ProtocolDecodeStatus(rx, frame, &payload->status, counter);
+        }
+        break;
+    case PROTOCOL_FRAME_ROBUST:
+        if ((accept & PROTOCOL_KIND_BIT(PROTOCOL_FRAME_ROBUST)) != 0u) {
+            status = ProtocolDecodeRobust(rx, frame, &payload->robust, counter);
         }
         break;
     case PROTOCOL_FRAME_TRUTH:
@@ -428,6 +469,13 @@ ProtocolStatus ProtocolClassicAssemblerAdd(ProtocolClassicAssembler *assembler,
 /* rad/s -> 0.001 °/s counts, rounded to nearest. Out of the 28-bit range: clamped and
  * PROTOCOL_ERR_RANGE (the caller then flags the sample saturated). Non-finite: 0 and RANGE. */
 ProtocolStatus ProtocolRateCountsFromRadps(double radps, int32_t *counts);
+/* value·countsPerUnit rounded to the nearest int32 (RobustStatus fields; float arithmetic only),
+ * saturated at ±(2^31 − 128) with PROTOCOL_ERR_RANGE; NaN: 0 and PROTOCOL_ERR_RANGE. */
+ProtocolStatus ProtocolScaledCountsFromF(float value, float countsPerUnit, int32_t *counts);
+/* A standard deviation (>= 0)·countsPerUnit as uint32, saturated below
+ * PROTOCOL_ROBUST_SIGMA_UNKNOWN with PROTOCOL_ERR_RANGE; negative or NaN: SIGMA_UNKNOWN and
+ * PROTOCOL_OK (the library's −1 = "none yet"). */
+ProtocolStatus ProtocolSigmaCountsFromF(float sigma, float countsPerUnit, uint32_t *counts);
 /* 0.001 °/s counts -> rad/s. */
 ProtocolStatus ProtocolRateRadpsFromCounts(int32_t counts, float *radps);
 

@@ -26,7 +26,8 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
     { PROTOCOL_ID_ATTITUDE, PROTOCOL_LEN_ATTITUDE, true, 15u },
     { PROTOCOL_ID_STATUS, PROTOCOL_LEN_STATUS, true, 15u },
     { PROTOCOL_ID_TRUTH, PROTOCOL_LEN_TRUTH, true, 15u },
-    { PROTOCOL_ID_END_OF_RUN, PROTOCOL_LEN_END_OF_RUN, false, 15u }
+    { PROTOCOL_ID_END_OF_RUN, PROTOCOL_LEN_END_OF_RUN, false, 15u },
+    { PROTOCOL_ID_ROBUST, PROTOCOL_LEN_ROBUST, true, 15u }
 };
 
 /* ---- bit positions ---------------------------------------------------------------------- */
@@ -214,6 +215,31 @@ static void CommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind,
     *counter = verdict;
 }
 
+/* The frame steps for the codec's other sources (protocol_internal.h). */
+void ProtocolFrameBegin(ProtocolFrameKind kind, HalCanFrame *frame)
+{
+    BeginFrame(kind, frame);
+}
+
+ProtocolStatus ProtocolFrameFinish(ProtocolTxState *tx, ProtocolFrameKind kind, HalCanFrame *frame)
+{
+    return FinishFrame(tx, kind, frame);
+}
+
+ProtocolStatus ProtocolFrameCheck(const ProtocolRxState *rx, ProtocolFrameKind kind,
+                                  const HalCanFrame *frame, E2eP05CheckState *newState,
+                                  ProtocolCounterCheck *verdict)
+{
+    return CheckFrame(rx, kind, frame, newState, verdict);
+}
+
+void ProtocolFrameCommit(ProtocolRxState *rx, ProtocolFrameKind kind,
+                         const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
+                         ProtocolCounterCheck *counter)
+{
+    CommitFrame(rx, kind, newState, verdict, counter);
+}
+
 /* ---- init / identify ---------------------------------------------------------------------- */
 ProtocolStatus ProtocolTxInit(ProtocolTxState *tx)
 {
@@ -377,7 +403,7 @@ bool ProtocolGyroAxisValid(const ProtocolGyroAxis *axis)
 
 static bool AttitudeValid(const ProtocolAttitude *attitude)
 {
-    return (attitude->correctionMode <= 1u) && (attitude->health <= 3u) &&
+    return (attitude->correctionMode <= 2u) && (attitude->health <= 3u) &&
            ((attitude->flags & (uint8_t)~ATT_FLAGS_KNOWN) == 0u);
 }
 
@@ -385,7 +411,7 @@ static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
            (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_FAILED) &&
-           (status->busState <= 3u) && (status->correctionMode <= 1u) &&
+           (status->busState <= 3u) && (status->correctionMode <= 2u) &&
            (status->protocolVersion <= 15u);
 }
 
@@ -400,14 +426,14 @@ static bool CommandValid(const ProtocolCommand *command)
     case PROTOCOL_CMD_RESET:
         return Angle2PiValid(command->initialPrecession) && Angle2PiValid(command->initialSpin) &&
                (command->initialNutation > 0) && (command->initialNutation < ANGLE32_PI);
-    case PROTOCOL_CMD_SET_CORRECTION: return command->correctionMode <= 1u;
+    case PROTOCOL_CMD_SET_CORRECTION: return command->correctionMode <= 2u;
     case PROTOCOL_CMD_SET_OUTPUT_RATE:
     case PROTOCOL_CMD_REQUEST_STATUS: return true;
     case PROTOCOL_CMD_CONFIGURE:
         return (command->sampleRateHz >= 1u) &&
                (command->sampleRateHz <= PROTOCOL_SAMPLE_RATE_MAX_HZ) &&
                (command->referenceNutation >= 0) &&
-               (command->referenceNutation < ANGLE32_HALF_PI) && (command->correctionMode <= 1u);
+               (command->referenceNutation < ANGLE32_HALF_PI) && (command->correctionMode <= 2u);
     default: return false;
     }
 }
@@ -896,6 +922,7 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
         status = ProtocolEncodeAttitude(tx, &payload->attitude, frame);
         break;
     case PROTOCOL_FRAME_STATUS: status = ProtocolEncodeStatus(tx, &payload->status, frame); break;
+    case PROTOCOL_FRAME_ROBUST: status = ProtocolEncodeRobust(tx, &payload->robust, frame); break;
     case PROTOCOL_FRAME_TRUTH: status = ProtocolEncodeTruth(tx, &payload->truth, frame); break;
     case PROTOCOL_FRAME_END_OF_RUN:
         status = ProtocolEncodeEndOfRun(tx, &payload->endOfRun, frame);
