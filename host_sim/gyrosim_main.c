@@ -80,6 +80,18 @@ static void OnSignal(int signo)
     stopSignal = signo;
 }
 
+/* True when flag is among the first argc arguments (the scenario flags). */
+static bool ArgGiven(int argc, char **argv, const char *flag)
+{
+    int i;
+    for (i = 0; i < argc; ++i) {
+        if (strcmp(argv[i], flag) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
 static void PrintHelp(void)
 {
     printf(
@@ -99,6 +111,9 @@ static void PrintHelp(void)
         "                    8192; 0 = no limit)\n"
         "  --drop-every N    leave out every N-th sample (tests gap handling; default 0 = none)\n"
         "  --no-handshake    do not send CONFIGURE/RESET nor wait for the firmware's Status\n"
+        "--correction none|paper|robust (a scenario flag) goes to the firmware in CONFIGURE;\n"
+        "the firmware runs robust without the measurement prefilter (coneatt-sim's default for\n"
+        "robust is --prefilter on; here it is off and --prefilter on is refused).\n"
         "scenario flags (as coneatt-sim):\n");
     SimPrintFlagsHelp(stdout);
     printf("Exit status: 0 done, 1 runtime error, 2 usage error or no CAN interface.\n");
@@ -632,6 +647,11 @@ int main(int argc, char **argv)
     case SIM_ARGS_HELP: PrintHelp(); return 0;
     default: fprintf(stderr, PROG ": %s\n", err); return 2;
     }
+    if ((cfg.correction == CONEATT_CORRECTION_ROBUST) &&
+        !ArgGiven(simArgc, simArgv, "--prefilter")) {
+        /* coneatt-sim's default for robust (the prefilter in front) has no switch in the firmware */
+        cfg.prefilter = 0u;
+    }
     if (cfg.prefilter != 0u) {
         /* the pre-processing runs in the library on the receiving side; the frames carry raw rates */
         fprintf(stderr,
@@ -697,7 +717,7 @@ int main(int argc, char **argv)
         cmd.sampleRateHz = (uint32_t)cfg.rateHz;
         cmd.referenceNutation = 0;
         cmd.outputRateHz = (uint16_t)flags.outputRateHz;
-        cmd.correctionMode = (uint8_t)((cfg.correction == CONEATT_CORRECTION_PAPER) ? 1u : 0u);
+        cmd.correctionMode = (uint8_t)cfg.correction; /* the protocol's codes are the library's */
         if (Command(&sender, &cmd, "CONFIGURE") != 0) {
             return 1;
         }

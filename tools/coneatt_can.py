@@ -32,6 +32,7 @@ ID_GYRO_FD = 0x100
 ID_GYRO_CLASSIC = 0x101
 ID_ATTITUDE = 0x200
 ID_STATUS = 0x300
+ID_ROBUST_STATUS = 0x301
 ID_TRUTH = 0x380
 ID_END_OF_RUN = 0x3F0
 
@@ -44,6 +45,9 @@ ANGLE32_RAD = 1e-8                       # Nutation, command angles
 
 COMMAND_CODES = {"RESET": 1, "SET_CORRECTION": 2, "SET_OUTPUT_RATE": 3, "REQUEST_STATUS": 4,
                  "CONFIGURE": 5}
+# the protocol's correction codes (Command SetCorrection_Mode/Configure_CorrectionMode, Attitude and
+# Status CorrectionMode): the index is the code, as coneatt.h's ConeattCorrection
+CORRECTION_MODES = ("none", "paper", "robust")
 COMMAND_RESULTS = {0: "NONE", 1: "ACCEPTED", 2: "REJECTED_RANGE", 3: "REJECTED_COUNTER",
                    4: "REJECTED_FRAME", 5: "FAILED"}
 
@@ -601,8 +605,8 @@ class LogAnalysis:
         c = self.last_command(COMMAND_CODES["CONFIGURE"])
         if c is None:
             a = self.attitude[-1] if self.attitude else None
-            return None if a is None else ("paper" if int(a["CorrectionMode"]) else "none")
-        return "paper" if int(c["Configure_CorrectionMode"]) else "none"
+            return None if a is None else CORRECTION_MODES[int(a["CorrectionMode"])]
+        return CORRECTION_MODES[int(c["Configure_CorrectionMode"])]
 
     def scenario_id(self):
         ids = {int(t["ScenarioId"]) for t in self.truth.values()}
