@@ -365,7 +365,9 @@ void test_command_ranges(void)
     c.referenceNutation = -1;
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
     c.referenceNutation = 0;
-    c.correctionMode = 2u;
+    c.correctionMode = 2u; /* robust */
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeCommand(&tx, &c, &f));
+    c.correctionMode = 3u;
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
     c.code = 0u;
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeCommand(&tx, &c, &f));
