@@ -6,7 +6,7 @@ SIM_LIB_SRCS  := host_sim/rng.c host_sim/attitude.c host_sim/truth.c host_sim/gy
                  host_sim/presets.c host_sim/sim_config.c host_sim/flags.c host_sim/stream.c \
                  host_sim/run.c
 SIM_LIB_OBJS  := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(SIM_LIB_SRCS))
-SIM_MAIN_OBJ  := $(HOSTDIR)/obj/host_sim/sim_main.o
+SIM_MAIN_OBJ  := $(HOSTDIR)/obj/host_sim/sim_main.o $(HOSTDIR)/obj/host_sim/sim_output.o
 CONEATT_SIM   := $(HOSTDIR)/coneatt-sim
 
 CONEATT_GYROSIM := $(HOSTDIR)/coneatt-gyrosim
@@ -19,7 +19,8 @@ $(CONEATT_SIM): $(SIM_MAIN_OBJ) $(SIM_LIB_OBJS) $(CONEATT_HOST_LIB)
 
 # coneatt-gyrosim: host_sim's truth + gyro model, frames by lib/coneatt_can, SocketCAN by hal/linux;
 # status_text.o is host_sim/programs' (that fragment is read after this one: named here by path).
-$(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(SIM_LIB_OBJS) $(CONEATT_CAN_OBJS) \
+$(CONEATT_GYROSIM): $(HOSTDIR)/obj/host_sim/gyrosim_main.o $(HOSTDIR)/obj/host_sim/gyrosim_stream.o \
+                    $(SIM_LIB_OBJS) $(CONEATT_CAN_OBJS) \
                     $(HOSTDIR)/obj/host_sim/programs/status_text.o \
                     $(HOSTDIR)/obj/hal/linux/hal_can_socketcan.o \
                     $(HOSTDIR)/obj/hal/linux/hal_clock_linux.o $(HAL_COMMON_OBJS) $(CONEATT_HOST_LIB)

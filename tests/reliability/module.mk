@@ -155,7 +155,7 @@ CHECK_CC        ?= $(HOST_CC)
 CHECK_SAN       := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all \
                    -fno-omit-frame-pointer
 # -Wno-error: GCC 12's -fsanitize=shift instrumentation trips its own -Wsign-conversion on
-# correct code (host_sim/gyrosim_main.c `(flags >> axis) & 1u`); the warnings gate is the normal
+# correct code (host_sim/gyrosim_stream.c `(flags >> axis) & 1u`); the warnings gate is the normal
 # build (make all / make test), this tree only adds the run-time checks. Warnings still print.
 CHECK_CFLAGS    := -O1 -g $(CHECK_SAN) -Wno-error
 CHECK_LDLIBS    := -lm $(CHECK_SAN)
