@@ -55,6 +55,7 @@ typedef struct {
     float sampleRateHz;      /* fs */
     uint32_t sampleCount;
     ConeattCorrection correction;
+    float scaleX; /* longitudinal gyro scale error k: ωx measured (1 + k)·ωx */
 } ConingScenario;
 
 static ConeattVector3_f32 ConingRates(const ConingScenario *sc, uint32_t k)
@@ -65,7 +66,7 @@ static ConeattVector3_f32 ConingRates(const ConingScenario *sc, uint32_t k)
     const float t = (float)k / sc->sampleRateHz;
     const float phase = (omega - spin) * t;
     ConeattVector3_f32 w;
-    w.x = omega * (cosf(alpha) - 1.0f) + spin;
+    w.x = (omega * (cosf(alpha) - 1.0f) + spin) * (1.0f + sc->scaleX);
     w.y = -omega * cosf(phase) * sinf(alpha);
     w.z = -omega * sinf(phase) * sinf(alpha);
     return w;
@@ -90,6 +91,22 @@ static void PrintAttitude(const char *scenario, const ConeattState_f32 *state)
            ConeattGetRollCorrection_f32(state, &correction, &skipped) == CONEATT_OK);
     PrintReal(scenario, "roll_correction", ConeattAngleToDouble_f32(&correction));
     PrintInt(scenario, "correction_skips", (long)skipped);
+}
+
+/* The robust estimator's read-out: the same decisions (gate, source, counts) and estimates. */
+static void PrintRobust(const char *scenario, const ConeattState_f32 *state)
+{
+    ConeattRobustEstimate_f32 e;
+    memset(&e, 0, sizeof e);
+    Expect(scenario, "ConeattGetRobustEstimate_f32 == CONEATT_OK",
+           ConeattGetRobustEstimate_f32(state, &e) == CONEATT_OK);
+    PrintInt(scenario, "robust_gate", (long)e.gate);
+    PrintInt(scenario, "robust_source", (long)e.source);
+    PrintInt(scenario, "robust_blocks", (long)e.blocksCommitted);
+    PrintInt(scenario, "robust_centres", (long)e.centreEstimates);
+    PrintReal(scenario, "robust_k_applied", (double)e.kApplied);
+    PrintReal(scenario, "robust_k_static", (double)e.kStatic);
+    PrintReal(scenario, "robust_k_centre", (double)e.kCentre);
 }
 
 static void RunConing(const ConingScenario *sc)
@@ -118,15 +135,17 @@ static void RunConing(const ConingScenario *sc)
     PrintInt(sc->name, "updates_not_ok", notOk);
     Expect(sc->name, "every ConeattUpdate_f32 == CONEATT_OK", notOk == 0);
     PrintAttitude(sc->name, &state);
+    if (sc->correction == CONEATT_CORRECTION_ROBUST) {
+        PrintRobust(sc->name, &state);
+    }
 }
 
 /* Bad inputs: each must be refused with its status and leave the state exactly as it was. */
 static void RunBadInput(void)
 {
     static const char name[] = "bad_input";
-    const ConingScenario sc = {
-        name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER
-    };
+    const ConingScenario sc = { name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER,
+                                0.0f };
     ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
     ConeattState_f32 state;
     memset(&state, 0, sizeof state);
@@ -201,9 +220,8 @@ static void RunBadInput(void)
 static void RunCorruptedState(void)
 {
     static const char name[] = "corrupted_state";
-    const ConingScenario sc = {
-        name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER
-    };
+    const ConingScenario sc = { name, 5.0f, 180.0f, 1440.0f, 1000.0f, 0u, CONEATT_CORRECTION_PAPER,
+                                0.0f };
     const float bad[2] = { NAN, INFINITY };
     long refused = 0;
     long cases = 0;
@@ -265,11 +283,18 @@ static void RunCorruptedState(void)
 int main(void)
 {
     /* α, Ω, ω0 and fs of the brief: static coning, 2 s at 1 kHz, without and with correction;
-     * then a fast spinner (100 rev/s) at 10 kHz for 1 s. */
+     * then a fast spinner (100 rev/s) at 10 kHz for 1 s; the robust mode on both cones with a
+     * longitudinal scale error (6 s and 2 s). */
     static const ConingScenario coning[] = {
-        { "coning_none", 5.0f, 180.0f, 1440.0f, 1000.0f, 2000u, CONEATT_CORRECTION_NONE },
-        { "coning_paper", 5.0f, 180.0f, 1440.0f, 1000.0f, 2000u, CONEATT_CORRECTION_PAPER },
-        { "fast_spin_paper", 2.0f, 360.0f, 36000.0f, 10000.0f, 10000u, CONEATT_CORRECTION_PAPER },
+        { "coning_none", 5.0f, 180.0f, 1440.0f, 1000.0f, 2000u, CONEATT_CORRECTION_NONE, 0.0f },
+        { "coning_paper", 5.0f, 180.0f, 1440.0f, 1000.0f, 2000u, CONEATT_CORRECTION_PAPER, 0.0f },
+        { "fast_spin_paper", 2.0f, 360.0f, 36000.0f, 10000.0f, 10000u, CONEATT_CORRECTION_PAPER,
+          0.0f },
+        /* the robust mode (issue 17) with a scale error to estimate: 3 precession turns */
+        { "coning_robust", 5.0f, 180.0f, 1440.0f, 1000.0f, 6000u, CONEATT_CORRECTION_ROBUST,
+          1e-3f },
+        { "fast_spin_robust", 2.0f, 360.0f, 36000.0f, 10000.0f, 20000u, CONEATT_CORRECTION_ROBUST,
+          1e-4f },
     };
 
     printf("target_test begin\n");
