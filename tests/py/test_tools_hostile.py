@@ -182,7 +182,7 @@ def test_sim_over_can_refuses_bad_out_and_values_before_any_vm(tmp_path):
         one_line_error(run("sim_over_can", "--out", out, timeout=30), "sim_over_can", needle)
     for flag, value in (("--rate-hz", "1000.5"), ("--rate-hz", "nan"), ("--duration-s", "inf"),
                         ("--duration-s", "-1"), ("--output-rate", "-5"),
-                        ("--output-rate", "1000"), ("--truth-rate", "0x10"),
+                        ("--output-rate", "10001"), ("--truth-rate", "0x10"),
                         ("--timeout", "0")):
         one_line_error(run("sim_over_can", flag, value, "--out", tmp_path / "o", timeout=30),
                        "sim_over_can", flag)
@@ -195,7 +195,7 @@ def test_make_sim_validates_variables_before_any_guest():
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MAKE", "MFLAGS"))}
     for var, needle in (("OUTPUT_RATE=-5", "--output-rate"), ("RATE=1000.5", "--rate-hz"),
                         ("DURATION=0", "--duration-s"), ("REALTIME=maybe", "REALTIME"),
-                        ("SCENARIO=S99", "S99")):
+                        ("SCENARIO=S99", "S99"), ("CORRECTION=bogus", "--correction")):
         r = subprocess.run(["make", "-s", "--no-print-directory", "sim-can", var],
                            cwd=str(REPO), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            universal_newlines=True, timeout=90, env=env)
