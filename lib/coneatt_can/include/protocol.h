@@ -277,8 +277,8 @@ typedef struct {
 } ProtocolMessage;
 
 /* Set of frame kinds for ProtocolDecode. */
-#define PROTOCOL_KIND_BIT(kind) (1u << (uint32_t)(kind))
-#define PROTOCOL_KINDS_ALL      ((1u << (uint32_t)PROTOCOL_FRAME_KIND_COUNT) - 1u)
+#define PROTOCOL_KIND_BIT(kind) ((uint32_t)1u << (uint32_t)(kind))
+#define PROTOCOL_KINDS_ALL      (((uint32_t)1u << (uint32_t)PROTOCOL_FRAME_KIND_COUNT) - 1u)
 
 /* ---- E2E state ------------------------------------------------------------------------- */
 typedef struct {

@@ -43,12 +43,26 @@ static uint32_t GetWord(const uint8_t *data, uint32_t word)
 /* two's complement without relying on an implementation-defined conversion */
 static uint32_t FromSigned(int32_t v)
 {
-    return (v >= 0) ? (uint32_t)v : (uint32_t)(~(uint32_t)(-(v + 1)));
+    uint32_t u;
+    if (v >= 0) {
+        u = (uint32_t)v;
+    } else {
+        int32_t magnitudeLess1 = -(v + 1); /* 0 .. INT32_MAX */
+        u = ~(uint32_t)magnitudeLess1;
+    }
+    return u;
 }
 
 static int32_t ToSigned(uint32_t u)
 {
-    return (u <= 0x7FFFFFFFu) ? (int32_t)u : (-(int32_t)(~u) - 1);
+    int32_t v;
+    if (u <= 0x7FFFFFFFu) {
+        v = (int32_t)u;
+    } else {
+        uint32_t magnitudeLess1 = ~u; /* 0 .. INT32_MAX */
+        v = -(int32_t)magnitudeLess1 - 1;
+    }
+    return v;
 }
 
 static void Words(const ProtocolRobustStatus *r, uint32_t w[RB_WORDS])
