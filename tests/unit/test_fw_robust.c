@@ -1,6 +1,7 @@
 /*
  * test_fw_robust.c — the firmware in the robust correction mode (issue 17) against the mocked HAL:
- * CONFIGURE and SET_CORRECTION with mode 2, mode 3 refused, the RobustStatus frame sent after each
+ * CONFIGURE and SET_CORRECTION with mode 2 (before data at once, while running at the step
+ * boundary, and back), mode 3 refused, the RobustStatus frame sent after each
  * Status frame while the mode in use is ROBUST (and never otherwise), its fields against the
  * library's own read-out, and the codec's float-only conversions (rounding, saturation, "none").
  */
@@ -241,4 +242,68 @@ void test_robust_frame_encoder_checks_its_fields(void)
     TEST_ASSERT_EQUAL_HEX8(0x0Fu, f.data[3]);
     TEST_ASSERT_EQUAL_HEX8(0x80u, f.data[11]); /* KApplied's top byte: INT32_MIN */
     TEST_ASSERT_EQUAL_HEX8(0xFFu, f.data[47]); /* RadialOffsetZ = -1 */
+}
+
+/* ---- SET_CORRECTION into ROBUST (the library switches at its next step boundary) ------------ */
+static void ExpectLibraryModes(ConeattCorrection current, ConeattCorrection next)
+{
+    ConeattCorrection c = (ConeattCorrection)9;
+    ConeattCorrection n = (ConeattCorrection)9;
+    TEST_ASSERT_EQUAL(CONEATT_OK, ConeattGetCorrection_f32(&app.library, &c, &n));
+    TEST_ASSERT_EQUAL(current, c);
+    TEST_ASSERT_EQUAL(next, n);
+}
+
+void test_set_correction_robust_before_data_applies_at_once(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    c.correctionMode = 2u;
+    StepWithCommand(&c, true); /* the Status answer is in ROBUST already: RobustStatus follows */
+    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_CMD_RESULT_ACCEPTED, SentStatus(&app).lastCommandResult);
+    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_UINT8(2u, SentStatus(&app).correctionMode);
+    TEST_ASSERT_EQUAL_UINT8(0u, SentRobust().gate);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.robustFrames);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
+}
+
+void test_set_correction_robust_while_running_switches_at_the_step_boundary(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    ProtocolCommand rq = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
+    ProtocolRobustStatus r;
+    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_NO_DATA); /* the first step polls commands */
+    Feed(0u, 10u); /* paper; sample 10 is the start of the step 10..12 */
+    c.correctionMode = 2u;
+    StepWithCommand(&c, false); /* accepted, pending: the answer is still in paper */
+    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_CMD_RESULT_ACCEPTED, SentStatus(&app).lastCommandResult);
+    TEST_ASSERT_EQUAL_UINT8(1u, SentStatus(&app).correctionMode);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.robustFrames);
+    Feed(11u, 12u); /* boundary at sample 12: applied */
+    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_UINT8(2u, SentAttitude(&app).correctionMode);
+    TEST_ASSERT_EQUAL_UINT32(12u, SentAttitude(&app).sampleIndex); /* indices carry on */
+    StepWithCommand(&rq, true);
+    r = SentRobust();
+    TEST_ASSERT_EQUAL_UINT32(12u, r.sampleIndex);
+    TEST_ASSERT_EQUAL_UINT8(0u, r.gate); /* fresh estimators from the boundary */
+    TEST_ASSERT_EQUAL_UINT32(0u, r.blocksCommitted);
+    Feed(13u, 140u); /* the estimators run: the gate judges its first blocks */
+    StepWithCommand(&rq, true);
+    r = SentRobust();
+    TEST_ASSERT_EQUAL_UINT32(140u, r.sampleIndex);
+    TEST_ASSERT_NOT_EQUAL(0u, r.gate);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
+    /* and back to none: pending (the step 140..142 has begun), so this answer still carries a
+     * RobustStatus; none after the boundary */
+    c.correctionMode = 0u;
+    StepWithCommand(&c, true);
+    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_NONE);
+    Feed(141u, 142u);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
+    StepWithCommand(&rq, false);
+    TEST_ASSERT_EQUAL_UINT8(0u, SentStatus(&app).correctionMode);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.robustFrames);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
 }
