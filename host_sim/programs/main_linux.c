@@ -93,7 +93,7 @@ static void PrintCounters(const App *app, const char *why)
                 "largeGaps=%u saturations=%u gyroFaults=%u gyroErrors=%u libraryErrors=%u "
                 "attitudeUpdates=%u attitudeFrames=%u statusFrames=%u txErrors=%u txRetries=%u "
                 "txDropped=%u rxErrors=%u crcErrors=%u frameErrors=%u counterErrors=%u "
-                "commandsAccepted=%u commandsRejected=%u commandsFailed=%u\n",
+                "commandsAccepted=%u commandsRejected=%u commandsFailed=%u robustFrames=%u\n",
            (unsigned)c.samplesReceived, (unsigned)c.samplesProcessed,
            (unsigned)c.substitutedSamples, (unsigned)c.lostSamples, (unsigned)c.duplicateSamples,
            (unsigned)c.outOfOrderSamples, (unsigned)c.sequenceResyncs, (unsigned)c.largeGaps,
@@ -102,7 +102,7 @@ static void PrintCounters(const App *app, const char *why)
            (unsigned)c.statusFrames, (unsigned)c.txErrors, (unsigned)c.txRetries,
            (unsigned)c.txDropped, (unsigned)c.rxErrors, (unsigned)c.crcErrors,
            (unsigned)c.frameErrors, (unsigned)c.counterErrors, (unsigned)c.commandsAccepted,
-           (unsigned)c.commandsRejected, (unsigned)c.commandsFailed);
+           (unsigned)c.commandsRejected, (unsigned)c.commandsFailed, (unsigned)c.robustFrames);
     printf(PROG ": gyro-link frames=%u crcErrors=%u lengthErrors=%u counterErrors=%u overruns=%u\n",
            (unsigned)gyro.transportFrames, (unsigned)gyro.integrityErrors,
            (unsigned)gyro.lengthErrors, (unsigned)gyro.counterErrors, (unsigned)gyro.overruns);
