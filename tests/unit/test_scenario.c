@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "scenario.h"
+#include "sim_test_preset.h"
 #include "unity.h"
 
 void setUp(void) {}
@@ -222,11 +223,8 @@ void test_ideal_run_has_tiny_errors_and_aligned_updates(void)
 
 void test_s9_without_noise_matches_independent_integration(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("S9");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("S9", &c));
-    c.arwDpsRtHz = 0.0;
     c.precision = SIM_PRECISION_F64;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
     TEST_ASSERT_DOUBLE_WITHIN(2e-3, 85.7163, r.finalErrDeg[0]);
@@ -240,11 +238,8 @@ void test_s9_without_noise_matches_independent_integration(void)
 
 void test_s12_total_spin_error_beyond_one_turn(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("S12");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("S12", &c));
-    c.arwDpsRtHz = 0.0;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
     /* k ωx T = 0.01 · 1439.3 · 60 = 863.6°, less the nutation coupling: > 360° as a total */
     TEST_ASSERT_TRUE(r.maxSignedErrDeg[2] > 850.0);
@@ -254,11 +249,8 @@ void test_s12_total_spin_error_beyond_one_turn(void)
 
 void test_s17_correction_leaves_radial_share(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("S17");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("S17", &c));
-    c.arwDpsRtHz = 0.0;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
     TEST_ASSERT_DOUBLE_WITHIN(0.05, 10.8, r.finalErrDeg[2]);
     TEST_ASSERT_DOUBLE_WITHIN(0.05, 10.8, r.finalErrDeg[0]);

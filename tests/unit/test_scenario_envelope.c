@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "scenario.h"
+#include "sim_test_preset.h"
 #include "unity.h"
 
 #define PI_D 3.14159265358979323846
@@ -220,11 +221,8 @@ void test_filtered_stream_matches_the_analytic_response_from_sample_0(void)
  * its angle (below 180°); F1 without noise for 2 s: k ωx t = 1e-4 · 100,000 · 2 = 20°. */
 void test_run_scores_roll_and_attitude_error(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("F1");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("F1", &c));
-    c.arwDpsRtHz = 0.0;
     c.durationS = 2.0;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
     TEST_ASSERT_DOUBLE_WITHIN(0.2, 20.0, r.finalErrDeg[2]);
@@ -242,11 +240,8 @@ void test_run_scores_roll_and_attitude_error(void)
  * 120° (k ωx t), 24 s about 240°. */
 void test_roll_error_is_a_continuous_total(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("F1");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("F1", &c));
-    c.arwDpsRtHz = 0.0;
     c.durationS = 24.0;
     c.rateHz = 5000.0;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
@@ -261,11 +256,8 @@ void test_roll_error_is_a_continuous_total(void)
  * errors below 1e-9°. */
 void test_gravity_turn_truth_agrees_with_the_library(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset("F7");
     SimResult r;
-    SimConfigDefault(&c);
-    TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("F7", &c));
-    c.arwDpsRtHz = 0.0;
     c.scale[0] = 0.0;
     c.precision = SIM_PRECISION_F64;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, NULL, NULL, &r));
