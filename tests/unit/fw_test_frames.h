@@ -6,24 +6,25 @@
 #ifndef FW_TEST_FRAMES_H
 #define FW_TEST_FRAMES_H
 
-static inline ProtocolAttitude SentAttitude(const App *a)
+/* The last frame the app sent on slot `slot` (0 attitude, 1 status), decoded as `kind`. */
+static inline ProtocolPayload SentPayload(const App *a, uint32_t slot, ProtocolFrameKind kind)
 {
     ProtocolRxState rx;
-    ProtocolAttitude att;
+    ProtocolPayload p;
     ProtocolCounterCheck v;
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeAttitude(&rx, &a->lastSent[0], &att, &v));
-    return att;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeAs(&rx, &a->lastSent[slot], kind, &p, &v));
+    return p;
+}
+
+static inline ProtocolAttitude SentAttitude(const App *a)
+{
+    return SentPayload(a, 0u, PROTOCOL_FRAME_ATTITUDE).attitude;
 }
 
 static inline ProtocolStatusFrame SentStatus(const App *a)
 {
-    ProtocolRxState rx;
-    ProtocolStatusFrame s;
-    ProtocolCounterCheck v;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeStatus(&rx, &a->lastSent[1], &s, &v));
-    return s;
+    return SentPayload(a, 1u, PROTOCOL_FRAME_STATUS).status;
 }
 
 #endif /* FW_TEST_FRAMES_H */
