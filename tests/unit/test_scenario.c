@@ -202,11 +202,9 @@ static int countUpdates(void *ctx, const SimUpdateRecord *rec)
 
 void test_ideal_run_has_tiny_errors_and_aligned_updates(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset(NULL);
     SimResult r;
     Counter k = { 0u, 0u, 0u };
-    SimConfigDefault(&c);
-    c.arwDpsRtHz = 0.0;
     c.precision = SIM_PRECISION_F64;
     c.durationS = 10.0;
     TEST_ASSERT_EQUAL_INT(SIM_OK, SimRun(&c, countUpdates, &k, &r));
@@ -260,11 +258,9 @@ void test_s17_correction_leaves_radial_share(void)
 
 void test_bias_shows_as_spin_drift_without_rejects(void)
 {
-    SimConfig c;
+    SimConfig c = NoiselessPreset(NULL);
     SimResult r;
     Counter k = { 0u, 0u, 0u };
-    SimConfigDefault(&c);
-    c.arwDpsRtHz = 0.0;
     c.durationS = 1.0;
     c.precision = SIM_PRECISION_F64;
     /* a bias of 1000 °/s plus 1440 °/s spin stays inside the library's 2000 rad/s limit: no rejects */

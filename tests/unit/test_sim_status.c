@@ -5,7 +5,6 @@
  * here, not taken from the code; an unknown value names itself "unknown_status".
  */
 #include <stddef.h>
-#include <string.h>
 
 #include "gyro_model.h"
 #include "rng.h"
@@ -16,7 +15,7 @@
 void setUp(void) {}
 void tearDown(void) {}
 
-typedef enum { M_RNG, M_TRUTH, M_GYRO, M_SIM } Module;
+typedef enum { M_RNG, M_TRUTH, M_GYRO, M_SIM, M_COUNT } Module;
 
 static const char *nameOf(Module m, int value)
 {
@@ -25,61 +24,49 @@ static const char *nameOf(Module m, int value)
     case M_TRUTH: return TruthStatusName((TruthStatus)value);
     case M_GYRO: return GyroStatusName((GyroStatus)value);
     case M_SIM:
+    case M_COUNT:
     default: return SimStatusName((SimStatus)value);
     }
 }
 
-static const struct {
-    Module module;
-    int value;
-    int expectedValue; /* -1: any (a module code) */
-    const char *name;
-} CASES[] = {
-    { M_RNG, SIM_RNG_OK, 0, "ok" },
-    { M_RNG, SIM_RNG_ERR_NULL_POINTER, 1, "null_pointer" },
-    { M_RNG, SIM_RNG_ERR_REJECTS, -1, "rejects" },
-    { M_TRUTH, TRUTH_OK, 0, "ok" },
-    { M_TRUTH, TRUTH_ERR_NULL_POINTER, 1, "null_pointer" },
-    { M_TRUTH, TRUTH_ERR_NON_FINITE, -1, "non_finite" },
-    { M_TRUTH, TRUTH_ERR_RANGE, -1, "range" },
-    { M_TRUTH, TRUTH_ERR_NOT_STATIC, -1, "not_static" },
-    { M_TRUTH, TRUTH_ERR_LIBRARY, -1, "library" },
-    { M_GYRO, GYRO_OK, 0, "ok" },
-    { M_GYRO, GYRO_ERR_NULL_POINTER, 1, "null_pointer" },
-    { M_GYRO, GYRO_ERR_SETTINGS, -1, "settings" },
-    { M_GYRO, GYRO_ERR_RNG, -1, "rng" },
-    { M_GYRO, GYRO_ERR_INPUT, -1, "input" },
-    { M_SIM, SIM_OK, 0, "ok" },
-    { M_SIM, SIM_ERR_NULL_POINTER, 1, "null_pointer" },
-    { M_SIM, SIM_END, -1, "end" },
-    { M_SIM, SIM_ERR_SETUP, -1, "setup" },
-    { M_SIM, SIM_ERR_TRUTH, -1, "truth" },
-    { M_SIM, SIM_ERR_GYRO, -1, "gyro" },
-    { M_SIM, SIM_ERR_LIBRARY, -1, "library" },
-    { M_SIM, SIM_ERR_CALLBACK, -1, "callback" },
-};
-#define CASE_COUNT (sizeof CASES / sizeof CASES[0])
+/* each module's names in the order of its values 0, 1, 2, ...: "ok" first, "null_pointer" next */
+static const char *const RNG_NAMES[] = { "ok", "null_pointer", "rejects", NULL };
+static const char *const TRUTH_NAMES[] = { "ok",         "null_pointer", "non_finite", "range",
+                                           "not_static", "library",      NULL };
+static const char *const GYRO_NAMES[] = { "ok", "null_pointer", "settings", "rng", "input", NULL };
+static const char *const SIM_NAMES[] = { "ok",   "null_pointer", "end",      "setup", "truth",
+                                         "gyro", "library",      "callback", NULL };
+static const char *const *const NAMES[M_COUNT] = { RNG_NAMES, TRUTH_NAMES, GYRO_NAMES, SIM_NAMES };
 
 void test_every_status_enum_starts_ok_then_null_pointer(void)
 {
-    size_t i;
-    for (i = 0u; i < CASE_COUNT; ++i) {
-        if (CASES[i].expectedValue >= 0) {
-            TEST_ASSERT_EQUAL_INT_MESSAGE(CASES[i].expectedValue, CASES[i].value, CASES[i].name);
-        } else {
-            TEST_ASSERT_TRUE_MESSAGE(CASES[i].value > 1, CASES[i].name);
-        }
+    static const int shape[M_COUNT][2] = { { SIM_RNG_OK, SIM_RNG_ERR_NULL_POINTER },
+                                           { TRUTH_OK, TRUTH_ERR_NULL_POINTER },
+                                           { GYRO_OK, GYRO_ERR_NULL_POINTER },
+                                           { SIM_OK, SIM_ERR_NULL_POINTER } };
+    int m;
+    for (m = 0; m < (int)M_COUNT; ++m) {
+        TEST_ASSERT_EQUAL_INT(0, shape[m][0]);
+        TEST_ASSERT_EQUAL_INT(1, shape[m][1]);
     }
+    /* the codes that follow keep their names (the last of each enum) */
+    TEST_ASSERT_EQUAL_STRING("rejects", SimRngStatusName(SIM_RNG_ERR_REJECTS));
+    TEST_ASSERT_EQUAL_STRING("library", TruthStatusName(TRUTH_ERR_LIBRARY));
+    TEST_ASSERT_EQUAL_STRING("input", GyroStatusName(GYRO_ERR_INPUT));
+    TEST_ASSERT_EQUAL_STRING("callback", SimStatusName(SIM_ERR_CALLBACK));
 }
 
 void test_every_status_has_its_name_and_unknown_values_are_named_so(void)
 {
-    size_t i;
-    for (i = 0u; i < CASE_COUNT; ++i) {
-        TEST_ASSERT_EQUAL_STRING(CASES[i].name, nameOf(CASES[i].module, CASES[i].value));
-    }
-    for (i = 0u; i <= (size_t)M_SIM; ++i) {
-        TEST_ASSERT_EQUAL_STRING("unknown_status", nameOf((Module)i, 99));
+    int m;
+    for (m = 0; m < (int)M_COUNT; ++m) {
+        int v = 0;
+        while (NAMES[m][v] != NULL) {
+            TEST_ASSERT_EQUAL_STRING(NAMES[m][v], nameOf((Module)m, v));
+            v++;
+        }
+        TEST_ASSERT_EQUAL_STRING("unknown_status", nameOf((Module)m, v));
+        TEST_ASSERT_EQUAL_STRING("unknown_status", nameOf((Module)m, 99));
     }
 }
 
