@@ -30,7 +30,7 @@
 static void CsGyro(uint32_t active)
 {
     STM32G4_GPIO_BSRR(STM32G4_GPIOA_BASE) =
-        (active != 0u) ? (1u << (PIN_CS_GYRO + 16u)) : (1u << PIN_CS_GYRO);
+        (active != 0u) ? ((uint32_t)1u << (PIN_CS_GYRO + 16u)) : ((uint32_t)1u << PIN_CS_GYRO);
 }
 
 static void PinOutputHigh(uint32_t base, uint32_t pin)
