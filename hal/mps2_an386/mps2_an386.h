@@ -11,20 +11,13 @@
 
 #include <stdint.h>
 
+#include "hal_cortexm.h" /* the core exception handlers */
+
 /* Exception entry points. Every handler except Reset_Handler is a weak alias of
  * Mps2DefaultHandler (which reports the exception number and exits with status 128 + number);
  * define a function of the same name to override one. */
 void Reset_Handler(void) __attribute__((noreturn));
 void Mps2DefaultHandler(void);
-void NMI_Handler(void);
-void HardFault_Handler(void);
-void MemManage_Handler(void);
-void BusFault_Handler(void);
-void UsageFault_Handler(void);
-void SVC_Handler(void);
-void DebugMon_Handler(void);
-void PendSV_Handler(void);
-void SysTick_Handler(void);
 
 /* The application's entry point, called by Reset_Handler. */
 int main(void);

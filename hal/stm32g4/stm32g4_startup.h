@@ -17,17 +17,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-/* Exception handlers of the vector table (the core's and the ones this port implements). */
+#include "hal_cortexm.h"
+
+/* Exception handlers of the vector table: the core's (hal_cortexm.h) and this port's own. */
 void Reset_Handler(void);
-void NMI_Handler(void);
-void HardFault_Handler(void);
-void MemManage_Handler(void);
-void BusFault_Handler(void);
-void UsageFault_Handler(void);
-void SVC_Handler(void);
-void DebugMon_Handler(void);
-void PendSV_Handler(void);
-void SysTick_Handler(void);
 void ADC1_2_IRQHandler(void); /* hal_gyro_stm32g4.c */
 void TIM2_IRQHandler(void);   /* hal_clock_stm32g4.c */
 void Stm32g4DefaultHandler(void);
