@@ -133,6 +133,15 @@ static void Report(const char *name, const Result *r)
            r->maxAbsErrDeg[0], r->maxAbsErrDeg[1], r->maxAbsErrDeg[2], r->finalErrDeg[2]);
 }
 
+/* every angle's largest |error| (deg) of the run below `bound` */
+static void ExpectMaxErrBelow(const Result *r, double bound)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        TEST_ASSERT_TRUE_MESSAGE(r->maxAbsErrDeg[a] < bound, "max |error| of an angle");
+    }
+}
+
 /* ---- accuracy without gyro error ---------------------------------------------------------- */
 
 void test_NoGyroError_2880dps_1kHz_60s_f64_below_1e6deg(void)
@@ -141,9 +150,7 @@ void test_NoGyroError_2880dps_1kHz_60s_f64_below_1e6deg(void)
     const Result r = Run(&sc, 1);
     Report("f64", &r);
     TEST_ASSERT_EQUAL_INT(0, r.badStatus);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[0] < 1e-6);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[1] < 1e-6);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 1e-6);
+    ExpectMaxErrBelow(&r, 1e-6);
 }
 
 void test_NoGyroError_2880dps_1kHz_60s_f32_below_0p01deg(void)
@@ -152,15 +159,11 @@ void test_NoGyroError_2880dps_1kHz_60s_f32_below_0p01deg(void)
     Result r = Run(&sc, 0);
     Report("f32 none", &r);
     TEST_ASSERT_EQUAL_INT(0, r.badStatus);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[0] < 0.01);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[1] < 0.01);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 0.01);
+    ExpectMaxErrBelow(&r, 0.01);
     sc.correction = CONEATT_CORRECTION_PAPER;
     r = Run(&sc, 0);
     Report("f32 paper", &r);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[0] < 0.01);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[1] < 0.01);
-    TEST_ASSERT_TRUE(r.maxAbsErrDeg[2] < 0.01);
+    ExpectMaxErrBelow(&r, 0.01);
 }
 
 /* 300 rev/s, 20 kHz, 120 s: 36,000 revolutions. float32 represents the input ωx = 1884.94 rad/s
@@ -188,9 +191,7 @@ void test_NoGyroError_300revs_20kHz_120s_f32_below_0p05deg(void)
     sc.correction = CONEATT_CORRECTION_PAPER;
     rPaper = Run(&sc, 0);
     Report("f32 paper", &rPaper);
-    TEST_ASSERT_TRUE(rPaper.maxAbsErrDeg[0] < 0.05);
-    TEST_ASSERT_TRUE(rPaper.maxAbsErrDeg[1] < 0.05);
-    TEST_ASSERT_TRUE(rPaper.maxAbsErrDeg[2] < 0.05);
+    ExpectMaxErrBelow(&rPaper, 0.05);
 }
 
 /* ---- the equations ------------------------------------------------------------------------- */
