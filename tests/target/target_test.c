@@ -120,10 +120,13 @@ static void RunConing(const ConingScenario *sc)
     cfg.correction = sc->correction;
 
     ConeattState_f32 state;
+    static ConeattRobustState_f32 robust; /* attached in robust mode only */
     memset(&state, 0, sizeof state);
-    const ConeattStatus init = ConeattInitialise_f32(&state, &cfg);
+    const ConeattStatus init = (sc->correction == CONEATT_CORRECTION_ROBUST)
+                                   ? ConeattInitialiseRobust_f32(&state, &robust, &cfg)
+                                   : ConeattInitialise_f32(&state, &cfg);
     PrintInt(sc->name, "init_status", (long)init);
-    Expect(sc->name, "ConeattInitialise_f32 == CONEATT_OK", init == CONEATT_OK);
+    Expect(sc->name, "ConeattInitialise(Robust)_f32 == CONEATT_OK", init == CONEATT_OK);
 
     long notOk = 0;
     for (uint32_t k = 0; k < sc->sampleCount; ++k) {
