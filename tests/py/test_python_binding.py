@@ -298,18 +298,19 @@ def test_bad_arguments():
 
 
 # ---- the firmware's gap policy ------------------------------------------------------------
-def filled_by_hand(r32, seq):
+def filled_by_hand(r32, seq, dtype=np.float32):
     """The samples the firmware feeds for rows r32 numbered seq (gaps <= 256 filled by linear
-    interpolation in float32, t = j/(gap+1)), built here in numpy."""
+    interpolation in float32, t = j/(gap+1)), built here in numpy; dtype=np.float64: the same
+    interpolation in double (what the f64 twin feeds)."""
     out = [r32[0]]
     for i in range(1, len(seq)):
         gap = int(seq[i] - seq[i - 1] - 1)
         frm = out[-1]
         for j in range(1, gap + 1):
-            t = np.float32(j) / np.float32(gap + 1)
-            out.append((frm + (r32[i] - frm) * t).astype(np.float32))
+            t = dtype(j) / dtype(gap + 1)
+            out.append((frm + (r32[i] - frm) * t).astype(dtype))
         out.append(r32[i])
-    return np.array(out, dtype=np.float32)
+    return np.array(out, dtype=dtype)
 
 
 def test_gaps_are_filled_by_interpolation_as_the_firmware_does():
@@ -326,6 +327,21 @@ def test_gaps_are_filled_by_interpolation_as_the_firmware_does():
     assert att.index[-1] == ref.index[-1]
     filled_rows = np.nonzero(att.flags & coneatt.FLAGS["filled"])[0]
     assert list(filled_rows) == [10, 47, 195]
+
+
+def test_f64_gaps_are_filled_in_double_with_the_firmware_policy():
+    """The f64 twin takes the firmware sequencer's decisions but interpolates in double, from
+    the last accepted sample in double."""
+    r = spin_rates(400, dtype=np.float64)
+    seq = np.arange(400)
+    keep = np.ones(400, bool)
+    keep[[10, 11, 12, 50, 51, 200]] = False
+    rows, nums = r[keep], seq[keep]
+    att = make("f64").update(rows, sequence=nums)
+    ref = make("f64").update(filled_by_hand(rows, nums, np.float64))
+    assert att.counters["filled"] == 6 and att.counters["lost"] == 6
+    assert np.array_equal(att.spin[-1:], ref.spin[-1:])
+    assert np.array_equal(att.precession[-1:], ref.precession[-1:])
 
 
 def test_large_gap_is_flagged_not_filled():

@@ -8,13 +8,16 @@ PY_BUILD_DIR    := $(BUILD)/python
 PY_STAMP        := $(PY_BUILD_DIR)/installed.stamp
 # every source of the host library (f32, f64, q31 and whatever joins them) and of host_sim's
 # simulation library, named by their fragments
-PY_C_SOURCES    := $(sort $(patsubst $(HOSTDIR)/obj/%.o,%.c,$(CONEATT_HOST_OBJS))) $(SIM_LIB_SRCS)
+# + the firmware's sample sequencer (the gap policy the binding's loop drives: one source)
+PY_C_SOURCES    := $(sort $(patsubst $(HOSTDIR)/obj/%.o,%.c,$(CONEATT_HOST_OBJS))) $(SIM_LIB_SRCS) \
+                   firmware/sample_sequencer.c
 # the library's own extra flags (e.g. -fno-math-errno), on every source of the extension
 PY_C_FLAGS      := $(CONEATT_CFLAGS)
-PY_C_INCLUDES   := lib/coneatt/include host_sim
+PY_C_INCLUDES   := lib/coneatt/include host_sim firmware
 PY_PKG_FILES    := $(shell find $(PY_PKG_DIR) -type f \( -name '*.py' -o -name '*.c' -o -name '*.h' \
                      -o -name '*.inc' -o -name '*.toml' \) -not -path '*/__pycache__/*')
-PY_C_DEPS       := $(PY_C_SOURCES) $(wildcard lib/coneatt/include/* lib/coneatt/src/* host_sim/*.h)
+PY_C_DEPS       := $(PY_C_SOURCES) $(wildcard lib/coneatt/include/* lib/coneatt/src/* host_sim/*.h) \
+                   firmware/sample_sequencer.h
 
 TEST_DEPS += $(PY_STAMP)
 

@@ -1,5 +1,6 @@
 """cffi (API mode) builder of coneatt._coneatt: the library sources, the binding's C loop
-(csrc/pyloop.c) and host_sim's sample stream (csrc/pysim.c), compiled into one extension with
+(csrc/pyloop.c, which drives the firmware's gap policy firmware/sample_sequencer.c) and host_sim's
+sample stream (csrc/pysim.c), compiled into one extension with
 the project's floating-point flags (-O2 -ffp-contract=off), so results equal the C
 programs' bit for bit.
 
@@ -7,7 +8,8 @@ Run by setuptools (setup.py: cffi_modules) when `make python` installs the packa
 python` copies the package to build/python/pkg and the folders of the C sources into its cdeps/
 (setuptools takes only relative paths), and names them in two environment variables (from the
 make fragments, so the list follows the tree):
-    CONEATT_PY_SOURCES   library + host_sim C sources, space separated, relative to cdeps/
+    CONEATT_PY_SOURCES   library + firmware/sample_sequencer.c + host_sim C sources, space
+                         separated, relative to cdeps/
     CONEATT_PY_INCLUDES  include directories, space separated, relative to cdeps/
     CONEATT_PY_CFLAGS    the library's own extra compile flags (lib/coneatt's CONEATT_CFLAGS)
 The -std=gnu99 instead of the project's c99 is for cffi's generated wrapper; it changes no
@@ -79,8 +81,8 @@ typedef struct {
     uint64_t duplicates; uint64_t outOfOrder; uint64_t largeGaps; uint64_t resyncs;
 } CpyCounters;
 typedef struct {
-    uint32_t maxGapFill; uint32_t resyncAfter; uint32_t haveLast; uint32_t lastSequence;
-    uint32_t accountedAhead; uint32_t backwardRun; double lastRates[3]; uint64_t accepted;
+    uint64_t accepted;
+    ...;  /* the firmware's Sequencer (firmware/sample_sequencer.h) and the double last rates */
 } CpySequencer;
 typedef struct {
     uint32_t *index; double *precession; double *nutation; double *spin;

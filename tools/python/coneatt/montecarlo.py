@@ -624,6 +624,15 @@ def run_campaign(spec, done, journal, client, progress=True, out=sys.stderr):
 # ---- command line ----------------------------------------------------------------------------
 DEFAULT_SIM = os.path.join("build", "host", "coneatt-sim")
 
+
+def default_sim():
+    """build/host/coneatt-sim of $CONEATT_REPO (else the current directory), or coneatt-sim in
+    $CONEATT_HOST_BUILD when that is set (`make check`: the sanitized build/asan)."""
+    build = os.environ.get("CONEATT_HOST_BUILD")
+    if build:
+        return os.path.join(build, "coneatt-sim")
+    return os.path.join(os.environ.get("CONEATT_REPO") or os.getcwd(), DEFAULT_SIM)
+
 HELP_EPILOG = """
 Outputs (each written atomically, temp + rename; an existing one is refused unless --force):
   OUTPUT                     the table, CSV: one row per (run, precision, mode) with every
@@ -688,7 +697,7 @@ def outputs_of(output):
 
 def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
-    sim = a.sim or os.path.join(os.environ.get("CONEATT_REPO") or os.getcwd(), DEFAULT_SIM)
+    sim = a.sim or default_sim()
     if not (os.path.isfile(sim) and os.access(sim, os.X_OK)):
         raise SpecError("no simulator at %s (build it with `make all`, or give --sim)" % sim)
     if a.workers is not None and a.workers < 1:

@@ -14,15 +14,19 @@ void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfte
     if (sq == NULL) {
         return;
     }
+    SequencerSettings settings;
     (void)memset(sq, 0, sizeof *sq);
-    sq->maxGapFill = maxGapFill;
-    sq->resyncAfter = (resyncAfter >= 1u) ? resyncAfter : 1u;
+    settings.maxGapFillSamples = maxGapFill;
+    settings.resyncAfterOutOfOrder = (resyncAfter >= 1u) ? resyncAfter : 1u;
+    SequencerInit(&sq->sequencer, &settings);
 }
 
+#define CPY_SEQUENCER_RATES   /* float rates: the sequencer's own fills */
 #define CPY_REAL              float
 #define CPY_NAME(name)        name##_f32
 #define CONEATT_NAME_OF(name) name##_f32
 #include "pyloop_impl.inc"
+#undef CPY_SEQUENCER_RATES
 #undef CPY_REAL
 #undef CPY_NAME
 #undef CONEATT_NAME_OF

@@ -10,16 +10,21 @@
  * library moves it when it completes an RK4 step, at its 3rd, 5th, 7th ... accepted sample
  * (coneatt.h); other rows repeat the previous row's values.
  *
- * Sequencer (the policy of firmware/app.c ProcessSample, gyro faults aside):
+ * Sequencer: the firmware's own, firmware/sample_sequencer.h (SequencerPush/Next/Done, the policy
+ * firmware/app.c ProcessSample runs; the binding's samples carry no gyro fault), so there is one
+ * source of the gap policy:
  *   * rows carry sequence numbers (uint32, wrapping); without them row i has number i + offset;
- *   * a gap of 1..maxGapFill missing numbers is filled by linear interpolation (in the working
- *     precision, t = j/(gap+1)) between the last accepted sample and this one, each fill fed to
- *     the library, counted as filled; a longer gap is flagged (largeGaps), not filled: the time
- *     base is broken from there and this sample is fed as the next one;
+ *   * a gap of 1..maxGapFill missing numbers is filled by linear interpolation (t = j/(gap+1))
+ *     between the last accepted sample and this one, each fill fed to the library, counted as
+ *     filled; a longer gap is flagged (largeGaps), not filled: the time base is broken from there
+ *     and this sample is fed as the next one;
  *   * a repeated number is dropped (duplicates); an older one is dropped (outOfOrder) and after
  *     resyncAfter consecutive older numbers the stream is taken from there (resyncs);
  *   * a sample the library rejects (non-finite, out of range) counts as missing and is filled by
  *     the next gap fill.
+ * The f32 twin feeds the sequencer's fills as they are (bit for bit the firmware's); the f64 and
+ * q31 twins take the sequencer's decisions and compute the same interpolation in double, from
+ * the last accepted sample in double (a float fill would cost them their precision).
  */
 #ifndef CONEATT_PYLOOP_H
 #define CONEATT_PYLOOP_H
@@ -27,6 +32,7 @@
 #include <stdint.h>
 
 #include "coneatt.h"
+#include "sample_sequencer.h"
 
 /* per-row flags */
 #define CPY_FLAG_FILLED       1u  /* a gap before this row was filled by interpolation */
@@ -53,15 +59,11 @@ typedef struct {
 } CpyCounters;
 
 typedef struct {
-    uint32_t maxGapFill;  /* longest gap filled (samples); firmware default 256 */
-    uint32_t resyncAfter; /* consecutive older numbers before re-taking the stream; 16 */
-    uint32_t haveLast;
-    uint32_t lastSequence;
-    uint32_t accountedAhead; /* numbers after lastSequence already counted lost */
-    uint32_t backwardRun;
-    double lastRates[3]; /* the last accepted sample (in the working precision) */
+    Sequencer sequencer; /* firmware/sample_sequencer.h: the policy and its state */
+    double lastRates[3]; /* the last accepted sample or fill (rad/s), in double: the f64 and
+                          * q31 twins' interpolation start */
     uint64_t accepted;   /* samples the library accepted since its initialisation (through
-                              * CpyRun, or counted by the caller): tells when the attitude moves */
+                          * CpyRun, or counted by the caller): tells when the attitude moves */
 } CpySequencer;
 
 /* Output arrays, each NULL or n long. */

@@ -127,26 +127,51 @@ static ConeattStatus CPY_NAME(Feed)(CONEATT_NAME_OF(ConeattState) * st, const CP
 
 #endif
 
-static void CPY_NAME(Accept)(CpySequencer *sq, uint32_t sequence, const CPY_REAL r[3])
+/* The input rates as the sequencer's float vector: the f32 twin gives it the sample (its fills are
+ * the sequencer's own, bit for bit the firmware's); the other twins interpolate in their own
+ * precision below and give it zeros (a double beyond float's range must not be converted). */
+static void CPY_NAME(SequencerRates)(const CPY_REAL r[3], ConeattVector3_f32 *v)
 {
-    sq->lastSequence = sequence;
-    sq->lastRates[0] = (double)r[0];
-    sq->lastRates[1] = (double)r[1];
-    sq->lastRates[2] = (double)r[2];
-    sq->accountedAhead = 0u;
+#if defined(CPY_SEQUENCER_RATES)
+    v->x = r[0];
+    v->y = r[1];
+    v->z = r[2];
+#else
+    (void)r;
+    v->x = 0.0f;
+    v->y = 0.0f;
+    v->z = 0.0f;
+#endif
 }
 
-/* the first sample of a stream (or after a resync) */
-static ConeattStatus CPY_NAME(FeedFirst)(CONEATT_NAME_OF(ConeattState) * st, CpySequencer *sq,
-                                         uint32_t sequence, const CPY_REAL r[3], CpyCounters *c)
+/* The rates of the offer: the sample itself, or substitute j of fills (t = j/(fills+1) from the
+ * last accepted sample, as SequencerNext computes it). */
+static void CPY_NAME(OfferRates)(const CPY_REAL r[3], const CPY_REAL from[3],
+                                 const ConeattVector3_f32 *offer, uint32_t j, uint32_t fills,
+                                 bool substitute, CPY_REAL v[3])
 {
-    const ConeattStatus s = CPY_NAME(Feed)(st, r, c);
-    if (s == CONEATT_OK) {
-        sq->haveLast = 1u;
-        CPY_NAME(Accept)(sq, sequence, r);
-        sq->backwardRun = 0u;
+    if (!substitute) {
+        v[0] = r[0];
+        v[1] = r[1];
+        v[2] = r[2];
+        return;
     }
-    return s;
+#if defined(CPY_SEQUENCER_RATES)
+    (void)from;
+    (void)j;
+    (void)fills;
+    v[0] = offer->x;
+    v[1] = offer->y;
+    v[2] = offer->z;
+#else
+    {
+        const CPY_REAL t = (CPY_REAL)j / (CPY_REAL)(fills + 1u);
+        (void)offer;
+        v[0] = from[0] + (r[0] - from[0]) * t;
+        v[1] = from[1] + (r[1] - from[1]) * t;
+        v[2] = from[2] + (r[2] - from[2]) * t;
+    }
+#endif
 }
 
 ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) * st, CpySequencer *sq,
@@ -167,93 +192,61 @@ ConeattStatus CPY_NAME(CpyRun)(CONEATT_NAME_OF(ConeattState) * st, CpySequencer 
         uint8_t flags = 0u;
         int8_t rowStatus = CPY_STATUS_DROPPED;
         ConeattStatus fail = CONEATT_OK;
+        ConeattVector3_f32 in32;
+        ConeattVector3_f32 offer;
+        SequencerPlan plan;
+        CPY_REAL from[3];
+        bool substitute = false;
+        uint32_t j = 0u;
         c->rows += 1u;
-        if (sq->haveLast == 0u) {
-            const ConeattStatus s = CPY_NAME(FeedFirst)(st, sq, seq, r, c);
-            rowStatus = (int8_t)s;
-            if (s != CONEATT_OK) {
-                flags = (uint8_t)(flags | CPY_FLAG_REJECTED);
-                fail = s;
+        /* the interpolation start: the last accepted sample, at the push (as the sequencer) */
+        from[0] = (CPY_REAL)sq->lastRates[0];
+        from[1] = (CPY_REAL)sq->lastRates[1];
+        from[2] = (CPY_REAL)sq->lastRates[2];
+        CPY_NAME(SequencerRates)(r, &in32);
+        plan = SequencerPush(&sq->sequencer, seq, false, &in32);
+        c->lost += (uint64_t)plan.lost;
+        if (plan.duplicate) {
+            c->duplicates += 1u;
+            flags = (uint8_t)(flags | CPY_FLAG_DUPLICATE);
+        }
+        if (plan.outOfOrder) {
+            c->outOfOrder += 1u;
+            flags = (uint8_t)(flags | CPY_FLAG_OUT_OF_ORDER);
+        }
+        if (plan.resync) {
+            /* the source restarted its numbering: the stream is taken from here */
+            c->resyncs += 1u;
+            flags = (uint8_t)(flags | CPY_FLAG_RESYNC | CPY_FLAG_LARGE_GAP);
+        }
+        if (plan.largeGap) {
+            c->largeGaps += 1u;
+            flags = (uint8_t)(flags | CPY_FLAG_LARGE_GAP);
+        }
+        while (SequencerNext(&sq->sequencer, &offer, &substitute)) {
+            CPY_REAL v[3];
+            ConeattStatus s;
+            if (substitute) {
+                j += 1u;
             }
-        } else {
-            const uint32_t diff = seq - sq->lastSequence;
-            if (diff == 0u) {
-                c->duplicates += 1u;
-                flags = (uint8_t)(flags | CPY_FLAG_DUPLICATE);
-            } else if (diff > 0x7FFFFFFFu) {
-                c->outOfOrder += 1u;
-                flags = (uint8_t)(flags | CPY_FLAG_OUT_OF_ORDER);
-                sq->backwardRun += 1u;
-                if (sq->backwardRun >= sq->resyncAfter) {
-                    /* the source restarted its numbering: take the stream from here */
-                    ConeattStatus s;
-                    c->resyncs += 1u;
-                    flags = (uint8_t)(flags | CPY_FLAG_RESYNC | CPY_FLAG_LARGE_GAP);
-                    sq->haveLast = 0u;
-                    s = CPY_NAME(FeedFirst)(st, sq, seq, r, c);
-                    rowStatus = (int8_t)s;
-                    if (s != CONEATT_OK) {
-                        flags = (uint8_t)(flags | CPY_FLAG_REJECTED);
-                        fail = s;
-                    }
+            CPY_NAME(OfferRates)(r, from, &offer, j, plan.fills, substitute, v);
+            s = CPY_NAME(Feed)(st, v, c);
+            SequencerDone(&sq->sequencer, s == CONEATT_OK);
+            if (!substitute) {
+                rowStatus = (int8_t)s;
+            }
+            if (s == CONEATT_OK) {
+                sq->lastRates[0] = (double)v[0];
+                sq->lastRates[1] = (double)v[1];
+                sq->lastRates[2] = (double)v[2];
+                if (substitute) {
+                    c->filled += 1u;
+                    flags = (uint8_t)(flags | CPY_FLAG_FILLED);
                 }
             } else {
-                const uint32_t gap = diff - 1u;
-                ConeattStatus s;
-                uint32_t fillOk = 1u;
-                sq->backwardRun = 0u;
-                if (gap > 0u) {
-                    if (diff > sq->accountedAhead + 1u) {
-                        c->lost += (uint64_t)(diff - 1u - sq->accountedAhead);
-                    }
-                    if (gap > sq->maxGapFill) {
-                        c->largeGaps += 1u;
-                        flags = (uint8_t)(flags | CPY_FLAG_LARGE_GAP);
-                    } else {
-                        CPY_REAL from[3];
-                        const uint32_t intervals = gap + 1u;
-                        uint32_t j;
-                        from[0] = (CPY_REAL)sq->lastRates[0];
-                        from[1] = (CPY_REAL)sq->lastRates[1];
-                        from[2] = (CPY_REAL)sq->lastRates[2];
-                        for (j = 1u; j <= gap; ++j) {
-                            CPY_REAL fill[3];
-                            const CPY_REAL t = (CPY_REAL)j / (CPY_REAL)intervals;
-                            fill[0] = from[0] + (r[0] - from[0]) * t;
-                            fill[1] = from[1] + (r[1] - from[1]) * t;
-                            fill[2] = from[2] + (r[2] - from[2]) * t;
-                            s = CPY_NAME(Feed)(st, fill, c);
-                            if (s != CONEATT_OK) {
-                                /* the rest of the gap and this sample stay missing */
-                                sq->accountedAhead = seq - sq->lastSequence;
-                                flags = (uint8_t)(flags | CPY_FLAG_FILL_FAILED);
-                                fail = s;
-                                fillOk = 0u;
-                                break;
-                            }
-                            sq->lastSequence += 1u;
-                            sq->lastRates[0] = (double)fill[0];
-                            sq->lastRates[1] = (double)fill[1];
-                            sq->lastRates[2] = (double)fill[2];
-                            sq->accountedAhead =
-                                (sq->accountedAhead > 0u) ? (sq->accountedAhead - 1u) : 0u;
-                            c->filled += 1u;
-                            flags = (uint8_t)(flags | CPY_FLAG_FILLED);
-                        }
-                    }
-                }
-                if (fillOk != 0u) {
-                    s = CPY_NAME(Feed)(st, r, c);
-                    rowStatus = (int8_t)s;
-                    if (s == CONEATT_OK) {
-                        CPY_NAME(Accept)(sq, seq, r);
-                    } else {
-                        /* missing: filled by the next gap fill */
-                        sq->accountedAhead = seq - sq->lastSequence;
-                        flags = (uint8_t)(flags | CPY_FLAG_REJECTED);
-                        fail = s;
-                    }
-                }
+                /* missing (the rest of the gap and this sample): filled by the next gap fill */
+                flags = (uint8_t)(flags | (substitute ? CPY_FLAG_FILL_FAILED : CPY_FLAG_REJECTED));
+                fail = s;
             }
         }
         sq->accepted = acceptedBefore + c->fed;
