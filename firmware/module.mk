@@ -45,9 +45,11 @@ stm32g4-check: $(STM32G4_ELF)                       ## static checks of the STM3
 	@$(STM32G4_DIR)/check_image.sh $(STM32G4_ELF) $(ARM_PREFIX)
 
 # ---- Unity tests: the sequence policy alone (no mocks), the app with the HAL mocked ------------
-UNIT_TESTS += test_fw_sequencer test_fw_app test_fw_commands
+UNIT_TESTS += test_fw_sequencer test_fw_app test_fw_commands test_fw_edges
 test_fw_sequencer_OBJS := $(HOSTDIR)/obj/firmware/sample_sequencer.o
 test_fw_app_OBJS       := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_app_MOCKS      := hal_can hal_gyro
 test_fw_commands_OBJS  := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_commands_MOCKS := hal_can hal_gyro
+test_fw_edges_OBJS     := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
+test_fw_edges_MOCKS    := hal_can hal_gyro

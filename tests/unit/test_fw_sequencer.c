@@ -241,3 +241,38 @@ void test_tail_lost_at_the_end_of_the_run(void)
     (void)Push(3u, true, 0.0f);                                      /* 2 lost, 3 faulty */
     TEST_ASSERT_EQUAL_UINT32(1u, SequencerTailLost(&seq, 5u, true)); /* only 4 is new */
 }
+
+void test_fault_before_the_stream_or_not_ahead_changes_nothing(void)
+{
+    bool substitute = false;
+    SequencerPlan p;
+    p = Push(7u, true, 1.0f); /* nothing fed yet: no reference to count from */
+    TEST_ASSERT_FALSE(p.feed);
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    TEST_ASSERT_FALSE(Offered(&substitute)); /* nothing active */
+    TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 0u, false));
+    (void)PushFeed(10u, 1.0f);
+    p = Push(10u, true, 1.0f); /* faulty repeat of the last one */
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    p = Push(8u, true, 1.0f); /* faulty and behind */
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    p = Push(13u, true, 1.0f); /* 11, 12 lost, 13 faulty */
+    TEST_ASSERT_EQUAL_UINT32(2u, p.lost);
+    p = Push(12u, true, 1.0f); /* already counted as missing: not again */
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    p = PushFeed(14u, 5.0f); /* 11..13 filled, none counted again */
+    TEST_ASSERT_EQUAL_UINT32(0u, p.lost);
+    TEST_ASSERT_EQUAL_UINT32(3u, p.fills);
+    TEST_ASSERT_EQUAL_UINT32(4u, n);
+}
+
+void test_tail_lost_is_zero_when_the_source_sent_no_more_or_fewer(void)
+{
+    (void)PushFeed(0u, 1.0f);
+    (void)PushFeed(1u, 1.0f);
+    (void)PushFeed(2u, 1.0f);
+    TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 3u, true)); /* all arrived */
+    TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 1u, true)); /* claims fewer */
+    TEST_ASSERT_EQUAL_UINT32(0u, SequencerTailLost(&seq, 0u, true));
+    TEST_ASSERT_EQUAL_UINT32(2u, SequencerTailLost(&seq, 5u, true));
+}
