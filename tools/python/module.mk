@@ -38,13 +38,16 @@ $(PY_STAMP): $(PY_PKG_FILES) $(PY_C_DEPS) $(PY_PKG_DIR)/module.mk
 	@touch $@
 
 # ---- benchmarks (make bench): binding overhead, campaign throughput 1 vs 2 workers ---------------
+# BENCH_PY_NICE= (empty) measures un-niced: on a shared machine a niced campaign gets what the
+# others leave (measure at a quiet moment, the load average is printed beside the figures)
+BENCH_PY_NICE ?= nice
 .PHONY: bench-python _bench-python-after
-bench-python: $(PY_STAMP) $(CONEATT_SIM)            ## Python rows of make bench: binding overhead, Dask campaign scaling
-	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+bench-python: $(PY_STAMP) $(CONEATT_SIM)            ## Python rows of make bench: binding overhead, Dask campaign scaling (BENCH_PY_NICE= un-niced)
+	$(BENCH_PY_NICE) $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
 # in `make bench`: after the other benchmarks, so the timings do not overlap
 BENCH_DEPS += _bench-python-after
 _bench-python-after: $(PY_STAMP) $(CONEATT_SIM) $(filter-out _bench-python-after,$(BENCH_DEPS))
-	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+	$(BENCH_PY_NICE) $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
 
 # ---- make montecarlo: the default campaign -------------------------------------------------------
 MC_SPEC ?= tools/campaigns/default.toml

@@ -566,7 +566,24 @@ def connect(scheduler=None, scheduler_file=None, workers=None, threads_per_worke
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker, processes=True,
                            dashboard_address=None, silence_logs=50)
-    return Client(cluster), cluster
+    client = Client(cluster)
+    client.run(own_session)
+    return client, cluster
+
+
+def own_session():
+    """Moves this (worker) process into a session of its own. With the kernel's autogroup
+    scheduling (kernel.sched_autogroup_enabled = 1, the default of many distributions) a busy
+    machine's CPU is shared between sessions first: the workers of a LocalCluster, all in the
+    session of the command that started them, then share ONE slice however many there are
+    (measured: 2 workers 0.99x one worker at load 14 on 2 cores; each in its own session 1.73x,
+    `make bench-python`). In its own session each worker gets its slice, as a worker on its own
+    core or node. Returns True if it moved (False: already a session/group leader)."""
+    try:
+        os.setsid()
+    except OSError:
+        return False
+    return True
 
 
 def run_campaign(spec, done, journal, client, progress=True, out=sys.stderr):
