@@ -331,3 +331,39 @@ def test_bad_command_lines_one_line_exit_2(tmp_path):
     one_line(run_tool(cwd=str(REPO)), "required")
     one_line(run_tool(spec, "-o", tmp_path / "o.csv", "--scheduler", "a", "--scheduler-file",
                       "b", cwd=str(REPO)), "not allowed")
+
+
+# ---- Parquet ----------------------------------------------------------------------------------
+def test_parquet_table_equals_the_csv(tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet")
+    spec = tmp_path / "p.toml"
+    spec.write_text(spec_text(runs=4, duration=1))
+    out = tmp_path / "p.csv"
+    r = run_tool(spec, "-o", out, "--sim", require_binary(HOST_BUILD / "coneatt-sim"),
+                 "--workers", "1", "--no-progress", "--no-plots", "--parquet")
+    assert r.returncode == 0, r.stderr
+    assert "p.parquet" in r.stdout
+    rows = table(out)
+    t = pq.read_table(str(tmp_path / "p.parquet"))
+    assert t.column_names == list(rows[0].keys())
+    assert t.num_rows == len(rows) == 8
+    assert str(t.schema.field("run").type) == "int64"
+    assert str(t.schema.field("mode").type) == "string"
+    assert str(t.schema.field("param_spin_dps").type) == "double"
+    cols = t.to_pydict()
+    for i, row in enumerate(rows):
+        for k, v in row.items():
+            got = cols[k][i]
+            if got is None:                      # a missing cell: null here, empty in the CSV
+                assert v == "", (k, i)
+            elif isinstance(got, float):
+                assert got == float(v), (k, i)
+            else:
+                assert str(got) == v, (k, i)
+    # an existing Parquet output is refused like the other outputs
+    (tmp_path / "q.parquet").write_text("mine")
+    r = run_tool(spec, "-o", tmp_path / "q.csv", "--sim",
+                 require_binary(HOST_BUILD / "coneatt-sim"), "--workers", "1", "--no-progress",
+                 "--no-plots", "--parquet")
+    assert r.returncode == 2 and "q.parquet exists" in r.stderr
+    assert (tmp_path / "q.parquet").read_text() == "mine"

@@ -421,6 +421,40 @@ def table_csv(spec, rows):
     return "\n".join(lines) + "\n"
 
 
+def _column_type(values):
+    """"int", "float" or "str" for the Parquet column of these cells (None = missing)."""
+    seen = [v for v in values if v is not None]
+    if seen and all(isinstance(v, (bool, int)) for v in seen):
+        return "int"
+    if seen and all(isinstance(v, (bool, int, float)) for v in seen):
+        return "float"
+    return "str"
+
+
+def write_parquet(path, spec, rows):
+    """The table of table_csv as Parquet (pyarrow, pinned in tools/requirements.txt), with the
+    same columns in the same order: whole numbers int64, other numbers float64, text string,
+    a missing cell null. Written atomically (temp + rename)."""
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise SpecError("--parquet needs pyarrow (tools/deps.sh installs it into .venv)")
+    cols = columns_of(spec, rows)
+    arrays = {}
+    for c in cols:
+        values = [r.get(c) for r in rows]
+        kind = _column_type(values)
+        if kind == "int":
+            arrays[c] = pa.array([None if v is None else int(v) for v in values], pa.int64())
+        elif kind == "float":
+            arrays[c] = pa.array([None if v is None else float(v) for v in values], pa.float64())
+        else:
+            arrays[c] = pa.array([None if v is None else str(v) for v in values], pa.string())
+    table = pa.table(arrays)
+    atomic_write(path, lambda f: pq.write_table(table, f), binary=True)
+
+
 # ---- summary and plots -----------------------------------------------------------------------
 def summary_keys(spec, rows):
     have = {k for r in rows for k in r}
@@ -656,6 +690,7 @@ Outputs (each written atomically, temp + rename; an existing one is refused unle
                              parameter (param_*) and every error key of coneatt-sim --json
   OUTPUT stem + _summary.txt the printed summary
   OUTPUT stem + _cdf.png, _hist.png   CDF and histogram of the first summary key per mode
+  OUTPUT stem + .parquet     with --parquet: the same table as Parquet (typed columns)
 While it runs, OUTPUT + '.journal' holds every finished run; a campaign interrupted (Ctrl-C, a
 lost client, a reboot) and started again with the same spec and OUTPUT skips the runs in it
 (--runs may grow). It is removed when the table is written. A run that fails, or whose worker
@@ -703,13 +738,16 @@ def parse_args(argv):
                    help="replace existing outputs; discard a journal of another spec")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="write no PNG")
+    p.add_argument("--parquet", action="store_true",
+                   help="also write the table as Parquet: OUTPUT stem + .parquet (pyarrow)")
     return p.parse_args(argv)
 
 
 def outputs_of(output):
     stem = output[:-4] if output.lower().endswith(".csv") else output
     return {"table": output, "summary": stem + "_summary.txt", "cdf": stem + "_cdf.png",
-            "hist": stem + "_hist.png", "journal": output + JOURNAL_SUFFIX}
+            "hist": stem + "_hist.png", "parquet": stem + ".parquet",
+            "journal": output + JOURNAL_SUFFIX}
 
 
 def main(argv=None):
@@ -724,10 +762,16 @@ def main(argv=None):
     outdir = os.path.dirname(os.path.abspath(a.output))
     if not os.path.isdir(outdir):
         raise SpecError("cannot write %s: directory %s does not exist" % (a.output, outdir))
+    if a.parquet:
+        try:
+            import pyarrow.parquet  # noqa: F401 -- before the campaign, not after it
+        except ImportError:
+            raise SpecError("--parquet needs pyarrow (tools/deps.sh installs it into .venv)")
     spec = load_spec(a.spec, sim, a.runs)
     outs = outputs_of(a.output)
     h = spec_hash(spec)
-    existing = [outs[k] for k in ("table", "summary", "cdf", "hist") if os.path.exists(outs[k])]
+    kinds = ("table", "summary", "cdf", "hist") + (("parquet",) if a.parquet else ())
+    existing = [outs[k] for k in kinds if os.path.exists(outs[k])]
     try:
         done = read_journal(outs["journal"], h)
     except SpecError:
@@ -763,6 +807,8 @@ def main(argv=None):
     elapsed = time.time() - t0
     rows = sorted_rows(spec, done)
     atomic_write(outs["table"], table_csv(spec, rows))
+    if a.parquet:
+        write_parquet(outs["parquet"], spec, rows)
     summ, missing = summarise(spec, rows)
     nfailed = len({r["run"] for r in rows if not r["ok"]})
     text = format_summary(spec, summ, spec["runs"], nfailed)
@@ -774,8 +820,9 @@ def main(argv=None):
         plot(spec, rows, next(iter(summ)), outs["cdf"], outs["hist"])
     os.unlink(outs["journal"])
     sys.stdout.write(text)
-    sys.stdout.write("table %s, summary %s%s\n" % (
-        outs["table"], outs["summary"], "" if a.no_plots or not summ else
+    sys.stdout.write("table %s%s, summary %s%s\n" % (
+        outs["table"], " and %s" % outs["parquet"] if a.parquet else "", outs["summary"],
+        "" if a.no_plots or not summ else
         ", plots %s, %s" % (outs["cdf"], outs["hist"])))
     return 0
 
