@@ -15,6 +15,7 @@ $(CONEATT_CAN_HOST_LIB): $(CONEATT_CAN_OBJS)
 	rm -f $@ && ar rcs $@ $^
 
 # Unity tests (sources in tests/unit)
-UNIT_TESTS += test_protocol test_protocol_e2e
+UNIT_TESTS += test_protocol test_protocol_e2e test_protocol_edges
 test_protocol_OBJS     := $(CONEATT_CAN_OBJS)
+test_protocol_edges_OBJS := $(CONEATT_CAN_OBJS)
 test_protocol_e2e_OBJS := $(HOSTDIR)/obj/lib/coneatt_can/src/e2e_p05.o
