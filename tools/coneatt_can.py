@@ -23,7 +23,9 @@ import time
 TOOLS_DIR = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(TOOLS_DIR)
 DBC_PATH = os.path.join(TOOLS_DIR, "coneatt.dbc")
-HOST_BUILD = os.path.join(REPO, "build", "host")
+# The host programs the tools start (coneatt-gyrosim, ...): build/host, or the tree named by
+# CONEATT_HOST_BUILD (e.g. `make check`'s sanitized build/asan).
+HOST_BUILD = os.environ.get("CONEATT_HOST_BUILD") or os.path.join(REPO, "build", "host")
 
 DATA_ID_BASE = 0xC000
 

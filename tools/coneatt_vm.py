@@ -20,7 +20,9 @@ import time
 
 TOOLS_DIR = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(TOOLS_DIR)
-HOST_BUILD = os.path.join(REPO, "build", "host")
+# build/host, or the tree named by CONEATT_HOST_BUILD (`make check`: the sanitized build/asan);
+# tools/vcan-vm passes that variable and the sanitizers' options into the guest.
+HOST_BUILD = os.environ.get("CONEATT_HOST_BUILD") or os.path.join(REPO, "build", "host")
 VCAN_VM = os.path.join(TOOLS_DIR, "vcan-vm")
 FW = os.path.join(HOST_BUILD, "coneatt-fw")
 GYROSIM = os.path.join(HOST_BUILD, "coneatt-gyrosim")

@@ -10,7 +10,8 @@ HOST_BINS += $(CONSUMER_REF)
 # The q31 consumer (tests/consumer/main_q31.c): its host reference, integer-only, so the Cortex-M0+
 # run must be bit-identical to it.
 CONSUMER_Q31_REF := $(HOSTDIR)/consumer/consumer_q31_ref
+# (no libm: the tree's link flags less -lm, so a sanitized tree, make check, links its runtimes)
 $(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
 	@mkdir -p $(@D)
-	$(HOST_CC) -o $@ $^
+	$(HOST_CC) -o $@ $^ $(filter-out -lm,$(HOST_LDLIBS))
 HOST_BINS += $(CONSUMER_Q31_REF)

@@ -67,6 +67,9 @@ FUZZ_CPPFLAGS  = $(LAYER_INC) $(HOST_CPPFLAGS) -I$(FUZZ_SRC_DIR)
 FUZZ_SECONDS  ?= 60
 FUZZ_JOBS     ?= 1
 FUZZ_SMOKE_SECONDS ?= 3
+# the harnesses `make fuzz` runs (default all); the bus decoders alone for a long campaign:
+#   nice -n 19 make fuzz FUZZ_SECONDS=3600 FUZZ_HARNESSES="gyro_fd gyro_classic command telemetry e2e gyro_bus"
+FUZZ_HARNESSES ?= $(FUZZ_HARNESS_NAMES)
 FUZZ_TOOLCHECK := $(FUZZ_BUILD)/toolcheck.ok
 FUZZ_SEEDGEN  := $(FUZZ_BUILD)/seedgen
 FUZZ_SEEDS    := $(FUZZ_BUILD)/seeds/.stamp
@@ -143,11 +146,12 @@ $(HOSTDIR)/tests/test_fuzz_smoke: $(FUZZ_BINS) $(FUZZ_SEEDS)
 fuzz-build: _fuzz-build                              ## build the libFuzzer harnesses and their seed corpus (no run)
 _fuzz-build: $(FUZZ_BINS) $(FUZZ_SEEDS) ; @:
 
-fuzz:                                                ## libFuzzer: every harness FUZZ_SECONDS (60) s, ASan+UBSan; corpus and crashes in build/fuzz/
+fuzz:                                                ## libFuzzer: each harness (FUZZ_HARNESSES, default all) FUZZ_SECONDS (60) s, ASan+UBSan; corpus and crashes in build/fuzz/
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory _fuzz-build
+	@$(if $(filter-out $(FUZZ_HARNESS_NAMES),$(FUZZ_HARNESSES)),echo "fuzz: unknown harness(es) $(filter-out $(FUZZ_HARNESS_NAMES),$(FUZZ_HARNESSES)) (known: $(FUZZ_HARNESS_NAMES))" >&2; exit 2;,:)
 	@$(REL_DIR)/run_fuzz.sh --bin-dir $(FUZZ_BUILD) --seeds $(FUZZ_BUILD)/seeds \
-	    --work $(FUZZ_BUILD) --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS) $(FUZZ_HARNESS_NAMES)
+	    --work $(FUZZ_BUILD) --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS) $(FUZZ_HARNESSES)
 
 # ---- make check: ASan + UBSan ---------------------------------------------------------------------
 ASAN_DIR        := $(BUILD)/asan
@@ -166,18 +170,28 @@ CHECK_SAN_ENV    = ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=1:halt_on_
                    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:log_path=$(abspath $(CHECK_WORK))/reports/ubsan
 # In the second tree: every Unity binary except the fuzz smoke run (it runs the clang fuzzers,
 # which carry their own sanitizers), every host program (the pytest tests run them).
+# The pytest files that start the host programs (coneatt-sim, coneatt-fw, coneatt-gyrosim,
+# coneatt-frametool, the consumer references), directly or through the tools (tools/inject,
+# tools/envelope, tools/montecarlo, tools/sim_over_can and the e2e guests: tools/coneatt_can.py and
+# tools/coneatt_vm.py take CONEATT_HOST_BUILD, and coneatt_vm passes it and the sanitizer options
+# into the vcan-vm guest). Bounded: the three long e2e guests are left out unless CHECK_E2E=1
+# (tests/py/test_e2e_*.py, about 10 min more); test_fw_vcan_smoke boots one guest.
+CHECK_PYTEST    ?= test_tools_cli.py test_tools_hostile.py test_sim_prefilter.py test_envelope.py \
+                   test_dbc_roundtrip.py test_consumer.py test_montecarlo.py test_replay.py \
+                   test_python_binding.py test_fw_vcan_smoke.py \
+                   $(if $(filter 1,$(CHECK_E2E)),test_e2e_hostile.py test_e2e_robustness.py test_e2e_scenario.py)
 CHECK_UNIT_BINS  = $(patsubst $(HOSTDIR)/%,$(ASAN_DIR)/%,$(filter-out %/test_fuzz_smoke,$(UNIT_TEST_BINS)))
 CHECK_HOST_BINS  = $(patsubst $(HOSTDIR)/%,$(ASAN_DIR)/%,$(filter $(HOSTDIR)/%,$(HOST_BINS)))
 
 .PHONY: check
-check:                                               ## ASan+UBSan: every Unity test + pytest on sanitized host programs (build/asan/)
+check:                                               ## ASan+UBSan: every Unity test + the pytest files that start host programs, on sanitized builds of them (build/asan/; CHECK_E2E=1 adds the e2e guests)
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory HOSTDIR=$(ASAN_DIR) HOST_CC=$(CHECK_CC) \
 	    HOST_CFLAGS='$(CHECK_CFLAGS)' HOST_LDLIBS='$(CHECK_LDLIBS)' $(CHECK_UNIT_BINS) $(CHECK_HOST_BINS)
 	@rm -rf $(CHECK_WORK) && mkdir -p $(CHECK_WORK)/reports
 	@$(CHECK_SAN_ENV) PYTHON=$(PYTHON) TEST_WORKDIR=$(CHECK_WORK) \
 	    CONEATT_HOST_BUILD=$(abspath $(ASAN_DIR)) PYTHONPATH=$(abspath $(REL_DIR)) \
-	    PYTEST_ADDOPTS='-p pytest_sanitized' \
+	    CONEATT_CHECK_PYTEST='$(strip $(CHECK_PYTEST))' PYTEST_ADDOPTS='-p pytest_sanitized' \
 	    tests/run_tests.sh --pytest tests/py $(CHECK_UNIT_BINS); rc=$$?; \
 	    $(REL_DIR)/sanitizer_reports.sh $(CHECK_WORK)/reports || rc=1; exit $$rc
 

@@ -9,6 +9,10 @@ the module already imported from the same file and uses it unchanged, so every t
 sanitized binaries; a missing binary is skipped by conftest.require_binary as usual, with its path
 in the reason.
 
+CONEATT_CHECK_PYTEST (space-separated file names of tests/py, e.g. "test_tools_cli.py
+test_envelope.py") limits the run to those files: `make check` runs the files that start the host
+programs, not every pytest file of `make test`. Unset or empty: every file.
+
 Without CONEATT_HOST_BUILD the plugin does nothing.
 """
 
@@ -33,8 +37,23 @@ def pytest_configure(config):
     conftest.HOST_BUILD = Path(build).resolve()
 
 
+def pytest_ignore_collect(collection_path, config):
+    """Skips the test files of tests/py that CONEATT_CHECK_PYTEST does not name."""
+    if not os.environ.get("CONEATT_HOST_BUILD"):
+        return None
+    chosen = os.environ.get("CONEATT_CHECK_PYTEST", "").split()
+    if not chosen:
+        return None
+    path = Path(str(collection_path))
+    if path.suffix == ".py" and path.name.startswith("test_") and path.parent == TESTS_PY:
+        return True if path.name not in chosen else None
+    return None
+
+
 def pytest_report_header(config):
     build = os.environ.get("CONEATT_HOST_BUILD")
     if build:
-        return "host programs from %s (sanitized build)" % Path(build).resolve()
+        chosen = os.environ.get("CONEATT_CHECK_PYTEST", "").split()
+        return "host programs from %s (sanitized build); files: %s" % (
+            Path(build).resolve(), " ".join(chosen) if chosen else "all")
     return None
