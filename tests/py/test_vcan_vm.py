@@ -95,6 +95,7 @@ def test_environment_and_filesystems(tmp_path):
     marker = REPO / "build" / ("vcan-vm-test-%d" % os.getpid())
     marker.parent.mkdir(exist_ok=True)
     script = ('pwd; echo "FOO=$FOO BAR=$BAR HOME=$HOME"; echo to-stderr >&2; '
+              'echo "san=$ASAN_OPTIONS|$UBSAN_OPTIONS|$CONEATT_HOST_BUILD|$NOT_PASSED"; '
               'echo written >"$1"; ip link set vcan0 down; ip link set vcan0 up; '
               'cat /sys/class/net/vcan0/operstate; '
               'if [ "$VCAN_VM" = vm ] && touch /usr/.vcan-vm-ro-probe 2>/dev/null; then '
@@ -105,13 +106,17 @@ def test_environment_and_filesystems(tmp_path):
                            cwd=str(REPO / "tools"), stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            universal_newlines=True, timeout=300,
-                           env=dict(os.environ, FOO="from-host"))
+                           env=dict(os.environ, FOO="from-host", ASAN_OPTIONS="a=1:b=2",
+                                    UBSAN_OPTIONS="u=1", CONEATT_HOST_BUILD="/x/asan",
+                                    NOT_PASSED="n"))
         assert r.returncode == 0, r.stderr
         lines = r.stdout.splitlines()
         assert lines[0] == str(REPO / "tools")
         assert lines[1] == "FOO=from-host BAR=b a r HOME=%s" % os.environ.get("HOME", "/root")
         assert "to-stderr" in r.stderr and "to-stderr" not in r.stdout
-        assert lines[2] in ("unknown", "up"), lines
+        # make check's variables reach the guest without --env; others do not
+        assert lines[2] == "san=a=1:b=2|u=1|/x/asan|", lines
+        assert lines[3] in ("unknown", "up"), lines
         assert "root-writable" not in r.stdout
         assert marker.read_text() == "written\n"
     finally:
