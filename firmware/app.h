@@ -29,8 +29,10 @@
  * Flight-phase interlock: from the first gyro sample used after the last accepted CONFIGURE or
  * RESET the firmware is in flight; RESET, CONFIGURE and SET_CORRECTION are then refused
  * (REJECTED_LOCKED): an unauthenticated node cannot reset the attitude in flight.
- * SET_CORRECTION is applied by the library at its next RK4 step boundary (ConeattSetCorrection_f32),
- * the attitude, its revolutions and the sample index continuous.
+ * SET_CORRECTION (0 none, 1 paper, 2 robust) is applied by the library at its next RK4 step
+ * boundary (ConeattSetCorrection_f32), the attitude, its revolutions and the sample index
+ * continuous. While the mode in use is ROBUST, every Status frame is followed by a RobustStatus
+ * frame with the estimator's read-out (ConeattGetRobustEstimate_f32).
  */
 #ifndef APP_H
 #define APP_H
@@ -102,6 +104,7 @@ typedef struct {
     uint32_t commandsLocked;    /* refused in flight (also counted in commandsRejected) */
     uint32_t answersSuppressed; /* answers to rejected frames folded into a later, deferred
                                         * Status frame (rate limit) */
+    uint32_t robustFrames;      /* RobustStatus frames sent (one after each Status in ROBUST) */
 } AppCounters;
 
 typedef enum {
@@ -115,7 +118,7 @@ typedef enum {
 /* Human-readable name of a status (static string, never NULL). */
 const char *AppStatusName(AppStatus status);
 
-#define APP_TX_SLOTS 2u /* queued frames: [0] attitude, [1] status */
+#define APP_TX_SLOTS 3u /* queued frames: [0] attitude, [1] status, [2] robust status */
 
 /* The state. Caller-allocated; treat the fields as private (tests read some). */
 typedef struct {

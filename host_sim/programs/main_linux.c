@@ -94,7 +94,7 @@ static void PrintCounters(const App *app, const char *why)
                 "attitudeUpdates=%u attitudeFrames=%u statusFrames=%u txErrors=%u txRetries=%u "
                 "txDropped=%u rxErrors=%u crcErrors=%u frameErrors=%u counterErrors=%u "
                 "commandsAccepted=%u commandsRejected=%u commandsFailed=%u commandsLocked=%u "
-                "answersSuppressed=%u\n",
+                "answersSuppressed=%u robustFrames=%u\n",
            (unsigned)c.samplesReceived, (unsigned)c.samplesProcessed,
            (unsigned)c.substitutedSamples, (unsigned)c.lostSamples, (unsigned)c.duplicateSamples,
            (unsigned)c.outOfOrderSamples, (unsigned)c.sequenceResyncs, (unsigned)c.largeGaps,
@@ -104,7 +104,7 @@ static void PrintCounters(const App *app, const char *why)
            (unsigned)c.txDropped, (unsigned)c.rxErrors, (unsigned)c.crcErrors,
            (unsigned)c.frameErrors, (unsigned)c.counterErrors, (unsigned)c.commandsAccepted,
            (unsigned)c.commandsRejected, (unsigned)c.commandsFailed, (unsigned)c.commandsLocked,
-           (unsigned)c.answersSuppressed);
+           (unsigned)c.answersSuppressed, (unsigned)c.robustFrames);
     printf(PROG ": gyro-link frames=%u crcErrors=%u lengthErrors=%u counterErrors=%u overruns=%u\n",
            (unsigned)gyro.transportFrames, (unsigned)gyro.integrityErrors,
            (unsigned)gyro.lengthErrors, (unsigned)gyro.counterErrors, (unsigned)gyro.overruns);

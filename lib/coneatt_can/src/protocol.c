@@ -27,6 +27,7 @@ static const FrameDef frameDefs[PROTOCOL_FRAME_KIND_COUNT] = {
     { PROTOCOL_ID_STATUS, PROTOCOL_LEN_STATUS, true, 15u },
     { PROTOCOL_ID_TRUTH, PROTOCOL_LEN_TRUTH, true, 15u },
     { PROTOCOL_ID_END_OF_RUN, PROTOCOL_LEN_END_OF_RUN, false, 15u },
+    { PROTOCOL_ID_ROBUST, PROTOCOL_LEN_ROBUST, true, 15u },
     { PROTOCOL_ID_AUTH_COMMAND, PROTOCOL_LEN_AUTH_COMMAND, true, 3u }
 };
 
@@ -40,7 +41,7 @@ static E2eP05Config E2eConfigOf(ProtocolFrameKind kind)
     return config;
 }
 
-void ProtocolBeginFrame(ProtocolFrameKind kind, HalCanFrame *frame)
+void ProtocolFrameBegin(ProtocolFrameKind kind, HalCanFrame *frame)
 {
     (void)memset(frame, 0, sizeof(*frame));
     frame->id = frameDefs[kind].id;
@@ -48,7 +49,7 @@ void ProtocolBeginFrame(ProtocolFrameKind kind, HalCanFrame *frame)
     frame->flags = frameDefs[kind].fd ? (uint8_t)(HAL_CAN_FLAG_FD | HAL_CAN_FLAG_BRS) : 0u;
 }
 
-ProtocolStatus ProtocolFinishFrame(ProtocolTxState *tx, ProtocolFrameKind kind, HalCanFrame *frame)
+ProtocolStatus ProtocolFrameFinish(ProtocolTxState *tx, ProtocolFrameKind kind, HalCanFrame *frame)
 {
     E2eP05Config config = E2eConfigOf(kind);
     if (E2eP05Protect(&config, &tx->counters[kind], frame->data, frame->length) != E2E_P05_OK) {
@@ -59,7 +60,7 @@ ProtocolStatus ProtocolFinishFrame(ProtocolTxState *tx, ProtocolFrameKind kind, 
 
 /* Shape and CRC check on a copy of the counter state; the caller commits it after the field
  * checks passed. */
-ProtocolStatus ProtocolCheckFrame(const ProtocolRxState *rx, ProtocolFrameKind kind,
+ProtocolStatus ProtocolFrameCheck(const ProtocolRxState *rx, ProtocolFrameKind kind,
                                   const HalCanFrame *frame, E2eP05CheckState *newState,
                                   ProtocolCounterCheck *verdict)
 {
@@ -91,7 +92,7 @@ ProtocolStatus ProtocolCheckFrame(const ProtocolRxState *rx, ProtocolFrameKind k
     return PROTOCOL_OK;
 }
 
-void ProtocolCommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind,
+void ProtocolFrameCommit(ProtocolRxState *rx, ProtocolFrameKind kind,
                          const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
                          ProtocolCounterCheck *counter)
 {
@@ -106,7 +107,7 @@ ProtocolStatus ProtocolRangeError(ProtocolRxState *rx, ProtocolFrameKind kind,
                                   const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
                                   ProtocolCounterCheck *counter)
 {
-    ProtocolCommitFrame(rx, kind, newState, verdict, counter);
+    ProtocolFrameCommit(rx, kind, newState, verdict, counter);
     return PROTOCOL_ERR_RANGE;
 }
 
@@ -261,6 +262,7 @@ ProtocolStatus ProtocolEncode(ProtocolTxState *tx, ProtocolFrameKind kind,
         status = ProtocolEncodeAttitude(tx, &payload->attitude, frame);
         break;
     case PROTOCOL_FRAME_STATUS: status = ProtocolEncodeStatus(tx, &payload->status, frame); break;
+    case PROTOCOL_FRAME_ROBUST: status = ProtocolEncodeRobust(tx, &payload->robust, frame); break;
     case PROTOCOL_FRAME_TRUTH: status = ProtocolEncodeTruth(tx, &payload->truth, frame); break;
     case PROTOCOL_FRAME_END_OF_RUN:
         status = ProtocolEncodeEndOfRun(tx, &payload->endOfRun, frame);

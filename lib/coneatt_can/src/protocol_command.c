@@ -50,20 +50,20 @@ static bool CommandValid(const ProtocolCommand *command)
     case PROTOCOL_CMD_RESET:
         return Angle2PiValid(command->initialPrecession) && Angle2PiValid(command->initialSpin) &&
                (command->initialNutation > 0) && (command->initialNutation < ANGLE32_PI);
-    case PROTOCOL_CMD_SET_CORRECTION: return command->correctionMode <= 1u;
+    case PROTOCOL_CMD_SET_CORRECTION: return command->correctionMode <= 2u;
     case PROTOCOL_CMD_SET_OUTPUT_RATE:
     case PROTOCOL_CMD_REQUEST_STATUS: return true;
     case PROTOCOL_CMD_CONFIGURE:
         return (command->sampleRateHz >= 1u) &&
                (command->sampleRateHz <= PROTOCOL_SAMPLE_RATE_MAX_HZ) &&
                (command->referenceNutation >= 0) &&
-               (command->referenceNutation < ANGLE32_HALF_PI) && (command->correctionMode <= 1u);
+               (command->referenceNutation < ANGLE32_HALF_PI) && (command->correctionMode <= 2u);
     default: return false;
     }
 }
 /* ---- Command ------------------------------------------------------------------------------ */
 /* The command's code and arguments into bytes 3..15 (the same layout in Command and AuthCommand;
- * the bytes past the arguments stay as they are: 0 from ProtocolBeginFrame). */
+ * the bytes past the arguments stay as they are: 0 from ProtocolFrameBegin). */
 static void PutCommandFields(uint8_t *data, const ProtocolCommand *command)
 {
     PutBits(data, CMD_CODE, 8u, command->code);
@@ -94,9 +94,9 @@ ProtocolStatus ProtocolEncodeCommand(ProtocolTxState *tx, const ProtocolCommand 
     if (!CommandValid(command)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_COMMAND, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_COMMAND, frame);
     PutCommandFields(frame->data, command);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_COMMAND, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_COMMAND, frame);
 }
 
 /* True when bits [start, end) are all zero (byte steps). */
@@ -158,7 +158,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
     if ((rx == NULL) || (frame == NULL) || (command == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_COMMAND, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_COMMAND, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -166,7 +166,7 @@ ProtocolStatus ProtocolDecodeCommand(ProtocolRxState *rx, const HalCanFrame *fra
         return ProtocolRangeError(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
     }
     *command = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_COMMAND, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -199,7 +199,7 @@ ProtocolStatus ProtocolAuthData(const ProtocolCommand *command, uint32_t freshne
     if (!CommandValid(command)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_AUTH_COMMAND, &scratch);
+    ProtocolFrameBegin(PROTOCOL_FRAME_AUTH_COMMAND, &scratch);
     PutCommandFields(scratch.data, command);
     AuthDataOf(scratch.data, freshness, data);
     return PROTOCOL_OK;
@@ -233,11 +233,11 @@ ProtocolStatus ProtocolEncodeAuthCommand(ProtocolTxState *tx, const ProtocolAuth
     if (!CommandValid(&auth->command)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_AUTH_COMMAND, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_AUTH_COMMAND, frame);
     PutCommandFields(frame->data, &auth->command);
     PutBits(frame->data, AUTH_FRESHNESS, 32u, auth->freshness);
     (void)memcpy(&frame->data[AUTH_MAC_FIRST], auth->mac, PROTOCOL_AUTH_MAC_BYTES);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_AUTH_COMMAND, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_AUTH_COMMAND, frame);
 }
 
 ProtocolStatus ProtocolDecodeAuthCommand(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -252,7 +252,7 @@ ProtocolStatus ProtocolDecodeAuthCommand(ProtocolRxState *rx, const HalCanFrame 
     if ((rx == NULL) || (frame == NULL) || (auth == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_AUTH_COMMAND, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_AUTH_COMMAND, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -264,7 +264,7 @@ ProtocolStatus ProtocolDecodeAuthCommand(ProtocolRxState *rx, const HalCanFrame 
     out.freshness = GetU32(frame->data, AUTH_FRESHNESS, 32u);
     (void)memcpy(out.mac, &frame->data[AUTH_MAC_FIRST], PROTOCOL_AUTH_MAC_BYTES);
     *auth = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_AUTH_COMMAND, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_AUTH_COMMAND, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -278,10 +278,10 @@ ProtocolStatus ProtocolEncodeEndOfRun(ProtocolTxState *tx, const ProtocolEndOfRu
     if (endOfRun->reason > 1u) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_END_OF_RUN, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_END_OF_RUN, frame);
     PutBits(frame->data, EOR_REASON, 8u, endOfRun->reason);
     PutBits(frame->data, EOR_SAMPLES, 32u, endOfRun->samplesSent);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_END_OF_RUN, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_END_OF_RUN, frame);
 }
 
 ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -295,7 +295,7 @@ ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *fr
     if ((rx == NULL) || (frame == NULL) || (endOfRun == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_END_OF_RUN, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_END_OF_RUN, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -306,6 +306,6 @@ ProtocolStatus ProtocolDecodeEndOfRun(ProtocolRxState *rx, const HalCanFrame *fr
         return ProtocolRangeError(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
     }
     *endOfRun = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_END_OF_RUN, &newState, verdict, counter);
     return PROTOCOL_OK;
 }

@@ -1,8 +1,8 @@
 /*
  * protocol_internal.h — what the codec's sources share (protocol.c: the frame table and the E2E
  * framing; protocol_telemetry.c: gyro, attitude, truth and status frames; protocol_command.c:
- * commands and EndOfRun; protocol_classic.c; protocol_units.c); not part of the library's
- * interface.
+ * commands and EndOfRun; protocol_robust.c: RobustStatus; protocol_classic.c; protocol_units.c);
+ * not part of the library's interface.
  */
 #ifndef PROTOCOL_INTERNAL_H
 #define PROTOCOL_INTERNAL_H
@@ -17,15 +17,15 @@ bool ProtocolGyroAxisValid(const ProtocolGyroAxis *axis);
 
 /* ---- framing (protocol.c) ------------------------------------------------------------------ */
 /* A zeroed frame of `kind`: identifier, length, FD/BRS flags. */
-void ProtocolBeginFrame(ProtocolFrameKind kind, HalCanFrame *frame);
+void ProtocolFrameBegin(ProtocolFrameKind kind, HalCanFrame *frame);
 /* E2E header (counter, CRC) of a filled frame; advances the send counter. */
-ProtocolStatus ProtocolFinishFrame(ProtocolTxState *tx, ProtocolFrameKind kind, HalCanFrame *frame);
+ProtocolStatus ProtocolFrameFinish(ProtocolTxState *tx, ProtocolFrameKind kind, HalCanFrame *frame);
 /* Shape and CRC check on a copy of the counter state (*newState); the caller commits it with
- * ProtocolCommitFrame after the field checks passed, or ProtocolRangeError after they failed. */
-ProtocolStatus ProtocolCheckFrame(const ProtocolRxState *rx, ProtocolFrameKind kind,
+ * ProtocolFrameCommit after the field checks passed, or ProtocolRangeError after they failed. */
+ProtocolStatus ProtocolFrameCheck(const ProtocolRxState *rx, ProtocolFrameKind kind,
                                   const HalCanFrame *frame, E2eP05CheckState *newState,
                                   ProtocolCounterCheck *verdict);
-void ProtocolCommitFrame(ProtocolRxState *rx, ProtocolFrameKind kind,
+void ProtocolFrameCommit(ProtocolRxState *rx, ProtocolFrameKind kind,
                          const E2eP05CheckState *newState, ProtocolCounterCheck verdict,
                          ProtocolCounterCheck *counter);
 ProtocolStatus ProtocolRangeError(ProtocolRxState *rx, ProtocolFrameKind kind,

@@ -91,7 +91,7 @@ bool ProtocolGyroAxisValid(const ProtocolGyroAxis *axis)
 
 static bool AttitudeValid(const ProtocolAttitude *attitude)
 {
-    return (attitude->correctionMode <= 1u) && (attitude->health <= 3u) &&
+    return (attitude->correctionMode <= 2u) && (attitude->health <= 3u) &&
            ((attitude->flags & (uint8_t)~ATT_FLAGS_KNOWN) == 0u);
 }
 
@@ -99,7 +99,7 @@ static bool StatusValid(const ProtocolStatusFrame *status)
 {
     return (status->health <= 3u) && (status->lastCommand <= (uint8_t)PROTOCOL_CMD_CONFIGURE) &&
            (status->lastCommandResult <= (uint8_t)PROTOCOL_CMD_RESULT_REJECTED_AUTH) &&
-           (status->busState <= 3u) && (status->correctionMode <= 1u) &&
+           (status->busState <= 3u) && (status->correctionMode <= 2u) &&
            (status->protocolVersion <= 15u);
 }
 
@@ -120,7 +120,7 @@ ProtocolStatus ProtocolEncodeGyroFd(ProtocolTxState *tx, const ProtocolGyroBlock
     if (!GyroBlockValid(block)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_GYRO_FD, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_GYRO_FD, frame);
     PutBits(frame->data, GFD_FIRST_SEQUENCE, 32u, block->firstSequence);
     PutBits(frame->data, GFD_COUNT, 4u, block->count);
     for (i = 0u; i < block->count; ++i) {
@@ -129,7 +129,7 @@ ProtocolStatus ProtocolEncodeGyroFd(ProtocolTxState *tx, const ProtocolGyroBlock
             PutSigned(frame->data, GyroRateBit(i, a), PROTOCOL_RATE_BITS, block->rate[i][a]);
         }
     }
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_GYRO_FD, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_GYRO_FD, frame);
 }
 
 ProtocolStatus ProtocolDecodeGyroFd(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -145,7 +145,7 @@ ProtocolStatus ProtocolDecodeGyroFd(ProtocolRxState *rx, const HalCanFrame *fram
     if ((rx == NULL) || (frame == NULL) || (block == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_GYRO_FD, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_GYRO_FD, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -168,7 +168,7 @@ ProtocolStatus ProtocolDecodeGyroFd(ProtocolRxState *rx, const HalCanFrame *fram
         return ProtocolRangeError(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
     }
     *block = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_GYRO_FD, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -182,13 +182,13 @@ ProtocolStatus ProtocolEncodeGyroClassic(ProtocolTxState *tx, const ProtocolGyro
     if (!ProtocolGyroAxisValid(axis)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_GYRO_CLASSIC, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_GYRO_CLASSIC, frame);
     PutBits(frame->data, GCL_SEQUENCE, 8u, axis->sequenceLow);
     PutBits(frame->data, GCL_AXIS, 2u, axis->axis);
     PutBits(frame->data, GCL_SATURATED, 1u, (axis->flags & PROTOCOL_GYRO_SAT_X) != 0u ? 1u : 0u);
     PutBits(frame->data, GCL_FAULT, 1u, (axis->flags & PROTOCOL_GYRO_FAULT) != 0u ? 1u : 0u);
     PutSigned(frame->data, GCL_RATE, PROTOCOL_RATE_BITS, axis->rate);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_GYRO_CLASSIC, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_GYRO_CLASSIC, frame);
 }
 
 ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -202,7 +202,7 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
     if ((rx == NULL) || (frame == NULL) || (axis == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_GYRO_CLASSIC, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_GYRO_CLASSIC, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -217,7 +217,7 @@ ProtocolStatus ProtocolDecodeGyroClassic(ProtocolRxState *rx, const HalCanFrame 
         return ProtocolRangeError(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
     }
     *axis = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_GYRO_CLASSIC, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -240,14 +240,14 @@ ProtocolStatus ProtocolEncodeAttitude(ProtocolTxState *tx, const ProtocolAttitud
     if (!AttitudeValid(attitude)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_ATTITUDE, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_ATTITUDE, frame);
     PutBits(frame->data, ATT_MODE, 8u, attitude->correctionMode);
     PutAngles(frame->data, attitude->sampleIndex, attitude->precession, attitude->nutation,
               attitude->spin);
     PutBits(frame->data, ATT_FLAGS, 8u, attitude->flags);
     PutBits(frame->data, ATT_HEALTH, 8u, attitude->health);
     PutBits(frame->data, ATT_SUBSTITUTED, 16u, attitude->substitutedSamples);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_ATTITUDE, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_ATTITUDE, frame);
 }
 
 ProtocolStatus ProtocolDecodeAttitude(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -261,7 +261,7 @@ ProtocolStatus ProtocolDecodeAttitude(ProtocolRxState *rx, const HalCanFrame *fr
     if ((rx == NULL) || (frame == NULL) || (attitude == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_ATTITUDE, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_ATTITUDE, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -278,7 +278,7 @@ ProtocolStatus ProtocolDecodeAttitude(ProtocolRxState *rx, const HalCanFrame *fr
         return ProtocolRangeError(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
     }
     *attitude = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_ATTITUDE, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -288,10 +288,10 @@ ProtocolStatus ProtocolEncodeTruth(ProtocolTxState *tx, const ProtocolTruth *tru
     if ((tx == NULL) || (truth == NULL) || (frame == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_TRUTH, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_TRUTH, frame);
     PutBits(frame->data, ATT_MODE, 8u, truth->scenarioId);
     PutAngles(frame->data, truth->sampleIndex, truth->precession, truth->nutation, truth->spin);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_TRUTH, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_TRUTH, frame);
 }
 
 ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -305,7 +305,7 @@ ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame
     if ((rx == NULL) || (frame == NULL) || (truth == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    status = ProtocolCheckFrame(rx, PROTOCOL_FRAME_TRUTH, frame, &newState, &verdict);
+    status = ProtocolFrameCheck(rx, PROTOCOL_FRAME_TRUTH, frame, &newState, &verdict);
     if (status != PROTOCOL_OK) {
         return status;
     }
@@ -319,7 +319,7 @@ ProtocolStatus ProtocolDecodeTruth(ProtocolRxState *rx, const HalCanFrame *frame
     out.nutation = GetS32(frame->data, ATT_NUTATION, 32u);
     out.spin = GetSigned(frame->data, ATT_SPIN, 64u);
     *truth = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_TRUTH, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_TRUTH, &newState, verdict, counter);
     return PROTOCOL_OK;
 }
 
@@ -353,7 +353,7 @@ ProtocolStatus ProtocolEncodeStatus(ProtocolTxState *tx, const ProtocolStatusFra
     if (!StatusValid(status)) {
         return PROTOCOL_ERR_RANGE;
     }
-    ProtocolBeginFrame(PROTOCOL_FRAME_STATUS, frame);
+    ProtocolFrameBegin(PROTOCOL_FRAME_STATUS, frame);
     PutBits(frame->data, ST_HEALTH, 8u, status->health);
     StatusCounters(status, values);
     for (i = 0u; i < ST_COUNTER_COUNT; ++i) {
@@ -366,7 +366,7 @@ ProtocolStatus ProtocolEncodeStatus(ProtocolTxState *tx, const ProtocolStatusFra
     PutBits(frame->data, ST_PROTOCOL_VERSION, 4u, status->protocolVersion);
     PutBits(frame->data, ST_TEC, 8u, status->txErrorCounter);
     PutBits(frame->data, ST_REC, 8u, status->rxErrorCounter);
-    return ProtocolFinishFrame(tx, PROTOCOL_FRAME_STATUS, frame);
+    return ProtocolFrameFinish(tx, PROTOCOL_FRAME_STATUS, frame);
 }
 
 ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *frame,
@@ -382,7 +382,7 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
     if ((rx == NULL) || (frame == NULL) || (status == NULL) || (counter == NULL)) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
-    result = ProtocolCheckFrame(rx, PROTOCOL_FRAME_STATUS, frame, &newState, &verdict);
+    result = ProtocolFrameCheck(rx, PROTOCOL_FRAME_STATUS, frame, &newState, &verdict);
     if (result != PROTOCOL_OK) {
         return result;
     }
@@ -416,6 +416,6 @@ ProtocolStatus ProtocolDecodeStatus(ProtocolRxState *rx, const HalCanFrame *fram
         return ProtocolRangeError(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
     }
     *status = out;
-    ProtocolCommitFrame(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
+    ProtocolFrameCommit(rx, PROTOCOL_FRAME_STATUS, &newState, verdict, counter);
     return PROTOCOL_OK;
 }

@@ -68,6 +68,37 @@ def table_csv(spec, rows):
     return "\n".join(lines) + "\n"
 
 
+def _column_type(values):
+    """"int", "float" or "str" for the Parquet column of these cells (None = missing)."""
+    seen = [v for v in values if v is not None]
+    if seen and all(isinstance(v, (bool, int)) for v in seen):
+        return "int"
+    if seen and all(isinstance(v, (bool, int, float)) for v in seen):
+        return "float"
+    return "str"
+
+
+def write_parquet(path, spec, rows):
+    """The table of table_csv as Parquet (pyarrow, pinned in tools/requirements.txt), with the
+    same columns in the same order: whole numbers int64, other numbers float64, text string,
+    a missing cell null. Written atomically (temp + rename)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    cols = columns_of(spec, rows)
+    arrays = {}
+    for c in cols:
+        values = [r.get(c) for r in rows]
+        kind = _column_type(values)
+        if kind == "int":
+            arrays[c] = pa.array([None if v is None else int(v) for v in values], pa.int64())
+        elif kind == "float":
+            arrays[c] = pa.array([None if v is None else float(v) for v in values], pa.float64())
+        else:
+            arrays[c] = pa.array([None if v is None else str(v) for v in values], pa.string())
+    table = pa.table(arrays)
+    atomic_write(path, lambda f: pq.write_table(table, f), binary=True)
+
+
 # ---- summary and plots -----------------------------------------------------------------------
 def summary_keys(spec, rows):
     have = {k for r in rows for k in r}
