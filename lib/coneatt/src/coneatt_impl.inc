@@ -39,7 +39,7 @@ static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e)
 }
 
 /* hi + lo ≈ (aHi + aLo)·(bHi + bLo), with the head product's rounding error kept exactly (fma). */
-static void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo, CA_REAL *hi,
+static CA_INLINE void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo, CA_REAL *hi,
                              CA_REAL *lo)
 {
     const CA_REAL p = aHi * bHi;
@@ -306,7 +306,7 @@ typedef struct {
     CA_REAL spinFromXLo;
 } CA_NAME(StepSamples);
 
-static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) * st, CA_NAME(StepSamples) * s)
+static CA_INLINE void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) * st, CA_NAME(StepSamples) * s)
 {
     CA_REAL a;
     CA_REAL ea;
@@ -360,7 +360,7 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(
     return status;
 }
 
-static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
+static CA_INLINE ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
                                       const CA_NAME(StepSamples) * s, CA_REAL spinCorrectionRate,
                                       CA_NAME(Rk4Increment) * inc)
 {
@@ -687,13 +687,15 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
            CA_NAME(IsFinite)(c->spin);
 }
 
-/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with four
- * vldmia (one instruction each, the four runs of consecutive reals between the int32 revolution
- * counters) instead of one vldr per field; 21 vfma then fold them as in the C version below.
- * The run lengths are pinned by the layout of ConeattState_f32 (coneatt_api.inc): stepSixthHi ..
- * maxRateRadps (7), precession.angle .. nutation (3), spin.angle .. angleLow (2),
- * rollCorrection.angle .. radialPhaseK (10). tests/target/target_test.c corrupts each of them on
- * the target and expects the state refused. */
+/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with two
+ * vldmia (one instruction each) instead of one vldr per field, and 21 vmul/vfma fold them as in
+ * the C version below; the FPSCR flags of the final compare come back in a core register (one
+ * bit test instead of a boolean). The 24 words from stepSixthHi to radialPhaseK are consecutive
+ * (coneatt_api.inc: the seven settings-derived reals, then precession, nutation, spin,
+ * rollCorrection, sampleK, sampleMid, radialPhaseK); the three int32 revolution counters among
+ * them (words 7, 11 and 14) are loaded but not folded: an integer's bits are no float.
+ * CA_STATE_WORDS_OK below pins that layout at compile time; tests/target/target_test.c corrupts
+ * every real on the target and expects the state refused. */
 #if CA_OWN_MATH && CA_FAST_FMA && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_FP)
 #define CA_STATE_ASM 1
 #else
@@ -701,28 +703,38 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
 #endif
 
 #if CA_STATE_ASM
+/* offsetof in words from stepSixthHi: a negative array size if the layout is not the one the
+ * assembly reads */
+#define CA_STATE_WORD(field)                                                                       \
+    ((offsetof(CA_NAME(ConeattState), field) - offsetof(CA_NAME(ConeattState), stepSixthHi)) / 4u)
+typedef char CA_NAME(StateWordsCheck)[(CA_STATE_WORD(precession.revolutions) == 7u &&
+                                       CA_STATE_WORD(spin.revolutions) == 11u &&
+                                       CA_STATE_WORD(rollCorrection.revolutions) == 14u &&
+                                       CA_STATE_WORD(sampleK.x) == 17u &&
+                                       CA_STATE_WORD(radialPhaseK) == 23u &&
+                                       sizeof(CA_REAL) == 4u)
+                                          ? 1
+                                          : -1];
+
 static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
 {
-    uint32_t finite;
+    uint32_t fpscr;
+    const CA_REAL *words = &state->stepSixthHi;
     __asm__("vmov     s14, %[zero]\n\t"
-            "vmov     s15, %[zero]\n\t"
-            "vldmia   %[a], {s0-s6}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
+            "vldmia   %[p]!, {s0-s13}\n\t"
+            "vmul.f32 s15, s0, s14\n\t"
             "vfma.f32 s15, s1, s14\n\t"
             "vfma.f32 s15, s2, s14\n\t"
             "vfma.f32 s15, s3, s14\n\t"
             "vfma.f32 s15, s4, s14\n\t"
             "vfma.f32 s15, s5, s14\n\t"
             "vfma.f32 s15, s6, s14\n\t"
-            "vldmia   %[b], {s0-s2}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
-            "vfma.f32 s15, s1, s14\n\t"
-            "vfma.f32 s15, s2, s14\n\t"
-            "vldmia   %[c], {s0-s1}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
-            "vfma.f32 s15, s1, s14\n\t"
-            "vldmia   %[d], {s0-s9}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s8, s14\n\t"
+            "vfma.f32 s15, s9, s14\n\t"
+            "vfma.f32 s15, s10, s14\n\t"
+            "vfma.f32 s15, s12, s14\n\t"
+            "vfma.f32 s15, s13, s14\n\t"
+            "vldmia   %[p], {s0-s9}\n\t"
             "vfma.f32 s15, s1, s14\n\t"
             "vfma.f32 s15, s2, s14\n\t"
             "vfma.f32 s15, s3, s14\n\t"
@@ -733,16 +745,12 @@ static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * st
             "vfma.f32 s15, s8, s14\n\t"
             "vfma.f32 s15, s9, s14\n\t"
             "vcmp.f32 s15, #0\n\t"
-            "vmrs     APSR_nzcv, fpscr\n\t"
-            "ite      eq\n\t"
-            "moveq    %[ok], #1\n\t"
-            "movne    %[ok], #0"
-            : [ok] "=r"(finite)
-            : [a] "r"(&state->stepSixthHi), [b] "r"(&state->precession.angle),
-              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle), [zero] "r"(0u)
-            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s14", "s15", "cc",
-              "memory");
-    return finite != 0u;
+            "vmrs     %[fpscr], fpscr"
+            : [fpscr] "=r"(fpscr), [p] "+r"(words)
+            : [zero] "r"(0u)
+            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12",
+              "s13", "s14", "s15", "memory");
+    return (fpscr & UINT32_C(0x40000000)) != 0u; /* Z: the sum is 0, every real finite */
 }
 #else
 static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
@@ -793,112 +801,94 @@ static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state)
     return CA_NAME(StateValidInline)(state);
 }
 
-ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
-                                     const CA_NAME(ConeattVector3) * rates)
+#if CA_OWN_MATH
+/* The bits of a float32 with the sign shifted out: for finite x and y, |x| <= |y| exactly when
+ * AbsBits(x) <= AbsBits(y) (IEEE 754 binary32 orders non-negative values like their bit patterns),
+ * and ±Inf and every NaN are above every finite value. */
+static CA_INLINE uint32_t CA_NAME(AbsBits)(const CA_REAL *x)
 {
-    CA_NAME(ConeattVector3) w;
-    CA_NAME(StepSamples) samples;
-    CA_NAME(StepSamples) integrated; /* what the RK4 integrates (robust: ωx fed back) */
-    CA_NAME(ConeattVector3) fedBack[3];
-    CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
-    bool restorePrefilter = false;
-    CA_NAME(RadialEnd) radialEnd;
+    uint32_t bits;
+    (void)memcpy(&bits, x, sizeof bits);
+    return bits << 1u;
+}
+#endif
+
+/* The rates of one sample against settings.maxRateRadps: one test for the usual case (NaN fails
+ * it, ±Inf is above any finite limit), the cause only when it fails. float32: on the bit patterns
+ * (integer compares, no FPU flag transfers). */
+static CA_INLINE ConeattStatus CA_NAME(RatesValid)(const CA_NAME(ConeattState) * state,
+                                                   const CA_NAME(ConeattVector3) * w)
+{
+#if CA_OWN_MATH
+    const uint32_t limit = CA_NAME(AbsBits)(&state->maxRateRadps);
+    const bool inRange = (CA_NAME(AbsBits)(&w->x) <= limit) &&
+                         (CA_NAME(AbsBits)(&w->y) <= limit) && (CA_NAME(AbsBits)(&w->z) <= limit);
+#else
+    const bool inRange = (CA_FABS(w->x) <= state->maxRateRadps) &&
+                         (CA_FABS(w->y) <= state->maxRateRadps) &&
+                         (CA_FABS(w->z) <= state->maxRateRadps);
+#endif
+    if (!inRange) {
+        if (!CA_NAME(IsFinite)(w->x) || !CA_NAME(IsFinite)(w->y) || !CA_NAME(IsFinite)(w->z)) {
+            return CONEATT_ERR_NON_FINITE_INPUT;
+        }
+        return CONEATT_ERR_INPUT_RANGE;
+    }
+    return CONEATT_OK;
+}
+
+/* The first two samples of a step are only stored: true when w was one of them. */
+static CA_INLINE bool CA_NAME(StoreSample)(CA_NAME(ConeattState) * state,
+                                           const CA_NAME(ConeattVector3) * w)
+{
+    if (state->samplesInStep == 0u) {
+        state->sampleK = *w;
+        state->samplesInStep = 1u;
+        return true;
+    }
+    if (state->samplesInStep == 1u) {
+        state->sampleMid = *w;
+        state->samplesInStep = 2u;
+        return true;
+    }
+    return false;
+}
+
+/* One RK4 step over the samples of `integrated` (sample k+2 = w), with the paper's roll
+ * correction of eqs. (25)–(26) when `paper` is set (it reads the same samples), then committed:
+ * the attitude and the correction total. *precessionInc is the step's Δδ1, *radialEnd what the
+ * next step can reuse. On an error nothing of the state is written. */
+static CA_INLINE ConeattStatus CA_NAME(StepCommit)(CA_NAME(ConeattState) * state,
+                                                   CA_NAME(StepSamples) * integrated, bool paper,
+                                                   CA_REAL *precessionInc,
+                                                   CA_NAME(RadialEnd) * radialEnd)
+{
     CA_NAME(Rk4Increment) inc;
     CA_NAME(ConeattAngle) spin;
     CA_NAME(ConeattAngle) precession;
     CA_NAME(ConeattAngle) correction;
     CA_REAL spinIncHi;
     CA_REAL spinIncLo;
-    CA_REAL errHi; /* Δε of this step, eqs. (25)–(26) (rad) */
-    CA_REAL errLo;
+    CA_REAL errHi = CA_C(0.0); /* Δε of this step, eqs. (25)–(26) (rad) */
+    CA_REAL errLo = CA_C(0.0);
     CA_REAL e;
     CA_REAL nutation;
     ConeattStatus status;
-    bool skipped = false;
     bool corrected = false; /* the roll correction Δε of this step is applied */
-    if (state == NULL || rates == NULL) {
-        return CONEATT_ERR_NULL_POINTER;
+    radialEnd->phaseEnd = CA_C(0.0);
+    radialEnd->phaseEndSet = false;
+    if (paper) {
+        corrected = CA_NAME(RollErrorStep)(state, integrated, radialEnd, &errHi, &errLo);
     }
-    if (!CA_NAME(StateValidInline)(state)) {
-        return CONEATT_ERR_NOT_INITIALISED;
-    }
-    w = *rates;
-    /* one test for the usual case (NaN fails every comparison, ±Inf is above any finite limit) */
-    if (!((CA_FABS(w.x) <= state->maxRateRadps) && (CA_FABS(w.y) <= state->maxRateRadps) &&
-          (CA_FABS(w.z) <= state->maxRateRadps))) {
-        if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
-            return CONEATT_ERR_NON_FINITE_INPUT;
-        }
-        return CONEATT_ERR_INPUT_RANGE;
-    }
-    if (state->correction == CONEATT_CORRECTION_ROBUST &&
-        state->robust.settings.usePrefilter != 0u) {
-        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
-         * restores its state, so every error leaves the whole state unchanged */
-        CA_NAME(ConeattVector3) clean;
-        if (state->samplesInStep == 2u) {
-            prefilterBefore = state->robust.prefilter;
-        }
-        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust.prefilter, &w, &clean);
-        if (status != CONEATT_OK) {
-            return status;
-        }
-        w = clean;
-        restorePrefilter = true;
-    }
-    if (state->samplesInStep == 0u) {
-        state->sampleK = w;
-        state->samplesInStep = 1u;
-        return CONEATT_OK;
-    }
-    if (state->samplesInStep == 1u) {
-        state->sampleMid = w;
-        state->samplesInStep = 2u;
-        return CONEATT_OK;
-    }
-    if (state->sampleIndex > (UINT32_MAX - 2u)) {
-        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
-    }
-
-    samples.w0 = &state->sampleK;
-    samples.w1 = &state->sampleMid;
-    samples.w2 = &w;
-    CA_NAME(SimpsonX)(state, &samples);
-    errHi = CA_C(0.0);
-    errLo = CA_C(0.0);
-    radialEnd.phaseEnd = CA_C(0.0);
-    radialEnd.phaseEndSet = false;
-    if (state->correction == CONEATT_CORRECTION_PAPER) {
-        corrected = CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo);
-        skipped = !corrected; /* radial phase not observable: no correction this step */
-    }
-    integrated = samples;
-    if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
-        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust.kApplied);
-        fedBack[0] = state->sampleK;
-        fedBack[1] = state->sampleMid;
-        fedBack[2] = w;
-        fedBack[0].x *= gain;
-        fedBack[1].x *= gain;
-        fedBack[2].x *= gain;
-        integrated.w0 = &fedBack[0];
-        integrated.w1 = &fedBack[1];
-        integrated.w2 = &fedBack[2];
-        CA_NAME(SimpsonX)(state, &integrated);
-    }
-    status = CA_NAME(Rk4Step)(state, &integrated,
+    status = CA_NAME(Rk4Step)(state, integrated,
                               corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
                               &inc);
     if (status != CONEATT_OK) {
-        if (restorePrefilter) {
-            state->robust.prefilter = prefilterBefore;
-        }
         return status;
     }
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
-    CA_NAME(TwoSum)(integrated.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
-    spinIncLo += integrated.spinFromXLo;
+    CA_NAME(TwoSum)(integrated->spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
+    spinIncLo += integrated->spinFromXLo;
     precession = state->precession;
     spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
@@ -913,12 +903,8 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
         !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
         !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
-        if (restorePrefilter) {
-            state->robust.prefilter = prefilterBefore;
-        }
         return CONEATT_ERR_INPUT_RANGE;
     }
-
     /* commit */
     state->precession = precession;
     state->nutation = nutation;
@@ -926,25 +912,152 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     if (corrected) {
         state->rollCorrection = correction;
     }
-    if (skipped && (state->correctionSkips < UINT32_MAX)) {
-        state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
+    if (paper && !corrected && (state->correctionSkips < UINT32_MAX)) {
+        /* radial phase not observable: no correction this step; a count that stops at its
+         * maximum, never wraps to 0 */
+        state->correctionSkips++;
     }
-    if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        /* the estimators cannot fail: they run on the committed step, in place */
-        CA_NAME(ConeattRobustState) *rob = &state->robust;
-        CA_NAME(RobustStaticStep)(state, &samples, rob);
-        CA_NAME(RobustCentreStep)
-        (state, rob, &precession, nutation, inc.precessionInc,
-         samples.spinFromXHi + samples.spinFromXLo, CA_SQRT(w.y * w.y + w.z * w.z));
-        CA_NAME(RobustChooseK)(state, &samples, rob);
-    }
-    state->sampleK = w;
-    state->radialPhaseK = radialEnd.phaseEnd;
-    state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
+    *precessionInc = inc.precessionInc;
+    return CONEATT_OK;
+}
+
+/* The step boundary after a committed step: sample k+2 = w becomes the next step's sample k. */
+static CA_INLINE void CA_NAME(StepBoundary)(CA_NAME(ConeattState) * state,
+                                            const CA_NAME(ConeattVector3) * w,
+                                            const CA_NAME(RadialEnd) * radialEnd)
+{
+    state->sampleK = *w;
+    state->radialPhaseK = radialEnd->phaseEnd;
+    state->radialPhaseKSet = radialEnd->phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
     state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+}
+
+/* ConeattUpdate in ROBUST mode (out of line: the NONE/PAPER path stays as short as it is without
+ * the robust mode): the prefilter in front, ωx fed back to the RK4, the estimators after a
+ * committed step. Every error leaves the state, the prefilter's included, unchanged. */
+CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * state,
+                                           const CA_NAME(ConeattVector3) * rates)
+{
+    CA_NAME(ConeattVector3) w = *rates;
+    CA_NAME(ConeattVector3) raw[3];     /* the samples of the step, raw (the estimators) */
+    CA_NAME(ConeattVector3) fedBack[3]; /* and with ωx fed back (the RK4) */
+    CA_NAME(StepSamples) samples;
+    CA_NAME(StepSamples) integrated;
+    CA_NAME(ConeattPrefilterState) prefilterBefore; /* with the prefilter: for a failing step */
+    CA_NAME(RadialEnd) radialEnd;
+    CA_NAME(ConeattRobustState) *rob = &state->robust;
+    CA_REAL gain;
+    CA_REAL precessionInc;
+    ConeattStatus status;
+    uint32_t i;
+    const bool prefiltered = rob->settings.usePrefilter != 0u;
+    if (prefiltered) {
+        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
+         * restores its state, so every error leaves the whole state unchanged */
+        CA_NAME(ConeattVector3) clean;
+        if (state->samplesInStep == 2u) {
+            prefilterBefore = rob->prefilter;
+        }
+        status = CA_NAME(ConeattPrefilterUpdate)(&rob->prefilter, &w, &clean);
+        if (status != CONEATT_OK) {
+            return status;
+        }
+        w = clean;
+    }
+    if (CA_NAME(StoreSample)(state, &w)) {
+        return CONEATT_OK;
+    }
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        if (prefiltered) {
+            rob->prefilter = prefilterBefore;
+        }
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
+    /* copies: the commit overwrites sampleK, which the estimators read after it */
+    raw[0] = state->sampleK;
+    raw[1] = state->sampleMid;
+    raw[2] = w;
+    samples.w0 = &raw[0];
+    samples.w1 = &raw[1];
+    samples.w2 = &raw[2];
+    CA_NAME(SimpsonX)(state, &samples);
+    /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
+    gain = CA_C(1.0) / (CA_C(1.0) + rob->kApplied);
+    for (i = 0u; i < 3u; i++) {
+        fedBack[i] = raw[i];
+        fedBack[i].x *= gain;
+    }
+    integrated.w0 = &fedBack[0];
+    integrated.w1 = &fedBack[1];
+    integrated.w2 = &fedBack[2];
+    CA_NAME(SimpsonX)(state, &integrated);
+    status = CA_NAME(StepCommit)(state, &integrated, false, &precessionInc, &radialEnd);
+    if (status != CONEATT_OK) {
+        if (prefiltered) {
+            rob->prefilter = prefilterBefore;
+        }
+        return status;
+    }
+    /* the estimators cannot fail: they run on the committed step, in place */
+    CA_NAME(RobustStaticStep)(state, &samples, rob);
+    CA_NAME(RobustCentreStep)
+    (state, rob, &state->precession, state->nutation, precessionInc,
+     samples.spinFromXHi + samples.spinFromXLo, CA_SQRT(w.y * w.y + w.z * w.z));
+    CA_NAME(RobustChooseK)(state, &samples, rob);
+    CA_NAME(StepBoundary)(state, &w, &radialEnd);
     return CONEATT_OK;
+}
+
+/* ConeattUpdate's third sample of a step (NONE/PAPER), out of line: the two store calls of a step
+ * then do not pay for its register saves and frame. */
+CA_NOINLINE static ConeattStatus CA_NAME(UpdateStep)(CA_NAME(ConeattState) * state,
+                                                     const CA_NAME(ConeattVector3) * rates)
+{
+    const CA_NAME(ConeattVector3) w = *rates;
+    CA_NAME(StepSamples) samples;
+    CA_NAME(RadialEnd) radialEnd;
+    CA_REAL precessionInc;
+    ConeattStatus status;
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
+    samples.w0 = &state->sampleK;
+    samples.w1 = &state->sampleMid;
+    samples.w2 = &w;
+    CA_NAME(SimpsonX)(state, &samples);
+    status = CA_NAME(StepCommit)(state, &samples, state->correction == CONEATT_CORRECTION_PAPER,
+                                 &precessionInc, &radialEnd);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    (void)precessionInc;
+    CA_NAME(StepBoundary)(state, &w, &radialEnd);
+    return CONEATT_OK;
+}
+
+ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
+                                     const CA_NAME(ConeattVector3) * rates)
+{
+    ConeattStatus status;
+    if (state == NULL || rates == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    if (!CA_NAME(StateValidInline)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED;
+    }
+    status = CA_NAME(RatesValid)(state, rates);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        return CA_NAME(UpdateRobust)(state, rates);
+    }
+    if (CA_NAME(StoreSample)(state, rates)) {
+        return CONEATT_OK;
+    }
+    return CA_NAME(UpdateStep)(state, rates);
 }
 
 ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) * state, ConeattCorrection mode)

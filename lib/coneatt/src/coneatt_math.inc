@@ -34,6 +34,12 @@
 #else
 #define CA_INLINE inline
 #endif
+/* CA_NOINLINE: functions kept out of line so that their frame and code stay off the hot path. */
+#if defined(__GNUC__)
+#define CA_NOINLINE __attribute__((noinline))
+#else
+#define CA_NOINLINE
+#endif
 /* CA_COLD: functions off the update's usual path (settings, getters, wraps, wide arguments):
  * compiled for size (GCC's cold attribute), which keeps the library's flash down. */
 #if defined(__GNUC__)
@@ -140,8 +146,8 @@ static bool CA_NAME(SinCos)(CA_REAL x, CA_REAL *s, CA_REAL *c)
 
 /* SinCos of two angles (the RK4 step start's φ and δ2) in one call: both on the fast path share
  * the polynomial's coefficients. */
-static bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2, CA_REAL *s2,
-                                CA_REAL *c2)
+static CA_INLINE bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, CA_REAL x2,
+                                          CA_REAL *s2, CA_REAL *c2)
 {
     if ((CA_FABS(x1) <= CA_SINCOS_FAST_ARG) && (CA_FABS(x2) <= CA_SINCOS_FAST_ARG)) {
         CA_NAME(SinCosReduced)(x1, s1, c1);
