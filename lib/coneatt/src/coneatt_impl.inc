@@ -39,8 +39,8 @@ static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e)
 }
 
 /* hi + lo ≈ (aHi + aLo)·(bHi + bLo), with the head product's rounding error kept exactly (fma). */
-static CA_INLINE void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo, CA_REAL *hi,
-                             CA_REAL *lo)
+static CA_INLINE void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo,
+                                       CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL p = aHi * bHi;
     *hi = p;
@@ -361,8 +361,9 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(
 }
 
 static CA_INLINE ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
-                                      const CA_NAME(StepSamples) * s, CA_REAL spinCorrectionRate,
-                                      CA_NAME(Rk4Increment) * inc)
+                                                const CA_NAME(StepSamples) * s,
+                                                CA_REAL spinCorrectionRate,
+                                                CA_NAME(Rk4Increment) * inc)
 {
     const CA_REAL halfStep = st->sampleIntervalS; /* h/2 */
     const CA_REAL step = CA_C(2.0) * halfStep;
@@ -711,8 +712,7 @@ typedef char CA_NAME(StateWordsCheck)[(CA_STATE_WORD(precession.revolutions) == 
                                        CA_STATE_WORD(spin.revolutions) == 11u &&
                                        CA_STATE_WORD(rollCorrection.revolutions) == 14u &&
                                        CA_STATE_WORD(sampleK.x) == 17u &&
-                                       CA_STATE_WORD(radialPhaseK) == 23u &&
-                                       sizeof(CA_REAL) == 4u)
+                                       CA_STATE_WORD(radialPhaseK) == 23u && sizeof(CA_REAL) == 4u)
                                           ? 1
                                           : -1];
 
@@ -821,8 +821,8 @@ static CA_INLINE ConeattStatus CA_NAME(RatesValid)(const CA_NAME(ConeattState) *
 {
 #if CA_OWN_MATH
     const uint32_t limit = CA_NAME(AbsBits)(&state->maxRateRadps);
-    const bool inRange = (CA_NAME(AbsBits)(&w->x) <= limit) &&
-                         (CA_NAME(AbsBits)(&w->y) <= limit) && (CA_NAME(AbsBits)(&w->z) <= limit);
+    const bool inRange = (CA_NAME(AbsBits)(&w->x) <= limit) && (CA_NAME(AbsBits)(&w->y) <= limit) &&
+                         (CA_NAME(AbsBits)(&w->z) <= limit);
 #else
     const bool inRange = (CA_FABS(w->x) <= state->maxRateRadps) &&
                          (CA_FABS(w->y) <= state->maxRateRadps) &&
@@ -938,7 +938,7 @@ static CA_INLINE void CA_NAME(StepBoundary)(CA_NAME(ConeattState) * state,
  * the robust mode): the prefilter in front, ωx fed back to the RK4, the estimators after a
  * committed step. Every error leaves the state, the prefilter's included, unchanged. */
 CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * state,
-                                           const CA_NAME(ConeattVector3) * rates)
+                                                       const CA_NAME(ConeattVector3) * rates)
 {
     CA_NAME(ConeattVector3) w = *rates;
     CA_NAME(ConeattVector3) raw[3];     /* the samples of the step, raw (the estimators) */
