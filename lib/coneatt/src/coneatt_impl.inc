@@ -111,26 +111,54 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL
  * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
  * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
  * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
+static CA_INLINE bool CA_NAME(AngleSum)(CA_REAL angle, CA_REAL angleLow, CA_REAL incHi,
+                                        CA_REAL incLo, CA_REAL *sum, CA_REAL *sumLow);
+
 static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) * angle, CA_REAL incHi, CA_REAL incLo)
 {
     CA_REAL s;
-    CA_REAL e;
     CA_REAL lo;
-    CA_REAL t;
-    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
-    lo = angle->angleLow + e + incLo;
-    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
-     * is exact anyway): Fast2Sum */
-    t = s + lo;
-    lo = lo - (t - s);
-    s = t;
-    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
+    if (CA_NAME(AngleSum)(angle->angle, angle->angleLow, incHi, incLo, &s, &lo)) {
         /* no wrap (the usual case): NearestTurns would find 0 turns */
         angle->angle = s;
         angle->angleLow = lo;
         return true;
     }
     return CA_NAME(AngleAddWrap)(angle, s, lo);
+}
+
+/* AngleAdd's sum before the wrap: (angle + angleLow) + (incHi + incLo) as the renormalised pair
+ * *sum + *sumLow; true when |*sum| < π, where AngleAdd stores the pair as it is (false also for
+ * a sum that is not finite). The update sums its angles with it and commits them only when all
+ * are in range (AngleAddWrap otherwise). */
+static CA_INLINE bool CA_NAME(AngleSum)(CA_REAL angle, CA_REAL angleLow, CA_REAL incHi,
+                                        CA_REAL incLo, CA_REAL *sum, CA_REAL *sumLow)
+{
+    CA_REAL s;
+    CA_REAL e;
+    CA_REAL lo;
+    CA_REAL t;
+    CA_NAME(TwoSum)(angle, incHi, &s, &e);
+    lo = angleLow + e + incLo;
+    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
+     * is exact anyway): Fast2Sum */
+    t = s + lo;
+    lo = lo - (t - s);
+    *sum = t;
+    *sumLow = lo;
+    return CA_FABS(t) < CA_C(3.14159265358979323846);
+}
+
+/* Stores a sum from AngleSum into *angle as AngleAdd would: as it is inside [-π, π), else
+ * wrapped (AngleAddWrap: false, *angle untouched, when it refuses). */
+static bool CA_NAME(AngleStore)(CA_NAME(ConeattAngle) * angle, CA_REAL sum, CA_REAL sumLow)
+{
+    if (CA_FABS(sum) < CA_C(3.14159265358979323846)) {
+        angle->angle = sum;
+        angle->angleLow = sumLow;
+        return true;
+    }
+    return CA_NAME(AngleAddWrap)(angle, sum, sumLow);
 }
 
 CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) * angle, CA_REAL value)
@@ -282,14 +310,21 @@ static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phas
         if (CA_FABS(t) < CA_C(1048576.0)) {
             const CA_REAL nearest = (t + CA_ROUND_TURNS) - CA_ROUND_TURNS;
             turns = (int32_t)nearest;
-        } else if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
-            return false;
         } else {
-            /* turns set by NearestTurns */
+            int32_t wide;
+            if (!CA_NAME(NearestTurns)(d - predicted, &wide)) {
+                return false;
+            }
+            turns = wide;
         }
     }
     if (turns != 0) {
-        CA_NAME(SubtractTurns)(turns, &d, &e);
+        /* on copies (out of line): d and e keep their registers on the usual path */
+        CA_REAL dd = d;
+        CA_REAL ee = e;
+        CA_NAME(SubtractTurns)(turns, &dd, &ee);
+        d = dd;
+        e = ee;
     }
     *hi = d;
     *lo = e;
@@ -452,8 +487,9 @@ typedef struct {
  * unwrapped once with the gyro-predicted increment over both intervals (trapezoids): the same
  * sum as two unwrapped increments whenever each is within π of its prediction. The phase at k is
  * the previous step's phase at k+2, kept in the state: one atan2 per step. */
-static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
-                                   CA_NAME(RadialEnd) * end, CA_REAL *hi, CA_REAL *lo)
+static CA_INLINE bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) * st,
+                                             const CA_NAME(StepSamples) * s,
+                                             CA_NAME(RadialEnd) * end, CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL minSq = st->minRadialRateSq;
     const CA_REAL r0 = s->w0->y * s->w0->y + s->w0->z * s->w0->z;
@@ -854,6 +890,26 @@ static CA_INLINE bool CA_NAME(StoreSample)(CA_NAME(ConeattState) * state,
     return false;
 }
 
+/* StepCommit's commit when an angle sum (AngleSum) left [-π, π) or is not finite: each sum
+ * stored as AngleAdd would (wrapped by AngleAddWrap where out of range), all or none. False, the
+ * state untouched, when a wrap refuses. Out of line: taken about once per revolution. */
+CA_COLD static bool CA_NAME(CommitWrapped)(CA_NAME(ConeattState) * state, CA_REAL pS, CA_REAL pLo,
+                                           CA_REAL sS, CA_REAL sLo, bool corrected, CA_REAL cS,
+                                           CA_REAL cLo)
+{
+    CA_NAME(ConeattAngle) precession = state->precession;
+    CA_NAME(ConeattAngle) spin = state->spin;
+    CA_NAME(ConeattAngle) correction = state->rollCorrection;
+    if (!CA_NAME(AngleStore)(&precession, pS, pLo) || !CA_NAME(AngleStore)(&spin, sS, sLo) ||
+        (corrected && !CA_NAME(AngleStore)(&correction, cS, cLo))) {
+        return false;
+    }
+    state->precession = precession;
+    state->spin = spin;
+    state->rollCorrection = correction;
+    return true;
+}
+
 /* One RK4 step over the samples of `integrated` (sample k+2 = w), with the paper's roll
  * correction of eqs. (25)–(26) when `paper` is set (it reads the same samples), then committed:
  * the attitude and the correction total. *precessionInc is the step's Δδ1, *radialEnd what the
@@ -864,9 +920,6 @@ static CA_INLINE ConeattStatus CA_NAME(StepCommit)(CA_NAME(ConeattState) * state
                                                    CA_NAME(RadialEnd) * radialEnd)
 {
     CA_NAME(Rk4Increment) inc;
-    CA_NAME(ConeattAngle) spin;
-    CA_NAME(ConeattAngle) precession;
-    CA_NAME(ConeattAngle) correction;
     CA_REAL spinIncHi;
     CA_REAL spinIncLo;
     CA_REAL errHi = CA_C(0.0); /* Δε of this step, eqs. (25)–(26) (rad) */
@@ -889,29 +942,49 @@ static CA_INLINE ConeattStatus CA_NAME(StepCommit)(CA_NAME(ConeattState) * state
     /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
     CA_NAME(TwoSum)(integrated->spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
     spinIncLo += integrated->spinFromXLo;
-    precession = state->precession;
-    spin = state->spin;
     nutation = state->nutation + inc.nutationInc;
     if (corrected) {
         CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
         spinIncLo += e - errLo;
-        correction = state->rollCorrection;
     }
-    /* a step whose angles leave the representable range (non-finite, or more turns than the
-     * counters hold: possible only with extreme settings, e.g. a nutation limit near 0) is
-     * refused like an out-of-range sample, the state untouched */
-    if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
-        !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
-        !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
-        return CONEATT_ERR_INPUT_RANGE;
+    /* the new angles, committed only when all are good: a step whose angles leave the
+     * representable range (non-finite, or more turns than the counters hold: possible only with
+     * extreme settings, e.g. a nutation limit near 0) is refused like an out-of-range sample,
+     * the state untouched */
+    {
+        CA_REAL pS;
+        CA_REAL pLo;
+        CA_REAL sS;
+        CA_REAL sLo;
+        CA_REAL cS = CA_C(0.0);
+        CA_REAL cLo = CA_C(0.0);
+        const bool pIn = CA_NAME(AngleSum)(state->precession.angle, state->precession.angleLow,
+                                           inc.precessionInc, CA_C(0.0), &pS, &pLo);
+        const bool sIn = CA_NAME(AngleSum)(state->spin.angle, state->spin.angleLow, spinIncHi,
+                                           spinIncLo, &sS, &sLo);
+        const bool cIn = !corrected ||
+                         CA_NAME(AngleSum)(state->rollCorrection.angle,
+                                           state->rollCorrection.angleLow, errHi, errLo, &cS, &cLo);
+        if (!CA_NAME(IsFinite)(nutation)) {
+            return CONEATT_ERR_INPUT_RANGE;
+        }
+        if (pIn && sIn && cIn) {
+            /* commit, no wrap (the usual case) */
+            state->precession.angle = pS;
+            state->precession.angleLow = pLo;
+            state->spin.angle = sS;
+            state->spin.angleLow = sLo;
+            if (corrected) {
+                state->rollCorrection.angle = cS;
+                state->rollCorrection.angleLow = cLo;
+            }
+        } else if (!CA_NAME(CommitWrapped)(state, pS, pLo, sS, sLo, corrected, cS, cLo)) {
+            return CONEATT_ERR_INPUT_RANGE;
+        } else {
+            /* committed with a wrap */
+        }
     }
-    /* commit */
-    state->precession = precession;
     state->nutation = nutation;
-    state->spin = spin;
-    if (corrected) {
-        state->rollCorrection = correction;
-    }
     if (paper && !corrected && (state->correctionSkips < UINT32_MAX)) {
         /* radial phase not observable: no correction this step; a count that stops at its
          * maximum, never wraps to 0 */

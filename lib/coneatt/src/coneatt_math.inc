@@ -154,7 +154,20 @@ static CA_INLINE bool CA_NAME(SinCosPair)(CA_REAL x1, CA_REAL *s1, CA_REAL *c1, 
         CA_NAME(SinCosReduced)(x2, s2, c2);
         return true;
     }
-    return CA_NAME(SinCos)(x1, s1, c1) && CA_NAME(SinCos)(x2, s2, c2);
+    {
+        /* on copies (SinCos is out of line): the caller's outputs keep their registers */
+        CA_REAL a;
+        CA_REAL b;
+        CA_REAL c;
+        CA_REAL d;
+        const bool ok1 = CA_NAME(SinCos)(x1, &a, &b); /* SinCos writes both outputs always */
+        const bool ok2 = CA_NAME(SinCos)(x2, &c, &d);
+        *s1 = a;
+        *c1 = b;
+        *s2 = c;
+        *c2 = d;
+        return ok1 && ok2;
+    }
 }
 
 /* atan a = a + a³(A1 + a²(A2 + a²(A3 + a² A4))) on [0, tan(π/8)], relative error 2.1e-8. */
@@ -269,6 +282,18 @@ CA_COLD static bool CA_NAME(RotateAny)(CA_REAL d, CA_REAL *c, CA_REAL *s)
     return true;
 }
 
+/* RotateAny on copies of *c and *s: the inline callers' (c, s) do not have their address taken by
+ * the out-of-line call, so they stay in registers on the usual path. */
+static CA_INLINE bool CA_NAME(RotateAnyCopy)(CA_REAL d, CA_REAL *c, CA_REAL *s)
+{
+    CA_REAL cc = *c;
+    CA_REAL ss = *s;
+    const bool ok = CA_NAME(RotateAny)(d, &cc, &ss);
+    *c = cc;
+    *s = ss;
+    return ok;
+}
+
 /* RotateAny with its |d| <= 2^-10 case inline (the nutation's stage offsets, stage 3's phase). */
 static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s)
 {
@@ -280,7 +305,7 @@ static CA_INLINE bool CA_NAME(RotateSmall)(CA_REAL d, CA_REAL *c, CA_REAL *s)
         *s = CA_FMA(d, CA_FMA(-halfD, s0, c0), s0);
         return true;
     }
-    return CA_NAME(RotateAny)(d, c, s);
+    return CA_NAME(RotateAnyCopy)(d, c, s);
 }
 
 /* RotateAny with its |d| <= π/4 case inline, by the kernel (the phase's stage offsets at stages 2
@@ -297,5 +322,5 @@ static CA_INLINE bool CA_NAME(RotateMid)(CA_REAL d, CA_REAL *c, CA_REAL *s)
         *s = s0 + CA_FMA(s0, cm1, c0 * sd);
         return true;
     }
-    return CA_NAME(RotateAny)(d, c, s);
+    return CA_NAME(RotateAnyCopy)(d, c, s);
 }
