@@ -77,6 +77,10 @@ CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo)
     *lo = *lo + e - turnsErr - nReal * CA_TWO_PI_LO;
 }
 
+/* Below this |x| NearestTurns(x) is 0 in both twins (x/2π < 0.4999996 even after rounding; just
+ * below π the float64 product can round to 0.5 and give 1): AngleAddWrap stops there. */
+#define CA_WRAPPED CA_C(3.14159)
+
 /* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
 CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL sum,
                                           CA_REAL sumLow)
@@ -87,6 +91,9 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL
     uint32_t pass;
     for (pass = 0u; pass < 2u; ++pass) {
         int32_t turns;
+        if ((pass > 0u) && (CA_FABS(s) < CA_WRAPPED)) {
+            break; /* wrapped (the usual case): NearestTurns finds 0 turns */
+        }
         if (!CA_NAME(NearestTurns)(s, &turns)) {
             return false;
         }
@@ -147,18 +154,6 @@ static CA_INLINE bool CA_NAME(AngleSum)(CA_REAL angle, CA_REAL angleLow, CA_REAL
     *sum = t;
     *sumLow = lo;
     return CA_FABS(t) < CA_C(3.14159265358979323846);
-}
-
-/* Stores a sum from AngleSum into *angle as AngleAdd would: as it is inside [-π, π), else
- * wrapped (AngleAddWrap: false, *angle untouched, when it refuses). */
-static bool CA_NAME(AngleStore)(CA_NAME(ConeattAngle) * angle, CA_REAL sum, CA_REAL sumLow)
-{
-    if (CA_FABS(sum) < CA_C(3.14159265358979323846)) {
-        angle->angle = sum;
-        angle->angleLow = sumLow;
-        return true;
-    }
-    return CA_NAME(AngleAddWrap)(angle, sum, sumLow);
 }
 
 CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) * angle, CA_REAL value)
@@ -460,8 +455,9 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st
 
 /* Sum 2 of eq. (22) over one step: ∫(δ3' − δ1')dt = h/6·Σ(ωx − ±|ω_r|/tan δ2) (Simpson, the same
  * quadrature RK4 applies to ωx), as hi + lo. lessX[i] is the integrand without ωx at sample i. */
-static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
-                              const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo)
+static CA_INLINE void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) * st,
+                                        const CA_NAME(StepSamples) * s, const CA_REAL lessX[3],
+                                        CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL radialSum = lessX[0] + CA_C(4.0) * lessX[1] + lessX[2];
     const CA_REAL radialHi = st->stepSixthHi * radialSum;
@@ -822,19 +818,25 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
  * values cannot be told from right ones here; a step they drive out of range is refused by
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) * state)
+static CA_INLINE bool CA_NAME(StateValidNoRobust)(const CA_NAME(ConeattState) * state)
 {
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
-           CA_NAME(StateRealsFinite)(state) &&
-           ((state->correction != CONEATT_CORRECTION_ROBUST) ||
-            CA_NAME(RobustStateValid)(&state->robust));
+           CA_NAME(StateRealsFinite)(state);
 }
 
-/* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
+/* The robust mode's part of the check (its estimator state). */
+static CA_INLINE bool CA_NAME(StateRobustValid)(const CA_NAME(ConeattState) * state)
+{
+    return (state->correction != CONEATT_CORRECTION_ROBUST) ||
+           CA_NAME(RobustStateValid)(&state->robust);
+}
+
+/* The whole check, for Initialise and the getters; the update inlines StateValidNoRobust and
+ * checks the robust part in UpdateRobust, first thing (the same order of refusals). */
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state)
 {
-    return CA_NAME(StateValidInline)(state);
+    return CA_NAME(StateValidNoRobust)(state) && CA_NAME(StateRobustValid)(state);
 }
 
 #if CA_OWN_MATH
@@ -893,20 +895,63 @@ static CA_INLINE bool CA_NAME(StoreSample)(CA_NAME(ConeattState) * state,
 /* StepCommit's commit when an angle sum (AngleSum) left [-π, π) or is not finite: each sum
  * stored as AngleAdd would (wrapped by AngleAddWrap where out of range), all or none. False, the
  * state untouched, when a wrap refuses. Out of line: taken about once per revolution. */
+/* The sum in *next (revolutions, then the sum from AngleSum and its low part) wrapped into
+ * [-π, π) as AngleAdd would leave it. One turn (|sum| < 6 rad, the only case an update step
+ * meets) directly: NearestTurns would find ±1 turn, SubtractTurns subtracts 2π exactly (Sterbenz:
+ * the sum is within a factor 2 of 2π's head) and the TwoSum that follows is AngleAddWrap's; a
+ * result below CA_WRAPPED is then AngleAddWrap's bit for bit; any other case through
+ * AngleAddWrap. False, *next
+ * untouched, when it refuses. */
+CA_COLD static bool CA_NAME(AngleWrap)(CA_NAME(ConeattAngle) * next)
+{
+    const CA_REAL sum = next->angle;
+    if (CA_FABS(sum) < CA_C(3.14159265358979323846)) {
+        return true;
+    }
+    if ((CA_FABS(sum) < CA_C(6.0)) && (next->revolutions > INT32_MIN) &&
+        (next->revolutions < INT32_MAX)) {
+        const int32_t turn = (sum > CA_C(0.0)) ? 1 : -1;
+        const CA_REAL turnReal = (CA_REAL)turn;
+        CA_REAL s;
+        CA_REAL lo;
+        CA_NAME(TwoSum)
+        (sum - turnReal * CA_TWO_PI_HI, next->angleLow - turnReal * CA_TWO_PI_LO, &s, &lo);
+        if (CA_FABS(s) < CA_WRAPPED) {
+            next->revolutions += turn;
+            next->angle = s;
+            next->angleLow = lo;
+            return true;
+        }
+    }
+    return CA_NAME(AngleAddWrap)(next, sum, next->angleLow);
+}
+
+/* StepCommit's commit when an angle sum (AngleSum) left [-π, π) or is not finite: each sum
+ * stored as AngleAdd would (AngleWrap), all or none. False, the state untouched, when a wrap
+ * refuses. Out of line: taken about once per revolution. */
 CA_COLD static bool CA_NAME(CommitWrapped)(CA_NAME(ConeattState) * state, CA_REAL pS, CA_REAL pLo,
                                            CA_REAL sS, CA_REAL sLo, bool corrected, CA_REAL cS,
                                            CA_REAL cLo)
 {
-    CA_NAME(ConeattAngle) precession = state->precession;
-    CA_NAME(ConeattAngle) spin = state->spin;
-    CA_NAME(ConeattAngle) correction = state->rollCorrection;
-    if (!CA_NAME(AngleStore)(&precession, pS, pLo) || !CA_NAME(AngleStore)(&spin, sS, sLo) ||
-        (corrected && !CA_NAME(AngleStore)(&correction, cS, cLo))) {
+    CA_NAME(ConeattAngle) next[3]; /* precession, spin, roll correction, as AngleAdd leaves them */
+    next[0].revolutions = state->precession.revolutions;
+    next[0].angle = pS;
+    next[0].angleLow = pLo;
+    next[1].revolutions = state->spin.revolutions;
+    next[1].angle = sS;
+    next[1].angleLow = sLo;
+    next[2].revolutions = state->rollCorrection.revolutions;
+    next[2].angle = cS;
+    next[2].angleLow = cLo;
+    if (!CA_NAME(AngleWrap)(&next[0]) || !CA_NAME(AngleWrap)(&next[1]) ||
+        (corrected && !CA_NAME(AngleWrap)(&next[2]))) {
         return false;
     }
-    state->precession = precession;
-    state->spin = spin;
-    state->rollCorrection = correction;
+    state->precession = next[0];
+    state->spin = next[1];
+    if (corrected) {
+        state->rollCorrection = next[2];
+    }
     return true;
 }
 
@@ -1025,7 +1070,15 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     CA_REAL precessionInc;
     ConeattStatus status;
     uint32_t i;
-    const bool prefiltered = rob->settings.usePrefilter != 0u;
+    bool prefiltered;
+    if (!CA_NAME(StateRobustValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED; /* ConeattUpdate checked the rest of the state */
+    }
+    status = CA_NAME(RatesValid)(state, rates);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    prefiltered = rob->settings.usePrefilter != 0u;
     if (prefiltered) {
         /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
          * restores its state, so every error leaves the whole state unchanged */
@@ -1117,15 +1170,15 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
-    if (!CA_NAME(StateValidInline)(state)) {
+    if (!CA_NAME(StateValidNoRobust)(state)) {
         return CONEATT_ERR_NOT_INITIALISED;
+    }
+    if (state->correction == CONEATT_CORRECTION_ROBUST) {
+        return CA_NAME(UpdateRobust)(state, rates);
     }
     status = CA_NAME(RatesValid)(state, rates);
     if (status != CONEATT_OK) {
         return status;
-    }
-    if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        return CA_NAME(UpdateRobust)(state, rates);
     }
     if (CA_NAME(StoreSample)(state, rates)) {
         return CONEATT_OK;
