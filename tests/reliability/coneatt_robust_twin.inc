@@ -263,9 +263,10 @@ static void CA_NAME(BadRates)(void)
             }
         }
     }
-    /* exactly the limit is accepted */
+    /* exactly the limit is accepted, on either side, and −0 (the float32 twin compares the
+     * rates' bit patterns with the sign shifted out) */
     {
-        CA_NAME(ConeattVector3) v = { limit, CA_C(0.0), -limit };
+        CA_NAME(ConeattVector3) v = { limit, -CA_C(0.0), -limit };
         TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattUpdate)(&s, &v));
     }
     TEST_ASSERT_TRUE(CA_NAME(AttitudeFinite)(&s));

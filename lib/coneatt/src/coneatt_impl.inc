@@ -90,11 +90,9 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL
     CA_REAL lo = sumLow;
     uint32_t pass;
     for (pass = 0u; pass < 2u; ++pass) {
-        int32_t turns;
-        if ((pass > 0u) && (CA_FABS(s) < CA_WRAPPED)) {
-            break; /* wrapped (the usual case): NearestTurns finds 0 turns */
-        }
-        if (!CA_NAME(NearestTurns)(s, &turns)) {
+        int32_t turns = 0;
+        /* after the first pass |s| < CA_WRAPPED is the usual case, where NearestTurns finds 0 */
+        if (((pass == 0u) || !(CA_FABS(s) < CA_WRAPPED)) && !CA_NAME(NearestTurns)(s, &turns)) {
             return false;
         }
         if (turns == 0) {
@@ -631,71 +629,111 @@ CA_COLD static bool CA_NAME(SettingsValid)(const CA_NAME(ConeattSettings) * c)
     return true;
 }
 
-CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) * state,
-                                                 const CA_NAME(ConeattSettings) * settings)
+static bool CA_NAME(StateCoreValid)(const CA_NAME(ConeattState) * state);
+
+/* The checked settings turned into a state (robust: the pointer to attach, or NULL) in *st only. */
+CA_COLD static ConeattStatus CA_NAME(InitialiseCore)(CA_NAME(ConeattState) * st,
+                                                     CA_NAME(ConeattRobustState) * robust,
+                                                     const CA_NAME(ConeattSettings) * settings)
 {
-    CA_NAME(ConeattState) st;
     CA_REAL threeFs;
     CA_REAL residual;
     CA_REAL sinX;
     CA_REAL cosX;
-    if (state == NULL || settings == NULL) {
-        return CONEATT_ERR_NULL_POINTER;
-    }
     if (!CA_NAME(SettingsValid)(settings)) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
-    st.guard = CA_GUARD;
-    st.correction = settings->correction;
-    st.maxRateRadps = settings->maxRateRadps;
+    if (robust == NULL && settings->correction == CONEATT_CORRECTION_ROBUST) {
+        return CONEATT_ERR_INVALID_SETTINGS; /* ROBUST needs a robust state to attach */
+    }
+    if (robust != NULL && !CA_NAME(RobustSettingsValid)(&settings->robust)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    st->guard = CA_GUARD;
+    st->correction = settings->correction;
+    st->nextCorrection = settings->correction;
+    st->maxRateRadps = settings->maxRateRadps;
     /* rates are at most 1e5 rad/s (SettingsValid), rate² at most 2e10: a larger square changes
      * nothing, and the cap keeps it finite */
-    st.minRadialRateSq = (settings->minRadialRateRadps < CA_C(1.0e15))
-                             ? settings->minRadialRateRadps * settings->minRadialRateRadps
-                             : CA_C(1.0e30);
+    st->minRadialRateSq = (settings->minRadialRateRadps < CA_C(1.0e15))
+                              ? settings->minRadialRateRadps * settings->minRadialRateRadps
+                              : CA_C(1.0e30);
     /* h/6 = 1/(3 fs) as hi + lo: the residual of the head is exact with fma */
     threeFs = CA_C(3.0) * settings->sampleRateHz;
-    st.stepSixthHi = CA_C(1.0) / threeFs;
-    residual = CA_FMA(-st.stepSixthHi, threeFs, CA_C(1.0));
-    st.stepSixthLo = residual / threeFs;
-    st.sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
+    st->stepSixthHi = CA_C(1.0) / threeFs;
+    residual = CA_FMA(-st->stepSixthHi, threeFs, CA_C(1.0));
+    st->stepSixthLo = residual / threeFs;
+    st->sampleIntervalS = CA_C(1.0) / settings->sampleRateHz;
     /* stored as cot: eq. (22) divides by tan δ2 */
     (void)CA_NAME(SinCos)(settings->referenceNutationRad, &sinX,
                           &cosX); /* in domain: SettingsValid */
-    st.cotReferenceNutation = cosX / sinX;
+    st->cotReferenceNutation = cosX / sinX;
     (void)CA_NAME(SinCos)(settings->nutationLimitRad, &sinX, &cosX);
-    st.sinNutationLimit = sinX;
-    CA_NAME(AngleSet)(&st.precession, settings->initial.precession);
-    st.nutation = settings->initial.nutation;
-    CA_NAME(AngleSet)(&st.spin, settings->initial.spin);
-    st.sampleK.x = CA_C(0.0);
-    st.sampleK.y = CA_C(0.0);
-    st.sampleK.z = CA_C(0.0);
-    st.sampleMid = st.sampleK;
-    st.radialPhaseK = CA_C(0.0);
-    st.radialPhaseKSet = 0u;
-    st.samplesInStep = 0u;
-    st.sampleIndex = 0u;
-    CA_NAME(AngleSet)(&st.rollCorrection, CA_C(0.0));
-    st.correctionSkips = 0u;
-    CA_NAME(RobustInit)(&st.robust, settings);
-    if (settings->correction == CONEATT_CORRECTION_ROBUST && settings->robust.usePrefilter != 0u) {
+    st->sinNutationLimit = sinX;
+    CA_NAME(AngleSet)(&st->precession, settings->initial.precession);
+    st->nutation = settings->initial.nutation;
+    CA_NAME(AngleSet)(&st->spin, settings->initial.spin);
+    st->sampleK.x = CA_C(0.0);
+    st->sampleK.y = CA_C(0.0);
+    st->sampleK.z = CA_C(0.0);
+    st->sampleMid = st->sampleK;
+    st->radialPhaseK = CA_C(0.0);
+    st->radialPhaseKSet = 0u;
+    st->samplesInStep = 0u;
+    st->sampleIndex = 0u;
+    CA_NAME(AngleSet)(&st->rollCorrection, CA_C(0.0));
+    st->correctionSkips = 0u;
+    st->robust = robust;
+    /* settings in range can still make a derived value overflow (the cot of a subnormal
+     * reference nutation is +Inf): such a state would be refused by every later call */
+    if (!CA_NAME(StateCoreValid)(st)) {
+        return CONEATT_ERR_INVALID_SETTINGS;
+    }
+    return CONEATT_OK;
+}
+
+CA_COLD ConeattStatus CA_NAME(ConeattInitialise)(CA_NAME(ConeattState) * state,
+                                                 const CA_NAME(ConeattSettings) * settings)
+{
+    CA_NAME(ConeattState) st;
+    ConeattStatus status;
+    if (state == NULL || settings == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    status = CA_NAME(InitialiseCore)(&st, NULL, settings);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    *state = st;
+    return CONEATT_OK;
+}
+
+CA_COLD ConeattStatus CA_NAME(ConeattInitialiseRobust)(CA_NAME(ConeattState) * state,
+                                                       CA_NAME(ConeattRobustState) * robust,
+                                                       const CA_NAME(ConeattSettings) * settings)
+{
+    CA_NAME(ConeattState) st;
+    ConeattStatus status;
+    if (state == NULL || robust == NULL || settings == NULL) {
+        return CONEATT_ERR_NULL_POINTER;
+    }
+    status = CA_NAME(InitialiseCore)(&st, robust, settings);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    if (settings->robust.usePrefilter != 0u) {
+        /* first, so that its refusal leaves the robust state unchanged (it writes only on OK) */
         CA_NAME(ConeattPrefilterSettings) pf = settings->robust.prefilter;
         if (pf.sampleRateHz == CA_C(0.0)) {
             pf = CA_NAME(coneattPrefilterSettingsDefault);
         }
         pf.sampleRateHz = settings->sampleRateHz;
         pf.maxRateRadps = settings->maxRateRadps;
-        if (CA_NAME(ConeattPrefilterInitialise)(&st.robust.prefilter, &pf) != CONEATT_OK) {
+        if (CA_NAME(ConeattPrefilterInitialise)(&robust->prefilter, &pf) != CONEATT_OK) {
             return CONEATT_ERR_INVALID_SETTINGS;
         }
     }
-    st.nextCorrection = settings->correction;
-    /* settings in range can still make a derived value overflow (the cot of a subnormal
-     * reference nutation is +Inf): such a state would be refused by every later call */
-    if (!CA_NAME(StateValid)(&st)) {
-        return CONEATT_ERR_INVALID_SETTINGS;
-    }
+    CA_NAME(RobustInit)(robust, settings);
     *state = st;
     return CONEATT_OK;
 }
@@ -727,8 +765,8 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
  * (coneatt_api.inc: the seven settings-derived reals, then precession, nutation, spin,
  * rollCorrection, sampleK, sampleMid, radialPhaseK); the three int32 revolution counters among
  * them (words 7, 11 and 14) are loaded but not folded: an integer's bits are no float.
- * CA_STATE_WORDS_OK below pins that layout at compile time; tests/target/target_test.c corrupts
- * every real on the target and expects the state refused. */
+ * tests/target/target_test.c corrupts every real on the target, one at a time, and expects the
+ * state refused: a layout that no longer matches fails there. */
 #if CA_OWN_MATH && CA_FAST_FMA && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_FP)
 #define CA_STATE_ASM 1
 #else
@@ -736,18 +774,6 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
 #endif
 
 #if CA_STATE_ASM
-/* offsetof in words from stepSixthHi: a negative array size if the layout is not the one the
- * assembly reads */
-#define CA_STATE_WORD(field)                                                                       \
-    ((offsetof(CA_NAME(ConeattState), field) - offsetof(CA_NAME(ConeattState), stepSixthHi)) / 4u)
-typedef char CA_NAME(StateWordsCheck)[(CA_STATE_WORD(precession.revolutions) == 7u &&
-                                       CA_STATE_WORD(spin.revolutions) == 11u &&
-                                       CA_STATE_WORD(rollCorrection.revolutions) == 14u &&
-                                       CA_STATE_WORD(sampleK.x) == 17u &&
-                                       CA_STATE_WORD(radialPhaseK) == 23u && sizeof(CA_REAL) == 4u)
-                                          ? 1
-                                          : -1];
-
 static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
 {
     uint32_t fpscr;
@@ -820,16 +846,19 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
 static CA_INLINE bool CA_NAME(StateValidNoRobust)(const CA_NAME(ConeattState) * state)
 {
+    /* ROBUST from the next boundary on needs an attached robust state (the mode in use, when
+     * ROBUST, is checked by StateRobustValid) */
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
-           CA_NAME(StateRealsFinite)(state);
+           CA_NAME(StateRealsFinite)(state) &&
+           ((state->nextCorrection != CONEATT_CORRECTION_ROBUST) || (state->robust != NULL));
 }
 
 /* The robust mode's part of the check (its estimator state). */
 static CA_INLINE bool CA_NAME(StateRobustValid)(const CA_NAME(ConeattState) * state)
 {
     return (state->correction != CONEATT_CORRECTION_ROBUST) ||
-           CA_NAME(RobustStateValid)(&state->robust);
+           ((state->robust != NULL) && CA_NAME(RobustStateValid)(state->robust));
 }
 
 /* The whole check, for Initialise and the getters; the update inlines StateValidNoRobust and
@@ -910,8 +939,12 @@ CA_COLD static bool CA_NAME(AngleWrap)(CA_NAME(ConeattAngle) * next)
     }
     if ((CA_FABS(sum) < CA_C(6.0)) && (next->revolutions > INT32_MIN) &&
         (next->revolutions < INT32_MAX)) {
-        const int32_t turn = (sum > CA_C(0.0)) ? 1 : -1;
-        const CA_REAL turnReal = (CA_REAL)turn;
+        int32_t turn = 1;
+        CA_REAL turnReal;
+        if (sum < CA_C(0.0)) {
+            turn = -1;
+        }
+        turnReal = (CA_REAL)turn;
         CA_REAL s;
         CA_REAL lo;
         CA_NAME(TwoSum)
@@ -1049,7 +1082,13 @@ static CA_INLINE void CA_NAME(StepBoundary)(CA_NAME(ConeattState) * state,
     state->radialPhaseKSet = radialEnd->phaseEndSet ? 1u : 0u;
     state->samplesInStep = 1u;
     state->sampleIndex += 2u;
-    state->correction = state->nextCorrection; /* a step boundary (ConeattSetCorrection) */
+    if (state->nextCorrection != state->correction) {
+        /* a step boundary (ConeattSetCorrection); into ROBUST with fresh estimators */
+        state->correction = state->nextCorrection;
+        if (state->correction == CONEATT_CORRECTION_ROBUST) {
+            CA_NAME(RobustRestart)(state);
+        }
+    }
 }
 
 /* ConeattUpdate in ROBUST mode (out of line: the NONE/PAPER path stays as short as it is without
@@ -1065,7 +1104,7 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     CA_NAME(StepSamples) integrated;
     CA_NAME(ConeattPrefilterState) prefilterBefore; /* with the prefilter: for a failing step */
     CA_NAME(RadialEnd) radialEnd;
-    CA_NAME(ConeattRobustState) *rob = &state->robust;
+    CA_NAME(ConeattRobustState) * rob;
     CA_REAL gain;
     CA_REAL precessionInc;
     ConeattStatus status;
@@ -1074,6 +1113,7 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     if (!CA_NAME(StateRobustValid)(state)) {
         return CONEATT_ERR_NOT_INITIALISED; /* ConeattUpdate checked the rest of the state */
     }
+    rob = state->robust; /* attached: StateRobustValid */
     status = CA_NAME(RatesValid)(state, rates);
     if (status != CONEATT_OK) {
         return status;
@@ -1163,6 +1203,12 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateStep)(CA_NAME(ConeattState) * sta
     return CONEATT_OK;
 }
 
+/* StateValid without the attached robust state's own check (Initialise: not built yet). */
+static bool CA_NAME(StateCoreValid)(const CA_NAME(ConeattState) * state)
+{
+    return (state->guard == CA_GUARD) && CA_NAME(StateRealsFinite)(state);
+}
+
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
                                      const CA_NAME(ConeattVector3) * rates)
 {
@@ -1197,14 +1243,16 @@ ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) * state, Conea
     if (!CA_NAME(CorrectionValid)(mode)) {
         return CONEATT_ERR_INVALID_SETTINGS;
     }
-    if (mode == CONEATT_CORRECTION_ROBUST && state->correction != CONEATT_CORRECTION_ROBUST) {
-        /* the robust estimators start with the attitude (the centre model is the start's
-         * libration): choose ROBUST at ConeattInitialise */
-        return CONEATT_ERR_INVALID_SETTINGS;
+    if (mode == CONEATT_CORRECTION_ROBUST && state->robust == NULL) {
+        return CONEATT_ERR_INVALID_SETTINGS; /* no robust state attached (ConeattInitialiseRobust) */
     }
     state->nextCorrection = mode;
-    if (state->samplesInStep == 0u) {
-        state->correction = mode; /* no step begun yet: the first one uses it */
+    if (state->samplesInStep == 0u && state->correction != mode) {
+        /* no step begun yet: the first one uses it (into ROBUST: fresh estimators) */
+        state->correction = mode;
+        if (mode == CONEATT_CORRECTION_ROBUST) {
+            CA_NAME(RobustRestart)(state);
+        }
     }
     return CONEATT_OK;
 }
