@@ -22,7 +22,7 @@ if(CONEATT_ENABLE_Q31)
     if(NOT EXISTS "${CMAKE_CURRENT_LIST_DIR}/src/coneatt_q31.c")
         message(FATAL_ERROR "CONEATT_ENABLE_Q31: this tree has no src/coneatt_q31.c")
     endif()
-    list(APPEND CONEATT_SOURCES src/coneatt_q31.c)
+    list(APPEND CONEATT_SOURCES src/coneatt_q31.c src/coneatt_q31_eq.c src/coneatt_q31_prim.c)
     # the SI conversions of the q31 twin use double: host builds with the f64 twin only
     if(CONEATT_ENABLE_F64)
         list(APPEND CONEATT_SOURCES src/coneatt_q31_si.c)

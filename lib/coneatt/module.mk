@@ -47,9 +47,11 @@ math-exhaustive: $(TESTBINDIR)/test_coneatt_math  ## the own math primitives' er
 	CONEATT_MATH_EXHAUSTIVE=1 $(TESTBINDIR)/test_coneatt_math
 
 # ---- the fixed-point twin _q31 (integer only) ---------------------------------------------------
-# coneatt_q31.c is the twin (host and every Cortex-M build); coneatt_q31_si.c, the SI conversions,
-# is host only (it uses double). Both are part of the host library and CONEATT_HOST_OBJS.
-CONEATT_SRCS_Q31    := lib/coneatt/src/coneatt_q31.c
+# coneatt_q31.c, coneatt_q31_eq.c and coneatt_q31_prim.c are the twin (host and every Cortex-M
+# build: update & checks, the equations, the primitives); coneatt_q31_si.c, the SI conversions, is
+# host only (it uses double). All are part of the host library and CONEATT_HOST_OBJS.
+CONEATT_SRCS_Q31    := lib/coneatt/src/coneatt_q31.c lib/coneatt/src/coneatt_q31_eq.c \
+                       lib/coneatt/src/coneatt_q31_prim.c
 CONEATT_SRCS_Q31_SI := lib/coneatt/src/coneatt_q31_si.c
 CONEATT_Q31_HOST_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31) $(CONEATT_SRCS_Q31_SI))
 CONEATT_HOST_OBJS   += $(CONEATT_Q31_HOST_OBJS)

@@ -10,7 +10,8 @@ HOST_BINS += $(CONSUMER_REF)
 # The q31 consumer (tests/consumer/main_q31.c): its host reference, integer-only, so the Cortex-M0+
 # run must be bit-identical to it.
 CONSUMER_Q31_REF := $(HOSTDIR)/consumer/consumer_q31_ref
-$(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+$(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o \
+        $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31))
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^
 HOST_BINS += $(CONSUMER_Q31_REF)

@@ -16,8 +16,8 @@ HOST = BUILD / "host" / "q31" / "q31_target"
 M0 = BUILD / "q31" / "m0" / "q31_target.elf"
 M3 = BUILD / "q31" / "m3" / "q31_target.elf"
 M4F = BUILD / "q31" / "m4f" / "q31_target.elf"
-OBJS = [BUILD / "q31" / core / "obj" / "lib" / "coneatt" / "src" / "coneatt_q31.o"
-        for core in ("m0", "m3", "m4f")]
+OBJS = [BUILD / "q31" / core / "obj" / "lib" / "coneatt" / "src" / (part + ".o")
+        for core in ("m0", "m3", "m4f") for part in ("coneatt_q31", "coneatt_q31_eq", "coneatt_q31_prim")]
 
 
 def _require(paths):

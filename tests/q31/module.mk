@@ -19,7 +19,7 @@ define Q31_CORE_template
 $(Q31_DIR)/$(1)/obj/%.o: %.c tests/q31/module.mk mk/config.mk
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(Q31_CFLAGS) $(2) -c $$< -o $$@
-Q31_$(1)_LIB_OBJ := $(Q31_DIR)/$(1)/obj/lib/coneatt/src/coneatt_q31.o
+Q31_$(1)_LIB_OBJ := $$(patsubst %.c,$(Q31_DIR)/$(1)/obj/%.o,$$(CONEATT_SRCS_Q31))
 endef
 $(eval $(call Q31_CORE_template,m0,$(Q31_M0_ARCH)))
 $(eval $(call Q31_CORE_template,m3,$(Q31_M3_ARCH)))
@@ -31,7 +31,8 @@ Q31_TARGET_HOST := $(HOSTDIR)/q31/q31_target
 Q31_TARGET_M0   := $(Q31_DIR)/m0/q31_target.elf
 Q31_TARGET_M3   := $(Q31_DIR)/m3/q31_target.elf
 $(HOSTDIR)/obj/tests/q31/q31_target.o: HOST_CPPFLAGS += -DQ31_TARGET_HOST
-$(Q31_TARGET_HOST): $(HOSTDIR)/obj/tests/q31/q31_target.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+Q31_HOST_LIB_OBJS := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31))
+$(Q31_TARGET_HOST): $(HOSTDIR)/obj/tests/q31/q31_target.o $(Q31_HOST_LIB_OBJS)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^
 Q31_LINK = $(ARM_CC) $(1) --specs=nano.specs -nostartfiles -Wl,--gc-sections -T$(2) \
@@ -71,11 +72,11 @@ q31-bench: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F
 	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
 	    --m3 $(Q31_TARGET_M3) --m4f $(Q31_TARGET_M4F) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) \
 	    --json $(BUILD)/bench/q31.json
-	@echo "== q31 twin: code + tables (text of coneatt_q31.o, -O2) per core"
+	@echo "== q31 twin: code + tables (text of the coneatt_q31*.o objects, -O2) per core"
 	@$(ARM_SIZE) $(Q31_CORE_OBJS)
 
 Q31_EXHAUSTIVE := $(HOSTDIR)/q31/q31_exhaustive
-$(Q31_EXHAUSTIVE): $(HOSTDIR)/obj/tests/q31/q31_exhaustive.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+$(Q31_EXHAUSTIVE): $(HOSTDIR)/obj/tests/q31/q31_exhaustive.o $(Q31_HOST_LIB_OBJS)
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^ -lm
 q31-exhaustive: $(Q31_EXHAUSTIVE)                   ## q31 sin/cos over all 2^32 angles, reciprocal over all 2^31 inputs (minutes)
@@ -92,7 +93,8 @@ Q31_FUZZ_BIN     := $(Q31_FUZZ_DIR)/fuzz_q31
 Q31_FUZZ_SECONDS ?= 60
 Q31_FUZZ_CC      ?= clang
 Q31_FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-$(Q31_FUZZ_BIN): tests/q31/fuzz_q31.c tests/q31/fuzz_q31_entry.c lib/coneatt/src/coneatt_q31.c \
+$(Q31_FUZZ_BIN): tests/q31/fuzz_q31.c tests/q31/fuzz_q31_entry.c $(CONEATT_SRCS_Q31) \
+        lib/coneatt/src/coneatt_q31_internal.h \
         lib/coneatt/src/coneatt_common.c tests/q31/fuzz_q31.h lib/coneatt/include/coneatt_q31.h
 	@mkdir -p $(@D)
 	$(Q31_FUZZ_CC) $(STD_FLAGS) $(WARN_FLAGS) -O1 -g $(Q31_FUZZ_SAN) -fsanitize=fuzzer \

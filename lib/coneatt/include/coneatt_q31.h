@@ -1,7 +1,7 @@
 /*
  * coneatt_q31.h — the fixed-point twin `_q31` of the coneatt library: the same RK4 cone-attitude
  * update (h = 2/fs over samples k, k+1, k+2) and the same radial-gyro roll correction (paper eqs.
- * 15–26), in integer arithmetic only: no float, no double, no libm in lib/coneatt/src/coneatt_q31.c
+ * 15–26), in integer arithmetic only: no float, no double, no libm in lib/coneatt/src/coneatt_q31*.c
  * (`make q31-check` verifies it with nm on the Cortex-M0/M3/M4F objects). For FPU-less parts
  * (Cortex-M0/M0+/M3). Included by coneatt.h; may also be included on its own.
  *
@@ -91,24 +91,26 @@ typedef struct {
     ConeattAngle_q31 spin;       /**< δ3 total roll */
 } ConeattAttitude_q31;
 
-/** The state (128 bytes). Caller-allocated; treat the fields as private. */
+/** The state (124 bytes). Caller-allocated; treat the fields as private. */
 typedef struct {
     uint32_t guard;              /**< set by ConeattInitialise_q31; detects misuse */
     uint8_t correction;          /**< ConeattCorrection */
     uint8_t samplesInStep;       /**< 0, 1 or 2 samples of the current step */
     uint8_t stepShift;           /**< h/6 per Q20 unit in 2^-48 turn = stepMant·2^-stepShift */
     uint8_t corrShift;           /**< Δε (2^-48 turn) to Δε/h (Q20) = corrMant·2^-corrShift */
-    int64_t cacheLessX;          /**< sample k's Sum 2 integrand less ωx (Q24), when cacheValid */
     uint32_t cachePhase;         /**< sample k's radial phase (binary angle), when cacheValid */
-    uint32_t cacheValid;         /**< 1: the two above were computed from sampleK (PAPER only) */
+    int32_t cacheLessX;          /**< sample k's Sum 2 integrand less ωx (Q20), when cacheValid */
     int32_t maxRate;             /**< settings.maxRate (Q20 rad/s) */
     int32_t minRadialRate;       /**< settings.minRadialRate (Q20 rad/s) */
     int32_t sinNutationLimit;    /**< sin of settings.nutationLimit (Q30) */
     uint32_t stepMant;           /**< mantissa of the h/6 constant, [2^31, 2^32) */
     uint32_t corrMant;           /**< mantissa of the Δε/h constant, [2^31, 2^32) */
+    uint32_t halfMant;           /**< h/2 per Q20 unit in binary angle = halfMant·2^-halfShift */
     uint32_t cotMant;            /**< |cot(reference nutation)| = cotMant·2^-cotShift */
     uint8_t cotShift;            /**< exponent of cotMant */
     uint8_t cotNegative;         /**< 1: reference nutation above 90° (cot < 0) */
+    uint8_t cacheValid;          /**< 1: cachePhase and cacheLessX were computed from sampleK */
+    uint8_t halfShift;           /**< exponent of halfMant */
     uint16_t nutationLow;        /**< δ2 below `nutation`, 2^-48 turn */
     uint32_t nutation;           /**< δ2, 2^-32 turn */
     ConeattAngle_q31 precession; /**< δ1 */
@@ -181,8 +183,8 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
  * @param cosQ30 where cos goes (may be NULL) */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30);
 
-/** atan2(y, x) as a binary angle (CORDIC, 30 iterations on 32 bits). Max error 16·2^-32 turn
- * (1.3e-6°), checked on a dense grid of directions and magnitudes.
+/** atan2(y, x) as a binary angle (CORDIC, 22 iterations on 32 bits). Max error 400·2^-32 turn
+ * (3.4e-5°), checked on a dense grid of directions and magnitudes.
  * @param y any scale, common with x
  * @param x any scale, common with y
  * @return the angle of (x, y), 2^32 per turn; 0 for (0, 0) */
