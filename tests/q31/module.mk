@@ -5,6 +5,11 @@
 UNIT_TESTS += test_coneatt_q31
 test_coneatt_q31_OBJS := $(CONEATT_HOST_OBJS) $(SIM_LIB_OBJS)
 test_coneatt_q31_CPPFLAGS := -Ihost_sim
+# bit-exact checks of the twin's integer helpers (the Armv6-M product form among them), expected
+# values from 128-bit integers; sees the private header coneatt_q31_internal.h
+UNIT_TESTS += test_coneatt_q31_exact
+test_coneatt_q31_exact_OBJS := $(CONEATT_HOST_OBJS)
+test_coneatt_q31_exact_CPPFLAGS := -Ilib/coneatt/src
 
 # ---- the twin's objects per core, and the nm check ------------------------------------------------
 Q31_DIR       := $(BUILD)/q31

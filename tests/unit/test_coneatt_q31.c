@@ -130,7 +130,7 @@ void test_Atan2_DenseGridOfDirectionsAndMagnitudes(void)
     printf("atan2 max error (2^-32 turn) at |v| = 2^31..1000: %.1f %.1f %.1f %.1f %.1f %.1f\n",
            maxErr[0], maxErr[1], maxErr[2], maxErr[3], maxErr[4], maxErr[5]);
     for (r = 0u; r < 6u; r++) {
-        TEST_ASSERT_TRUE(maxErr[r] <= 16.0); /* 16·2^-32 turn = 1.3e-6 ° */
+        TEST_ASSERT_TRUE(maxErr[r] <= 32.0); /* 32·2^-32 turn = 2.7e-6 ° (stated bound) */
     }
 }
 
@@ -141,10 +141,10 @@ void test_Atan2_AxesQuadrantsAndExtremes(void)
     TEST_ASSERT_EQUAL_UINT32(0x40000000u, ConeattAtan2_q31(5, 0));
     TEST_ASSERT_EQUAL_UINT32(0x80000000u, ConeattAtan2_q31(0, -5));
     TEST_ASSERT_EQUAL_UINT32(0xC0000000u, ConeattAtan2_q31(-5, 0));
-    TEST_ASSERT_TRUE(Atan2Error(INT32_MIN, INT32_MIN) <= 16.0);
-    TEST_ASSERT_TRUE(Atan2Error(INT32_MAX, INT32_MIN) <= 16.0);
-    TEST_ASSERT_TRUE(Atan2Error(1, INT32_MAX) <= 16.0);
-    TEST_ASSERT_TRUE(Atan2Error(-1, 1) <= 16.0);
+    TEST_ASSERT_TRUE(Atan2Error(INT32_MIN, INT32_MIN) <= 32.0);
+    TEST_ASSERT_TRUE(Atan2Error(INT32_MAX, INT32_MIN) <= 32.0);
+    TEST_ASSERT_TRUE(Atan2Error(1, INT32_MAX) <= 32.0);
+    TEST_ASSERT_TRUE(Atan2Error(-1, 1) <= 32.0);
 }
 
 /* (r - 1/2)² <= x < (r + 1/2)², i.e. r² - r < x + 1/4 ... in integers: r² - r < x + 1 and

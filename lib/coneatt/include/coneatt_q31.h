@@ -183,8 +183,9 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
  * @param cosQ30 where cos goes (may be NULL) */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30);
 
-/** atan2(y, x) as a binary angle (CORDIC, 22 iterations on 32 bits). Max error 400·2^-32 turn
- * (3.4e-5°), checked on a dense grid of directions and magnitudes.
+/** atan2(y, x) as a binary angle (CORDIC, 12 iterations on 32 bits, then the residual y/x).
+ * Max error 32·2^-32 turn (2.7e-6°; 10 measured), checked on a dense grid of directions and
+ * magnitudes.
  * @param y any scale, common with x
  * @param x any scale, common with y
  * @return the angle of (x, y), 2^32 per turn; 0 for (0, 0) */

@@ -41,9 +41,8 @@ ConeattStatus ConeattBodyRatesFromCone_q31(const ConeattCone_q31 *angles,
     ConeattSinCos_q31(angles->precession - angles->spin, &sinPhase, &cosPhase);
     ConeattSinCos_q31(angles->nutation, &sinNutation, &cosNutation);
     precSin = Q31RoundAsr64((int64_t)coneRates->precession * sinNutation, 30);
-    x = Q31RoundAsr64((int64_t)coneRates->precession *
-                          ((int64_t)cosNutation - CONEATT_Q31_TRIG_ONE),
-                      30) +
+    x = Q31RoundAsr64(
+            (int64_t)coneRates->precession * ((int64_t)cosNutation - CONEATT_Q31_TRIG_ONE), 30) +
         (int64_t)coneRates->spin;
     y = -Q31RoundAsr64(precSin * cosPhase + (int64_t)coneRates->nutation * sinPhase, 30);
     z = Q31RoundAsr64(-precSin * sinPhase + (int64_t)coneRates->nutation * cosPhase, 30);
@@ -66,13 +65,45 @@ typedef struct {
     uint32_t omc;   /* 1 - cos δ2, Q31 (< 2; saturated at UINT32_MAX) */
 } Q31NutationTrig;
 
-#define Q31_PI_Q20          3294199 /* round(π·2^20): binary angle -> rad in Q51 */
-#define Q31_NUTATION_LINEAR 512     /* |Δδ2| (BAM) moved linearly: 7.5e-7 rad, (Δ²/2 < 3e-4 LSB) */
+#define Q31_PI_Q29       1686629713 /* round(π·2^29) */
+#define Q31_ROTATE_LIMIT 65536      /* |Δ| (BAM) rotated to second order: 9.6e-5 rad */
+#define Q31_NEWTON_LIMIT 131072     /* 1/sin refined by one Newton step within 2^-14 */
+
+/* Q30 -> Q31, 1.0 saturated to INT32_MAX (an error of 2^-31). */
+static int32_t Q31Trig31(int32_t v)
+{
+    return (v >= CONEATT_Q31_TRIG_ONE) ? INT32_MAX : (v * 2);
+}
 
 static uint32_t OneMinusCos(int32_t cosQ30)
 {
     const uint64_t v = (uint64_t)((int64_t)CONEATT_Q31_TRIG_ONE - cosQ30) << 1;
     return (v > (uint64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)v;
+}
+
+static int32_t ClampTrig(int32_t v)
+{
+    if (v > CONEATT_Q31_TRIG_ONE) {
+        return CONEATT_Q31_TRIG_ONE;
+    }
+    return (v < -CONEATT_Q31_TRIG_ONE) ? -CONEATT_Q31_TRIG_ONE : v;
+}
+
+/* sin and cos (Q30) of a + Δ from those of a, |Δ| < Q31_ROTATE_LIMIT: the rotation to second
+ * order, s' = s + c·dx - s·dx²/2, c' = c - s·dx - c·dx²/2 (dx = Δ in rad; the dropped dx³/6 <
+ * 1.5e-13). dx in Q43 from one high word; dx² (Q40, < 2^13.3) and the dx²/2 terms (< 5 LSB) from
+ * 16-bit parts, one MULS each. Error <= 1.2 LSB Q30 beyond that of (s, c). */
+static void RotateTrig(int32_t delta, int32_t *sinQ30, int32_t *cosQ30)
+{
+    const int32_t s = *sinQ30;
+    const int32_t c = *cosQ30;
+    const int32_t dx = Q31MulHiR(delta * 32768, Q31_PI_Q29);   /* Q43, |dx| < 2^29.7 */
+    const int32_t dxh = dx >> 15;                              /* Q28 */
+    const int32_t q = (dxh * dxh) >> 16;                       /* dx² Q40 */
+    const int32_t sHalf = (((s >> 15) * q) + (1 << 25)) >> 26; /* s·dx²/2, Q30 */
+    const int32_t cHalf = (((c >> 15) * q) + (1 << 25)) >> 26;
+    *sinQ30 = ClampTrig(s + ((Q31MulHiR(c, dx) + 1024) >> 11) - sHalf);
+    *cosQ30 = ClampTrig(c - ((Q31MulHiR(s, dx) + 1024) >> 11) - cHalf);
 }
 
 static bool NutationTrigFull(uint32_t nutation, int32_t sinLimit, Q31NutationTrig *t)
@@ -92,38 +123,32 @@ static bool NutationTrigFull(uint32_t nutation, int32_t sinLimit, Q31NutationTri
     return true;
 }
 
-/* The trigonometry of a stage's δ2 from the step's (t, for t->angle): reused when δ2 did not
- * move; when it moved by less than Q31_NUTATION_LINEAR, sin and cos rotated to first order and
- * 1/sin refined by one Newton step from the step's value (taken only when that value is within
- * 2^-16, so the result is within ~2^-31); otherwise computed in full. */
-static bool NutationTrigMove(uint32_t nutation, int32_t sinLimit, Q31NutationTrig *t)
+/* The trigonometry of a stage's δ2 from the step's (t0): the same when δ2 did not move; when it
+ * moved by less than Q31_ROTATE_LIMIT, sin and cos rotated (RotateTrig) and 1/sin refined by one
+ * Newton step from the step's value when that is within 2^-14 (so within ~2^-28 after it);
+ * otherwise computed in full. */
+static bool NutationTrigMove(uint32_t nutation, int32_t sinLimit, const Q31NutationTrig *t0,
+                             Q31NutationTrig *t)
 {
-    const int32_t off = Q31WrapInt32(nutation - t->angle);
+    const int32_t off = Q31WrapInt32(nutation - t0->angle);
+    int32_t s = t0->sin;
+    int32_t c = t0->cos;
     if (off == 0) {
+        *t = *t0;
         return true;
     }
-    if (off > -Q31_NUTATION_LINEAR && off < Q31_NUTATION_LINEAR) {
-        const int32_t dx = off * Q31_PI_Q20; /* Q51 rad, |dx| < 2^30.7 */
-        int32_t s = t->sin + (int32_t)Q31MulRS(t->cos, dx, 51);
-        int32_t c = t->cos - (int32_t)Q31MulRS(t->sin, dx, 51);
-        if (s > CONEATT_Q31_TRIG_ONE) {
-            s = CONEATT_Q31_TRIG_ONE;
-        }
-        if (c > CONEATT_Q31_TRIG_ONE) {
-            c = CONEATT_Q31_TRIG_ONE;
-        }
-        if (c < -CONEATT_Q31_TRIG_ONE) {
-            c = -CONEATT_Q31_TRIG_ONE;
-        }
+    if (off > -Q31_ROTATE_LIMIT && off < Q31_ROTATE_LIMIT) {
+        RotateTrig(off, &s, &c);
         if (s < sinLimit || s <= 0) {
             return false;
         }
-        if (Q31Clz32((uint32_t)s) == t->lz) {
-            const uint32_t m = (uint32_t)s << t->lz;
-            const int32_t e = (int32_t)Q31Asr64(Q31RemainderFromHalf(Q31MulU64(m, t->recip)), 32);
-            if (e > -(1 << 15) && e < (1 << 15)) {
-                const int64_t next = (int64_t)t->recip + Q31MulRU(e, t->recip, 31);
+        if (Q31Clz32((uint32_t)s) == t0->lz) {
+            const uint32_t m = (uint32_t)s << t0->lz;
+            const int32_t e = (int32_t)Q31Asr64(Q31RemainderFromHalf(Q31MulU64(m, t0->recip)), 32);
+            if (e > -Q31_NEWTON_LIMIT && e < Q31_NEWTON_LIMIT) {
+                const int64_t next = (int64_t)t0->recip + Q31MulHiRU(2 * e, t0->recip);
                 t->recip = (next > (int64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)next;
+                t->lz = t0->lz;
                 t->angle = nutation;
                 t->sin = s;
                 t->cos = c;
@@ -144,32 +169,34 @@ typedef struct {
     int32_t spinLessX; /* δ3' - ωx */
 } Q31Rates;
 
-/* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 - δ3 and the nutation's
- * trigonometry. The spin rate without its ωx term, as in coneatt_impl.inc:
+/* Eq. (4): cone-attitude rates from body rates, for the phase φ = δ1 - δ3 (its sin and cos, Q30)
+ * and the nutation's trigonometry. The spin rate without its ωx term, as in coneatt_impl.inc:
  *   δ1' = -(cos φ ωy + sin φ ωz)/sin δ2,  δ2' = -sin φ ωy + cos φ ωz,
  *   δ3' - ωx = δ1'·(1 - cos δ2).
- * The in-plane rate and δ2' from four rounded Q30 x Q20 products (Q20, |.| < 2^32); δ1' from the
- * in-plane magnitude times the reciprocal mantissa, rounded once to Q20. False when a rate leaves
- * ±INT32_MAX. */
-static bool StageRates(uint32_t phase, const Q31NutationTrig *t, const ConeattVector3_q31 *w,
-                       Q31Rates *k)
+ * The in-plane rate and δ2' from four rounded high words Q31 x Q20 -> Q19 (|.| < 2^30.5); δ1' from
+ * the in-plane rate times the reciprocal mantissa, rounded once to Q20; δ3' - ωx from the exact
+ * 64-bit product (its rounding is not dithered by the rotation, so it keeps Q20). False when a
+ * rate leaves ±INT32_MAX. */
+static bool StageRates(int32_t sinPhase, int32_t cosPhase, const Q31NutationTrig *t,
+                       const ConeattVector3_q31 *w, Q31Rates *k)
 {
-    int32_t s;
-    int32_t c;
-    int64_t inPlane;
+    const int32_t s = Q31Trig31(sinPhase);
+    const int32_t c = Q31Trig31(cosPhase);
+    int32_t inPlane;
     int64_t nutation;
     int64_t precession;
     uint64_t product;
-    ConeattSinCos_q31(phase, &s, &c);
-    inPlane = Q31MulRS(c, w->y, 30) + Q31MulRS(s, w->z, 30);
-    nutation = Q31MulRS(c, w->z, 30) - Q31MulRS(s, w->y, 30);
-    /* |inPlane| < 2^32; δ1' = -inPlane·recip·2^(lz - 33), 33 - lz in [2, 32]: a product of
-     * 2^63 or more is out of range (and would overflow the rounding) */
-    product = Q31MulU64((uint32_t)Q31AbsU64(inPlane), t->recip);
-    if (product >= (UINT64_C(1) << 63)) {
-        return false;
+    /* Q31 x Q20 high words: Q19, |.| < 2^30 each */
+    inPlane = Q31MulHiR(c, w->y) + Q31MulHiR(s, w->z);
+    nutation = 2 * ((int64_t)Q31MulHiR(c, w->z) - (int64_t)Q31MulHiR(s, w->y));
+    /* δ1' = -inPlane·recip·2^(lz - 32) (Q20): one high word when inPlane·2^lz fits 31 bits,
+     * otherwise the 64-bit product rounded by 32 - lz in [1, 31] */
+    if (inPlane < (INT32_C(1) << (31u - t->lz)) && inPlane > -(INT32_C(1) << (31u - t->lz))) {
+        precession = -(int64_t)Q31MulHiRU(Q31WrapInt32((uint32_t)inPlane << t->lz), t->recip);
+    } else {
+        product = Q31MulU64(Q31AbsU32(inPlane), t->recip);
+        precession = Q31RoundSigned(product, inPlane > 0, 32u - t->lz);
     }
-    precession = Q31RoundSigned(product, inPlane > 0, 33u - t->lz);
     if (!RateInt32(precession, &k->precession) || !RateInt32(nutation, &k->nutation) ||
         !RateInt32(Q31MulRU(k->precession, t->omc, 31), &k->spinLessX)) {
         return false;
@@ -185,13 +212,16 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
     Q31NutationTrig t;
     Q31Rates rates;
     ConeattConeRates_q31 out;
+    int32_t s;
+    int32_t c;
     if (angles == NULL || bodyRates == NULL || coneRates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
     if (!NutationTrigFull(angles->nutation, sinNutationLimitQ30, &t)) {
         return CONEATT_ERR_SINGULAR_NUTATION;
     }
-    if (!StageRates(angles->precession - angles->spin, &t, bodyRates, &rates)) {
+    ConeattSinCos_q31(angles->precession - angles->spin, &s, &c);
+    if (!StageRates(s, c, &t, bodyRates, &rates)) {
         return CONEATT_ERR_INPUT_RANGE;
     }
     out.precession = rates.precession;
@@ -225,8 +255,7 @@ static bool PhaseRateIntegrandLessX(const ConeattState_q31 *st, const ConeattVec
 {
     uint64_t magnitude;
     bool negative;
-    if (!Q31ShiftRoundU64(Q31MulU64(mag, st->cotMant), shift + (int32_t)st->cotShift,
-                          &magnitude) ||
+    if (!Q31ShiftRoundU64(Q31MulU64(mag, st->cotMant), shift + (int32_t)st->cotShift, &magnitude) ||
         magnitude > (uint64_t)INT32_MAX) {
         return false;
     }
@@ -258,8 +287,7 @@ static bool Sum2Step(const ConeattState_q31 *st, int64_t simpsonX, const int32_t
  * settings' minimum, |ω_r| from the CORDIC, within 2^-25); -1: a value out of its format. A pure
  * function of the sample and the settings, so the values of sample k+2 are kept in the state for
  * the next step's sample k. */
-static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31 *w,
-                            Q31Radial *out)
+static int32_t SampleRadial(const ConeattState_q31 *st, const ConeattVector3_q31 *w, Q31Radial *out)
 {
     uint32_t mag;
     int32_t shift;
@@ -328,8 +356,20 @@ int32_t Q31RollErrorStep(const ConeattState_q31 *st, const ConeattVector3_q31 *c
  * keep the product below 2^44 (Q31MulShift cannot fail; a failure is reported all the same). */
 static bool StageOffset(const ConeattState_q31 *st, int64_t rate, uint32_t *offset)
 {
+    const uint32_t sh = (uint32_t)st->halfShift;
     int64_t q;
-    if (!Q31MulShift(rate, st->halfMant, (uint32_t)st->halfShift, &q)) {
+    if (rate <= Q31_RATE_MAX && rate >= -Q31_RATE_MAX) {
+        /* one high word, then the rest of the shift (rounded) or a left shift for sh < 32
+         * (offsets then on a grid of 2^(32 - sh) <= 2^10 BAM, fs < 652 Hz) */
+        const int32_t p = Q31MulHiRU((int32_t)rate, st->halfMant);
+        if (sh >= 32u) {
+            *offset = (sh == 32u) ? (uint32_t)p : (uint32_t)Q31RoundAsr64((int64_t)p, sh - 32u);
+        } else {
+            *offset = (uint32_t)p << (32u - sh);
+        }
+        return true;
+    }
+    if (!Q31MulShift(rate, st->halfMant, sh, &q)) {
         return false;
     }
     *offset = (uint32_t)((uint64_t)q & 0xFFFFFFFFu);
@@ -344,11 +384,13 @@ ConeattStatus Q31Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q31 *c
                          int64_t correctionRate, Q31Increment *inc)
 {
     static const uint8_t stageSample[4] = { 0u, 1u, 1u, 2u };
-    static const uint8_t stageWeight[4] = { 1u, 2u, 2u, 1u };
     const uint32_t phase0 = st->precession.angle - st->spin.angle;
     Q31NutationTrig t0;
     uint32_t phaseOffset = 0u;
     uint32_t nutationOffset = 0u;
+    uint32_t lastOffset = 0u; /* stage 2's phase offset, for stage 3 */
+    int32_t sinPhase = 0;
+    int32_t cosPhase = 0;
     int64_t sumPrecession = 0;
     int64_t sumNutation = 0;
     int64_t sumSpin = 0;
@@ -358,19 +400,31 @@ ConeattStatus Q31Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q31 *c
     }
     for (i = 0u; i < 4u; i++) {
         const ConeattVector3_q31 *wi = w[stageSample[i]];
-        const int64_t weight = (int64_t)stageWeight[i];
-        Q31NutationTrig t = t0;
+        Q31NutationTrig moved;
+        const Q31NutationTrig *t = &t0;
         Q31Rates k;
         int64_t phaseRate;
-        if (i > 0u && !NutationTrigMove(st->nutation + nutationOffset, st->sinNutationLimit, &t)) {
-            return CONEATT_ERR_SINGULAR_NUTATION;
+        if (i > 0u) {
+            if (!NutationTrigMove(st->nutation + nutationOffset, st->sinNutationLimit, &t0,
+                                  &moved)) {
+                return CONEATT_ERR_SINGULAR_NUTATION;
+            }
+            t = &moved;
         }
-        if (!StageRates(phase0 + phaseOffset, &t, wi, &k)) {
+        if (i == 2u && Q31WrapInt32(phaseOffset - lastOffset) > -Q31_ROTATE_LIMIT &&
+            Q31WrapInt32(phaseOffset - lastOffset) < Q31_ROTATE_LIMIT) {
+            /* stage 3's phase is stage 2's moved by the difference of two h/2 offsets */
+            RotateTrig(Q31WrapInt32(phaseOffset - lastOffset), &sinPhase, &cosPhase);
+        } else {
+            ConeattSinCos_q31(phase0 + phaseOffset, &sinPhase, &cosPhase);
+        }
+        lastOffset = phaseOffset;
+        if (!StageRates(sinPhase, cosPhase, t, wi, &k)) {
             return CONEATT_ERR_INPUT_RANGE;
         }
         /* φ' = δ1' - δ3', |φ'| < 3·2^31 + 2^33 < 2^34 */
-        phaseRate = (int64_t)k.precession -
-                    ((int64_t)k.spinLessX + ((int64_t)wi->x - correctionRate));
+        phaseRate =
+            (int64_t)k.precession - ((int64_t)k.spinLessX + ((int64_t)wi->x - correctionRate));
         if (!StageOffset(st, phaseRate, &phaseOffset) ||
             !StageOffset(st, (int64_t)k.nutation, &nutationOffset)) {
             return CONEATT_ERR_INPUT_RANGE;
@@ -379,9 +433,15 @@ ConeattStatus Q31Rk4Step(const ConeattState_q31 *st, const ConeattVector3_q31 *c
             phaseOffset *= 2u;
             nutationOffset *= 2u;
         }
-        sumPrecession += weight * k.precession;
-        sumNutation += weight * k.nutation;
-        sumSpin += weight * k.spinLessX;
+        /* weights 1, 2, 2, 1 */
+        sumPrecession += (int64_t)k.precession;
+        sumNutation += (int64_t)k.nutation;
+        sumSpin += (int64_t)k.spinLessX;
+        if (i == 1u || i == 2u) {
+            sumPrecession += (int64_t)k.precession;
+            sumNutation += (int64_t)k.nutation;
+            sumSpin += (int64_t)k.spinLessX;
+        }
     }
     if (!Q31StepIncrement(st, sumPrecession, &inc->precession) ||
         !Q31StepIncrement(st, sumNutation, &inc->nutation) ||

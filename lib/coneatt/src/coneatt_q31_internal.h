@@ -21,10 +21,10 @@
 #define Q31_GUARD 0x51333143u /* "Q31C" */
 
 /* Bounds (see the table in coneatt_q31.c). */
-#define Q31_T48_BOUND (INT64_C(1) << 62) /* angle increments (T48) */
-#define Q31_RATE_MAX  ((int64_t)INT32_MAX) /* every Q20 rate of a stage */
-#define Q31_CORR_BOUND (INT64_C(1) << 33)  /* Δε/h (Q20): 8192 rad/s */
-#define Q31_TURN_T48  (INT64_C(1) << 48)
+#define Q31_T48_BOUND  (INT64_C(1) << 62)   /* angle increments (T48) */
+#define Q31_RATE_MAX   ((int64_t)INT32_MAX) /* every Q20 rate of a stage */
+#define Q31_CORR_BOUND (INT64_C(1) << 33)   /* Δε/h (Q20): 8192 rad/s */
+#define Q31_TURN_T48   (INT64_C(1) << 48)
 
 /* floor(v / 2^s), 0 <= s <= 63: an arithmetic shift. C99 leaves >> of a negative value
  * implementation-defined; gcc and clang (the project's compilers) shift arithmetically, and the
@@ -120,6 +120,44 @@ static inline uint64_t Q31MulU64(uint32_t a, uint32_t b)
 #endif
 }
 
+/* round(a·b / 2^32) (halves up), a and b signed: the high word of the product, the hot path's
+ * multiply (|result| <= 2^30). On Armv6-M from four 16x16 MULS: a·b + 2^31 = (ah·bh + m1/2^16 +
+ * m2/2^16)·2^32 + (low halves of m1, m2 + ll/2^16 + 2^15)·2^16 + (ll mod 2^16), with
+ * m1 = ah·bl, m2 = al·bh (each |.| < 2^31), floor division throughout (arithmetic shifts). */
+static inline int32_t Q31MulHiR(int32_t a, int32_t b)
+{
+#if defined(__ARM_ARCH_6M__) || defined(Q31_PORTABLE_MUL)
+    const int32_t ah = a >> 16;
+    const int32_t bh = b >> 16;
+    const uint32_t al = (uint32_t)a & 0xFFFFu;
+    const uint32_t bl = (uint32_t)b & 0xFFFFu;
+    const int32_t m1 = ah * (int32_t)bl;
+    const int32_t m2 = (int32_t)al * bh;
+    const uint32_t t =
+        ((al * bl) >> 16) + ((uint32_t)m1 & 0xFFFFu) + ((uint32_t)m2 & 0xFFFFu) + 0x8000u;
+    return (ah * bh) + (m1 >> 16) + (m2 >> 16) + (int32_t)(t >> 16);
+#else
+    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + INT64_C(0x80000000), 32u);
+#endif
+}
+
+/* round(a·b / 2^32) (halves up), a signed, b unsigned (|result| < 2^31). */
+static inline int32_t Q31MulHiRU(int32_t a, uint32_t b)
+{
+#if defined(__ARM_ARCH_6M__) || defined(Q31_PORTABLE_MUL)
+    const int32_t ah = a >> 16;
+    const uint32_t bh = b >> 16;
+    const uint32_t al = (uint32_t)a & 0xFFFFu;
+    const uint32_t bl = b & 0xFFFFu;
+    const int32_t m1 = ah * (int32_t)bl;
+    const uint32_t m2 = al * bh;
+    const uint32_t t = ((al * bl) >> 16) + ((uint32_t)m1 & 0xFFFFu) + (m2 & 0xFFFFu) + 0x8000u;
+    return (ah * (int32_t)bh) + (m1 >> 16) + (int32_t)(m2 >> 16) + (int32_t)(t >> 16);
+#else
+    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + INT64_C(0x80000000), 32u);
+#endif
+}
+
 /* round(±p / 2^s) (halves up) for a magnitude p and a sign, 1 <= s <= 63: -p rounds as
  * -floor((p + 2^(s-1) - 1) / 2^s). */
 static inline int64_t Q31RoundSigned(uint64_t p, bool negative, uint32_t s)
@@ -164,7 +202,7 @@ uint32_t Q31Polar(int32_t y, int32_t x, uint32_t *mag, int32_t *magShift);
 /* *out = round(a·m / 2^sh), 0 <= sh <= 90, exact; false when |result| >= 2^62. */
 bool Q31MulShift(int64_t a, uint32_t m, uint32_t sh, int64_t *out);
 
-/* round(v / 2^k) for k >= 0, v·2^-k for k < 0 (k in [-63, 127]); false when the result >= 2^62. */
+/* round(v / 2^k) for k >= 0, v·2^-k for k < 0 (k in [-62, 127]); false when the result >= 2^62. */
 bool Q31ShiftRoundU64(uint64_t v, int32_t k, uint64_t *out);
 
 /* v > 0 as a normalised mantissa in [2^31, 2^32) and the exponent s: v ≈ mant·2^s. */

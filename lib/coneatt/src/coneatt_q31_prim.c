@@ -118,8 +118,8 @@ void Q31Normalise(uint64_t v, uint32_t *mant, int32_t *s)
 /* Table + Taylor: angle = a0 + x with a0 the nearest of 64 points per quadrant (|x| <= 0.0123
  * rad), sin(a0 + x) = s0 - s0·(1 - cos x) + c0·sin x, cos(a0 + x) = c0 - c0·(1 - cos x) - s0·sin x,
  * 1 - cos x = x²/2 - x⁴/24, sin x = x - x³/6 (truncation < 3e-12). x in Q36, x² in Q40, 1 - cos x
- * in Q41; the small terms x³/6 and x⁴/24 from 16-bit parts (one MULS each); the two corrections of
- * each result summed in Q34 and rounded once. Six 32x32 products per call. */
+ * in Q41 then Q36; the small terms x³/6 and x⁴/24 from 16-bit parts (one MULS each); the two
+ * corrections of each result summed in Q34 and rounded once. Six high-word products per call. */
 void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30)
 {
     /* sin(k·90°/64), k = 0..64, Q30 (round(sin·2^30); checked against libm by the unit test) */
@@ -137,20 +137,21 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30)
     };
     const uint32_t quadrant = angle >> 30;
     const uint32_t r = angle & 0x3FFFFFFFu;
-    const uint32_t idx = (r + 0x800000u) >> 24;                   /* 0..64 */
-    const int32_t d = (int32_t)r - (int32_t)(idx << 24);          /* [-2^23, 2^23) BAM */
-    const int32_t x = (int32_t)Q31MulRS(d, Q31_PI_Q29, 24);       /* Q36 rad, |x| < 2^29.7 */
-    const int32_t x2 = (int32_t)Q31MulRS(x, x, 32);               /* Q40, < 2^27.3 */
-    const int32_t x2h = x2 >> 14;                                 /* Q26, < 2^13.3 */
-    const int32_t x4q = (x2h * x2h) >> 16;                        /* x⁴ Q36, < 1600 */
-    const int32_t x3 = ((x >> 14) * x2h) >> 12;                   /* x³ Q36, < 2^17 */
-    const int32_t vc = x2 - ((x4q * 21845) >> 14);                /* 1 - cos x, Q41 */
-    const int32_t sx = x - ((x3 * 10923) >> 16);                  /* sin x, Q36 */
+    const uint32_t idx = (r + 0x800000u) >> 24; /* 0..64 */
+    /* d = r - idx·2^24 in [-2^23, 2^23) BAM; d·2^8 is the wrapped r·2^8 */
+    const int32_t d8 = Q31WrapInt32(r << 8);
+    const int32_t x = Q31MulHiR(d8, Q31_PI_Q29); /* Q36 rad = d·π·2^5, |x| < 2^29.7 */
+    const int32_t x2 = Q31MulHiR(x, x);          /* Q40, < 2^27.3 */
+    const int32_t x2h = x2 >> 14;                /* Q26, < 2^13.3 */
+    const int32_t x4q = (x2h * x2h) >> 16;       /* x⁴ Q36, < 1600 */
+    const int32_t x3 = ((x >> 14) * x2h) >> 12;  /* x³ Q36, < 2^17 */
+    const int32_t vc = ((x2 - ((x4q * 21845) >> 14)) + 16) >> 5; /* 1 - cos x, Q36 */
+    const int32_t sx = x - ((x3 * 10923) >> 16);                 /* sin x, Q36 */
     const int32_t s0 = kSinQ30[idx];
     const int32_t c0 = kSinQ30[64u - idx];
     /* corrections in Q34 (|.| < 2^28) */
-    const int32_t ds = (int32_t)(Q31MulRS(c0, sx, 32) - Q31MulRS(s0, vc, 37));
-    const int32_t dc = (int32_t)(-Q31MulRS(s0, sx, 32) - Q31MulRS(c0, vc, 37));
+    const int32_t ds = Q31MulHiR(c0, sx) - Q31MulHiR(s0, vc);
+    const int32_t dc = -Q31MulHiR(s0, sx) - Q31MulHiR(c0, vc);
     int32_t s = s0 + ((ds + 8) >> 4);
     int32_t c = c0 + ((dc + 8) >> 4);
     int32_t t;
@@ -187,26 +188,40 @@ void ConeattSinCos_q31(uint32_t angle, int32_t *sinQ30, int32_t *cosQ30)
 
 /* ---- atan2 and magnitude ----------------------------------------------------------------------- */
 
-#define Q31_CORDIC_N        22          /* iterations */
-#define Q31_CORDIC_INV_GAIN 2608131496u /* round(2^32 / Π sqrt(1 + 2^-2i)), i < 22 */
+/* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start */
+static const uint32_t kRecipStart[64] = {
+    4261672976u, 4196609266u, 4133502360u, 4072265288u, 4012816160u, 3955077798u, 3898977403u,
+    3844446251u, 3791419406u, 3739835469u, 3689636335u, 3640766979u, 3593175254u, 3546811703u,
+    3501629388u, 3457583735u, 3414632384u, 3372735055u, 3331853418u, 3291950981u, 3252992982u,
+    3214946280u, 3177779271u, 3141461794u, 3105965050u, 3071261530u, 3037324939u, 3004130131u,
+    2971653048u, 2939870663u, 2908760920u, 2878302691u, 2848475720u, 2819260584u, 2790638649u,
+    2762592030u, 2735103552u, 2708156719u, 2681735678u, 2655825188u, 2630410593u, 2605477791u,
+    2581013211u, 2557003786u, 2533436930u, 2510300520u, 2487582868u, 2465272708u, 2443359173u,
+    2421831779u, 2400680410u, 2379895298u, 2359467012u, 2339386442u, 2319644784u, 2300233531u,
+    2281144456u, 2262369604u, 2243901281u, 2225732040u, 2207854674u, 2190262207u, 2172947881u,
+    2155905153u
+};
+
+#define Q31_CORDIC_N        12          /* iterations */
+#define Q31_CORDIC_INV_GAIN 2608131600u /* round(2^32 / Π sqrt(1 + 2^-2i)), i < 12 */
+#define Q31_BAM_PER_RAD     683565276u  /* round(2^32 / 2π) */
 
 /* CORDIC vectoring on the first octant (0 <= yy <= xx, xx > 0), the vector scaled by 2^k so that
  * xx is in [2^29, 2^30) (with the gain 1.647 the magnitude stays below 2^32, held unsigned):
  * Q31_CORDIC_N iterations with rounded shifts, always all of them (the gain must not depend on the
- * input). Returns the angle (BAM, <= 1/8 turn; residual <= atan(2^-21) = 326·2^-32 turn, plus the
- * roundings), *mag = |v|·2^k·(1 ± 2^-25), *k the scale. The shifts of y, which can be negative,
- * use >> on a signed value: implementation-defined in C99, arithmetic on every compiler this
- * project builds with (gcc, clang); the unit test's dense grid and the target test would show
- * anything else. */
+ * input), leave a residual angle θ = atan(y/x) with |y/x| <= 2^-11. The finish: θ = t - t³/3
+ * with t = y/x (t³/3 < 2^-34 rad dropped), 1/x from the reciprocal table and one Newton step
+ * (relative 2^-14, so |error| <= 2^-25 rad = 20·2^-32 turn), and |v| = x·(1 + t²/2)/gain. Returns
+ * the angle (BAM, <= 1/8 turn), *mag = |v|·2^k (relative error <= 2^-25), *k the scale. The
+ * shifts of y, which can be negative, use >> on a signed value: implementation-defined in C99,
+ * arithmetic on every compiler this project builds with (gcc, clang); the unit test's dense grid
+ * and the target test would show anything else. */
 static uint32_t CordicOctant(uint32_t xx, uint32_t yy, uint32_t *mag, int32_t *k)
 {
-    /* atan(2^-i) as binary angles, i = 0..21 (round(atan(2^-i)·2^32/2π)) */
-    static const uint32_t kAtanBam[Q31_CORDIC_N] = {
-        536870912u, 316933406u, 167458907u, 85004756u, 42667331u, 21354465u,
-        10679838u,  5340245u,   2670163u,   1335087u,  667544u,   333772u,
-        166886u,    83443u,     41722u,     20861u,    10430u,    5215u,
-        2608u,      1304u,      652u,       326u
-    };
+    /* atan(2^-i) as binary angles, i = 0..11 (round(atan(2^-i)·2^32/2π)) */
+    static const uint32_t kAtanBam[Q31_CORDIC_N] = { 536870912u, 316933406u, 167458907u, 85004756u,
+                                                     42667331u,  21354465u,  10679838u,  5340245u,
+                                                     2670163u,   1335087u,   667544u,    333772u };
     const uint32_t lz = Q31Clz32(xx);
     uint32_t x;
     int32_t y;
@@ -243,7 +258,23 @@ static uint32_t CordicOctant(uint32_t xx, uint32_t yy, uint32_t *mag, int32_t *k
             z -= kAtanBam[i];
         }
     }
-    *mag = (uint32_t)((Q31MulU64(x, Q31_CORDIC_INV_GAIN) + 0x80000000u) >> 32);
+    {                                    /* the finish: x in [2^29.7, 2^31.3), |y| <= x·2^-11 */
+        const uint32_t xl = Q31Clz32(x); /* 0..2 */
+        const uint32_t m = x << xl;
+        uint32_t r = kRecipStart[(m >> 25) & 63u]; /* 2^63/m within 2^-7 */
+        const int32_t e = (int32_t)Q31Asr64(Q31RemainderFromHalf(Q31MulU64(m, r)), 32);
+        int32_t t;  /* y/x in Q(31 - xl), |t| <= 2^20.3 */
+        int32_t t2; /* t²/2 in Q32, <= 2^9 */
+        uint32_t g;
+        const int64_t rn = (int64_t)r + Q31MulHiRU(2 * e, r); /* within 2^-14 */
+        r = (rn > (int64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)rn;
+        t = Q31MulHiRU(y, r);
+        /* θ = t·2^(xl - 31) rad, t²/2 = t²·2^(2xl - 62)/2 in Q32 (|t| << 3 < 2^23.3) */
+        z += (uint32_t)Q31MulHiRU(t * (2 << xl), Q31_BAM_PER_RAD);
+        t2 = Q31MulHiR(t * (2 << xl), t * (1 << xl));
+        g = (uint32_t)((Q31MulU64(x, Q31_CORDIC_INV_GAIN) + 0x80000000u) >> 32);
+        *mag = g + (((g >> 9) * (uint32_t)t2) >> 23);
+    }
     return z;
 }
 
@@ -318,8 +349,8 @@ uint32_t ConeattSqrt_q31(uint64_t x)
     shift = Q31Clz64(x) & ~1u;
     halfShift = shift / 2u;
     v = x << shift;
-    s = FloorSqrt32((uint32_t)(v >> 32)) << 16; /* s <= sqrt(v) */
-    rem = v - Q31MulU64(s, s);                  /* < 2^50 */
+    s = FloorSqrt32((uint32_t)(v >> 32)) << 16;                        /* s <= sqrt(v) */
+    rem = v - Q31MulU64(s, s);                                         /* < 2^50 */
     s64 = (uint64_t)s + (uint64_t)((uint32_t)(rem >> 17) / (s >> 16)); /* >= floor(sqrt(v)) - 1 */
     s = (s64 > (uint64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)s64;
     for (i = 0u; i < 4u && Q31MulU64(s, s) > v; i++) {
@@ -342,19 +373,6 @@ uint32_t ConeattSqrt_q31(uint64_t x)
  * error 2^-7 -> 2^-14 -> 2^-28 -> ~2^-31), then exact rounding with the remainder. */
 uint32_t ConeattReciprocal_q31(uint32_t m)
 {
-    /* round(2^63 / (2^31 + (j + 1/2)·2^25)), j = 0..63: the Newton start */
-    static const uint32_t kRecipStart[64] = {
-        4261672976u, 4196609266u, 4133502360u, 4072265288u, 4012816160u, 3955077798u, 3898977403u,
-        3844446251u, 3791419406u, 3739835469u, 3689636335u, 3640766979u, 3593175254u, 3546811703u,
-        3501629388u, 3457583735u, 3414632384u, 3372735055u, 3331853418u, 3291950981u, 3252992982u,
-        3214946280u, 3177779271u, 3141461794u, 3105965050u, 3071261530u, 3037324939u, 3004130131u,
-        2971653048u, 2939870663u, 2908760920u, 2878302691u, 2848475720u, 2819260584u, 2790638649u,
-        2762592030u, 2735103552u, 2708156719u, 2681735678u, 2655825188u, 2630410593u, 2605477791u,
-        2581013211u, 2557003786u, 2533436930u, 2510300520u, 2487582868u, 2465272708u, 2443359173u,
-        2421831779u, 2400680410u, 2379895298u, 2359467012u, 2339386442u, 2319644784u, 2300233531u,
-        2281144456u, 2262369604u, 2243901281u, 2225732040u, 2207854674u, 2190262207u, 2172947881u,
-        2155905153u
-    };
     uint32_t x;
     int64_t rem;
     uint32_t i;
@@ -364,7 +382,7 @@ uint32_t ConeattReciprocal_q31(uint32_t m)
     x = kRecipStart[(m >> 25) & 63u];
     for (i = 0u; i < 3u; i++) {
         const int32_t e = (int32_t)Q31Asr64(Q31RemainderFromHalf(Q31MulU64(m, x)), 32); /* < 2^25 */
-        const int64_t next = (int64_t)x + Q31MulRU(e, x, 31);
+        const int64_t next = (int64_t)x + Q31MulHiRU(2 * e, x); /* x·e/2^31 */
         x = (next > (int64_t)UINT32_MAX) ? UINT32_MAX : (uint32_t)next;
     }
     /* exact rounding: |2^63 - m·x| <= m/2 */
