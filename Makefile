@@ -36,6 +36,7 @@ include mk/rules.mk
 # Module fragments add to these lists.
 HOST_BINS     :=
 M4F_ELFS      :=
+FW_EXTRA_ELFS :=
 UNIT_TESTS    :=
 SIM_DEPS      :=
 PAPER_DEPS    :=
@@ -110,11 +111,11 @@ target-test:                                        ## lib/coneatt on mps2-an386
 	+@$(MAKE) --no-print-directory q31-target-test
 _target-test-build: $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) ; @:
 
-firmware:                                           ## Cortex-M4F build: library + every image in M4F_ELFS, with sizes
+firmware:                                           ## Cortex-M4F build: library + every image in M4F_ELFS (+ the Cortex-M0+ q31 image), with sizes
 	@$(DEPS_QUICK)
 	+@$(MAKE) --no-print-directory _firmware-build
-	@$(ARM_SIZE) -t $(CONEATT_M4F_LIB) $(M4F_ELFS)
-_firmware-build: $(CONEATT_M4F_LIB) $(M4F_ELFS)
+	@$(ARM_SIZE) -t $(CONEATT_M4F_LIB) $(M4F_ELFS) $(FW_EXTRA_ELFS)
+_firmware-build: $(CONEATT_M4F_LIB) $(M4F_ELFS) $(FW_EXTRA_ELFS)
 	$(CCDB_WRITE)
 
 size: _firmware-build                               ## arm-none-eabi-size of the M4F library objects and ELF images

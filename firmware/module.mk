@@ -4,6 +4,8 @@
 #                                   (+ .map, .hex); built and checked (`make stm32g4-check`), not run
 #   build/host/coneatt-fw-blank     the firmware on hal/blank (link check / target-main template)
 #   build/m4f/coneatt-fw-blank.elf  the same for Cortex-M4F (QEMU mps2-an386)
+#   build/m0p/coneatt-fw-g0.elf     the FPU-less image: firmware/main_stm32g0.c on hal/stm32g0 with
+#                                   the q31 twin (a minimal loop, see the file); `make stm32g0-check`
 # The host programs (coneatt-fw on SocketCAN, the frame tool) are host_sim/programs/module.mk's.
 # The frame codec is lib/coneatt_can. Include paths per layer: mk/layers.mk.
 FW_APP_SRCS        := firmware/app.c firmware/app_publish.c firmware/app_commands.c \
@@ -51,3 +53,30 @@ test_fw_app_OBJS       := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_app_MOCKS      := hal_can hal_gyro
 test_fw_commands_OBJS  := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_commands_MOCKS := hal_can hal_gyro
+
+# ---- the FPU-less image: STM32G0B1RE (Cortex-M0+) with the q31 twin (hal/stm32g0/module.mk) -----
+# A minimal application (firmware/main_stm32g0.c): app.c runs the float32 twin and there is no G0
+# gyro/FDCAN port yet. Built by `make firmware` and `make test` (TEST_DEPS), checked by
+# `make stm32g0-check` (also tests/py/test_stm32g0.py in `make test`).
+STM32G0_ELF      := $(M0PDIR)/coneatt-fw-g0.elf
+STM32G0_Q31_OBJS := $(patsubst %.c,$(M0PDIR)/obj/%.o,$(CONEATT_SRCS_Q31))
+STM32G0_MAIN_OBJ := $(M0PDIR)/obj/firmware/main_stm32g0.o
+$(M0PDIR)/obj/lib/coneatt/src/%.o: lib/coneatt/src/%.c $(STM32G0_DIR)/module.mk
+	@mkdir -p $(@D)
+	$(ARM_CC) $(STM32G0_CFLAGS) -Ilib/coneatt/include -c $< -o $@
+$(STM32G0_MAIN_OBJ): firmware/main_stm32g0.c $(STM32G0_DIR)/module.mk
+	@mkdir -p $(@D)
+	$(ARM_CC) $(STM32G0_CFLAGS) -Ilib/coneatt/include -I$(STM32G0_DIR) -c $< -o $@
+$(STM32G0_ELF): $(STM32G0_OBJS) $(STM32G0_MAIN_OBJ) $(STM32G0_Q31_OBJS) $(STM32G0_LDSCRIPT) \
+                firmware/module.mk
+	@mkdir -p $(@D)
+	$(ARM_CC) $(STM32G0_LDFLAGS) -T$(STM32G0_LDSCRIPT) -Wl,-Map=$(basename $@).map \
+	    -o $@ $(filter %.o,$^) $(STM32G0_LDLIBS)
+	$(ARM_OBJCOPY) -O ihex $@ $(basename $@).hex
+TEST_DEPS += $(STM32G0_ELF)
+FW_EXTRA_ELFS += $(STM32G0_ELF)
+-include $(shell find $(M0PDIR) -name '*.d' 2>/dev/null)
+
+.PHONY: stm32g0-check
+stm32g0-check: $(STM32G0_ELF)                       ## static checks of the STM32G0B1 (Cortex-M0+, q31) image: vectors, SP, Thumb, no float/libm, size
+	@$(STM32G0_DIR)/check_image.sh $(STM32G0_ELF) $(ARM_PREFIX)

@@ -30,6 +30,11 @@ PARTS = [
     ("lib/coneatt", "lib/coneatt/src/coneatt_f32.gcda", "coneatt_impl.inc as float32"),
     ("lib/coneatt", "lib/coneatt/src/coneatt_f64.gcda", "coneatt_impl.inc as float64"),
     ("lib/coneatt", "lib/coneatt/src/coneatt_common.gcda", "coneatt_common.c"),
+    # the q31 twin: its own part (sources under lib/coneatt/src/, the private header included),
+    # reported beside lib/coneatt but outside its branch gate and annotation rule
+    ("lib/coneatt/src", "lib/coneatt/src/coneatt_q31.gcda", "q31 update & checks"),
+    ("lib/coneatt/src", "lib/coneatt/src/coneatt_q31_eq.gcda", "q31 equations"),
+    ("lib/coneatt/src", "lib/coneatt/src/coneatt_q31_prim.gcda", "q31 primitives"),
     ("firmware", "firmware/app.gcda", "app.c"),
     ("firmware", "firmware/app_publish.gcda", "app_publish.c"),
     ("firmware", "firmware/app_commands.gcda", "app_commands.c"),

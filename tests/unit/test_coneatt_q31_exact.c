@@ -45,9 +45,10 @@ static S128 FloorShift(S128 v, unsigned s)
     return q;
 }
 
-static const int32_t kEdges[] = { INT32_MIN, INT32_MIN + 1, -65537, -65536, -65535, -32768, -1, 0,
-                                  1,         32767,         32768,  65535,  65536,  INT32_MAX - 1,
-                                  INT32_MAX };
+static const int32_t kEdges[] = { INT32_MIN, INT32_MIN + 1, -65537,   -65536,
+                                  -65535,    -32768,        -1,       0,
+                                  1,         32767,         32768,    65535,
+                                  65536,     INT32_MAX - 1, INT32_MAX };
 
 static void CheckProducts(int32_t a, int32_t b)
 {
