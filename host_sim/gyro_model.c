@@ -12,6 +12,18 @@
 #define DPS_TO_RADPS(x) ((x) * (PI_D / 180.0))
 #define SQRT2_D         1.41421356237309504880
 
+const char *GyroStatusName(GyroStatus status)
+{
+    switch (status) {
+    case GYRO_OK: return "ok";
+    case GYRO_ERR_NULL_POINTER: return "null_pointer";
+    case GYRO_ERR_SETTINGS: return "settings";
+    case GYRO_ERR_RNG: return "rng";
+    case GYRO_ERR_INPUT: return "input";
+    default: return "unknown_status";
+    }
+}
+
 double GyroNoiseSigmaDps(double arwDpsRtHz, double sampleRateHz)
 {
     return arwDpsRtHz * sqrt(sampleRateHz);
@@ -78,7 +90,7 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     uint32_t i;
     double m[3];
     if ((model == NULL) || (config == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     for (i = 0u; i < 3u; ++i) {
         if (!isfinite(config->scale[i]) || !(config->scale[i] > -1.0) ||
@@ -128,14 +140,16 @@ GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64
     return GYRO_OK;
 }
 
-GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
+/* One filter step on the true rates (through the sense axes): settle = 1 sets the filter to its
+ * steady state for that input, else it advances by one input sample. No-op without a filter. */
+static GyroStatus filterStep(GyroModel *model, const ConeattVector3_f64 *trueRates, uint32_t settle)
 {
     double w[3];
     double u[3];
     uint32_t i;
     GyroFilter *f;
     if ((model == NULL) || (trueRates == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     if (model->filtered == 0u) {
         return GYRO_OK;
@@ -150,44 +164,30 @@ GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *tru
     }
     sense(model, w, u);
     f = &model->filter;
-    /* transposed direct form II at rest with input u and output u */
     for (i = 0u; i < 3u; ++i) {
-        f->y[i] = u[i];
-        f->z1[i] = u[i] - f->b0 * u[i];
-        f->z2[i] = f->b2 * u[i] - f->a2 * u[i];
+        if (settle != 0u) {
+            /* transposed direct form II at rest with input u and output u */
+            f->y[i] = u[i];
+            f->z1[i] = u[i] - f->b0 * u[i];
+            f->z2[i] = f->b2 * u[i] - f->a2 * u[i];
+        } else {
+            const double y = f->b0 * u[i] + f->z1[i];
+            f->z1[i] = f->b1 * u[i] - f->a1 * y + f->z2[i];
+            f->z2[i] = f->b2 * u[i] - f->a2 * y;
+            f->y[i] = y;
+        }
     }
     return GYRO_OK;
 }
 
+GyroStatus GyroModelFilterSettle(GyroModel *model, const ConeattVector3_f64 *trueRates)
+{
+    return filterStep(model, trueRates, 1u);
+}
+
 GyroStatus GyroModelFilterPush(GyroModel *model, const ConeattVector3_f64 *trueRates)
 {
-    double w[3];
-    double u[3];
-    uint32_t i;
-    GyroFilter *f;
-    if ((model == NULL) || (trueRates == NULL)) {
-        return GYRO_ERR_NULL;
-    }
-    if (model->filtered == 0u) {
-        return GYRO_OK;
-    }
-    w[0] = trueRates->x;
-    w[1] = trueRates->y;
-    w[2] = trueRates->z;
-    for (i = 0u; i < 3u; ++i) {
-        if (!isfinite(w[i])) {
-            return GYRO_ERR_INPUT;
-        }
-    }
-    sense(model, w, u);
-    f = &model->filter;
-    for (i = 0u; i < 3u; ++i) {
-        const double y = f->b0 * u[i] + f->z1[i];
-        f->z1[i] = f->b1 * u[i] - f->a1 * y + f->z2[i];
-        f->z2[i] = f->b2 * u[i] - f->a2 * y;
-        f->y[i] = y;
-    }
-    return GYRO_OK;
+    return filterStep(model, trueRates, 0u);
 }
 
 /* One axis after the sense/filter stage: returns the measured value, sets *clamped when the range
@@ -239,7 +239,7 @@ GyroStatus GyroModelMeasure(GyroModel *model, const ConeattVector3_f64 *trueRate
     uint32_t flags = 0u;
     uint32_t clamped = 0u;
     if ((model == NULL) || (trueRates == NULL) || (out == NULL)) {
-        return GYRO_ERR_NULL;
+        return GYRO_ERR_NULL_POINTER;
     }
     w[0] = trueRates->x;
     w[1] = trueRates->y;
