@@ -12,11 +12,14 @@ test_coneatt_q31_exact_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_q31_exact_CPPFLAGS := -Ilib/coneatt/src
 
 # ---- the twin's objects per core, and the nm check ------------------------------------------------
-Q31_DIR       := $(BUILD)/q31
+# Q31_OPT / Q31_DIR: another optimisation level in its own folder, for the size/speed Pareto
+# points (e.g. make q31-bench Q31_OPT=-Os Q31_DIR=build/q31-Os)
+Q31_OPT       ?= -O2
+Q31_DIR       ?= $(BUILD)/q31
 Q31_M0_ARCH   := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 Q31_M3_ARCH   := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 Q31_M4F_ARCH  := $(M4F_ARCH)
-Q31_CFLAGS    := $(STD_FLAGS) $(WARN_FLAGS) -O2 -g -ffunction-sections -fdata-sections -MMD -MP \
+Q31_CFLAGS    := $(STD_FLAGS) $(WARN_FLAGS) $(Q31_OPT) -g -ffunction-sections -fdata-sections -MMD -MP \
                  $(CONEATT_INC) -Itests/bench/boards
 
 # $(call Q31_CORE_template,<core>,<arch flags>)
@@ -77,7 +80,7 @@ q31-bench: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F
 	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
 	    --m3 $(Q31_TARGET_M3) --m4f $(Q31_TARGET_M4F) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) \
 	    --json $(BUILD)/bench/q31.json
-	@echo "== q31 twin: code + tables (text of the coneatt_q31*.o objects, -O2) per core"
+	@echo "== q31 twin: code + tables (text of the coneatt_q31*.o objects, $(Q31_OPT)) per core"
 	@$(ARM_SIZE) $(Q31_CORE_OBJS)
 
 Q31_EXHAUSTIVE := $(HOSTDIR)/q31/q31_exhaustive

@@ -95,6 +95,10 @@ def units():
          "files": glob("hal/stm32g4/*.c") + glob("hal/common/*.c") + ["firmware/main_stm32g4.c"] +
                   fw_core,
          "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},
+        # the Cortex-M0+ image (q31): analysed with the Arm settings of the other images
+        {"name": "fw-stm32g0", "target": "m4f",
+         "files": glob("hal/stm32g0/*.c") + ["firmware/main_stm32g0.c"],
+         "inc": ["lib/coneatt/include", "hal/stm32g0"], "defs": []},
         {"name": "mps2-an386", "target": "m4f",
          "files": glob("hal/mps2_an386/*.c"),
          "inc": COMMON_INC + ["hal/mps2_an386"], "defs": []},

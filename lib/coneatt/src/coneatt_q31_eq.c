@@ -185,7 +185,6 @@ static bool StageRates(int32_t sinPhase, int32_t cosPhase, const Q31NutationTrig
     int32_t inPlane;
     int64_t nutation;
     int64_t precession;
-    uint64_t product;
     /* Q31 x Q20 high words: Q19, |.| < 2^30 each */
     inPlane = Q31MulHiR(c, w->y) + Q31MulHiR(s, w->z);
     nutation = 2 * ((int64_t)Q31MulHiR(c, w->z) - (int64_t)Q31MulHiR(s, w->y));
@@ -194,7 +193,7 @@ static bool StageRates(int32_t sinPhase, int32_t cosPhase, const Q31NutationTrig
     if (inPlane < (INT32_C(1) << (31u - t->lz)) && inPlane > -(INT32_C(1) << (31u - t->lz))) {
         precession = -(int64_t)Q31MulHiRU(Q31WrapInt32((uint32_t)inPlane << t->lz), t->recip);
     } else {
-        product = Q31MulU64(Q31AbsU32(inPlane), t->recip);
+        const uint64_t product = Q31MulU64(Q31AbsU32(inPlane), t->recip);
         precession = Q31RoundSigned(product, inPlane > 0, 32u - t->lz);
     }
     if (!RateInt32(precession, &k->precession) || !RateInt32(nutation, &k->nutation) ||

@@ -137,7 +137,7 @@ static inline int32_t Q31MulHiR(int32_t a, int32_t b)
         ((al * bl) >> 16) + ((uint32_t)m1 & 0xFFFFu) + ((uint32_t)m2 & 0xFFFFu) + 0x8000u;
     return (ah * bh) + (m1 >> 16) + (m2 >> 16) + (int32_t)(t >> 16);
 #else
-    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + INT64_C(0x80000000), 32u);
+    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + (INT64_C(1) << 31), 32u);
 #endif
 }
 
@@ -154,7 +154,7 @@ static inline int32_t Q31MulHiRU(int32_t a, uint32_t b)
     const uint32_t t = ((al * bl) >> 16) + ((uint32_t)m1 & 0xFFFFu) + (m2 & 0xFFFFu) + 0x8000u;
     return (ah * (int32_t)bh) + (m1 >> 16) + (int32_t)(m2 >> 16) + (int32_t)(t >> 16);
 #else
-    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + INT64_C(0x80000000), 32u);
+    return (int32_t)Q31Asr64(((int64_t)a * (int64_t)b) + (INT64_C(1) << 31), 32u);
 #endif
 }
 
