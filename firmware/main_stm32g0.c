@@ -15,8 +15,8 @@
 #define G0_CORE_CLOCK_HZ 16000000u /* HSI16 after reset (RM0444 §5.2.2), not changed here */
 
 /* read by the debugger: the last attitude and the count of refused samples */
-volatile ConeattAttitude_q31 g0Attitude;
-volatile uint32_t g0Errors;
+static volatile ConeattAttitude_q31 g0Attitude;
+static volatile uint32_t g0Errors;
 
 /* the static cone of tests/q31/q31_target.c "cone1k" (α = 5°, Ω = 180 °/s, ωx = 25.1 rad/s,
  * 1 kHz): Q20 rad/s and BAM per sample */
@@ -31,9 +31,8 @@ static ConeattVector3_q31 Sample(uint32_t k)
     ConeattVector3_q31 w;
     ConeattSinCos_q31(k * (uint32_t)G0_DPHASE, &s, &c);
     w.x = G0_WX;
-    /* Q20·Q30 >> 30 (an arithmetic shift of a negative value: gcc's, as in the library) */
-    w.y = (int32_t)(-(((int64_t)G0_AMPLITUDE * c) >> 30));
-    w.z = (int32_t)(-(((int64_t)G0_AMPLITUDE * s) >> 30));
+    w.y = (int32_t)(-(((int64_t)G0_AMPLITUDE * c) / (INT64_C(1) << 30))); /* Q20·Q30 / 2^30 */
+    w.z = (int32_t)(-(((int64_t)G0_AMPLITUDE * s) / (INT64_C(1) << 30)));
     return w;
 }
 
@@ -52,11 +51,14 @@ int main(void)
         if (now != last) {
             const ConeattVector3_q31 w = Sample(k);
             ConeattAttitude_q31 att;
+            ConeattStatus status;
             last = now;
             k++;
-            if (ConeattUpdate_q31(&state, &w) != CONEATT_OK) {
-                g0Errors = g0Errors + 1u;
-            } else if (ConeattGetAttitude_q31(&state, &att) == CONEATT_OK) {
+            status = ConeattUpdate_q31(&state, &w);
+            if (status == CONEATT_OK) {
+                status = ConeattGetAttitude_q31(&state, &att);
+            }
+            if (status == CONEATT_OK) {
                 g0Attitude = att;
             } else {
                 g0Errors = g0Errors + 1u;
