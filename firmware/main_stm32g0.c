@@ -14,15 +14,16 @@
 
 #define G0_CORE_CLOCK_HZ 16000000u /* HSI16 after reset (RM0444 §5.2.2), not changed here */
 
-/* read by the debugger: the last attitude and the count of refused samples */
-static volatile ConeattAttitude_q31 g0Attitude;
-static volatile uint32_t g0Errors;
-
 /* the static cone of tests/q31/q31_target.c "cone1k" (α = 5°, Ω = 180 °/s, ωx = 25.1 rad/s,
  * 1 kHz): Q20 rad/s and BAM per sample */
 #define G0_WX        26367395    /* ωx, Q20 rad/s */
 #define G0_AMPLITUDE 287395      /* Ω sin α, Q20 rad/s */
 #define G0_DPHASE    (-15032386) /* radial phase step per sample, BAM */
+
+/* read by the debugger: the last attitude and the count of refused samples (file scope, so they
+ * keep their names in the image's symbol table) */
+static volatile ConeattAttitude_q31 g0Attitude;
+static volatile uint32_t g0Errors;
 
 static ConeattVector3_q31 Sample(uint32_t k)
 {

@@ -124,6 +124,12 @@ void test_MulShift_RoundsHalfUpExactly(void)
         TEST_ASSERT_TRUE(Q31MulShift((INT64_C(1) << 40) + 1, 0x80000000u, 32, &got));
         TEST_ASSERT_TRUE(got == (INT64_C(1) << 39) + 1); /* (2^40 + 1)/2 = 2^39 + 0.5 */
         TEST_ASSERT_FALSE(Q31MulShift(INT64_C(1) << 62, 0x80000000u, 31, &got));
+        /* a result of exactly 2^62 is out of range on both paths: 2^31·2^31 (|a| < 2^32), and
+         * (2^63 - 2^32 + 2)(2^31 + 1)/2^32 = 2^62 + 2^-31 (|a| >= 2^32); one less is taken */
+        TEST_ASSERT_FALSE(Q31MulShift(INT64_C(1) << 31, 0x80000000u, 0, &got));
+        TEST_ASSERT_TRUE(Q31MulShift((INT64_C(1) << 31) - 1, 0x80000000u, 0, &got));
+        TEST_ASSERT_FALSE(Q31MulShift(INT64_MAX - (INT64_C(1) << 32) + 3, 0x80000001u, 32, &got));
+        TEST_ASSERT_TRUE(Q31MulShift(INT64_MAX - (INT64_C(1) << 33), 0x80000001u, 32, &got));
     }
 }
 
