@@ -8,13 +8,16 @@ PY_BUILD_DIR    := $(BUILD)/python
 PY_STAMP        := $(PY_BUILD_DIR)/installed.stamp
 # every source of the host library (f32, f64, q31 and whatever joins them) and of host_sim's
 # simulation library, named by their fragments
-PY_C_SOURCES    := $(sort $(patsubst $(HOSTDIR)/obj/%.o,%.c,$(CONEATT_HOST_OBJS))) $(SIM_LIB_SRCS)
+# + the firmware's sample sequencer (the gap policy the binding's loop drives: one source)
+PY_C_SOURCES    := $(sort $(patsubst $(HOSTDIR)/obj/%.o,%.c,$(CONEATT_HOST_OBJS))) $(SIM_LIB_SRCS) \
+                   firmware/sample_sequencer.c
 # the library's own extra flags (e.g. -fno-math-errno), on every source of the extension
 PY_C_FLAGS      := $(CONEATT_CFLAGS)
-PY_C_INCLUDES   := lib/coneatt/include host_sim
+PY_C_INCLUDES   := lib/coneatt/include host_sim firmware
 PY_PKG_FILES    := $(shell find $(PY_PKG_DIR) -type f \( -name '*.py' -o -name '*.c' -o -name '*.h' \
                      -o -name '*.inc' -o -name '*.toml' \) -not -path '*/__pycache__/*')
-PY_C_DEPS       := $(PY_C_SOURCES) $(wildcard lib/coneatt/include/* lib/coneatt/src/* host_sim/*.h)
+PY_C_DEPS       := $(PY_C_SOURCES) $(wildcard lib/coneatt/include/* lib/coneatt/src/* host_sim/*.h) \
+                   firmware/sample_sequencer.h
 
 TEST_DEPS += $(PY_STAMP)
 
@@ -35,13 +38,16 @@ $(PY_STAMP): $(PY_PKG_FILES) $(PY_C_DEPS) $(PY_PKG_DIR)/module.mk
 	@touch $@
 
 # ---- benchmarks (make bench): binding overhead, campaign throughput 1 vs 2 workers ---------------
+# BENCH_PY_NICE= (empty) measures un-niced: on a shared machine a niced campaign gets what the
+# others leave (measure at a quiet moment, the load average is printed beside the figures)
+BENCH_PY_NICE ?= nice
 .PHONY: bench-python _bench-python-after
-bench-python: $(PY_STAMP) $(CONEATT_SIM)            ## Python rows of make bench: binding overhead, Dask campaign scaling
-	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+bench-python: $(PY_STAMP) $(CONEATT_SIM)            ## Python rows of make bench: binding overhead, Dask campaign scaling (BENCH_PY_NICE= un-niced)
+	$(BENCH_PY_NICE) $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
 # in `make bench`: after the other benchmarks, so the timings do not overlap
 BENCH_DEPS += _bench-python-after
 _bench-python-after: $(PY_STAMP) $(CONEATT_SIM) $(filter-out _bench-python-after,$(BENCH_DEPS))
-	nice $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
+	$(BENCH_PY_NICE) $(PYTHON) tools/python/bench_python.py --sim $(CONEATT_SIM) --out $(BUILD)/bench/python.json
 
 # ---- make montecarlo: the default campaign -------------------------------------------------------
 MC_SPEC ?= tools/campaigns/default.toml

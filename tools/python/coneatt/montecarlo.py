@@ -37,21 +37,30 @@ import sys
 import time
 
 from .mc_spec import JOURNAL_SUFFIX, RunFailed, SpecError, draw, load_spec, sim_flags, spec_hash
-from .mc_run import (Journal, connect, failed_rows, read_journal, run_campaign, run_sim, run_task,
-                     sim_keys)
+from .mc_run import (Journal, connect, failed_rows, own_session, read_journal, run_campaign,
+                     run_sim, run_task, sim_keys)
 from .mc_table import (atomic_write, columns_of, format_summary, plot, sorted_rows, summarise,
-                       summary_keys, table_csv)
+                       summary_keys, table_csv, write_parquet)
 
 # the API of the package: the CLI and what the parts below define
 __all__ = ["cli", "main", "parse_args", "outputs_of", "JOURNAL_SUFFIX", "Journal", "RunFailed",
            "SpecError", "atomic_write", "columns_of", "connect", "draw", "failed_rows",
            "format_summary", "load_spec", "plot", "read_journal", "run_campaign", "run_sim",
            "run_task", "sim_flags", "sim_keys", "sorted_rows", "spec_hash", "summarise",
-           "summary_keys", "table_csv"]
+           "summary_keys", "table_csv", "write_parquet", "own_session", "default_sim"]
 
 
 # ---- command line ----------------------------------------------------------------------------
 DEFAULT_SIM = os.path.join("build", "host", "coneatt-sim")
+
+
+def default_sim():
+    """build/host/coneatt-sim of $CONEATT_REPO (else the current directory), or coneatt-sim in
+    $CONEATT_HOST_BUILD when that is set (`make check`: the sanitized build/asan)."""
+    build = os.environ.get("CONEATT_HOST_BUILD")
+    if build:
+        return os.path.join(build, "coneatt-sim")
+    return os.path.join(os.environ.get("CONEATT_REPO") or os.getcwd(), DEFAULT_SIM)
 
 HELP_EPILOG = """
 Outputs (each written atomically, temp + rename; an existing one is refused unless --force):
@@ -59,6 +68,7 @@ Outputs (each written atomically, temp + rename; an existing one is refused unle
                              parameter (param_*) and every error key of coneatt-sim --json
   OUTPUT stem + _summary.txt the printed summary
   OUTPUT stem + _cdf.png, _hist.png   CDF and histogram of the first summary key per mode
+  OUTPUT stem + .parquet     with --parquet: the same table as Parquet (typed columns)
 While it runs, OUTPUT + '.journal' holds every finished run; a campaign interrupted (Ctrl-C, a
 lost client, a reboot) and started again with the same spec and OUTPUT skips the runs in it
 (--runs may grow). It is removed when the table is written. A run that fails, or whose worker
@@ -106,18 +116,21 @@ def parse_args(argv):
                    help="replace existing outputs; discard a journal of another spec")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="write no PNG")
+    p.add_argument("--parquet", action="store_true",
+                   help="also write the table as Parquet: OUTPUT stem + .parquet (pyarrow)")
     return p.parse_args(argv)
 
 
 def outputs_of(output):
     stem = output[:-4] if output.lower().endswith(".csv") else output
     return {"table": output, "summary": stem + "_summary.txt", "cdf": stem + "_cdf.png",
-            "hist": stem + "_hist.png", "journal": output + JOURNAL_SUFFIX}
+            "hist": stem + "_hist.png", "parquet": stem + ".parquet",
+            "journal": output + JOURNAL_SUFFIX}
 
 
 def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
-    sim = a.sim or os.path.join(os.environ.get("CONEATT_REPO") or os.getcwd(), DEFAULT_SIM)
+    sim = a.sim or default_sim()
     if not (os.path.isfile(sim) and os.access(sim, os.X_OK)):
         raise SpecError("no simulator at %s (build it with `make all`, or give --sim)" % sim)
     if a.workers is not None and a.workers < 1:
@@ -127,10 +140,16 @@ def main(argv=None):
     outdir = os.path.dirname(os.path.abspath(a.output))
     if not os.path.isdir(outdir):
         raise SpecError("cannot write %s: directory %s does not exist" % (a.output, outdir))
+    if a.parquet:
+        try:
+            import pyarrow.parquet  # noqa: F401 -- before the campaign, not after it
+        except ImportError:
+            raise SpecError("--parquet needs pyarrow (tools/deps.sh installs it into .venv)")
     spec = load_spec(a.spec, sim, a.runs)
     outs = outputs_of(a.output)
     h = spec_hash(spec)
-    existing = [outs[k] for k in ("table", "summary", "cdf", "hist") if os.path.exists(outs[k])]
+    kinds = ("table", "summary", "cdf", "hist") + (("parquet",) if a.parquet else ())
+    existing = [outs[k] for k in kinds if os.path.exists(outs[k])]
     try:
         done = read_journal(outs["journal"], h)
     except SpecError:
@@ -166,6 +185,8 @@ def main(argv=None):
     elapsed = time.time() - t0
     rows = sorted_rows(spec, done)
     atomic_write(outs["table"], table_csv(spec, rows))
+    if a.parquet:
+        write_parquet(outs["parquet"], spec, rows)
     summ, missing = summarise(spec, rows)
     nfailed = len({r["run"] for r in rows if not r["ok"]})
     text = format_summary(spec, summ, spec["runs"], nfailed)
@@ -177,8 +198,9 @@ def main(argv=None):
         plot(spec, rows, next(iter(summ)), outs["cdf"], outs["hist"])
     os.unlink(outs["journal"])
     sys.stdout.write(text)
-    sys.stdout.write("table %s, summary %s%s\n" % (
-        outs["table"], outs["summary"], "" if a.no_plots or not summ else
+    sys.stdout.write("table %s%s, summary %s%s\n" % (
+        outs["table"], " and %s" % outs["parquet"] if a.parquet else "", outs["summary"],
+        "" if a.no_plots or not summ else
         ", plots %s, %s" % (outs["cdf"], outs["hist"])))
     return 0
 
