@@ -70,7 +70,7 @@ STM32G0_Q31_OBJS := $(patsubst %.c,$(M0PDIR)/obj/%.o,$(CONEATT_SRCS_Q31))
 STM32G0_MAIN_OBJ := $(M0PDIR)/obj/firmware/main_stm32g0.o
 $(M0PDIR)/obj/lib/coneatt/src/%.o: lib/coneatt/src/%.c $(STM32G0_DIR)/module.mk
 	@mkdir -p $(@D)
-	$(ARM_CC) $(STM32G0_CFLAGS) -Ilib/coneatt/include -c $< -o $@
+	$(ARM_CC) $(STM32G0_CFLAGS) $(STM32G0_LIB_OPT) -Ilib/coneatt/include -c $< -o $@
 $(STM32G0_MAIN_OBJ): firmware/main_stm32g0.c $(STM32G0_DIR)/module.mk
 	@mkdir -p $(@D)
 	$(ARM_CC) $(STM32G0_CFLAGS) -Ilib/coneatt/include -I$(STM32G0_DIR) -c $< -o $@

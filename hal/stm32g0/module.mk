@@ -8,6 +8,8 @@ M0PDIR           := $(BUILD)/m0p
 STM32G0_ARCH     := -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft
 STM32G0_CFLAGS   := $(STD_FLAGS) $(WARN_FLAGS) $(STM32G0_ARCH) -O2 -g -ffunction-sections \
                     -fdata-sections -MMD -MP
+# the q31 library objects of the image at -Os: on Armv6-M smaller and faster than -O2 (make q31-bench)
+STM32G0_LIB_OPT  := -Os
 STM32G0_SRCS     := $(STM32G0_DIR)/stm32g0_startup.c
 STM32G0_OBJS     := $(patsubst %.c,$(M0PDIR)/obj/%.o,$(STM32G0_SRCS))
 STM32G0_LDSCRIPT := $(STM32G0_DIR)/stm32g0b1re.ld

@@ -12,11 +12,14 @@ test_coneatt_q31_exact_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_q31_exact_CPPFLAGS := -Ilib/coneatt/src
 
 # ---- the twin's objects per core, and the nm check ------------------------------------------------
-# Q31_OPT / Q31_DIR: another optimisation level in its own folder, for the size/speed Pareto
-# points (e.g. make q31-bench Q31_OPT=-Os Q31_DIR=build/q31-Os)
+# Optimisation per core: -Os on the Cortex-M0 (smaller *and* fewer instructions per step there:
+# -O2's inlined 16-bit products spill registers), -O2 on the M3/M4F. Q31_OPT / Q31_M0_OPT /
+# Q31_DIR give the other Pareto points in their own folder (e.g. make q31-bench Q31_OPT=-Os
+# Q31_M0_OPT=-O2 Q31_DIR=build/q31-alt).
 Q31_OPT       ?= -O2
+Q31_M0_OPT    ?= -Os
 Q31_DIR       ?= $(BUILD)/q31
-Q31_M0_ARCH   := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
+Q31_M0_ARCH   := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft $(Q31_M0_OPT)
 Q31_M3_ARCH   := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 Q31_M4F_ARCH  := $(M4F_ARCH)
 Q31_CFLAGS    := $(STD_FLAGS) $(WARN_FLAGS) $(Q31_OPT) -g -ffunction-sections -fdata-sections -MMD -MP \
@@ -80,7 +83,7 @@ q31-bench: $(Q31_TARGET_HOST) $(Q31_TARGET_M0) $(Q31_TARGET_M3) $(Q31_TARGET_M4F
 	@$(Q31_PY) tests/q31/compare.py --host $(Q31_TARGET_HOST) --m0 $(Q31_TARGET_M0) \
 	    --m3 $(Q31_TARGET_M3) --m4f $(Q31_TARGET_M4F) --qemu $(QEMU_ARM) --timeout $(QEMU_TIMEOUT_S) \
 	    --json $(BUILD)/bench/q31.json
-	@echo "== q31 twin: code + tables (text of the coneatt_q31*.o objects, $(Q31_OPT)) per core"
+	@echo "== q31 twin: code + tables (text of the coneatt_q31*.o objects; M0 $(Q31_M0_OPT), M3/M4F $(Q31_OPT)) per core"
 	@$(ARM_SIZE) $(Q31_CORE_OBJS)
 
 Q31_EXHAUSTIVE := $(HOSTDIR)/q31/q31_exhaustive
