@@ -47,5 +47,5 @@ int main(void)
     }
     printf("ConeattReciprocal_q31, all 2^31 mantissas: %llu not correctly rounded\n",
            (unsigned long long)badRecip);
-    return (maxSin <= 2.5 && maxCos <= 2.5 && badRecip == 0u) ? 0 : 1;
+    return (maxSin <= 1.1 && maxCos <= 1.1 && badRecip == 0u) ? 0 : 1;
 }

@@ -55,14 +55,14 @@ static double SinCosMaxError(uint32_t step, uint32_t offset)
     return maxErr;
 }
 
-void test_SinCos_DenseGridWithinTwoAndAHalfLsb(void)
+void test_SinCos_DenseGridWithinOnePointOneLsb(void)
 {
     /* 2^22 + 2^20 angles: every 1024th and an odd-offset grid that hits other table phases */
     const double e1 = SinCosMaxError(1024u, 0u);
     const double e2 = SinCosMaxError(4093u, 77u);
     printf("sin/cos max error %.3f / %.3f LSB Q30\n", e1, e2);
-    TEST_ASSERT_TRUE(e1 <= 2.5);
-    TEST_ASSERT_TRUE(e2 <= 2.5);
+    TEST_ASSERT_TRUE(e1 <= 1.1); /* the stated bound (1.044 over all 2^32 angles) */
+    TEST_ASSERT_TRUE(e2 <= 1.1);
 }
 
 void test_SinCos_ExactPointsAndRange(void)

@@ -176,7 +176,7 @@ ConeattStatus ConeattConeRatesFromBody_q31(const ConeattCone_q31 *angles,
 
 /* ---- the fixed-point primitives (public so they can be tested on their own) ---- */
 
-/** sin and cos of a binary angle, Q30. Max error 2.5 LSB (2.3e-9), checked over all 2^32 angles
+/** sin and cos of a binary angle, Q30. Max error 1.1 LSB (1.0e-9; 1.044 measured), checked over all 2^32 angles
  * by `make q31-exhaustive` and on a dense grid by the unit test.
  * @param angle  binary angle
  * @param sinQ30 where sin goes (may be NULL)
