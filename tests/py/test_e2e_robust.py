@@ -1,12 +1,13 @@
 """End to end over a real SocketCAN bus in the robust correction mode (issue 17): scenario F2
 (nutation damping 5 -> 2 deg, coning 180 -> 120 deg/s, k_x = 1e-4, 100,000 deg/s at 20 kHz), cut
-to DURATION_S of simulated time so the whole test stays well under 90 s on this machine, through
+to DURATION_S of simulated time to keep the test short, through
 `tools/sim_over_can --correction robust` (coneatt-fw, coneatt-gyrosim and tools/log in one
 tools/vcan-vm guest; tools/score on the host). Bounded by BUS_TIMEOUT_S, not timed (no timed
-tests): measured 141 s and 148 s here with the load average at 15-18 from other sessions, of
-which the guest's Python start-up (tools/log, tools/inject) took ~40 s, the stream 13 s and the
-logger draining the 12,305 frames under emulation the rest; the 90 s the issue asks for is not
-met on this shared machine.
+tests): measured 55 s at a load average of 3-4 (guest: logger ready after 17 s, the stream 4.3 s,
+the logger drained 13 s later), 141-148 s at a load average of 15-18 from other sessions (then
+with tools/inject's Python start-up in the guest as well); the issue's 90 s holds on a quiet
+machine only. Measured (2026-12-17): max roll 1.80059 deg over CAN, 1.80075 in-process, 1.80059
+in-process with the bus-rounded rates, 29.80 uncorrected.
 
 Asserted: the bus run's max roll error is within 0.05 deg of the in-process coneatt-sim run of the
 same scenario and mode (both the run as is and the one fed the bus-rounded rates), the firmware
