@@ -92,3 +92,20 @@ void test_exact_id_filters_ignore_bits_beyond_the_known_kinds(void)
                       ProtocolExactIdFilters(PROTOCOL_KINDS_ALL, filters,
                                              (uint8_t)(PROTOCOL_FRAME_KIND_COUNT - 1), &count));
 }
+
+/* a sample flag beyond the four defined bits (x, y, z saturated, fault) is not encoded */
+void test_gyro_fd_refuses_undefined_sample_flag_bits(void)
+{
+    ProtocolGyroBlock b;
+    HalCanFrame f;
+    memset(&b, 0, sizeof(b));
+    b.firstSequence = 7u;
+    b.count = 2u;
+    b.flags[1] = 0x0Fu;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeGyroFd(&tx, &b, &f));
+    b.flags[1] = 0x10u;
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeGyroFd(&tx, &b, &f));
+    b.flags[1] = 0u;
+    b.flags[4] = 0x80u; /* also in a slot past count */
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_RANGE, ProtocolEncodeGyroFd(&tx, &b, &f));
+}
