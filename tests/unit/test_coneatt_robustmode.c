@@ -772,3 +772,40 @@ void test_non_finite_rate_leaves_state_unchanged(void)
         }
     }
 }
+
+/* A step that fails after the prefilter ran (the nutation driven below its limit at the sample
+ * that completes an RK4 step) leaves the whole state as it was, the prefilter included: the
+ * prefilter's state is saved at the step-completing sample and restored. A cone for 1000 samples
+ * (the prefilter warmed up), then a radial rate of 300 rad/s that takes the nutation to 0. */
+void test_singular_step_with_prefilter_leaves_state_unchanged(void)
+{
+    ConeattSettings_f32 cfg = coneattSettingsDefault_f32;
+    ConeattState_f32 s;
+    ConeattState_f32 before;
+    static ConeattRobustState_f32 r;
+    static ConeattRobustState_f32 rBefore;
+    uint32_t i;
+    uint32_t failures = 0u;
+    cfg.correction = CONEATT_CORRECTION_ROBUST;
+    cfg.robust.usePrefilter = 1u;
+    cfg.initial.nutation = 0.3f;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialiseRobust_f32(&s, &r, &cfg));
+    for (i = 0u; (i < 3000u) && (failures < 3u); i++) {
+        ConeattVector3_f32 w = { 20.0f, -300.0f, 0.0f };
+        ConeattStatus st;
+        if (i < 1000u) {
+            w.y = 0.2f * cosf(0.02f * (float)i);
+            w.z = 0.2f * sinf(0.02f * (float)i);
+        }
+        memcpy(&before, &s, sizeof(s));
+        memcpy(&rBefore, &r, sizeof(r));
+        st = ConeattUpdate_f32(&s, &w);
+        if (st != CONEATT_OK) {
+            TEST_ASSERT_EQUAL_INT(CONEATT_ERR_SINGULAR_NUTATION, st);
+            TEST_ASSERT_EQUAL_MEMORY(&before, &s, sizeof(s));
+            TEST_ASSERT_EQUAL_MEMORY(&rBefore, &r, sizeof(r));
+            failures++;
+        }
+    }
+    TEST_ASSERT_EQUAL_UINT32(3u, failures);
+}
