@@ -809,3 +809,28 @@ void test_singular_step_with_prefilter_leaves_state_unchanged(void)
     }
     TEST_ASSERT_EQUAL_UINT32(3u, failures);
 }
+
+/* The robust settings' defaults are the ones coneatt_api.inc documents (written here from the
+ * header, both twins). */
+void test_robust_defaults_as_documented(void)
+{
+    const ConeattRobustSettings_f32 *a = &coneattSettingsDefault_f32.robust;
+    const ConeattRobustSettings_f64 *b = &coneattSettingsDefault_f64.robust;
+    TEST_ASSERT_EQUAL_FLOAT(0.05f, a->blockS);
+    TEST_ASSERT_EQUAL_FLOAT(5.0f, a->gateSigmas);
+    TEST_ASSERT_EQUAL_FLOAT(2.0e-7f, a->gateDriftK);
+    TEST_ASSERT_EQUAL_FLOAT(0.1f, a->acceptRelSigma);
+    TEST_ASSERT_EQUAL_FLOAT(0.02f, a->maxScaleError);
+    TEST_ASSERT_EQUAL_FLOAT(0.25f, a->centreResidRel);
+    TEST_ASSERT_EQUAL_FLOAT(0.2f, a->centreAgreeRel);
+    TEST_ASSERT_EQUAL_FLOAT(0.01f, a->radialLowPassS);
+    TEST_ASSERT_EQUAL_FLOAT(0.25f, a->maxRateShare);
+    TEST_ASSERT_EQUAL_FLOAT(3.0f, a->centreSigmas);
+    TEST_ASSERT_EQUAL_UINT32(4u, a->centreRevolutions);
+    TEST_ASSERT_EQUAL_UINT32(0u, a->usePrefilter);
+    TEST_ASSERT_EQUAL_DOUBLE(0.05, b->blockS);
+    TEST_ASSERT_EQUAL_DOUBLE(0.02, b->maxScaleError);
+    TEST_ASSERT_EQUAL_DOUBLE(0.1, b->acceptRelSigma);
+    TEST_ASSERT_EQUAL_DOUBLE(0.25, b->maxRateShare);
+    TEST_ASSERT_EQUAL_UINT32(4u, b->centreRevolutions);
+}

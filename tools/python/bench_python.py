@@ -209,6 +209,26 @@ class SessionCluster:
             log.close()
 
 
+def _raw_pair_speedup(sim, reps=2):
+    """The machine's parallel capacity right now, without Dask: throughput of two coneatt-sim
+    runs at once over one at a time (the same 20 kHz x 30 s run). On 2 free cores about 2; what
+    the campaign's own speed-up is to be compared with."""
+    import subprocess
+    argv = [sim, "--rate-hz", "20000", "--duration-s", "30", "--spin-dps", "20000",
+            "--correction", "paper", "--precision", "f32"]
+    one = pair = 0.0
+    for _ in range(reps):
+        t = time.perf_counter()
+        subprocess.run(argv, stdout=subprocess.DEVNULL, check=True)
+        one += time.perf_counter() - t
+        t = time.perf_counter()
+        ps = [subprocess.Popen(argv, stdout=subprocess.DEVNULL) for _ in range(2)]
+        for p in ps:
+            p.wait()
+        pair += time.perf_counter() - t
+    return 2.0 * one / pair
+
+
 def _one_campaign(sim, spec, work, workers, tag, cluster_kind="local"):
     from distributed import get_task_stream
     if cluster_kind == "sessions":
@@ -262,6 +282,7 @@ def bench_campaign(sim, rounds=CAMPAIGN_ROUNDS, cluster_kind="local"):
             done, fig = _one_campaign(sim, spec, work, workers, "%d-%d" % (k, workers),
                                       cluster_kind)
             fig["workers"] = workers
+            fig["raw_pair_speedup"] = _raw_pair_speedup(sim)
             res["rounds"].append(fig)
             table = mc.table_csv(spec, mc.sorted_rows(spec, done))
             assert tables.setdefault(workers, table) == table   # reproducible
@@ -276,6 +297,7 @@ def bench_campaign(sim, rounds=CAMPAIGN_ROUNDS, cluster_kind="local"):
             res["per_workers"][workers] = agg
         r1 = res["per_workers"][1]["runs_per_s"]
         r2 = res["per_workers"][2]["runs_per_s"]
+        res["raw_pair_speedup"] = statistics.mean(f["raw_pair_speedup"] for f in res["rounds"])
         res["speedup_2_vs_1"] = r2 / r1
         res["scaling_per_worker"] = r2 / r1 / 2.0
         # what the work itself allows on 2 free cores: both workers as busy as measured, each run
@@ -347,9 +369,11 @@ def print_campaign(c):
               "dask scheduler + workers, each in its own session", c["runs"],
               len(c["rounds"]) // 2))
     for f in c["rounds"]:
-        print("  round: %d worker%s %6.3f runs/s (%.1f s, %.2f CPUs used, busy %s, load %.1f)" % (
-            f["workers"], " " if f["workers"] == 1 else "s", f["runs_per_s"], f["seconds"],
-            f["cpus_used"], "/".join("%.2f" % o for o in f["occupancy"]), f["loadavg_1min"]))
+        print("  round: %d worker%s %6.3f runs/s (%.1f s, %.2f CPUs used, busy %s, load %.1f; "
+              "2 bare sims at once %.2fx one)" % (
+                  f["workers"], " " if f["workers"] == 1 else "s", f["runs_per_s"], f["seconds"],
+                  f["cpus_used"], "/".join("%.2f" % o for o in f["occupancy"]),
+                  f["loadavg_1min"], f["raw_pair_speedup"]))
     for k in (1, 2):
         print("  %d worker%s %6.3f runs/s (%.1f s wall, %.2f CPU-s per run, %.2f CPUs used, "
               "workers busy %s of the wall time)" % (
@@ -360,6 +384,8 @@ def print_campaign(c):
         c["speedup_2_vs_1"], 100 * c["scaling_per_worker"]))
     print("  work-bound speed-up (occupancy x CPU-s per run, what 2 free cores would give): "
           "%.2fx" % c["work_bound_speedup"])
+    print("  the machine meanwhile: 2 coneatt-sim at once (no Dask) ran %.2fx one at a time"
+          % c["raw_pair_speedup"])
 
 
 if __name__ == "__main__":
