@@ -11,7 +11,8 @@ HOST_BINS += $(CONSUMER_REF)
 # run must be bit-identical to it.
 CONSUMER_Q31_REF := $(HOSTDIR)/consumer/consumer_q31_ref
 # (no libm: the tree's link flags less -lm, so a sanitized tree, make check, links its runtimes)
-$(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o $(HOSTDIR)/obj/lib/coneatt/src/coneatt_q31.o
+$(CONSUMER_Q31_REF): $(HOSTDIR)/obj/tests/consumer/main_q31.o \
+        $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(CONEATT_SRCS_Q31))
 	@mkdir -p $(@D)
 	$(HOST_CC) -o $@ $^ $(filter-out -lm,$(HOST_LDLIBS))
 HOST_BINS += $(CONSUMER_Q31_REF)
