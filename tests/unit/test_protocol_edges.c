@@ -267,3 +267,36 @@ void test_exact_id_filters_hold_only_the_requested_kinds(void)
     TEST_ASSERT_EQUAL_HEX32(PROTOCOL_ID_TRUTH, filters[1].id);
     TEST_ASSERT_FALSE(filters[0].extended);
 }
+
+/* Adds the three axes of sample `low` (mod 256); returns the completed block's sequence. */
+static uint32_t ClassicSample(ProtocolClassicAssembler *as, uint8_t low)
+{
+    ProtocolGyroAxis a;
+    ProtocolGyroBlock b;
+    bool complete = false;
+    uint8_t axis;
+    memset(&a, 0, sizeof(a));
+    a.sequenceLow = low;
+    for (axis = 0u; axis < 3u; axis++) {
+        a.axis = axis;
+        a.rate = (int32_t)axis + 1;
+        TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerAdd(as, &a, &b, &complete));
+    }
+    TEST_ASSERT_TRUE(complete);
+    TEST_ASSERT_EQUAL_INT32(3, b.rate[0][2]);
+    return b.firstSequence;
+}
+
+/* the 8-bit sequence unwraps into [next − 128, next + 127] around the next expected number: after
+ * 300, 427 (+127) is ahead, and after 427, 300 (next − 128) is behind */
+void test_gyro_classic_sequence_unwraps_at_the_window_edges(void)
+{
+    ProtocolClassicAssembler as;
+    uint32_t i;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerInit(&as));
+    for (i = 0u; i <= 300u; i++) {
+        TEST_ASSERT_EQUAL_UINT32(i, ClassicSample(&as, (uint8_t)i));
+    }
+    TEST_ASSERT_EQUAL_UINT32(300u + 127u, ClassicSample(&as, (uint8_t)(300u + 127u)));
+    TEST_ASSERT_EQUAL_UINT32(428u - 128u, ClassicSample(&as, (uint8_t)(428u - 128u)));
+}
