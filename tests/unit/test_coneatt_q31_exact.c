@@ -6,7 +6,9 @@
  *     against the exact product, on boundary operands and 2^20 random pairs;
  *   - Q31MulShift (round half up of the magnitude, the 96-bit product), Q31ShiftRoundU64 and
  *     Q31Normalise against their definitions;
- *   - sin/cos at the table points and the quadrant boundaries, exact.
+ *   - sin/cos at the table points and the quadrant boundaries, exact;
+ *   - one update step with exactly known results (spin alone; singular nutation on the rotation
+ *     path) and the default settings as documented.
  * The tolerance-based tests of test_coneatt_q31 cannot see a 1-LSB slip in these (tools/mutate).
  */
 #define Q31_PORTABLE_MUL 1 /* this file's copies of the inline products are the Armv6-M form */
@@ -14,6 +16,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "coneatt.h"
 #include "coneatt_q31_internal.h"
@@ -211,4 +214,68 @@ void test_Polar_MagnitudeWithinBound(void)
             TEST_ASSERT_TRUE(fabs(got - want) <= want * 2.9802322387695312e-8); /* 2^-25 */
         }
     }
+}
+
+/* One RK4 step without radial rates, exactly: ωy = ωz = 0 makes every stage's δ1', δ2' and
+ * δ3' - ωx zero (the in-plane products are exact zeros), so δ1 and δ2 stay bit for bit and δ3
+ * advances by ωx·h alone: 1 rad/s for h = 2/fs = 2 ms is 0.002/(2π) turn = 89,595,794.6·2^-48 turn
+ * (computed here in double), within the h/6 constant's 2^-32 relative rounding (±21) + 1. */
+void test_Update_SpinAloneExactlyOmegaTimesH(void)
+{
+    ConeattState_q31 st;
+    ConeattSettings_q31 s = coneattSettingsDefault_q31;
+    ConeattAttitude_q31 att;
+    const ConeattVector3_q31 w = { CONEATT_Q31_RATE_ONE, 0, 0 };
+    const double want = 0.002 / (2.0 * 3.14159265358979323846) * 281474976710656.0;
+    double got;
+    uint32_t k;
+    s.correction = CONEATT_CORRECTION_NONE;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_q31(&st, &s));
+    for (k = 0u; k < 3u; k++) {
+        TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_q31(&st, &w));
+    }
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattGetAttitude_q31(&st, &att));
+    TEST_ASSERT_EQUAL_UINT32(2u, att.sampleIndex);
+    TEST_ASSERT_EQUAL_INT32(0, att.precession.revolutions);
+    TEST_ASSERT_EQUAL_UINT32(s.initial.precession, att.precession.angle);
+    TEST_ASSERT_EQUAL_UINT16(0u, att.precession.angleLow);
+    TEST_ASSERT_EQUAL_UINT32(s.initial.nutation, att.nutation);
+    TEST_ASSERT_EQUAL_INT32(0, att.spin.revolutions);
+    got = (double)att.spin.angle * 65536.0 + (double)att.spin.angleLow;
+    TEST_ASSERT_TRUE(fabs(got - want) <= 22.0);
+}
+
+/* sin δ2 falling below the limit inside a stage on the rotation path (δ2 moved by about -1000
+ * BAM, well under the 2^16 BAM of the second-order rotation): refused, state unchanged. */
+void test_Update_SingularNutationOnTheRotationPath(void)
+{
+    ConeattState_q31 st;
+    ConeattState_q31 before;
+    ConeattSettings_q31 s = coneattSettingsDefault_q31;
+    /* δ2' = ωz at φ = 0: -1534 Q20 = -1.46e-3 rad/s moves δ2 by ~ -1000 BAM in 1/fs = 1 ms */
+    const ConeattVector3_q31 w = { 0, 0, -1534 };
+    s.initial.nutation = s.nutationLimit + 100u;
+    s.correction = CONEATT_CORRECTION_NONE;
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattInitialise_q31(&st, &s));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_q31(&st, &w));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, ConeattUpdate_q31(&st, &w));
+    memcpy(&before, &st, sizeof before);
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_SINGULAR_NUTATION, ConeattUpdate_q31(&st, &w));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &st, sizeof before);
+}
+
+/* The defaults as coneatt_q31.h documents them, each converted here independently. */
+void test_Defaults_AsDocumented(void)
+{
+    const ConeattSettings_q31 *d = &coneattSettingsDefault_q31;
+    const double turn = 4294967296.0;
+    TEST_ASSERT_EQUAL_UINT32(1000u, d->sampleRateHz);
+    TEST_ASSERT_EQUAL_UINT32(0u, d->initial.precession);
+    TEST_ASSERT_EQUAL_UINT32((uint32_t)llround(5.0 / 360.0 * turn), d->initial.nutation);
+    TEST_ASSERT_EQUAL_UINT32(0u, d->initial.spin);
+    TEST_ASSERT_EQUAL_INT(CONEATT_CORRECTION_PAPER, d->correction);
+    TEST_ASSERT_EQUAL_UINT32((uint32_t)llround(5.0 / 360.0 * turn), d->referenceNutation);
+    TEST_ASSERT_EQUAL_UINT32((uint32_t)llround(0.05 / 360.0 * turn), d->nutationLimit);
+    TEST_ASSERT_EQUAL_INT32((int32_t)lround(1e-3 * 1048576.0), d->minRadialRate);
+    TEST_ASSERT_EQUAL_INT32((int32_t)lround(2000.0 * 1048576.0), d->maxRate);
 }
