@@ -24,3 +24,5 @@
 #include "coneatt_impl.inc"
 
 #include "coneatt_prefilter.inc"
+#include "coneatt_prefilter_fit.inc"
+#include "coneatt_restbias.inc"
