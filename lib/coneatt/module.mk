@@ -58,6 +58,9 @@ $(CONEATT_HOST_LIB): $(CONEATT_Q31_HOST_OBJS)
 UNIT_TESTS += test_coneatt_prefilter test_coneatt_prefilter_rest
 test_coneatt_prefilter_OBJS := $(CONEATT_HOST_OBJS)
 test_coneatt_prefilter_rest_OBJS := $(CONEATT_HOST_OBJS)
+# the pre-processing's branches nothing else takes (both twins; body in coneatt_prefilter_branches_twin.inc)
+UNIT_TESTS += test_coneatt_prefilter_branches
+test_coneatt_prefilter_branches_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk
 
 # Unity test of the edges of the settings' ranges (written for mutants tools/mutate found
