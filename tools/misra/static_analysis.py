@@ -65,18 +65,21 @@ def glob(pattern):
 
 def units():
     can = ["lib/coneatt_can/src/protocol.c", "lib/coneatt_can/src/protocol_classic.c",
-           "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/e2e_p05.c"]
+           "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/protocol_robust.c",
+           "lib/coneatt_can/src/e2e_p05.c"]
     fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
                "firmware/sample_sequencer.c"] + can
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
                    "lib/coneatt/src/coneatt_common.c", "lib/coneatt/src/coneatt_q31.c",
+                   "lib/coneatt/src/coneatt_q31_eq.c", "lib/coneatt/src/coneatt_q31_prim.c",
                    "lib/coneatt/src/coneatt_q31_si.c"],
          "inc": ["lib/coneatt/include"], "defs": ["CONEATT_ENABLE_F64"]},
         {"name": "lib-m4f", "target": "m4f",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_common.c",
-                   "lib/coneatt/src/coneatt_q31.c"],
+                   "lib/coneatt/src/coneatt_q31.c", "lib/coneatt/src/coneatt_q31_eq.c",
+                   "lib/coneatt/src/coneatt_q31_prim.c"],
          "inc": ["lib/coneatt/include"], "defs": []},
         {"name": "fw-linux", "target": "host",
          "files": ["host_sim/programs/main_linux.c", "host_sim/programs/status_text.c"] +
@@ -93,6 +96,10 @@ def units():
          "files": glob("hal/stm32g4/*.c") + glob("hal/common/*.c") + ["firmware/main_stm32g4.c"] +
                   fw_core,
          "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},
+        # the Cortex-M0+ image (q31): analysed with the Arm settings of the other images
+        {"name": "fw-stm32g0", "target": "m4f",
+         "files": glob("hal/stm32g0/*.c") + ["firmware/main_stm32g0.c"],
+         "inc": ["lib/coneatt/include", "hal/stm32g0"], "defs": []},
         {"name": "mps2-an386", "target": "m4f",
          "files": glob("hal/mps2_an386/*.c"),
          "inc": COMMON_INC + ["hal/mps2_an386"], "defs": []},
