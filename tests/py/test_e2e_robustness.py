@@ -121,7 +121,7 @@ def command_cases(codec):
         data[15] = 0xFF
         return reprotect(data)
     range_case("unused_bytes_not_zero", unused_bytes, expect=(RANGE, FRAME), raw=False)
-    range_case("set_correction_mode_2", {"CommandCode": 2, "SetCorrection_Mode": 2})
+    range_case("set_correction_mode_3", {"CommandCode": 2, "SetCorrection_Mode": 3})
     request_status("request_status_again")
     return cases
 
