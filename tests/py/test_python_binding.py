@@ -48,6 +48,35 @@ def test_status_names_and_enums():
     with pytest.raises(ValueError):
         coneatt.status_name(99)
     assert coneatt.CORRECTIONS["none"] == 0 and coneatt.CORRECTIONS["paper"] == 1
+    assert coneatt.CORRECTIONS["robust"] == 2
+
+
+@pytest.mark.parametrize("precision", ["f32", "f64"])
+def test_robust_mode_attaches_its_state_and_survives_reset(precision):
+    # a static cone with k = 1e-3 on x at 36,000 deg/s: the robust mode feeds k back (the roll
+    # error stays far below none's), and reset() re-attaches a fresh robust state
+    fs, wx, w = 5000.0, 36000.0 * DEG, 180.0 * DEG
+    alpha = 5.0 * DEG
+    t = np.arange(int(fs * 2.0)) / fs
+    spin_rate = wx - w * (np.cos(alpha) - 1.0)  # δ3' of eq. (3) with ωx = wx
+    phi = (w - spin_rate) * t  # φ = δ1 − δ3, δ1 = w t: a static cone
+    rates = np.stack([(1.0 + 1e-3) * wx * np.ones_like(t), -w * np.sin(alpha) * np.cos(phi),
+                      -w * np.sin(alpha) * np.sin(phi)], axis=1)
+    errs = {}
+    for mode in ("none", "robust"):
+        c = coneatt.Coneatt(precision, sample_rate_hz=fs, initial_nutation=alpha,
+                            correction=mode)
+        assert c.settings["correction"] == mode
+        for _ in range(2):  # the second time after reset()
+            att = c.update(rates)
+            spin_true = spin_rate * t[att.index.astype(np.int64)]
+            errs[mode] = float(np.max(np.abs(att.spin - spin_true))) / DEG
+            c.reset()
+        c.close()
+    assert errs["none"] > 30.0           # k·ωx·2 s = 72°
+    assert errs["robust"] < 0.2 * errs["none"]
+    with pytest.raises(coneatt.ConeattError):
+        coneatt.Coneatt("q31", correction="robust")   # no robust mode in the q31 twin
 
 
 @pytest.mark.parametrize("precision", ["f32", "f64"])
@@ -371,6 +400,9 @@ CASES = [
     ["--spin-dps", "36000", "--rate-hz", "5000", "--duration-s", "2", "--scale-x", "1e-3",
      "--correction", "paper", "--alpha-rate-dps", "0.2", "--spin-accel-dps2", "-500",
      "--seed", "7"],
+    # the robust mode (its estimator state attached by ConeattInitialiseRobust), without the
+    # prefilter coneatt-sim would run in front of it by default
+    ["--scenario", "F2", "--duration-s", "3", "--correction", "robust", "--prefilter", "off"],
 ]
 
 
@@ -378,6 +410,8 @@ CASES = [
 @pytest.mark.parametrize("case", range(len(CASES)))
 def test_bit_equal_to_coneatt_sim(tmp_path, precision, case):
     sim = require_binary(HOST_BUILD / "coneatt-sim")
+    if precision == "q31" and "robust" in CASES[case]:
+        pytest.skip("the q31 twin has no robust mode")
     args = CASES[case] + ["--precision", precision]
     s = csim.stream(args)
     assert s.precision == precision

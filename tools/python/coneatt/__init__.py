@@ -178,7 +178,7 @@ class Coneatt:
     """One library state (caller-allocated in C, owned by this object).
 
     Coneatt(precision="f32"|"f64"|"q31", *, sample_rate_hz, initial_precession, initial_nutation,
-            initial_spin, correction ("none"|"paper"...), reference_nutation_rad,
+            initial_spin, correction ("none"|"paper"|"robust"), reference_nutation_rad,
             nutation_limit_rad, min_radial_rate_radps, max_rate_radps, max_gap_fill=256,
             resync_after=16)
 
@@ -236,6 +236,11 @@ class Coneatt:
             _check(lib.ConeattQ31SettingsFromF64(cs, self._lib_settings),
                    "settings not representable in the q31 formats")
         self._state = ffi.new("ConeattState%s *" % self._sfx)
+        # the robust estimator's state (f32/f64), attached by ConeattInitialiseRobust; it lives
+        # as long as the state (the state holds a pointer to it)
+        self._robust = None
+        if cs.correction == lib.CONEATT_CORRECTION_ROBUST and self.precision != "q31":
+            self._robust = ffi.new("ConeattRobustState%s *" % self._sfx)
         self._seq = ffi.new("CpySequencer *")
         self._max_gap_fill = int(max_gap_fill)
         self._resync_after = int(resync_after)
@@ -249,7 +254,12 @@ class Coneatt:
         """Back to the initial attitude with the same settings; the sequencer and the counters
         start again."""
         self._alive()
-        _check(self._fn["ConeattInitialise"](self._state, self._lib_settings), "settings refused")
+        if self._robust is not None:
+            _check(getattr(lib, "ConeattInitialiseRobust" + self._sfx)(
+                self._state, self._robust, self._lib_settings), "settings refused")
+        else:
+            _check(self._fn["ConeattInitialise"](self._state, self._lib_settings),
+                   "settings refused")
         lib.CpySequencerInit(self._seq, self._max_gap_fill, self._resync_after)
         self._next_implicit = 0
         self._totals = dict.fromkeys(_COUNTER_KEYS, 0)
@@ -258,6 +268,7 @@ class Coneatt:
         """Releases the state; every later call raises ClosedError. Closing twice is allowed."""
         self._closed = True
         self._state = None
+        self._robust = None
 
     @property
     def closed(self):

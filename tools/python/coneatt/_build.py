@@ -40,7 +40,10 @@ typedef struct {
     ConeattAngle_SFX spin;
 } ConeattAttitude_SFX;
 typedef struct { ...; } ConeattState_SFX;
+typedef struct { ...; } ConeattRobustState_SFX;
 ConeattStatus ConeattInitialise_SFX(ConeattState_SFX *state, const ConeattSettings_SFX *settings);
+ConeattStatus ConeattInitialiseRobust_SFX(ConeattState_SFX *state, ConeattRobustState_SFX *robust,
+                                          const ConeattSettings_SFX *settings);
 ConeattStatus ConeattUpdate_SFX(ConeattState_SFX *state, const ConeattVector3_SFX *rates);
 ConeattStatus ConeattGetAttitude_SFX(const ConeattState_SFX *state, ConeattAttitude_SFX *attitude);
 ConeattStatus ConeattGetRollCorrection_SFX(const ConeattState_SFX *state,
@@ -63,7 +66,9 @@ typedef enum {
     CONEATT_ERR_INVALID_SETTINGS = 3, CONEATT_ERR_NON_FINITE_INPUT = 4,
     CONEATT_ERR_SINGULAR_NUTATION = 5, CONEATT_ERR_INPUT_RANGE = 6, ...
 } ConeattStatus;
-typedef enum { CONEATT_CORRECTION_NONE = 0, CONEATT_CORRECTION_PAPER = 1, ... } ConeattCorrection;
+typedef enum {
+    CONEATT_CORRECTION_NONE = 0, CONEATT_CORRECTION_PAPER = 1, CONEATT_CORRECTION_ROBUST = 2, ...
+} ConeattCorrection;
 const char *ConeattStatusName(ConeattStatus status);
 
 #define CPY_FLAG_FILLED ...
