@@ -336,6 +336,29 @@ void test_ripple_with_steady_radial_rate_is_not_static(void)
     }
 }
 
+/* The float32 twin feeds k̂ back as precisely as the float64 one: a static cone whose k puts
+ * 1 + k half-way between two floats (k = 838.5·2^-23), where a float32 gain 1/(1 + k̂) would be
+ * off by up to 6e-8 in k (0.017° of roll per 3 s at 100,000 °/s). */
+void test_f32_feedback_not_quantised(void)
+{
+    Case c = Base();
+    Outcome r32;
+    Outcome r64;
+    c.k = 838.5 / 8388608.0;
+    c.durationS = 3.0;
+    c.rawSamples = 1;
+    c.f32 = 1;
+    r32 = Run(&c, CONEATT_CORRECTION_ROBUST);
+    c.f32 = 0;
+    r64 = Run(&c, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_SOURCE_STATIC, r32.est.source);
+    TEST_ASSERT_EQUAL_INT(CONEATT_ROBUST_SOURCE_STATIC, r64.est.source);
+    /* the estimates agree to 3e-8 here (the float32 sums), the fed-back rolls to 1.4e-4°
+     * (measured; 0.011° with the quantised gain) */
+    TEST_ASSERT_DOUBLE_WITHIN(1.0e-7, r64.est.kApplied, r32.est.kApplied);
+    TEST_ASSERT_DOUBLE_WITHIN(0.002, r64.finalRollErrDeg, r32.finalRollErrDeg);
+}
+
 /* ---- noise only: nothing is fed back, the error stays that of no correction ----------------- */
 
 void test_noise_only_feeds_nothing_back(void)

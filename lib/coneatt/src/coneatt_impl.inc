@@ -924,18 +924,29 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
     }
     integrated = samples;
     if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
-        const CA_REAL gain = CA_C(1.0) / (CA_C(1.0) + state->robust->kApplied);
+        /* feedback: the RK4 sees ωx/(1 + k̂) = ωx − c·ωx, c = k̂/(1 + k̂) (k̂ chosen at the end
+         * of the previous step). Never as ωx·(1/(1 + k̂)): in float32 1 + k̂ is a multiple of
+         * 2^-23, which quantises k̂ to ±6e-8, a systematic 0.36° over 60 s at 100,000 °/s */
+        const CA_REAL kFed = state->robust->kApplied;
+        const CA_REAL c = kFed / (CA_C(1.0) + kFed);
+        CA_REAL p;
+        CA_REAL pErr;
         fedBack[0] = state->sampleK;
         fedBack[1] = state->sampleMid;
         fedBack[2] = w;
-        fedBack[0].x *= gain;
-        fedBack[1].x *= gain;
-        fedBack[2].x *= gain;
+        /* the stage rates (their rounding moves φ inside one step only) */
+        fedBack[0].x -= c * fedBack[0].x;
+        fedBack[1].x -= c * fedBack[1].x;
+        fedBack[2].x -= c * fedBack[2].x;
         integrated.w0 = &fedBack[0];
         integrated.w1 = &fedBack[1];
         integrated.w2 = &fedBack[2];
-        CA_NAME(SimpsonX)(state, &integrated);
+        /* the step's ωx integral: the raw Simpson sum times (1 − c), compensated (the product's
+         * rounding error exact by fma), so the fed-back roll keeps the raw sum's precision */
+        p = -samples.spinFromXHi * c;
+        pErr = CA_FMA(-samples.spinFromXHi, c, -p);
+        CA_NAME(TwoSum)(samples.spinFromXHi, p, &integrated.spinFromXHi, &integrated.spinFromXLo);
+        integrated.spinFromXLo += pErr + (samples.spinFromXLo - samples.spinFromXLo * c);
     }
     status = CA_NAME(Rk4Step)(state, &integrated,
                               corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
