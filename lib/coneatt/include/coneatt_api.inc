@@ -178,6 +178,11 @@ typedef struct {
     CA_REAL bPrevIm;             /**< imaginary part of bPrevRe's integral */
     CA_REAL accLow[4];           /**< compensation terms of aRe, aIm, bRe, bIm (Kahan) */
     CA_REAL mwLow[12];           /**< compensation terms of mw */
+    CA_REAL part[16];            /**< plain partial sums of the 16 window integrals over the
+                                         * last partN steps (aRe, aIm, bRe, bIm, mw[0..11]), added
+                                         * into them (compensated) every CA_ROBUST_PART_STEPS steps
+                                         * and at each revolution's end */
+    uint32_t partN;              /**< steps in part */
     CA_REAL mw[12];              /**< the same integrals of the centre model's coefficients
                                          * (m0, m1, m2 re/im: ∫m du, then ∫m·(u − 2πj) du) */
     CA_REAL mwPrev[12];          /**< mw of the previous revolution */
@@ -216,8 +221,11 @@ typedef struct {
     CA_REAL kApplied;            /**< k̂ fed back: ωx/(1 + k̂) */
     CA_REAL alpha0;              /**< the initial nutation (rad) */
     /* last: a restart of the estimators (ConeattSetCorrection into ROBUST) clears every field
-     * above (but the block length), keeps the settings and re-initialises the prefilter from
-     * its own kept settings */
+     * above (but the block length), keeps the step constants and the settings and
+     * re-initialises the prefilter from its own kept settings */
+    CA_REAL stepS;                            /**< one RK4 step, 2/fs (s) */
+    CA_REAL lpGain;                           /**< |ω_r| low-pass gain per step, min(1,
+                                               * stepS/radialLowPassS) */
     CA_NAME(ConeattRobustSettings) settings;  /**< settings.robust, kept for the estimator */
     CA_NAME(ConeattPrefilterState) prefilter; /**< usePrefilter == 1 only */
 } CA_NAME(ConeattRobustState);

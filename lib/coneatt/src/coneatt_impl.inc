@@ -996,7 +996,7 @@ ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
         CA_NAME(RobustStaticStep)(state, &samples, rob);
         CA_NAME(RobustCentreStep)
         (state, rob, &precession, nutation, inc.precessionInc,
-         samples.spinFromXHi + samples.spinFromXLo, CA_SQRT(w.y * w.y + w.z * w.z));
+         samples.spinFromXHi + samples.spinFromXLo);
         CA_NAME(RobustChooseK)(state, &samples, rob);
     }
     state->sampleK = w;

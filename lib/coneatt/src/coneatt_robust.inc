@@ -37,6 +37,9 @@
 
 #define CA_ROBUST_GN_ITERATIONS 4u
 #define CA_ROBUST_GUARD         UINT32_C(0x524F4255) /* "ROBU" */
+/* steps summed plainly before the compensated add (a partial of 32 terms keeps float32's error
+ * of each at ~32·2^-24 of the partial, random across partials; the per-step cost is one add) */
+#define CA_ROBUST_PART_STEPS 32u
 
 /* *sum += x with Kahan's compensation in *low: the revolution integrals add ~10^4 terms whose
  * sum is a small difference of large parts (a circle integrates to ~0), which float32 would
@@ -94,12 +97,13 @@ static void CA_NAME(RobustBlockReset)(CA_NAME(ConeattRobustState) * r)
 }
 
 /* Fresh estimators starting at the attitude (precession, nutation) (rad): every field before the
- * settings cleared; the settings, the block length and the prefilter are the caller's. */
+ * step constants cleared; they, the settings, the block length and the prefilter are the
+ * caller's. */
 static void CA_NAME(RobustStart)(CA_NAME(ConeattRobustState) * r, CA_REAL precession,
                                  CA_REAL nutation)
 {
     const uint32_t blockSteps = r->blockSteps;
-    (void)memset(r, 0, offsetof(CA_NAME(ConeattRobustState), settings));
+    (void)memset(r, 0, offsetof(CA_NAME(ConeattRobustState), stepS));
     r->guard = CA_ROBUST_GUARD;
     r->blockSteps = blockSteps;
     r->gate = (uint32_t)CONEATT_ROBUST_GATE_WARMUP;
@@ -126,6 +130,12 @@ static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) * r, const CA_NAME(C
     const CA_REAL steps = c->robust.blockS * c->sampleRateHz * CA_C(0.5);
     r->settings = c->robust;
     r->blockSteps = steps < CA_C(4.0) ? 4u : (steps > CA_C(1.0e8) ? 100000000u : (uint32_t)steps);
+    /* per-step constants: the step 2/fs (s) and the |ω_r| low-pass gain, at most 1 */
+    r->stepS = CA_C(2.0) * (CA_C(1.0) / c->sampleRateHz);
+    r->lpGain = r->stepS / c->robust.radialLowPassS;
+    if (!(r->lpGain < CA_C(1.0))) {
+        r->lpGain = CA_C(1.0);
+    }
     CA_NAME(RobustStart)(r, c->initial.precession, c->initial.nutation);
 }
 
@@ -148,19 +158,24 @@ static void CA_NAME(RobustRestart)(const CA_NAME(ConeattState) * st)
 /* Every real of the robust state finite, the enums in range (corruption check, robust mode). */
 static bool CA_NAME(RobustStateValid)(const CA_NAME(ConeattRobustState) * r)
 {
+    /* the reals folded into one sum of x·0 (±0 for a finite x, NaN otherwise) and tested once,
+     * as the state check of coneatt_impl.inc does (one vfma each on the M4F) */
     const CA_REAL v[12] = { r->kApplied, r->kStatic, r->kCentre, r->m0Re, r->m0Im, r->m1Re,
                             r->m1Im,     r->m2Re,    r->m2Im,    r->aRe,  r->bRe,  r->phase };
+    CA_REAL acc = CA_C(0.0);
     uint32_t i;
     if (r->guard != CA_ROBUST_GUARD || r->gate > 3u || r->source > 3u || r->blockSteps < 4u ||
         r->blockN > r->blockSteps) {
         return false;
     }
     for (i = 0u; i < 12u; i++) {
-        if (!CA_NAME(IsFinite)(v[i])) {
-            return false;
-        }
+#if CA_FAST_FMA
+        acc = CA_FMA(v[i], CA_C(0.0), acc);
+#else
+        acc = acc + v[i] * CA_C(0.0);
+#endif
     }
-    return true;
+    return acc == CA_C(0.0);
 }
 
 /* End of a static block: the gate, then commit or roll back. */
@@ -563,18 +578,42 @@ static void CA_NAME(RobustRevolutionEnd)(const CA_NAME(ConeattState) * st,
     }
 }
 
+/* The partial sums into the window integrals (compensated), and cleared. */
+static void CA_NAME(RobustFlush)(CA_NAME(ConeattRobustState) * r)
+{
+    uint32_t i;
+    CA_NAME(KahanAdd)(&r->aRe, &r->accLow[0], r->part[0]);
+    CA_NAME(KahanAdd)(&r->aIm, &r->accLow[1], r->part[1]);
+    CA_NAME(KahanAdd)(&r->bRe, &r->accLow[2], r->part[2]);
+    CA_NAME(KahanAdd)(&r->bIm, &r->accLow[3], r->part[3]);
+    for (i = 0u; i < 6u; i++) {
+        CA_NAME(KahanAdd)(&r->mw[i], &r->mwLow[i], r->part[4u + i]);
+        CA_NAME(KahanAdd)(&r->mw[i + 6u], &r->mwLow[i + 6u], r->part[10u + i]);
+    }
+    for (i = 0u; i < 16u; i++) {
+        r->part[i] = CA_C(0.0);
+    }
+    r->partN = 0u;
+}
+
 /* The centre estimator's share of one step: accumulate p = sin δ2·e^{iδ1} (new attitude) over the
  * precession travelled in this step, trapezoid in the phase u. */
 static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
                                       CA_NAME(ConeattRobustState) * r,
                                       const CA_NAME(ConeattAngle) * precession, CA_REAL nutation,
-                                      CA_REAL precessionInc, CA_REAL xInc, CA_REAL radial)
+                                      CA_REAL precessionInc, CA_REAL xInc)
 {
     const CA_REAL twoPi = CA_TWO_PI_HI;
-    const CA_REAL sinN = CA_SIN(nutation);
-    const CA_REAL pRe = sinN * CA_COS(precession->angle + precession->angleLow);
-    const CA_REAL pIm = sinN * CA_SIN(precession->angle + precession->angleLow);
-    const CA_REAL lpGain = CA_C(2.0) * st->sampleIntervalS / r->settings.radialLowPassS;
+    CA_REAL sinN = CA_C(0.0);
+    CA_REAL cosN = CA_C(1.0);
+    CA_REAL sinP = CA_C(0.0);
+    CA_REAL cosP = CA_C(1.0);
+    /* the library's own sin/cos (coneatt_math.inc; the C library's in the float64 twin): both
+     * angles are in range (δ2 in (0, π), δ1 wrapped to [-π, π)) */
+    (void)CA_NAME(SinCosPair)(nutation, &sinN, &cosN, precession->angle + precession->angleLow,
+                              &sinP, &cosP);
+    const CA_REAL pRe = sinN * cosP;
+    const CA_REAL pIm = sinN * sinP;
     CA_REAL du;
     CA_REAL uMid;
     CA_REAL midRe;
@@ -582,13 +621,12 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
     CA_REAL m[6];
     uint32_t i;
     /* the in-phase radial rate |δ1'|·sin δ2 = Ω sin α: unlike |ω_r| it holds no nutation rate */
-    const CA_REAL inPhase = CA_FABS(precessionInc) / (CA_C(2.0) * st->sampleIntervalS) * sinN;
-    (void)radial;
+    const CA_REAL inPhase = CA_FABS(precessionInc) / r->stepS * sinN;
     if (r->precessionSign == CA_C(0.0)) {
         r->precessionSign = precessionInc >= CA_C(0.0) ? CA_C(1.0) : CA_C(-1.0);
         r->radialLp = inPhase;
     } else {
-        r->radialLp += (lpGain < CA_C(1.0) ? lpGain : CA_C(1.0)) * (inPhase - r->radialLp);
+        r->radialLp += r->lpGain * (inPhase - r->radialLp);
     }
     if (r->startSteps < r->blockSteps) {
         r->startPrecession += precessionInc;
@@ -599,17 +637,17 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
     uMid = r->phase + CA_C(0.5) * du;
     midRe = CA_C(0.5) * (pRe + r->pRe);
     midIm = CA_C(0.5) * (pIm + r->pIm);
-    CA_NAME(KahanAdd)(&r->aRe, &r->accLow[0], midRe * du);
-    CA_NAME(KahanAdd)(&r->aIm, &r->accLow[1], midIm * du);
-    CA_NAME(KahanAdd)(&r->bRe, &r->accLow[2], midRe * uMid * du);
-    CA_NAME(KahanAdd)(&r->bIm, &r->accLow[3], midIm * uMid * du);
+    r->part[0] += midRe * du;
+    r->part[1] += midIm * du;
+    r->part[2] += midRe * uMid * du;
+    r->part[3] += midIm * uMid * du;
     r->nutationSum += nutation * du;
-    r->elapsedS += CA_C(2.0) * st->sampleIntervalS;
+    r->elapsedS += r->stepS;
     {
         /* δ2 less the libration the centre model predicts here, Re(M(k̂)·e^{−iδ1}) */
         const CA_REAL kRef = r->centreCount > 0u ? r->kCentre : r->kApplied;
-        const CA_REAL cosD = pRe / sinN;
-        const CA_REAL sinD = pIm / sinN;
+        const CA_REAL cosD = cosP;
+        const CA_REAL sinD = sinP;
         const CA_REAL libration = (r->m0Re + (r->m1Re + r->m2Re * kRef) * kRef) * cosD +
                                   (r->m0Im + (r->m1Im + r->m2Im * kRef) * kRef) * sinD;
         uint32_t half = 0u;
@@ -624,8 +662,8 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
          * moves δ2 by Re(m·e^{−iδ1}), i.e. p by Re(m·e^{−iδ1})·e^{iδ1} (·cos δ2, applied to the
          * measured centre). Over a whole revolution that averages to m/2; inside a window that
          * does not hold whole libration cycles (a change of k̂ in it) its e^{2iδ1} half counts */
-        const CA_REAL cosD = pRe / sinN;
-        const CA_REAL sinD = pIm / sinN;
+        const CA_REAL cosD = cosP;
+        const CA_REAL sinD = sinP;
         const CA_REAL a0 = r->m0Re * cosD + r->m0Im * sinD;
         const CA_REAL a1 = r->m1Re * cosD + r->m1Im * sinD;
         const CA_REAL a2 = r->m2Re * cosD + r->m2Im * sinD;
@@ -637,12 +675,16 @@ static void CA_NAME(RobustCentreStep)(const CA_NAME(ConeattState) * st,
         m[5] = a2 * sinD;
     }
     for (i = 0u; i < 6u; i++) {
-        CA_NAME(KahanAdd)(&r->mw[i], &r->mwLow[i], m[i] * du);
-        CA_NAME(KahanAdd)(&r->mw[i + 6u], &r->mwLow[i + 6u], m[i] * uMid * du);
+        r->part[4u + i] += m[i] * du;
+        r->part[10u + i] += m[i] * uMid * du;
     }
+    r->partN++;
     r->pRe = pRe;
     r->pIm = pIm;
     r->phase += du;
+    if (r->partN >= CA_ROBUST_PART_STEPS || r->phase >= twoPi) {
+        CA_NAME(RobustFlush)(r);
+    }
     if (r->phase >= twoPi) {
         CA_NAME(RobustRevolutionEnd)(st, r, r->mw, r->mwPrev);
         r->bPrevRe = r->bRe;
