@@ -124,6 +124,11 @@ def guest_path():
     return ":".join(out)
 
 
+# passed into the guest whenever set (make check runs the sanitized host programs of
+# CONEATT_HOST_BUILD, whose sanitizer options name report files under the project directory)
+PASSED_THROUGH = ("CONEATT_HOST_BUILD", "ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS")
+
+
 def write_ctl(ctl, argv, envs, proj):
     env = {}
     env["PATH"] = guest_path()
@@ -133,6 +138,9 @@ def write_ctl(ctl, argv, envs, proj):
     env.setdefault("HOME", "/root" if os.geteuid() == 0 else "/tmp")
     env.setdefault("LANG", "C.UTF-8")
     env["VCAN_VM"] = "vm"
+    for name in PASSED_THROUGH:               # make check: the sanitized tree and its options
+        if os.environ.get(name):
+            env[name] = os.environ[name]
     for spec in envs:
         if "=" in spec:
             k, v = spec.split("=", 1)
