@@ -39,8 +39,8 @@ static inline void CA_NAME(TwoSum)(CA_REAL a, CA_REAL b, CA_REAL *s, CA_REAL *e)
 }
 
 /* hi + lo ≈ (aHi + aLo)·(bHi + bLo), with the head product's rounding error kept exactly (fma). */
-static void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo, CA_REAL *hi,
-                             CA_REAL *lo)
+static CA_INLINE void CA_NAME(TwoProd)(CA_REAL aHi, CA_REAL aLo, CA_REAL bHi, CA_REAL bLo,
+                                       CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL p = aHi * bHi;
     *hi = p;
@@ -77,6 +77,10 @@ CA_COLD static void CA_NAME(SubtractTurns)(int32_t n, CA_REAL *hi, CA_REAL *lo)
     *lo = *lo + e - turnsErr - nReal * CA_TWO_PI_LO;
 }
 
+/* Below this |x| NearestTurns(x) is 0 in both twins (x/2π < 0.4999996 even after rounding; just
+ * below π the float64 product can round to 0.5 and give 1): AngleAddWrap stops there. */
+#define CA_WRAPPED CA_C(3.14159)
+
 /* AngleAdd's wrapping part (out of line: taken only when the sum s + lo left [-π, π)). */
 CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL sum,
                                           CA_REAL sumLow)
@@ -86,8 +90,9 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL
     CA_REAL lo = sumLow;
     uint32_t pass;
     for (pass = 0u; pass < 2u; ++pass) {
-        int32_t turns;
-        if (!CA_NAME(NearestTurns)(s, &turns)) {
+        int32_t turns = 0;
+        /* after the first pass |s| < CA_WRAPPED is the usual case, where NearestTurns finds 0 */
+        if (((pass == 0u) || !(CA_FABS(s) < CA_WRAPPED)) && !CA_NAME(NearestTurns)(s, &turns)) {
             return false;
         }
         if (turns == 0) {
@@ -111,26 +116,42 @@ CA_COLD static bool CA_NAME(AngleAddWrap)(CA_NAME(ConeattAngle) * angle, CA_REAL
  * take the revolution count out of int32 (signed overflow is undefined behaviour). A second pass
  * wraps what the first leaves when the sum is so large (float32: above ~2^22 turns) that x/2π
  * itself is rounded to the wrong turn; for every ordinary increment it finds 0 turns. */
+static CA_INLINE bool CA_NAME(AngleSum)(CA_REAL angle, CA_REAL angleLow, CA_REAL incHi,
+                                        CA_REAL incLo, CA_REAL *sum, CA_REAL *sumLow);
+
 static CA_INLINE bool CA_NAME(AngleAdd)(CA_NAME(ConeattAngle) * angle, CA_REAL incHi, CA_REAL incLo)
 {
     CA_REAL s;
-    CA_REAL e;
     CA_REAL lo;
-    CA_REAL t;
-    CA_NAME(TwoSum)(angle->angle, incHi, &s, &e);
-    lo = angle->angleLow + e + incLo;
-    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
-     * is exact anyway): Fast2Sum */
-    t = s + lo;
-    lo = lo - (t - s);
-    s = t;
-    if (CA_FABS(s) < CA_C(3.14159265358979323846)) {
+    if (CA_NAME(AngleSum)(angle->angle, angle->angleLow, incHi, incLo, &s, &lo)) {
         /* no wrap (the usual case): NearestTurns would find 0 turns */
         angle->angle = s;
         angle->angleLow = lo;
         return true;
     }
     return CA_NAME(AngleAddWrap)(angle, s, lo);
+}
+
+/* AngleAdd's sum before the wrap: (angle + angleLow) + (incHi + incLo) as the renormalised pair
+ * *sum + *sumLow; true when |*sum| < π, where AngleAdd stores the pair as it is (false also for
+ * a sum that is not finite). The update sums its angles with it and commits them only when all
+ * are in range (AngleAddWrap otherwise). */
+static CA_INLINE bool CA_NAME(AngleSum)(CA_REAL angle, CA_REAL angleLow, CA_REAL incHi,
+                                        CA_REAL incLo, CA_REAL *sum, CA_REAL *sumLow)
+{
+    CA_REAL s;
+    CA_REAL e;
+    CA_REAL lo;
+    CA_REAL t;
+    CA_NAME(TwoSum)(angle, incHi, &s, &e);
+    lo = angleLow + e + incLo;
+    /* renormalise s + lo (|lo| is below ulp(s) except when s cancelled to near 0, where the sum
+     * is exact anyway): Fast2Sum */
+    t = s + lo;
+    lo = lo - (t - s);
+    *sum = t;
+    *sumLow = lo;
+    return CA_FABS(t) < CA_C(3.14159265358979323846);
 }
 
 CA_COLD static void CA_NAME(AngleSet)(CA_NAME(ConeattAngle) * angle, CA_REAL value)
@@ -282,14 +303,21 @@ static CA_INLINE bool CA_NAME(RadialPhaseIncrement)(CA_REAL phaseA, CA_REAL phas
         if (CA_FABS(t) < CA_C(1048576.0)) {
             const CA_REAL nearest = (t + CA_ROUND_TURNS) - CA_ROUND_TURNS;
             turns = (int32_t)nearest;
-        } else if (!CA_NAME(NearestTurns)(d - predicted, &turns)) {
-            return false;
         } else {
-            /* turns set by NearestTurns */
+            int32_t wide;
+            if (!CA_NAME(NearestTurns)(d - predicted, &wide)) {
+                return false;
+            }
+            turns = wide;
         }
     }
     if (turns != 0) {
-        CA_NAME(SubtractTurns)(turns, &d, &e);
+        /* on copies (out of line): d and e keep their registers on the usual path */
+        CA_REAL dd = d;
+        CA_REAL ee = e;
+        CA_NAME(SubtractTurns)(turns, &dd, &ee);
+        d = dd;
+        e = ee;
     }
     *hi = d;
     *lo = e;
@@ -306,7 +334,7 @@ typedef struct {
     CA_REAL spinFromXLo;
 } CA_NAME(StepSamples);
 
-static void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) * st, CA_NAME(StepSamples) * s)
+static CA_INLINE void CA_NAME(SimpsonX)(const CA_NAME(ConeattState) * st, CA_NAME(StepSamples) * s)
 {
     CA_REAL a;
     CA_REAL ea;
@@ -360,9 +388,10 @@ static CA_INLINE ConeattStatus CA_NAME(Rk4Stage)(
     return status;
 }
 
-static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
-                                      const CA_NAME(StepSamples) * s, CA_REAL spinCorrectionRate,
-                                      CA_NAME(Rk4Increment) * inc)
+static CA_INLINE ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
+                                                const CA_NAME(StepSamples) * s,
+                                                CA_REAL spinCorrectionRate,
+                                                CA_NAME(Rk4Increment) * inc)
 {
     const CA_REAL halfStep = st->sampleIntervalS; /* h/2 */
     const CA_REAL step = CA_C(2.0) * halfStep;
@@ -424,8 +453,9 @@ static ConeattStatus CA_NAME(Rk4Step)(const CA_NAME(ConeattState) * st,
 
 /* Sum 2 of eq. (22) over one step: ∫(δ3' − δ1')dt = h/6·Σ(ωx − ±|ω_r|/tan δ2) (Simpson, the same
  * quadrature RK4 applies to ωx), as hi + lo. lessX[i] is the integrand without ωx at sample i. */
-static void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
-                              const CA_REAL lessX[3], CA_REAL *hi, CA_REAL *lo)
+static CA_INLINE void CA_NAME(Sum2Step)(const CA_NAME(ConeattState) * st,
+                                        const CA_NAME(StepSamples) * s, const CA_REAL lessX[3],
+                                        CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL radialSum = lessX[0] + CA_C(4.0) * lessX[1] + lessX[2];
     const CA_REAL radialHi = st->stepSixthHi * radialSum;
@@ -451,8 +481,9 @@ typedef struct {
  * unwrapped once with the gyro-predicted increment over both intervals (trapezoids): the same
  * sum as two unwrapped increments whenever each is within π of its prediction. The phase at k is
  * the previous step's phase at k+2, kept in the state: one atan2 per step. */
-static bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) * st, const CA_NAME(StepSamples) * s,
-                                   CA_NAME(RadialEnd) * end, CA_REAL *hi, CA_REAL *lo)
+static CA_INLINE bool CA_NAME(RollErrorStep)(const CA_NAME(ConeattState) * st,
+                                             const CA_NAME(StepSamples) * s,
+                                             CA_NAME(RadialEnd) * end, CA_REAL *hi, CA_REAL *lo)
 {
     const CA_REAL minSq = st->minRadialRateSq;
     const CA_REAL r0 = s->w0->y * s->w0->y + s->w0->z * s->w0->z;
@@ -727,13 +758,15 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
            CA_NAME(IsFinite)(c->spin);
 }
 
-/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with four
- * vldmia (one instruction each, the four runs of consecutive reals between the int32 revolution
- * counters) instead of one vldr per field; 21 vfma then fold them as in the C version below.
- * The run lengths are pinned by the layout of ConeattState_f32 (coneatt_api.inc): stepSixthHi ..
- * maxRateRadps (7), precession.angle .. nutation (3), spin.angle .. angleLow (2),
- * rollCorrection.angle .. radialPhaseK (10). tests/target/target_test.c corrupts each of them on
- * the target and expects the state refused. */
+/* Cortex-M4F/M7 (single-precision FPU with fma, Thumb-2): the state's reals are loaded with two
+ * vldmia (one instruction each) instead of one vldr per field, and 21 vmul/vfma fold them as in
+ * the C version below; the FPSCR flags of the final compare come back in a core register (one
+ * bit test instead of a boolean). The 24 words from stepSixthHi to radialPhaseK are consecutive
+ * (coneatt_api.inc: the seven settings-derived reals, then precession, nutation, spin,
+ * rollCorrection, sampleK, sampleMid, radialPhaseK); the three int32 revolution counters among
+ * them (words 7, 11 and 14) are loaded but not folded: an integer's bits are no float.
+ * tests/target/target_test.c corrupts every real on the target, one at a time, and expects the
+ * state refused: a layout that no longer matches fails there. */
 #if CA_OWN_MATH && CA_FAST_FMA && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_FP)
 #define CA_STATE_ASM 1
 #else
@@ -743,26 +776,23 @@ static bool CA_NAME(ConeFinite)(const CA_NAME(ConeattCone) * c)
 #if CA_STATE_ASM
 static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
 {
-    uint32_t finite;
+    uint32_t fpscr;
+    const CA_REAL *words = &state->stepSixthHi;
     __asm__("vmov     s14, %[zero]\n\t"
-            "vmov     s15, %[zero]\n\t"
-            "vldmia   %[a], {s0-s6}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
+            "vldmia   %[p]!, {s0-s13}\n\t"
+            "vmul.f32 s15, s0, s14\n\t"
             "vfma.f32 s15, s1, s14\n\t"
             "vfma.f32 s15, s2, s14\n\t"
             "vfma.f32 s15, s3, s14\n\t"
             "vfma.f32 s15, s4, s14\n\t"
             "vfma.f32 s15, s5, s14\n\t"
             "vfma.f32 s15, s6, s14\n\t"
-            "vldmia   %[b], {s0-s2}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
-            "vfma.f32 s15, s1, s14\n\t"
-            "vfma.f32 s15, s2, s14\n\t"
-            "vldmia   %[c], {s0-s1}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
-            "vfma.f32 s15, s1, s14\n\t"
-            "vldmia   %[d], {s0-s9}\n\t"
-            "vfma.f32 s15, s0, s14\n\t"
+            "vfma.f32 s15, s8, s14\n\t"
+            "vfma.f32 s15, s9, s14\n\t"
+            "vfma.f32 s15, s10, s14\n\t"
+            "vfma.f32 s15, s12, s14\n\t"
+            "vfma.f32 s15, s13, s14\n\t"
+            "vldmia   %[p], {s0-s9}\n\t"
             "vfma.f32 s15, s1, s14\n\t"
             "vfma.f32 s15, s2, s14\n\t"
             "vfma.f32 s15, s3, s14\n\t"
@@ -773,16 +803,12 @@ static CA_INLINE bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * st
             "vfma.f32 s15, s8, s14\n\t"
             "vfma.f32 s15, s9, s14\n\t"
             "vcmp.f32 s15, #0\n\t"
-            "vmrs     APSR_nzcv, fpscr\n\t"
-            "ite      eq\n\t"
-            "moveq    %[ok], #1\n\t"
-            "movne    %[ok], #0"
-            : [ok] "=r"(finite)
-            : [a] "r"(&state->stepSixthHi), [b] "r"(&state->precession.angle),
-              [c] "r"(&state->spin.angle), [d] "r"(&state->rollCorrection.angle), [zero] "r"(0u)
-            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s14", "s15", "cc",
-              "memory");
-    return finite != 0u;
+            "vmrs     %[fpscr], fpscr"
+            : [fpscr] "=r"(fpscr), [p] "+r"(words)
+            : [zero] "r"(0u)
+            : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12",
+              "s13", "s14", "s15", "memory");
+    return (fpscr & UINT32_C(0x40000000)) != 0u; /* Z: the sum is 0, every real finite */
 }
 #else
 static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
@@ -818,23 +844,372 @@ static bool CA_NAME(StateRealsFinite)(const CA_NAME(ConeattState) * state)
  * infinity is refused (CONEATT_ERR_NOT_INITIALISED) instead of passing NaN on. Finite but wrong
  * values cannot be told from right ones here; a step they drive out of range is refused by
  * ConeattUpdate's commit checks. The reals are folded into one sum of x·0 and tested once. */
-static CA_INLINE bool CA_NAME(StateValidInline)(const CA_NAME(ConeattState) * state)
+static CA_INLINE bool CA_NAME(StateValidNoRobust)(const CA_NAME(ConeattState) * state)
 {
-    /* ROBUST (now or from the next boundary) needs an attached robust state, and the robust
-     * state of the mode in use must itself be valid */
+    /* ROBUST from the next boundary on needs an attached robust state (the mode in use, when
+     * ROBUST, is checked by StateRobustValid) */
     return (state->guard == CA_GUARD) && (state->samplesInStep <= 2u) &&
            (state->radialPhaseKSet <= 1u) && CA_NAME(CorrectionValid)(state->nextCorrection) &&
            CA_NAME(StateRealsFinite)(state) &&
-           ((state->correction != CONEATT_CORRECTION_ROBUST &&
-             state->nextCorrection != CONEATT_CORRECTION_ROBUST) ||
-            (state->robust != NULL && (state->correction != CONEATT_CORRECTION_ROBUST ||
-                                       CA_NAME(RobustStateValid)(state->robust))));
+           ((state->nextCorrection != CONEATT_CORRECTION_ROBUST) || (state->robust != NULL));
 }
 
-/* StateValidInline out of line, for Initialise and the getters (the update inlines it). */
+/* The robust mode's part of the check (its estimator state). */
+static CA_INLINE bool CA_NAME(StateRobustValid)(const CA_NAME(ConeattState) * state)
+{
+    return (state->correction != CONEATT_CORRECTION_ROBUST) ||
+           ((state->robust != NULL) && CA_NAME(RobustStateValid)(state->robust));
+}
+
+/* The whole check, for Initialise and the getters; the update inlines StateValidNoRobust and
+ * checks the robust part in UpdateRobust, first thing (the same order of refusals). */
 static bool CA_NAME(StateValid)(const CA_NAME(ConeattState) * state)
 {
-    return CA_NAME(StateValidInline)(state);
+    return CA_NAME(StateValidNoRobust)(state) && CA_NAME(StateRobustValid)(state);
+}
+
+#if CA_OWN_MATH
+/* The bits of a float32 with the sign shifted out: for finite x and y, |x| <= |y| exactly when
+ * AbsBits(x) <= AbsBits(y) (IEEE 754 binary32 orders non-negative values like their bit patterns),
+ * and ±Inf and every NaN are above every finite value. */
+static CA_INLINE uint32_t CA_NAME(AbsBits)(const CA_REAL *x)
+{
+    uint32_t bits;
+    (void)memcpy(&bits, x, sizeof bits);
+    return bits << 1u;
+}
+#endif
+
+/* The rates of one sample against settings.maxRateRadps: one test for the usual case (NaN fails
+ * it, ±Inf is above any finite limit), the cause only when it fails. float32: on the bit patterns
+ * (integer compares, no FPU flag transfers). */
+static CA_INLINE ConeattStatus CA_NAME(RatesValid)(const CA_NAME(ConeattState) * state,
+                                                   const CA_NAME(ConeattVector3) * w)
+{
+#if CA_OWN_MATH
+    const uint32_t limit = CA_NAME(AbsBits)(&state->maxRateRadps);
+    const bool inRange = (CA_NAME(AbsBits)(&w->x) <= limit) && (CA_NAME(AbsBits)(&w->y) <= limit) &&
+                         (CA_NAME(AbsBits)(&w->z) <= limit);
+#else
+    const bool inRange = (CA_FABS(w->x) <= state->maxRateRadps) &&
+                         (CA_FABS(w->y) <= state->maxRateRadps) &&
+                         (CA_FABS(w->z) <= state->maxRateRadps);
+#endif
+    if (!inRange) {
+        if (!CA_NAME(IsFinite)(w->x) || !CA_NAME(IsFinite)(w->y) || !CA_NAME(IsFinite)(w->z)) {
+            return CONEATT_ERR_NON_FINITE_INPUT;
+        }
+        return CONEATT_ERR_INPUT_RANGE;
+    }
+    return CONEATT_OK;
+}
+
+/* The first two samples of a step are only stored: true when w was one of them. */
+static CA_INLINE bool CA_NAME(StoreSample)(CA_NAME(ConeattState) * state,
+                                           const CA_NAME(ConeattVector3) * w)
+{
+    if (state->samplesInStep == 0u) {
+        state->sampleK = *w;
+        state->samplesInStep = 1u;
+        return true;
+    }
+    if (state->samplesInStep == 1u) {
+        state->sampleMid = *w;
+        state->samplesInStep = 2u;
+        return true;
+    }
+    return false;
+}
+
+/* StepCommit's commit when an angle sum (AngleSum) left [-π, π) or is not finite: each sum
+ * stored as AngleAdd would (wrapped by AngleAddWrap where out of range), all or none. False, the
+ * state untouched, when a wrap refuses. Out of line: taken about once per revolution. */
+/* The sum in *next (revolutions, then the sum from AngleSum and its low part) wrapped into
+ * [-π, π) as AngleAdd would leave it. One turn (|sum| < 6 rad, the only case an update step
+ * meets) directly: NearestTurns would find ±1 turn, SubtractTurns subtracts 2π exactly (Sterbenz:
+ * the sum is within a factor 2 of 2π's head) and the TwoSum that follows is AngleAddWrap's; a
+ * result below CA_WRAPPED is then AngleAddWrap's bit for bit; any other case through
+ * AngleAddWrap. False, *next
+ * untouched, when it refuses. */
+CA_COLD static bool CA_NAME(AngleWrap)(CA_NAME(ConeattAngle) * next)
+{
+    const CA_REAL sum = next->angle;
+    if (CA_FABS(sum) < CA_C(3.14159265358979323846)) {
+        return true;
+    }
+    if ((CA_FABS(sum) < CA_C(6.0)) && (next->revolutions > INT32_MIN) &&
+        (next->revolutions < INT32_MAX)) {
+        int32_t turn = 1;
+        CA_REAL turnReal;
+        if (sum < CA_C(0.0)) {
+            turn = -1;
+        }
+        turnReal = (CA_REAL)turn;
+        CA_REAL s;
+        CA_REAL lo;
+        CA_NAME(TwoSum)
+        (sum - turnReal * CA_TWO_PI_HI, next->angleLow - turnReal * CA_TWO_PI_LO, &s, &lo);
+        if (CA_FABS(s) < CA_WRAPPED) {
+            next->revolutions += turn;
+            next->angle = s;
+            next->angleLow = lo;
+            return true;
+        }
+    }
+    return CA_NAME(AngleAddWrap)(next, sum, next->angleLow);
+}
+
+/* StepCommit's commit when an angle sum (AngleSum) left [-π, π) or is not finite: each sum
+ * stored as AngleAdd would (AngleWrap), all or none. False, the state untouched, when a wrap
+ * refuses. Out of line: taken about once per revolution. */
+CA_COLD static bool CA_NAME(CommitWrapped)(CA_NAME(ConeattState) * state, CA_REAL pS, CA_REAL pLo,
+                                           CA_REAL sS, CA_REAL sLo, bool corrected, CA_REAL cS,
+                                           CA_REAL cLo)
+{
+    CA_NAME(ConeattAngle) next[3]; /* precession, spin, roll correction, as AngleAdd leaves them */
+    next[0].revolutions = state->precession.revolutions;
+    next[0].angle = pS;
+    next[0].angleLow = pLo;
+    next[1].revolutions = state->spin.revolutions;
+    next[1].angle = sS;
+    next[1].angleLow = sLo;
+    next[2].revolutions = state->rollCorrection.revolutions;
+    next[2].angle = cS;
+    next[2].angleLow = cLo;
+    if (!CA_NAME(AngleWrap)(&next[0]) || !CA_NAME(AngleWrap)(&next[1]) ||
+        (corrected && !CA_NAME(AngleWrap)(&next[2]))) {
+        return false;
+    }
+    state->precession = next[0];
+    state->spin = next[1];
+    if (corrected) {
+        state->rollCorrection = next[2];
+    }
+    return true;
+}
+
+/* One RK4 step over the samples of `integrated` (sample k+2 = w), with the paper's roll
+ * correction of eqs. (25)–(26) when `paper` is set (it reads the same samples), then committed:
+ * the attitude and the correction total. *precessionInc is the step's Δδ1, *radialEnd what the
+ * next step can reuse. On an error nothing of the state is written. */
+static CA_INLINE ConeattStatus CA_NAME(StepCommit)(CA_NAME(ConeattState) * state,
+                                                   CA_NAME(StepSamples) * integrated, bool paper,
+                                                   CA_REAL *precessionInc,
+                                                   CA_NAME(RadialEnd) * radialEnd)
+{
+    CA_NAME(Rk4Increment) inc;
+    CA_REAL spinIncHi;
+    CA_REAL spinIncLo;
+    CA_REAL errHi = CA_C(0.0); /* Δε of this step, eqs. (25)–(26) (rad) */
+    CA_REAL errLo = CA_C(0.0);
+    CA_REAL e;
+    CA_REAL nutation;
+    ConeattStatus status;
+    bool corrected = false; /* the roll correction Δε of this step is applied */
+    radialEnd->phaseEnd = CA_C(0.0);
+    radialEnd->phaseEndSet = false;
+    if (paper) {
+        corrected = CA_NAME(RollErrorStep)(state, integrated, radialEnd, &errHi, &errLo);
+    }
+    status = CA_NAME(Rk4Step)(state, integrated,
+                              corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
+                              &inc);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
+    CA_NAME(TwoSum)(integrated->spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
+    spinIncLo += integrated->spinFromXLo;
+    nutation = state->nutation + inc.nutationInc;
+    if (corrected) {
+        CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
+        spinIncLo += e - errLo;
+    }
+    /* the new angles, committed only when all are good: a step whose angles leave the
+     * representable range (non-finite, or more turns than the counters hold: possible only with
+     * extreme settings, e.g. a nutation limit near 0) is refused like an out-of-range sample,
+     * the state untouched */
+    {
+        CA_REAL pS;
+        CA_REAL pLo;
+        CA_REAL sS;
+        CA_REAL sLo;
+        CA_REAL cS = CA_C(0.0);
+        CA_REAL cLo = CA_C(0.0);
+        const bool pIn = CA_NAME(AngleSum)(state->precession.angle, state->precession.angleLow,
+                                           inc.precessionInc, CA_C(0.0), &pS, &pLo);
+        const bool sIn = CA_NAME(AngleSum)(state->spin.angle, state->spin.angleLow, spinIncHi,
+                                           spinIncLo, &sS, &sLo);
+        const bool cIn = !corrected ||
+                         CA_NAME(AngleSum)(state->rollCorrection.angle,
+                                           state->rollCorrection.angleLow, errHi, errLo, &cS, &cLo);
+        if (!CA_NAME(IsFinite)(nutation)) {
+            return CONEATT_ERR_INPUT_RANGE;
+        }
+        if (pIn && sIn && cIn) {
+            /* commit, no wrap (the usual case) */
+            state->precession.angle = pS;
+            state->precession.angleLow = pLo;
+            state->spin.angle = sS;
+            state->spin.angleLow = sLo;
+            if (corrected) {
+                state->rollCorrection.angle = cS;
+                state->rollCorrection.angleLow = cLo;
+            }
+        } else if (!CA_NAME(CommitWrapped)(state, pS, pLo, sS, sLo, corrected, cS, cLo)) {
+            return CONEATT_ERR_INPUT_RANGE;
+        } else {
+            /* committed with a wrap */
+        }
+    }
+    state->nutation = nutation;
+    if (paper && !corrected && (state->correctionSkips < UINT32_MAX)) {
+        /* radial phase not observable: no correction this step; a count that stops at its
+         * maximum, never wraps to 0 */
+        state->correctionSkips++;
+    }
+    *precessionInc = inc.precessionInc;
+    return CONEATT_OK;
+}
+
+/* The step boundary after a committed step: sample k+2 = w becomes the next step's sample k. */
+static CA_INLINE void CA_NAME(StepBoundary)(CA_NAME(ConeattState) * state,
+                                            const CA_NAME(ConeattVector3) * w,
+                                            const CA_NAME(RadialEnd) * radialEnd)
+{
+    state->sampleK = *w;
+    state->radialPhaseK = radialEnd->phaseEnd;
+    state->radialPhaseKSet = radialEnd->phaseEndSet ? 1u : 0u;
+    state->samplesInStep = 1u;
+    state->sampleIndex += 2u;
+    if (state->nextCorrection != state->correction) {
+        /* a step boundary (ConeattSetCorrection); into ROBUST with fresh estimators */
+        state->correction = state->nextCorrection;
+        if (state->correction == CONEATT_CORRECTION_ROBUST) {
+            CA_NAME(RobustRestart)(state);
+        }
+    }
+}
+
+/* ConeattUpdate in ROBUST mode (out of line: the NONE/PAPER path stays as short as it is without
+ * the robust mode): the prefilter in front, ωx fed back to the RK4, the estimators after a
+ * committed step. Every error leaves the state, the prefilter's included, unchanged. */
+CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * state,
+                                                       const CA_NAME(ConeattVector3) * rates)
+{
+    CA_NAME(ConeattVector3) w = *rates;
+    CA_NAME(ConeattVector3) raw[3];     /* the samples of the step, raw (the estimators) */
+    CA_NAME(ConeattVector3) fedBack[3]; /* and with ωx fed back (the RK4) */
+    CA_NAME(StepSamples) samples;
+    CA_NAME(StepSamples) integrated;
+    CA_NAME(ConeattPrefilterState) prefilterBefore; /* with the prefilter: for a failing step */
+    CA_NAME(RadialEnd) radialEnd;
+    CA_NAME(ConeattRobustState) * rob;
+    CA_REAL c;
+    CA_REAL p;
+    CA_REAL pErr;
+    CA_REAL precessionInc;
+    ConeattStatus status;
+    uint32_t i;
+    bool prefiltered;
+    if (!CA_NAME(StateRobustValid)(state)) {
+        return CONEATT_ERR_NOT_INITIALISED; /* ConeattUpdate checked the rest of the state */
+    }
+    rob = state->robust; /* attached: StateRobustValid */
+    status = CA_NAME(RatesValid)(state, rates);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    prefiltered = rob->settings.usePrefilter != 0u;
+    if (prefiltered) {
+        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
+         * restores its state, so every error leaves the whole state unchanged */
+        CA_NAME(ConeattVector3) clean;
+        if (state->samplesInStep == 2u) {
+            prefilterBefore = rob->prefilter;
+        }
+        status = CA_NAME(ConeattPrefilterUpdate)(&rob->prefilter, &w, &clean);
+        if (status != CONEATT_OK) {
+            return status;
+        }
+        w = clean;
+    }
+    if (CA_NAME(StoreSample)(state, &w)) {
+        return CONEATT_OK;
+    }
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        if (prefiltered) {
+            rob->prefilter = prefilterBefore;
+        }
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
+    /* copies: the commit overwrites sampleK, which the estimators read after it */
+    raw[0] = state->sampleK;
+    raw[1] = state->sampleMid;
+    raw[2] = w;
+    samples.w0 = &raw[0];
+    samples.w1 = &raw[1];
+    samples.w2 = &raw[2];
+    CA_NAME(SimpsonX)(state, &samples);
+    /* feedback: the RK4 sees ωx/(1 + k̂) = ωx − c·ωx, c = k̂/(1 + k̂) (k̂ chosen at the end of
+     * the previous step). Never as ωx·(1/(1 + k̂)): in float32 1 + k̂ is a multiple of 2^-23,
+     * which quantises k̂ to ±6e-8, a systematic 0.36° over 60 s at 100,000 °/s */
+    c = rob->kApplied / (CA_C(1.0) + rob->kApplied);
+    for (i = 0u; i < 3u; i++) {
+        fedBack[i] = raw[i];
+        fedBack[i].x -= c * fedBack[i].x; /* the stage rates: rounding moves φ in one step only */
+    }
+    integrated.w0 = &fedBack[0];
+    integrated.w1 = &fedBack[1];
+    integrated.w2 = &fedBack[2];
+    /* the step's ωx integral: the raw Simpson sum times (1 − c), compensated (the product's
+     * rounding error exact by fma), so the fed-back roll keeps the raw sum's precision */
+    p = -samples.spinFromXHi * c;
+    pErr = CA_FMA(-samples.spinFromXHi, c, -p);
+    CA_NAME(TwoSum)(samples.spinFromXHi, p, &integrated.spinFromXHi, &integrated.spinFromXLo);
+    integrated.spinFromXLo += pErr + (samples.spinFromXLo - samples.spinFromXLo * c);
+    status = CA_NAME(StepCommit)(state, &integrated, false, &precessionInc, &radialEnd);
+    if (status != CONEATT_OK) {
+        if (prefiltered) {
+            rob->prefilter = prefilterBefore;
+        }
+        return status;
+    }
+    /* the estimators cannot fail: they run on the committed step, in place */
+    CA_NAME(RobustStaticStep)(state, &samples, rob);
+    CA_NAME(RobustCentreStep)
+    (state, rob, &state->precession, state->nutation, precessionInc,
+     samples.spinFromXHi + samples.spinFromXLo);
+    CA_NAME(RobustChooseK)(state, &samples, rob);
+    CA_NAME(StepBoundary)(state, &w, &radialEnd);
+    return CONEATT_OK;
+}
+
+/* ConeattUpdate's third sample of a step (NONE/PAPER), out of line: the two store calls of a step
+ * then do not pay for its register saves and frame. */
+CA_NOINLINE static ConeattStatus CA_NAME(UpdateStep)(CA_NAME(ConeattState) * state,
+                                                     const CA_NAME(ConeattVector3) * rates)
+{
+    const CA_NAME(ConeattVector3) w = *rates;
+    CA_NAME(StepSamples) samples;
+    CA_NAME(RadialEnd) radialEnd;
+    CA_REAL precessionInc;
+    ConeattStatus status;
+    if (state->sampleIndex > (UINT32_MAX - 2u)) {
+        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
+    }
+    samples.w0 = &state->sampleK;
+    samples.w1 = &state->sampleMid;
+    samples.w2 = &w;
+    CA_NAME(SimpsonX)(state, &samples);
+    status = CA_NAME(StepCommit)(state, &samples, state->correction == CONEATT_CORRECTION_PAPER,
+                                 &precessionInc, &radialEnd);
+    if (status != CONEATT_OK) {
+        return status;
+    }
+    (void)precessionInc;
+    CA_NAME(StepBoundary)(state, &w, &radialEnd);
+    return CONEATT_OK;
 }
 
 /* StateValid without the attached robust state's own check (Initialise: not built yet). */
@@ -846,172 +1221,24 @@ static bool CA_NAME(StateCoreValid)(const CA_NAME(ConeattState) * state)
 ConeattStatus CA_NAME(ConeattUpdate)(CA_NAME(ConeattState) * state,
                                      const CA_NAME(ConeattVector3) * rates)
 {
-    CA_NAME(ConeattVector3) w;
-    CA_NAME(StepSamples) samples;
-    CA_NAME(StepSamples) integrated; /* what the RK4 integrates (robust: ωx fed back) */
-    CA_NAME(ConeattVector3) fedBack[3];
-    CA_NAME(ConeattPrefilterState) prefilterBefore; /* robust + prefilter: for a failing step */
-    bool restorePrefilter = false;
-    CA_NAME(RadialEnd) radialEnd;
-    CA_NAME(Rk4Increment) inc;
-    CA_NAME(ConeattAngle) spin;
-    CA_NAME(ConeattAngle) precession;
-    CA_NAME(ConeattAngle) correction;
-    CA_REAL spinIncHi;
-    CA_REAL spinIncLo;
-    CA_REAL errHi; /* Δε of this step, eqs. (25)–(26) (rad) */
-    CA_REAL errLo;
-    CA_REAL e;
-    CA_REAL nutation;
     ConeattStatus status;
-    bool skipped = false;
-    bool corrected = false; /* the roll correction Δε of this step is applied */
     if (state == NULL || rates == NULL) {
         return CONEATT_ERR_NULL_POINTER;
     }
-    if (!CA_NAME(StateValidInline)(state)) {
+    if (!CA_NAME(StateValidNoRobust)(state)) {
         return CONEATT_ERR_NOT_INITIALISED;
     }
-    w = *rates;
-    /* one test for the usual case (NaN fails every comparison, ±Inf is above any finite limit) */
-    if (!((CA_FABS(w.x) <= state->maxRateRadps) && (CA_FABS(w.y) <= state->maxRateRadps) &&
-          (CA_FABS(w.z) <= state->maxRateRadps))) {
-        if (!CA_NAME(IsFinite)(w.x) || !CA_NAME(IsFinite)(w.y) || !CA_NAME(IsFinite)(w.z)) {
-            return CONEATT_ERR_NON_FINITE_INPUT;
-        }
-        return CONEATT_ERR_INPUT_RANGE;
-    }
-    if (state->correction == CONEATT_CORRECTION_ROBUST &&
-        state->robust->settings.usePrefilter != 0u) {
-        /* the measurement prefilter in front (coneatt_prefilter.h); a step that fails below
-         * restores its state, so every error leaves the whole state unchanged */
-        CA_NAME(ConeattVector3) clean;
-        if (state->samplesInStep == 2u) {
-            prefilterBefore = state->robust->prefilter;
-        }
-        status = CA_NAME(ConeattPrefilterUpdate)(&state->robust->prefilter, &w, &clean);
-        if (status != CONEATT_OK) {
-            return status;
-        }
-        w = clean;
-        restorePrefilter = true;
-    }
-    if (state->samplesInStep == 0u) {
-        state->sampleK = w;
-        state->samplesInStep = 1u;
-        return CONEATT_OK;
-    }
-    if (state->samplesInStep == 1u) {
-        state->sampleMid = w;
-        state->samplesInStep = 2u;
-        return CONEATT_OK;
-    }
-    if (state->sampleIndex > (UINT32_MAX - 2u)) {
-        return CONEATT_ERR_INPUT_RANGE; /* the sample index would wrap to 0: re-initialise */
-    }
-
-    samples.w0 = &state->sampleK;
-    samples.w1 = &state->sampleMid;
-    samples.w2 = &w;
-    CA_NAME(SimpsonX)(state, &samples);
-    errHi = CA_C(0.0);
-    errLo = CA_C(0.0);
-    radialEnd.phaseEnd = CA_C(0.0);
-    radialEnd.phaseEndSet = false;
-    if (state->correction == CONEATT_CORRECTION_PAPER) {
-        corrected = CA_NAME(RollErrorStep)(state, &samples, &radialEnd, &errHi, &errLo);
-        skipped = !corrected; /* radial phase not observable: no correction this step */
-    }
-    integrated = samples;
     if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        /* feedback: the RK4 sees ωx/(1 + k̂) = ωx − c·ωx, c = k̂/(1 + k̂) (k̂ chosen at the end
-         * of the previous step). Never as ωx·(1/(1 + k̂)): in float32 1 + k̂ is a multiple of
-         * 2^-23, which quantises k̂ to ±6e-8, a systematic 0.36° over 60 s at 100,000 °/s */
-        const CA_REAL kFed = state->robust->kApplied;
-        const CA_REAL c = kFed / (CA_C(1.0) + kFed);
-        CA_REAL p;
-        CA_REAL pErr;
-        fedBack[0] = state->sampleK;
-        fedBack[1] = state->sampleMid;
-        fedBack[2] = w;
-        /* the stage rates (their rounding moves φ inside one step only) */
-        fedBack[0].x -= c * fedBack[0].x;
-        fedBack[1].x -= c * fedBack[1].x;
-        fedBack[2].x -= c * fedBack[2].x;
-        integrated.w0 = &fedBack[0];
-        integrated.w1 = &fedBack[1];
-        integrated.w2 = &fedBack[2];
-        /* the step's ωx integral: the raw Simpson sum times (1 − c), compensated (the product's
-         * rounding error exact by fma), so the fed-back roll keeps the raw sum's precision */
-        p = -samples.spinFromXHi * c;
-        pErr = CA_FMA(-samples.spinFromXHi, c, -p);
-        CA_NAME(TwoSum)(samples.spinFromXHi, p, &integrated.spinFromXHi, &integrated.spinFromXLo);
-        integrated.spinFromXLo += pErr + (samples.spinFromXLo - samples.spinFromXLo * c);
+        return CA_NAME(UpdateRobust)(state, rates);
     }
-    status = CA_NAME(Rk4Step)(state, &integrated,
-                              corrected ? errHi / (CA_C(2.0) * state->sampleIntervalS) : CA_C(0.0),
-                              &inc);
+    status = CA_NAME(RatesValid)(state, rates);
     if (status != CONEATT_OK) {
-        if (restorePrefilter) {
-            state->robust->prefilter = prefilterBefore;
-        }
         return status;
     }
-    /* δ3 increment = Simpson(ωx) + the rest of eq. (4)'s spin rate − Δε (eq. 26) */
-    CA_NAME(TwoSum)(integrated.spinFromXHi, inc.spinIncLessX, &spinIncHi, &spinIncLo);
-    spinIncLo += integrated.spinFromXLo;
-    precession = state->precession;
-    spin = state->spin;
-    nutation = state->nutation + inc.nutationInc;
-    if (corrected) {
-        CA_NAME(TwoSum)(spinIncHi, -errHi, &spinIncHi, &e);
-        spinIncLo += e - errLo;
-        correction = state->rollCorrection;
+    if (CA_NAME(StoreSample)(state, rates)) {
+        return CONEATT_OK;
     }
-    /* a step whose angles leave the representable range (non-finite, or more turns than the
-     * counters hold: possible only with extreme settings, e.g. a nutation limit near 0) is
-     * refused like an out-of-range sample, the state untouched */
-    if ((corrected && !CA_NAME(AngleAdd)(&correction, errHi, errLo)) ||
-        !CA_NAME(AngleAdd)(&precession, inc.precessionInc, CA_C(0.0)) ||
-        !CA_NAME(AngleAdd)(&spin, spinIncHi, spinIncLo) || !CA_NAME(IsFinite)(nutation)) {
-        if (restorePrefilter) {
-            state->robust->prefilter = prefilterBefore;
-        }
-        return CONEATT_ERR_INPUT_RANGE;
-    }
-
-    /* commit */
-    state->precession = precession;
-    state->nutation = nutation;
-    state->spin = spin;
-    if (corrected) {
-        state->rollCorrection = correction;
-    }
-    if (skipped && (state->correctionSkips < UINT32_MAX)) {
-        state->correctionSkips++; /* a count that stops at its maximum, never wraps to 0 */
-    }
-    if (state->correction == CONEATT_CORRECTION_ROBUST) {
-        /* the estimators cannot fail: they run on the committed step, in place */
-        CA_NAME(ConeattRobustState) *rob = state->robust;
-        CA_NAME(RobustStaticStep)(state, &samples, rob);
-        CA_NAME(RobustCentreStep)
-        (state, rob, &precession, nutation, inc.precessionInc,
-         samples.spinFromXHi + samples.spinFromXLo);
-        CA_NAME(RobustChooseK)(state, &samples, rob);
-    }
-    state->sampleK = w;
-    state->radialPhaseK = radialEnd.phaseEnd;
-    state->radialPhaseKSet = radialEnd.phaseEndSet ? 1u : 0u;
-    state->samplesInStep = 1u;
-    state->sampleIndex += 2u;
-    if (state->nextCorrection != state->correction) {
-        /* a step boundary (ConeattSetCorrection); into ROBUST with fresh estimators */
-        state->correction = state->nextCorrection;
-        if (state->correction == CONEATT_CORRECTION_ROBUST) {
-            CA_NAME(RobustRestart)(state);
-        }
-    }
-    return CONEATT_OK;
+    return CA_NAME(UpdateStep)(state, rates);
 }
 
 ConeattStatus CA_NAME(ConeattSetCorrection)(CA_NAME(ConeattState) * state, ConeattCorrection mode)
