@@ -1105,7 +1105,9 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     CA_NAME(ConeattPrefilterState) prefilterBefore; /* with the prefilter: for a failing step */
     CA_NAME(RadialEnd) radialEnd;
     CA_NAME(ConeattRobustState) * rob;
-    CA_REAL gain;
+    CA_REAL c;
+    CA_REAL p;
+    CA_REAL pErr;
     CA_REAL precessionInc;
     ConeattStatus status;
     uint32_t i;
@@ -1149,16 +1151,23 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     samples.w1 = &raw[1];
     samples.w2 = &raw[2];
     CA_NAME(SimpsonX)(state, &samples);
-    /* feedback: the RK4 sees ωx/(1 + k̂) (k̂ chosen at the end of the previous step) */
-    gain = CA_C(1.0) / (CA_C(1.0) + rob->kApplied);
+    /* feedback: the RK4 sees ωx/(1 + k̂) = ωx − c·ωx, c = k̂/(1 + k̂) (k̂ chosen at the end of
+     * the previous step). Never as ωx·(1/(1 + k̂)): in float32 1 + k̂ is a multiple of 2^-23,
+     * which quantises k̂ to ±6e-8, a systematic 0.36° over 60 s at 100,000 °/s */
+    c = rob->kApplied / (CA_C(1.0) + rob->kApplied);
     for (i = 0u; i < 3u; i++) {
         fedBack[i] = raw[i];
-        fedBack[i].x *= gain;
+        fedBack[i].x -= c * fedBack[i].x; /* the stage rates: rounding moves φ in one step only */
     }
     integrated.w0 = &fedBack[0];
     integrated.w1 = &fedBack[1];
     integrated.w2 = &fedBack[2];
-    CA_NAME(SimpsonX)(state, &integrated);
+    /* the step's ωx integral: the raw Simpson sum times (1 − c), compensated (the product's
+     * rounding error exact by fma), so the fed-back roll keeps the raw sum's precision */
+    p = -samples.spinFromXHi * c;
+    pErr = CA_FMA(-samples.spinFromXHi, c, -p);
+    CA_NAME(TwoSum)(samples.spinFromXHi, p, &integrated.spinFromXHi, &integrated.spinFromXLo);
+    integrated.spinFromXLo += pErr + (samples.spinFromXLo - samples.spinFromXLo * c);
     status = CA_NAME(StepCommit)(state, &integrated, false, &precessionInc, &radialEnd);
     if (status != CONEATT_OK) {
         if (prefiltered) {
@@ -1170,7 +1179,7 @@ CA_NOINLINE static ConeattStatus CA_NAME(UpdateRobust)(CA_NAME(ConeattState) * s
     CA_NAME(RobustStaticStep)(state, &samples, rob);
     CA_NAME(RobustCentreStep)
     (state, rob, &state->precession, state->nutation, precessionInc,
-     samples.spinFromXHi + samples.spinFromXLo, CA_SQRT(w.y * w.y + w.z * w.z));
+     samples.spinFromXHi + samples.spinFromXLo);
     CA_NAME(RobustChooseK)(state, &samples, rob);
     CA_NAME(StepBoundary)(state, &w, &radialEnd);
     return CONEATT_OK;
