@@ -32,6 +32,7 @@ MAKEFLAGS += --no-builtin-rules
 include mk/config.mk
 include mk/layers.mk
 include mk/rules.mk
+include mk/mbedtls.mk
 
 # Module fragments add to these lists.
 HOST_BINS     :=
@@ -108,8 +109,10 @@ target-test:                                        ## lib/coneatt on mps2-an386
 	+@$(MAKE) --no-print-directory _target-test-build
 	@$(PYTHON) tests/target/compare.py --host $(TARGET_TEST_HOST) --elf $(TARGET_TEST_ELF) \
 	    --qemu-cmd "$(QEMU_ARM) $(QEMU_M4F_FLAGS)" --timeout $(QEMU_TIMEOUT_S)
+	@$(PYTHON) tests/target/compare.py --host $(AUTH_TARGET_HOST) --elf $(AUTH_TARGET_ELF) \
+	    --qemu-cmd "$(QEMU_ARM) $(QEMU_M4F_FLAGS)" --timeout $(QEMU_TIMEOUT_S)
 	+@$(MAKE) --no-print-directory q31-target-test
-_target-test-build: $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) ; @:
+_target-test-build: $(TARGET_TEST_HOST) $(TARGET_TEST_ELF) $(AUTH_TARGET_HOST) $(AUTH_TARGET_ELF) ; @:
 
 firmware:                                           ## Cortex-M4F build: library + every image in M4F_ELFS (+ the Cortex-M0+ q31 image), with sizes
 	@$(DEPS_QUICK)

@@ -31,7 +31,9 @@ const AppSettings appSettingsDefault = {
     0u,                       /* canChannel */
     1000u,                    /* commandPollPeriodUs */
     4u,                       /* maxCommandsPerPoll */
-    100u                      /* rejectAnswerPeriodMs */
+    100u,                     /* rejectAnswerPeriodMs */
+    false,                    /* authEnabled */
+    { 0u }                    /* authKey: none */
 };
 
 /* ---- small helpers ------------------------------------------------------------------------ */

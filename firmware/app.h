@@ -28,7 +28,14 @@
  * is not amplified.
  * Flight-phase interlock: from the first gyro sample used after the last accepted CONFIGURE or
  * RESET the firmware is in flight; RESET, CONFIGURE and SET_CORRECTION are then refused
- * (REJECTED_LOCKED): an unauthenticated node cannot reset the attitude in flight.
+ * (REJECTED_LOCKED) unless they come as an authenticated AuthCommand: an unauthenticated node
+ * cannot reset the attitude in flight.
+ * Authenticated commands (AuthCommand, AUTOSAR SecOC style, app_auth.h): judged like a Command
+ * (E2E CRC and counter first), then the MAC (AES-128-CMAC under settings.authKey, truncated),
+ * then the freshness, which must exceed the last accepted one (kept across CONFIGURE/RESET; it
+ * starts at 0 on power-up). A wrong MAC, no key provisioned, or a stale/replayed freshness is
+ * REJECTED_AUTH and counted (authFailures, authStale); a genuine frame's freshness is consumed
+ * even if its values are then out of range.
  * SET_CORRECTION (0 none, 1 paper, 2 robust) is applied by the library at its next RK4 step
  * boundary (ConeattSetCorrection_f32), the attitude, its revolutions and the sample index
  * continuous. While the mode in use is ROBUST, every Status frame is followed by a RobustStatus
@@ -40,6 +47,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "app_auth.h"
 #include "coneatt.h"
 #include "hal_can.h"
 #include "hal_gyro.h"
@@ -66,12 +74,14 @@ typedef struct {
     uint8_t maxCommandsPerPoll;     /* frames read per command poll, >= 1 */
     uint32_t rejectAnswerPeriodMs;  /* at most one Status answer to a rejected command frame
                                         * per this period (ms); 0 = answer every one */
+    bool authEnabled;               /* a key is provisioned: AuthCommand frames can be accepted */
+    uint8_t authKey[APP_AUTH_KEY_BYTES]; /* AES-128 key of AuthCommand (auth_key.h) */
 } AppSettings;
 
 /* Defaults: fs 1000 Hz, 100 Hz attitude, 10 Hz status, PAPER correction, δ1 = 0, δ2 = 5°,
  * δ3 = 0, reference = initial nutation, gaps up to 256 samples filled, resync after 16 backward
  * samples, channel 0, commands polled every 1000 µs, up to 4 per poll, at most 10 answers per
- * second to rejected commands. */
+ * second to rejected commands, no authentication key (every AuthCommand refused). */
 extern const AppSettings appSettingsDefault;
 
 typedef struct {
@@ -105,6 +115,8 @@ typedef struct {
     uint32_t answersSuppressed; /* answers to rejected frames folded into a later, deferred
                                         * Status frame (rate limit) */
     uint32_t robustFrames;      /* RobustStatus frames sent (one after each Status in ROBUST) */
+    uint32_t authFailures;      /* AuthCommand with a wrong MAC (or no key provisioned) */
+    uint32_t authStale;         /* AuthCommand with a good MAC but a stale/replayed freshness */
 } AppCounters;
 
 typedef enum {
@@ -158,6 +170,7 @@ typedef struct {
     bool rejectAnswered; /* a rejected frame was answered at lastRejectAnswerUs */
     bool answerDeferred; /* rejections waiting for the period's one answer */
     uint64_t lastRejectAnswerUs;
+    uint32_t authFreshness; /* freshness of the last accepted AuthCommand (0: none yet) */
     /* end of run */
     bool endRequested;
     uint32_t endSamplesSent;

@@ -1,11 +1,13 @@
 /*
- * app_commands.c — the firmware's command channel: Command and EndOfRun frames decoded, checked
- * (CRC, length, alive counter, ranges) and executed; every result reported. See app.h.
+ * app_commands.c — the firmware's command channel: Command, AuthCommand and EndOfRun frames
+ * decoded, checked (CRC, length, alive counter, MAC and freshness, ranges) and executed; every
+ * result reported. See app.h.
  */
 #include <stddef.h>
 #include <string.h>
 
 #include "app.h"
+#include "app_auth.h"
 #include "app_internal.h"
 
 /* ---- commands ------------------------------------------------------------------------------ */
@@ -51,23 +53,24 @@ static void CommandResult(App *app, uint8_t code, ProtocolCommandResult result)
     }
 }
 
-/* Flight-phase interlock: once a gyro sample was used, nothing may re-initialise or change the
- * estimator (an unauthenticated node could reset the attitude in flight). */
-static bool LockedInFlight(const App *app, uint8_t code)
+/* Flight-phase interlock: once a gyro sample was used, nothing unauthenticated may re-initialise
+ * or change the estimator (any node could reset the attitude in flight). */
+static bool LockedInFlight(const App *app, uint8_t code, bool authenticated)
 {
-    return app->inFlight &&
+    return app->inFlight && !authenticated &&
            ((code == (uint8_t)PROTOCOL_CMD_RESET) || (code == (uint8_t)PROTOCOL_CMD_CONFIGURE) ||
             (code == (uint8_t)PROTOCOL_CMD_SET_CORRECTION));
 }
 
-static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd)
+static ProtocolCommandResult ExecuteCommand(App *app, const ProtocolCommand *cmd,
+                                            bool authenticated)
 {
     AppSettings s = app->settings;
     float a = 0.0f;
     float b = 0.0f;
     float c = 0.0f;
 
-    if (LockedInFlight(app, cmd->code)) {
+    if (LockedInFlight(app, cmd->code, authenticated)) {
         return PROTOCOL_CMD_RESULT_REJECTED_LOCKED;
     }
     switch (cmd->code) {
@@ -142,6 +145,59 @@ static void CountFrameError(App *app, ProtocolStatus status)
     }
 }
 
+/* The MAC of an AuthCommand frame, over its own bytes: true when it is genuine (a key is
+ * provisioned and the truncated CMAC matches); *freshness is the frame's. */
+static bool AuthGenuine(const App *app, const HalCanFrame *frame, uint32_t *freshness)
+{
+    uint8_t data[PROTOCOL_AUTH_DATA_BYTES];
+    uint8_t sent[PROTOCOL_AUTH_MAC_BYTES];
+    uint8_t cmac[APP_AUTH_CMAC_BYTES];
+    if (!app->settings.authEnabled ||
+        (ProtocolAuthDataOfFrame(frame, data, freshness, sent) != PROTOCOL_OK) ||
+        !AppAuthCmac(app->settings.authKey, data, sizeof(data), cmac)) {
+        return false;
+    }
+    return AppAuthEqual(cmac, sent, PROTOCOL_AUTH_MAC_BYTES);
+}
+
+/* An AuthCommand frame (SecOC style): the E2E verdict first as for a Command, then the MAC,
+ * then the freshness (strictly above the last accepted one), then the values; a genuine frame
+ * consumes its freshness whatever its values. Executed with the interlock lifted. */
+static void HandleAuthCommand(App *app, const HalCanFrame *frame, ProtocolStatus status,
+                              ProtocolCounterCheck verdict, const ProtocolAuthCommand *auth)
+{
+    uint32_t freshness = 0u;
+    if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
+        CountFrameError(app, status);
+        CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+        return;
+    }
+    if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
+        AppInc(&app->counters.counterErrors);
+        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+        return;
+    }
+    if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
+        AppInc(&app->counters.counterErrors);
+    }
+    if (!AuthGenuine(app, frame, &freshness)) {
+        AppInc(&app->counters.authFailures);
+        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+        return;
+    }
+    if (freshness <= app->authFreshness) {
+        AppInc(&app->counters.authStale); /* a replay, or an old frame held back */
+        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+        return;
+    }
+    app->authFreshness = freshness;
+    if (status == PROTOCOL_ERR_RANGE) {
+        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+        return;
+    }
+    CommandResult(app, auth->command.code, ExecuteCommand(app, &auth->command, true));
+}
+
 static void HandleCommandFrame(App *app, const HalCanFrame *frame)
 {
     ProtocolMessage message;
@@ -151,6 +207,7 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
     message.counter = E2E_P05_CHECK_ERROR; /* written by the decode on success or RANGE */
     status = ProtocolDecode(&app->rx, frame,
                             PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                                PROTOCOL_KIND_BIT(PROTOCOL_FRAME_AUTH_COMMAND) |
                                 PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
                             &message);
     verdict = message.counter;
@@ -180,7 +237,9 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
             return;
         }
         CommandResult(app, message.payload.command.code,
-                      ExecuteCommand(app, &message.payload.command));
+                      ExecuteCommand(app, &message.payload.command, false));
+    } else if (message.kind == PROTOCOL_FRAME_AUTH_COMMAND) {
+        HandleAuthCommand(app, frame, status, verdict, &message.payload.authCommand);
     } else { /* PROTOCOL_FRAME_END_OF_RUN */
         if (status != PROTOCOL_OK) {
             CountFrameError(app, status);

@@ -16,6 +16,7 @@
  * Any failure during start-up is retried every STARTUP_RETRY_US; nothing runs half-initialised.
  */
 #include "app.h"
+#include "auth_key.h"
 #include "hal_can.h"
 #include "hal_clock.h"
 #include "hal_gyro.h"
@@ -25,9 +26,10 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+#include <string.h>
 
 #define STARTUP_RETRY_US 100000u /* 100 ms between start-up attempts */
-#define FILTER_COUNT     2u
+#define FILTER_COUNT     3u
 
 /* The app state is large (library state, frame queues): static, in .bss. */
 static App app;
@@ -39,6 +41,7 @@ static bool StartCan(const AppSettings *settings)
     HalCanStatus status;
 
     if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                                   PROTOCOL_KIND_BIT(PROTOCOL_FRAME_AUTH_COMMAND) |
                                    PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
                                filters, (uint8_t)FILTER_COUNT, &count) != PROTOCOL_OK) {
         return false;
@@ -67,11 +70,15 @@ static uint32_t GyroTimeoutMs(uint32_t sampleRateHz)
 static bool StartApp(uint32_t *gyroRateHz)
 {
     uint64_t nowUs;
+    AppSettings settings = appSettingsDefault;
 
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
         return false;
     }
-    if (AppInit(&app, &appSettingsDefault, nowUs) != APP_OK) {
+    /* the flight key, provisioned at build time (AUTH_KEY_FILE, never in the repository) */
+    settings.authEnabled = true;
+    (void)memcpy(settings.authKey, coneattAuthKey, sizeof(settings.authKey));
+    if (AppInit(&app, &settings, nowUs) != APP_OK) {
         return false;
     }
     if (!StartGyro(appSettingsDefault.sampleRateHz)) {

@@ -9,9 +9,10 @@
 # The host programs (coneatt-fw on SocketCAN, the frame tool) are host_sim/programs/module.mk's.
 # The frame codec is lib/coneatt_can. Include paths per layer: mk/layers.mk.
 FW_APP_SRCS        := firmware/app.c firmware/app_publish.c firmware/app_commands.c \
-                      firmware/sample_sequencer.c
+                      firmware/app_auth.c firmware/sample_sequencer.c
 FW_APP_OBJS        := $(patsubst %.c,$(HOSTDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_OBJS)
-FW_APP_M4F_OBJS    := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_M4F_OBJS)
+FW_APP_M4F_OBJS    := $(patsubst %.c,$(M4FDIR)/obj/%.o,$(FW_APP_SRCS)) $(CONEATT_CAN_M4F_OBJS) \
+                      $(MBEDTLS_M4F_OBJS)
 
 CONEATT_FW_BLANK     := $(HOSTDIR)/coneatt-fw-blank
 CONEATT_FW_BLANK_ELF := $(M4FDIR)/coneatt-fw-blank.elf
@@ -33,7 +34,22 @@ STM32G4_MAIN_OBJ := $(M4FDIR)/obj/firmware/main_stm32g4.o
 # the flight main configures its port: it sees that port's headers (same layer)
 $(STM32G4_MAIN_OBJ): LAYER_INC = $(INC_FIRMWARE) -I$(STM32G4_DIR)
 
+# The flight image's AuthCommand key, provisioned at build time: AUTH_KEY_FILE (32 hex digits on
+# one line). Its default, build/keys/auth_flight.key, is generated from /dev/urandom by the first
+# build (tools/auth-key-c --generate) and never committed: keep a copy for the ground station
+# (`make clean` removes it; give AUTH_KEY_FILE for a real flight). No flight key is in the tree.
+AUTH_KEY_FILE    ?= $(BUILD)/keys/auth_flight.key
+AUTH_KEY_M4F_C   := $(M4FDIR)/gen/auth_key.c
+AUTH_KEY_M4F_OBJ := $(M4FDIR)/gen/auth_key.o
+$(BUILD)/keys/auth_flight.key:
+	@tools/auth-key-c --generate $@
+$(AUTH_KEY_M4F_C): $(AUTH_KEY_FILE) tools/auth-key-c
+	@tools/auth-key-c $< $@
+$(AUTH_KEY_M4F_OBJ): $(AUTH_KEY_M4F_C) firmware/auth_key.h firmware/app_auth.h $(M4F_FLAGS_FILE)
+	$(ARM_CC) $(M4F_ALL_CFLAGS) $(INC_FIRMWARE) -c $< -o $@
+
 $(STM32G4_ELF): $(STM32G4_OBJS) $(FW_APP_M4F_OBJS) $(STM32G4_MAIN_OBJ) $(CONEATT_M4F_OBJS) \
+                $(AUTH_KEY_M4F_OBJ) \
                 $(STM32G4_LDSCRIPT) $(STM32G4_DIR)/module.mk firmware/module.mk $(M4F_FLAGS_FILE)
 	@mkdir -p $(@D)
 	$(ARM_CC) $(STM32G4_LDFLAGS) -T$(STM32G4_LDSCRIPT) -Wl,-Map=$(basename $@).map \
@@ -48,8 +64,9 @@ stm32g4-check: $(STM32G4_ELF)                       ## static checks of the STM3
 
 # ---- Unity tests: the sequence policy alone (no mocks), the app with the HAL mocked ------------
 UNIT_TESTS += test_fw_sequencer test_fw_app test_fw_app_gaps test_fw_commands test_fw_edges \
-              test_fw_robust
+              test_fw_robust test_fw_auth
 test_fw_sequencer_OBJS := $(HOSTDIR)/obj/firmware/sample_sequencer.o
+test_fw_auth_OBJS      := $(HOSTDIR)/obj/firmware/app_auth.o
 test_fw_app_OBJS       := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)
 test_fw_app_MOCKS      := hal_can hal_gyro
 test_fw_app_gaps_OBJS  := $(FW_APP_OBJS) $(CONEATT_HOST_OBJS)

@@ -13,7 +13,10 @@ WARN_FLAGS   := -Wall -Wextra -Werror -pedantic -Wshadow -Wconversion -Wdouble-p
 STD_FLAGS    := -std=c99 -ffp-contract=off
 HOST_CFLAGS  ?= -O2 -g
 HOST_ALL_CFLAGS = $(STD_FLAGS) $(WARN_FLAGS) $(HOST_CFLAGS) -MMD -MP
-HOST_LDLIBS  := -lm
+# Mbed TLS (AES-128-CMAC of the authenticated commands, firmware/app_auth.c): Debian's
+# libmbedtls-dev on the host (tools/deps.sh pins it); the target builds its source (mk/mbedtls.mk).
+MBEDTLS_HOST_LDLIBS := -lmbedcrypto
+HOST_LDLIBS  := -lm $(MBEDTLS_HOST_LDLIBS)
 
 # ---- Cortex-M4F (arm-none-eabi, hard float) ----
 ARM_PREFIX   ?= arm-none-eabi-

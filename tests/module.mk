@@ -21,6 +21,15 @@ $(TARGET_TEST_HOST): $(HOSTDIR)/obj/tests/target/target_test.o $(CONEATT_HOST_LI
 	$(HOST_CC) -o $@ $^ $(HOST_LDLIBS)
 $(eval $(call M4F_ELF_template,$(TARGET_TEST_ELF),$(M4FDIR)/obj/tests/target/target_test.o $(CONEATT_M4F_LIB)))
 
+# ---- the authenticated commands' AES-128-CMAC (Mbed TLS) on the target: the same comparison --
+AUTH_TARGET_HOST := $(HOSTDIR)/target/auth_target
+AUTH_TARGET_ELF  := $(M4FDIR)/target/auth_target.elf
+$(AUTH_TARGET_HOST): $(HOSTDIR)/obj/tests/target/auth_target.o $(HOSTDIR)/obj/firmware/app_auth.o
+	@mkdir -p $(@D)
+	$(HOST_CC) -o $@ $^ $(HOST_LDLIBS)
+$(eval $(call M4F_ELF_template,$(AUTH_TARGET_ELF),$(M4FDIR)/obj/tests/target/auth_target.o \
+    $(M4FDIR)/obj/firmware/app_auth.o $(MBEDTLS_M4F_OBJS)))
+
 # ---- the layers (mk/layers.mk): tests/py/test_layers.py on build/compile_commands.json ----------
 # (part of `make test` through tests/py; this target runs it alone, after a host + M4F build)
 .PHONY: layers-check

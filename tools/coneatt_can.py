@@ -51,7 +51,7 @@ COMMAND_CODES = {"RESET": 1, "SET_CORRECTION": 2, "SET_OUTPUT_RATE": 3, "REQUEST
 # Status CorrectionMode): the index is the code, as coneatt.h's ConeattCorrection
 CORRECTION_MODES = ("none", "paper", "robust")
 COMMAND_RESULTS = {0: "NONE", 1: "ACCEPTED", 2: "REJECTED_RANGE", 3: "REJECTED_COUNTER",
-                   4: "REJECTED_FRAME", 5: "FAILED", 6: "REJECTED_LOCKED"}
+                   4: "REJECTED_FRAME", 5: "FAILED", 6: "REJECTED_LOCKED", 7: "REJECTED_AUTH"}
 
 INTERPRETER_NOTE = ("Interpreter: the project venv, .venv/bin/python (python-can, cantools; "
                     "`make deps` makes it); `tools/<name>` works when that venv's python3 is first "

@@ -14,6 +14,10 @@
 #     changed. It fails loudly if any other version arrives.
 #   * Python: the project venv .venv, made with the machine's python3, packages pinned exactly in
 #     tools/requirements.txt.
+#   * Mbed TLS's Debian source package (exactly $MBEDTLS_VERSION, the version of the host's
+#     libmbedtls-dev), fetched with `apt-get source` through a private deb-src list of the same
+#     mirror (the signed Sources index checks it; the upstream tarball's SHA-256 is pinned too),
+#     unpacked into $MBEDTLS_SRC for the Cortex-M4F build of AES + CMAC (mk/mbedtls.mk).
 #   * tools/vcan-vm --setup (the cached QEMU kernel for SocketCAN tests), when that file exists and is
 #     executable; skipped otherwise.
 # Idempotent: a second run installs nothing. Any failure stops the script with a message naming the
@@ -25,8 +29,15 @@ ROOT=$PWD
 
 APT_PACKAGES=(ruby gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
               valgrind qemu-system-x86 busybox-static clang cppcheck lcov libclang-rt-14-dev clang-tidy
-              cmake pkg-config doxygen clang-format
+              cmake pkg-config doxygen clang-format libmbedtls-dev
               python3-dev)   # python3-dev: Python.h for the cffi extension of `make python`
+# Mbed TLS (AES-128 + CMAC of the authenticated commands): the host links Debian's libmbedcrypto,
+# the target cross-builds the same version's source package (mk/mbedtls.mk): pinned.
+MBEDTLS_VERSION=2.28.3-1
+MBEDTLS_SUITE=bookworm
+MBEDTLS_ORIG=mbedtls_2.28.3.orig.tar.gz
+MBEDTLS_ORIG_SHA256=3b4953aa55a681e084d31892d9904cc5328d6b4958ea57b90ae4b4f94ae69a8d
+MBEDTLS_SRC=build/deps/mbedtls/mbedtls-2.28.3    # what mk/mbedtls.mk cross-builds
 # Doxygen's warnings differ between releases and `make docs` treats them as errors: pinned.
 DOXYGEN_VERSION=1.9.4-4
 CMOCK_VERSION=2.5.3+git40-g379a9a8-2
@@ -82,6 +93,8 @@ cmock_ok() {
 }
 
 doxygen_ok() { [[ $(dpkg-query -W -f='${Version}' doxygen 2>/dev/null || true) == "$DOXYGEN_VERSION" ]]; }
+mbedtls_ok() { [[ $(dpkg-query -W -f='${Version}' libmbedtls-dev 2>/dev/null || true) == "$MBEDTLS_VERSION" ]]; }
+mbedtls_src_ok() { [[ -f $MBEDTLS_SRC/.coneatt-$MBEDTLS_VERSION && -f $MBEDTLS_SRC/library/cmac.c ]]; }
 
 requirements_hash() { sha256sum "$REQUIREMENTS" | cut -d' ' -f1; }
 
@@ -98,7 +111,7 @@ fingerprint() {
 }
 
 if [[ $MODE == quick ]]; then
-    if [[ -f $STAMP && "$(cat "$STAMP")" == "$(fingerprint)" ]] && cmock_ok && venv_ok && doxygen_ok \
+    if [[ -f $STAMP && "$(cat "$STAMP")" == "$(fingerprint)" ]] && cmock_ok && venv_ok && doxygen_ok && mbedtls_ok && mbedtls_src_ok \
        && [[ -z $(missing_debs "${APT_PACKAGES[@]}") ]]; then
         exit 0
     fi
@@ -142,6 +155,9 @@ else
 fi
 doxygen_ok || die "doxygen $(dpkg-query -W -f='${Version}' doxygen 2>/dev/null) is installed; make docs is \
 tested with $DOXYGEN_VERSION (its warnings are errors): apt-get install doxygen=$DOXYGEN_VERSION"
+mbedtls_ok || die "libmbedtls-dev $(dpkg-query -W -f='${Version}' libmbedtls-dev 2>/dev/null) is installed; \
+the authenticated commands are tested with $MBEDTLS_VERSION (the target builds that source): \
+apt-get install libmbedtls-dev=$MBEDTLS_VERSION"
 
 # ---- 2. Unity + CMock from Debian trixie (private apt config) -------------------------------------
 STEP="cmock"
@@ -234,6 +250,45 @@ if [[ $MODE == force ]] || ! cmock_ok; then
     for f in "${CMOCK_FILES[@]}"; do [[ -f $f ]] || die "cmock $got is installed but $f is missing"; done
 fi
 log "cmock $CMOCK_VERSION present (Unity + CMock under /usr/share/cmock)"
+
+# ---- 2b. Mbed TLS source (Debian source package) for the target build ------------------------------
+STEP="mbedtls source"
+fetch_mbedtls_source() {
+    local src uri key apt_dir list dl got
+    src=$(machine_debian_source) || die "no Debian source found in /etc/apt/sources.list.d/*.sources or /etc/apt/sources.list"
+    uri=${src%% *}
+    key=${src#* }
+    if [[ $key == "-" || ! -f $key ]]; then key=/usr/share/keyrings/debian-archive-keyring.gpg; fi
+    [[ -f $key ]] || die "no Debian archive keyring ($key); install debian-archive-keyring"
+    log "mbedtls $MBEDTLS_VERSION source: private deb-src list for $MBEDTLS_SUITE/main ($uri)"
+    apt_dir=$ROOT/$STATE/apt-src
+    dl=$apt_dir/dl
+    list=$apt_dir/sources.list
+    rm -rf "$dl"
+    mkdir -p "$apt_dir/lists/partial" "$dl"
+    printf 'deb-src [signed-by=%s] %s %s main\n' "$key" "$uri" "$MBEDTLS_SUITE" >"$list"
+    local opts=(-o "Dir::Etc::SourceList=$list" -o Dir::Etc::SourceParts=/dev/null
+                -o "Dir::State::Lists=$apt_dir/lists" -o Dir::Cache::pkgcache=
+                -o Dir::Cache::srcpkgcache= -o Acquire::Languages=none -o APT::Sandbox::User=root)
+    apt-get "${opts[@]}" update -q || die "apt-get update of the private deb-src list failed"
+    ( cd "$dl" && apt-get "${opts[@]}" source --download-only "mbedtls=$MBEDTLS_VERSION" ) \
+        || die "could not download the source of mbedtls=$MBEDTLS_VERSION (has the version moved on?)"
+    got=$(sha256sum "$dl/$MBEDTLS_ORIG" | cut -d' ' -f1)
+    [[ $got == "$MBEDTLS_ORIG_SHA256" ]] || die "$MBEDTLS_ORIG has SHA-256 $got, expected $MBEDTLS_ORIG_SHA256"
+    rm -rf "$MBEDTLS_SRC" "$MBEDTLS_SRC.tmp"
+    mkdir -p "$MBEDTLS_SRC.tmp"
+    # the Debian package carries no patch to the library's sources (debian/ only): the upstream
+    # tarball is the package's source
+    tar -xzf "$dl/$MBEDTLS_ORIG" -C "$MBEDTLS_SRC.tmp" --strip-components=1 \
+        || die "cannot unpack $MBEDTLS_ORIG"
+    touch "$MBEDTLS_SRC.tmp/.coneatt-$MBEDTLS_VERSION"
+    mv "$MBEDTLS_SRC.tmp" "$MBEDTLS_SRC"
+}
+if [[ $MODE == force ]] || ! mbedtls_src_ok; then
+    fetch_mbedtls_source
+fi
+mbedtls_src_ok || die "$MBEDTLS_SRC is incomplete"
+log "mbedtls $MBEDTLS_VERSION source present ($MBEDTLS_SRC)"
 
 # ---- 3. Python venv --------------------------------------------------------------------------------
 STEP="python venv"

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "auth_key.h"
 #include "hal_can.h"
 #include "hal_clock.h"
 #include "hal_gyro.h"
@@ -94,7 +95,7 @@ static void PrintCounters(const App *app, const char *why)
                 "attitudeUpdates=%u attitudeFrames=%u statusFrames=%u txErrors=%u txRetries=%u "
                 "txDropped=%u rxErrors=%u crcErrors=%u frameErrors=%u counterErrors=%u "
                 "commandsAccepted=%u commandsRejected=%u commandsFailed=%u commandsLocked=%u "
-                "answersSuppressed=%u robustFrames=%u\n",
+                "answersSuppressed=%u robustFrames=%u authFailures=%u authStale=%u\n",
            (unsigned)c.samplesReceived, (unsigned)c.samplesProcessed,
            (unsigned)c.substitutedSamples, (unsigned)c.lostSamples, (unsigned)c.duplicateSamples,
            (unsigned)c.outOfOrderSamples, (unsigned)c.sequenceResyncs, (unsigned)c.largeGaps,
@@ -104,7 +105,8 @@ static void PrintCounters(const App *app, const char *why)
            (unsigned)c.txDropped, (unsigned)c.rxErrors, (unsigned)c.crcErrors,
            (unsigned)c.frameErrors, (unsigned)c.counterErrors, (unsigned)c.commandsAccepted,
            (unsigned)c.commandsRejected, (unsigned)c.commandsFailed, (unsigned)c.commandsLocked,
-           (unsigned)c.answersSuppressed, (unsigned)c.robustFrames);
+           (unsigned)c.answersSuppressed, (unsigned)c.robustFrames, (unsigned)c.authFailures,
+           (unsigned)c.authStale);
     printf(PROG ": gyro-link frames=%u crcErrors=%u lengthErrors=%u counterErrors=%u overruns=%u\n",
            (unsigned)gyro.transportFrames, (unsigned)gyro.integrityErrors,
            (unsigned)gyro.lengthErrors, (unsigned)gyro.counterErrors, (unsigned)gyro.overruns);
@@ -137,7 +139,7 @@ int main(int argc, char **argv)
     AppSettings settings = appSettingsDefault;
     HalCanSettings can = halCanSettingsDefault;
     HalGyroSettings gyro = halGyroSettingsDefault;
-    HalCanFilter filters[2];
+    HalCanFilter filters[3];
     uint8_t filterCount = 0u;
     const char *iface = NULL;
     HalCanStatus canStatus;
@@ -207,6 +209,9 @@ int main(int argc, char **argv)
     }
     gyro.sampleRateHz = (float)settings.sampleRateHz;
     settings.canChannel = APP_CHANNEL;
+    /* the key provisioned at build time (this host build: the TEST key, tests/keys) */
+    settings.authEnabled = true;
+    (void)memcpy(settings.authKey, coneattAuthKey, sizeof(settings.authKey));
 
     clockStatus = HalClockInit();
     if (clockStatus != HAL_CLOCK_OK) {
@@ -220,8 +225,9 @@ int main(int argc, char **argv)
         return 2;
     }
     if (ProtocolExactIdFilters(PROTOCOL_KIND_BIT(PROTOCOL_FRAME_COMMAND) |
+                                   PROTOCOL_KIND_BIT(PROTOCOL_FRAME_AUTH_COMMAND) |
                                    PROTOCOL_KIND_BIT(PROTOCOL_FRAME_END_OF_RUN),
-                               filters, 2u, &filterCount) != PROTOCOL_OK) {
+                               filters, 3u, &filterCount) != PROTOCOL_OK) {
         fprintf(stderr, PROG ": internal error: CAN filter table\n");
         return 1;
     }

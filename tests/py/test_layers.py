@@ -35,7 +35,9 @@ LAYERS = {
                         ["coneatt.h", "app.h", "status_text.h", "scenario.h"]),
     "hal ports": ("hal/", PORTS | {"hal/stm32g4", "hal/mps2_an386", "hal/linux", "hal/blank"},
                   "hal_gyro.h", ["app.h", "status_text.h", "scenario.h"]),
-    "firmware": ("firmware/", FIRMWARE | {"hal/stm32g4"}, "app.h",
+    # the target's Mbed TLS (third party, below the firmware; the host's is a system header)
+    "firmware": ("firmware/", FIRMWARE | {"hal/stm32g4", "build/deps/mbedtls/mbedtls-2.28.3/include",
+                                          "firmware/mbedtls"}, "app.h",
                  ["status_text.h", "scenario.h", "truth.h"]),
 }
 

@@ -118,7 +118,7 @@ $(FUZZ_BUILD)/obj/entry_$(1).o: $(FUZZ_SRC_DIR)/fuzz_entry.c $(REL_DIR)/module.m
 	@mkdir -p $$(@D)
 	$$(FUZZ_CC) $$(FUZZ_CFLAGS) $$(FUZZ_CPPFLAGS) -DFUZZ_HARNESS=FuzzOne_$(1) -c $$< -o $$@
 $(FUZZ_BUILD)/$(1): $(FUZZ_BUILD)/obj/entry_$(1).o $$($(1)_FUZZ_OBJS) $$(FUZZ_BASE_OBJS)
-	$$(FUZZ_CC) -fsanitize=fuzzer $$(FUZZ_SAN) -o $$@ $$(sort $$^) -lm
+	$$(FUZZ_CC) -fsanitize=fuzzer $$(FUZZ_SAN) -o $$@ $$(sort $$^) -lm $$(MBEDTLS_HOST_LDLIBS)
 endef
 $(foreach h,$(FUZZ_HARNESS_NAMES),$(eval $(call FUZZ_BIN_template,$(h))))
 
@@ -162,7 +162,7 @@ CHECK_SAN       := -fsanitize=address,undefined,float-cast-overflow -fno-sanitiz
 # correct code (host_sim/gyrosim_stream.c `(flags >> axis) & 1u`); the warnings gate is the normal
 # build (make all / make test), this tree only adds the run-time checks. Warnings still print.
 CHECK_CFLAGS    := -O1 -g $(CHECK_SAN) -Wno-error
-CHECK_LDLIBS    := -lm $(CHECK_SAN)
+CHECK_LDLIBS    := -lm $(MBEDTLS_HOST_LDLIBS) $(CHECK_SAN)
 CHECK_WORK      := $(ASAN_DIR)/test
 # Reports go to files (one per process): any file there is a failure, even from a process whose
 # exit status nobody checks. halt_on_error: the first report stops the process (non-zero exit).
@@ -198,7 +198,7 @@ check:                                               ## ASan+UBSan: every Unity 
 # ---- make coverage: gcov + lcov -----------------------------------------------------------------
 COV_DIR       := $(BUILD)/coverage
 COV_CFLAGS    := -O0 -g --coverage
-COV_LDLIBS    := -lm --coverage
+COV_LDLIBS    := -lm $(MBEDTLS_HOST_LDLIBS) --coverage
 COV_WORK      := $(COV_DIR)/test
 # The unit tests of tests/unit (the fuzz replay and smoke run are not "unit tests" here).
 COV_UNIT_BINS  = $(patsubst $(HOSTDIR)/%,$(COV_DIR)/%,$(filter-out %/test_fuzz_smoke %/test_fuzz_regressions,$(UNIT_TEST_BINS)))

@@ -605,3 +605,194 @@ void test_answers_to_rejected_frames_are_rate_limited(void)
     TEST_ASSERT_EQUAL_UINT32(52u, LastStatus().rejectedCommands);
     TEST_ASSERT_EQUAL_UINT32(3u, app.counters.statusFrames);
 }
+
+/* ---- authenticated commands (AuthCommand, SecOC style; issue 11 item 6 (b)) ------------------ */
+static const uint8_t testKey[APP_AUTH_KEY_BYTES] = {
+    0x10, 0x21, 0x32, 0x43, 0x54, 0x65, 0x76, 0x87, 0x98, 0xa9, 0xba, 0xcb, 0xdc, 0xed, 0xfe, 0x0f
+};
+
+/* An AuthCommand carrying *cmd with this freshness, its MAC computed with `key` (the sender's
+ * side: DataToAuthenticator of the codec, AES-128-CMAC, the first 8 bytes). */
+static HalCanFrame EncodeAuthWith(const ProtocolCommand *cmd, uint32_t freshness,
+                                  const uint8_t *key)
+{
+    ProtocolAuthCommand a;
+    uint8_t data[PROTOCOL_AUTH_DATA_BYTES];
+    uint8_t cmac[APP_AUTH_CMAC_BYTES];
+    HalCanFrame f;
+    a.command = *cmd;
+    a.freshness = freshness;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAuthData(cmd, freshness, data));
+    TEST_ASSERT_TRUE(AppAuthCmac(key, data, sizeof(data), cmac));
+    memcpy(a.mac, cmac, sizeof(a.mac));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeAuthCommand(&host, &a, &f));
+    return f;
+}
+
+static HalCanFrame EncodeAuth(const ProtocolCommand *cmd, uint32_t freshness)
+{
+    return EncodeAuthWith(cmd, freshness, testKey);
+}
+
+/* The app with the test key, in flight (samples 0..12 used). */
+static void InFlightWithKey(void)
+{
+    cfg.authEnabled = true;
+    memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    now = 0u;
+    ExpectNoCommand();
+    Feed(0u, 12u, 10u, 0u);
+    TEST_ASSERT_TRUE(app.inFlight);
+}
+
+static ProtocolCommand ResetTo(int32_t nutation)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_RESET);
+    c.initialPrecession = 100000000; /* 1 rad */
+    c.initialNutation = nutation;
+    c.initialSpin = -300000000; /* -3 rad */
+    return c;
+}
+
+/* An authenticated RESET is obeyed in flight (the interlock refuses the same command unsigned). */
+void test_authenticated_reset_is_obeyed_in_flight(void)
+{
+    ProtocolCommand c = ResetTo(20000000);
+    HalCanFrame f;
+    ProtocolAttitude a;
+    InFlightWithKey();
+    f = Encode(&c);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_REJECTED_LOCKED);
+    f = EncodeAuth(&c, 1u);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_ACCEPTED);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.authFreshness);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.commandsAccepted);
+    Feed(0u, 0u, 10u, 0u); /* a new stream from sequence 0 */
+    a = LastAttitude();
+    TEST_ASSERT_EQUAL_UINT32(0u, a.sampleIndex);
+    TEST_ASSERT_INT64_WITHIN(100, 1000000000LL, a.precession);
+    TEST_ASSERT_INT32_WITHIN(10, 20000000, a.nutation);
+}
+
+/* A wrong MAC (another key, or one bit of the frame changed with the E2E CRC recomputed, as any
+ * node can) is refused and counted; nothing changes. */
+void test_wrong_mac_is_refused_and_counted(void)
+{
+    static const uint8_t otherKey[APP_AUTH_KEY_BYTES] = { 1u };
+    ProtocolCommand c = ResetTo(20000000);
+    HalCanFrame f;
+    ConeattState_f32 before;
+    ProtocolAuthCommand a;
+    InFlightWithKey();
+    before = app.library;
+    f = EncodeAuthWith(&c, 5u, otherKey);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    /* a genuine frame's value changed by a forger who recomputes only the E2E CRC */
+    f = EncodeAuth(&c, 6u);
+    a.command = ResetTo(20000001);
+    a.freshness = 6u;
+    memcpy(a.mac, &f.data[20], sizeof(a.mac));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeAuthCommand(&host, &a, &f));
+    now += 200000u; /* past the rejected-answer period: answered at once */
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_RESET, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.authFailures);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.commandsRejected);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.authFreshness);
+    TEST_ASSERT_EQUAL_MEMORY(&before, &app.library, sizeof(before));
+}
+
+/* Replay and stale freshness: a genuine frame sent again (with a new E2E counter and CRC, as any
+ * node can) and an older genuine frame held back are refused and counted in authStale. */
+void test_replayed_or_stale_authenticated_frame_is_refused(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
+    HalCanFrame old;
+    HalCanFrame f;
+    ProtocolAuthCommand a;
+    InFlightWithKey();
+    c.outputRateHz = 50u;
+    old = EncodeAuth(&c, 7u); /* recorded by the attacker, never delivered */
+    c.outputRateHz = 20u;
+    f = EncodeAuth(&c, 9u);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_ACCEPTED);
+    TEST_ASSERT_EQUAL_UINT16(20u, app.settings.outputRateHz);
+    /* the same frame re-protected with the next E2E counter: a replay */
+    a.command = c;
+    a.freshness = 9u;
+    memcpy(a.mac, &f.data[20], sizeof(a.mac));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeAuthCommand(&host, &a, &f));
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    /* the older one (freshness 7 < 9), its E2E counter made current */
+    a.command.outputRateHz = 50u;
+    a.freshness = 7u;
+    memcpy(a.mac, &old.data[20], sizeof(a.mac));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeAuthCommand(&host, &a, &f));
+    now += 200000u;
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    TEST_ASSERT_EQUAL_UINT32(2u, app.counters.authStale);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.authFailures);
+    TEST_ASSERT_EQUAL_UINT16(20u, app.settings.outputRateHz);
+    TEST_ASSERT_EQUAL_UINT32(9u, app.authFreshness);
+}
+
+/* Without a provisioned key (the default settings) every AuthCommand is refused. */
+void test_no_key_refuses_every_authenticated_command(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
+    HalCanFrame f = EncodeAuthWith(&c, 1u, testKey);
+    TEST_ASSERT_FALSE(app.settings.authEnabled);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_REQUEST_STATUS, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.authFailures);
+}
+
+/* A genuine frame whose values are out of range consumes its freshness (it was sent by the key's
+ * holder) and is refused as out of range. */
+void test_genuine_frame_out_of_range_consumes_its_freshness(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_OUTPUT_RATE);
+    HalCanFrame f;
+    InFlightWithKey();
+    c.outputRateHz = 999u; /* > fs/2: refused at execution */
+    f = EncodeAuth(&c, 3u);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_RANGE);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.authFreshness);
+    f = EncodeAuth(&c, 3u);
+    now += 200000u;
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_OUTPUT_RATE, PROTOCOL_CMD_RESULT_REJECTED_AUTH);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.authStale);
+}
+
+/* An authenticated SET_CORRECTION in flight switches at the library's next step boundary with a
+ * continuous attitude (the path the interlock closes to unauthenticated frames). */
+void test_authenticated_set_correction_in_flight_switches_at_the_boundary(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    HalCanFrame f;
+    cfg.outputRateHz = 0u;
+    cfg.authEnabled = true;
+    memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    now = 0u;
+    ExpectNoCommand();
+    Feed(0u, 10u, 2u, 0u);
+    c.correctionMode = 0u;
+    f = EncodeAuth(&c, 1u);
+    StepWithCommand(&f, true);
+    AssertResult(PROTOCOL_CMD_SET_CORRECTION, PROTOCOL_CMD_RESULT_ACCEPTED);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_NONE);
+    Feed(11u, 12u, 2u, 0u); /* boundary at sample 12: applied */
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
+    TEST_ASSERT_EQUAL_UINT32(12u, LastAttitude().sampleIndex);
+    TEST_ASSERT_EQUAL_UINT8(0u, LastAttitude().correctionMode);
+}
