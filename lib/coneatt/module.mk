@@ -63,6 +63,9 @@ test_coneatt_prefilter_rest_OBJS := $(CONEATT_HOST_OBJS)
 # the pre-processing's branches nothing else takes (both twins; body in coneatt_prefilter_branches_twin.inc)
 UNIT_TESTS += test_coneatt_prefilter_branches
 test_coneatt_prefilter_branches_OBJS := $(CONEATT_HOST_OBJS)
+# the update's angle arithmetic on large steps (both twins; body in coneatt_angles_twin.inc)
+UNIT_TESTS += test_coneatt_angles
+test_coneatt_angles_OBJS := $(CONEATT_HOST_OBJS)
 include lib/coneatt/dist.mk
 
 # Unity test of the edges of the settings' ranges (written for mutants tools/mutate found
