@@ -401,3 +401,25 @@ static void CA_NAME(RbStatistics)(void)
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattRestBiasAdd)(&s, &v));
     TEST_ASSERT_EQUAL_DOUBLE(3.0, (double)s.shift[2]);
 }
+
+/* Radial filters whose phases differ by more than 90° at ν (y: Butterworth at 1 Hz, z: none, ν =
+ * −ωx = −100 rad/s, u = ν/ωc = −15.9): no stable widely-linear inverse exists, the documented
+ * fallback is the mean inverse A = (1/Hy + 1/Hz)/2, B = 0, with 1/H(iν) = (1 − u²) + i√2·u and
+ * 1/Hz = 1. On the first sample the output is that A applied to (y, z) = (1e-3, 0). */
+static void CA_NAME(PfFilterFallback)(void)
+{
+    CA_NAME(ConeattPrefilterSettings) c = CA_NAME(coneattPrefilterSettingsDefault);
+    CA_NAME(ConeattPrefilterState) s;
+    const CA_NAME(ConeattVector3) in = { CA_C(100.0), CA_C(1.0e-3), CA_C(0.0) };
+    CA_NAME(ConeattVector3) out;
+    const double u = -100.0 / (2.0 * 3.14159265358979323846 * 1.0);
+    const double aRe = 0.5 * ((1.0 - u * u) + 1.0);
+    const double aIm = 0.5 * (1.41421356237309504880 * u);
+    c.filter[1].type = CONEATT_GYRO_FILTER_BUTTERWORTH2;
+    c.filter[1].cutoffHz = CA_C(1.0);
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattPrefilterInitialise)(&s, &c));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattPrefilterUpdate)(&s, &in, &out));
+    TEST_ASSERT_EQUAL_DOUBLE(100.0, (double)out.x);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-4 * fabs(aRe) * 1.0e-3, aRe * 1.0e-3, (double)out.y);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-4 * fabs(aIm) * 1.0e-3, aIm * 1.0e-3, (double)out.z);
+}

@@ -85,3 +85,11 @@ void test_RestBias_Statistics_f64(void)
 {
     RbStatistics_f64();
 }
+void test_Prefilter_FilterFallbackBeyond90Degrees_f32(void)
+{
+    PfFilterFallback_f32();
+}
+void test_Prefilter_FilterFallbackBeyond90Degrees_f64(void)
+{
+    PfFilterFallback_f64();
+}
