@@ -267,43 +267,20 @@ void test_set_correction_robust_before_data_applies_at_once(void)
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
 }
 
-void test_set_correction_robust_while_running_switches_at_the_step_boundary(void)
+/* In flight an unauthenticated SET_CORRECTION is refused (the flight-phase interlock, issue 11
+ * item 6 (a)); the switch at the step boundary while running is the authenticated command's. */
+void test_set_correction_robust_while_running_is_locked_unauthenticated(void)
 {
     ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
-    ProtocolCommand rq = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
-    ProtocolRobustStatus r;
     HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_NO_DATA); /* the first step polls commands */
-    Feed(0u, 10u); /* paper; sample 10 is the start of the step 10..12 */
+    Feed(0u, 10u);
     c.correctionMode = 2u;
-    StepWithCommand(&c, false); /* accepted, pending: the answer is still in paper */
-    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_CMD_RESULT_ACCEPTED, SentStatus(&app).lastCommandResult);
-    TEST_ASSERT_EQUAL_UINT8(1u, SentStatus(&app).correctionMode);
-    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_ROBUST);
+    StepWithCommand(&c, false);
+    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_CMD_RESULT_REJECTED_LOCKED,
+                            SentStatus(&app).lastCommandResult);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_PAPER);
+    Feed(11u, 12u);
+    TEST_ASSERT_EQUAL_UINT8(1u, SentAttitude(&app).correctionMode);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.robustFrames);
-    Feed(11u, 12u); /* boundary at sample 12: applied */
-    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_ROBUST);
-    TEST_ASSERT_EQUAL_UINT8(2u, SentAttitude(&app).correctionMode);
-    TEST_ASSERT_EQUAL_UINT32(12u, SentAttitude(&app).sampleIndex); /* indices carry on */
-    StepWithCommand(&rq, true);
-    r = SentRobust();
-    TEST_ASSERT_EQUAL_UINT32(12u, r.sampleIndex);
-    TEST_ASSERT_EQUAL_UINT8(0u, r.gate); /* fresh estimators from the boundary */
-    TEST_ASSERT_EQUAL_UINT32(0u, r.blocksCommitted);
-    Feed(13u, 140u); /* the estimators run: the gate judges its first blocks */
-    StepWithCommand(&rq, true);
-    r = SentRobust();
-    TEST_ASSERT_EQUAL_UINT32(140u, r.sampleIndex);
-    TEST_ASSERT_NOT_EQUAL(0u, r.gate);
-    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
-    /* and back to none: pending (the step 140..142 has begun), so this answer still carries a
-     * RobustStatus; none after the boundary */
-    c.correctionMode = 0u;
-    StepWithCommand(&c, true);
-    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_NONE);
-    Feed(141u, 142u);
-    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
-    StepWithCommand(&rq, false);
-    TEST_ASSERT_EQUAL_UINT8(0u, SentStatus(&app).correctionMode);
-    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.robustFrames);
-    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
+    TEST_ASSERT_EQUAL_UINT32(1u, app.counters.commandsLocked);
 }

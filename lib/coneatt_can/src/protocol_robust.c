@@ -119,7 +119,8 @@ ProtocolStatus ProtocolDecodeRobust(ProtocolRxState *rx, const HalCanFrame *fram
     }
     flags = frame->data[RB_FLAGS_BYTE];
     if ((flags & RB_RESERVED_MASK) != 0u) {
-        return PROTOCOL_ERR_RANGE;
+        /* a good CRC: the counter is taken whatever the content (one rule, protocol.h) */
+        return ProtocolRangeError(rx, PROTOCOL_FRAME_ROBUST, &newState, verdict, counter);
     }
     (void)memset(&out, 0, sizeof(out));
     out.gate = (uint8_t)(flags & RB_GATE_MASK);
