@@ -73,6 +73,40 @@ static void StepWithCommand(const ProtocolCommand *c, bool robustAfter)
     TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
 }
 
+/* The app with a test key (AuthCommand accepted), re-initialised. */
+static const uint8_t testKey[APP_AUTH_KEY_BYTES] = { 7u, 6u, 5u, 4u, 3u, 2u, 1u, 0u,
+                                                     7u, 6u, 5u, 4u, 3u, 2u, 1u, 0u };
+static void WithTestKey(void)
+{
+    cfg.authEnabled = true;
+    memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
+    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+}
+
+/* As StepWithCommand, the command sent as an AuthCommand with this freshness. */
+static void StepWithAuthCommand(const ProtocolCommand *c, uint32_t freshness, bool robustAfter)
+{
+    ProtocolAuthCommand a;
+    uint8_t data[PROTOCOL_AUTH_DATA_BYTES];
+    uint8_t cmac[APP_AUTH_CMAC_BYTES];
+    HalCanFrame f;
+    a.command = *c;
+    a.freshness = freshness;
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolAuthData(c, freshness, data));
+    TEST_ASSERT_TRUE(AppAuthCmac(testKey, data, sizeof(data), cmac));
+    memcpy(a.mac, cmac, sizeof(a.mac));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeAuthCommand(&host, &a, &f));
+    now += 1000u;
+    FwExpectCommandFrame(&f);
+    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_NO_DATA);
+    ExpectRead(HAL_GYRO_NO_DATA, 0u);
+    FwExpectStatusFrame(NULL, NULL);
+    if (robustAfter) {
+        HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK);
+    }
+    TEST_ASSERT_EQUAL(APP_OK, AppStep(&app, now, 5u));
+}
+
 /* Feeds samples first..last (no command polls; an attitude frame after every RK4 step). */
 static void Feed(uint32_t first, uint32_t last)
 {
@@ -283,4 +317,48 @@ void test_set_correction_robust_while_running_is_locked_unauthenticated(void)
     TEST_ASSERT_EQUAL_UINT8(1u, SentAttitude(&app).correctionMode);
     TEST_ASSERT_EQUAL_UINT32(0u, app.counters.robustFrames);
     TEST_ASSERT_EQUAL_UINT32(1u, app.counters.commandsLocked);
+}
+
+/* The switch into ROBUST while running, by an authenticated SET_CORRECTION (in flight a plain one
+ * is locked, above). */
+void test_set_correction_robust_while_running_switches_at_the_step_boundary(void)
+{
+    ProtocolCommand c = Cmd(PROTOCOL_CMD_SET_CORRECTION);
+    ProtocolCommand rq = Cmd(PROTOCOL_CMD_REQUEST_STATUS);
+    ProtocolRobustStatus r;
+    WithTestKey();
+    HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_NO_DATA); /* the first step polls commands */
+    Feed(0u, 10u); /* paper; sample 10 is the start of the step 10..12 */
+    c.correctionMode = 2u;
+    StepWithAuthCommand(&c, 1u, false); /* accepted, pending: the answer is still in paper */
+    TEST_ASSERT_EQUAL_UINT8(PROTOCOL_CMD_RESULT_ACCEPTED, SentStatus(&app).lastCommandResult);
+    TEST_ASSERT_EQUAL_UINT8(1u, SentStatus(&app).correctionMode);
+    ExpectLibraryModes(CONEATT_CORRECTION_PAPER, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.robustFrames);
+    Feed(11u, 12u); /* boundary at sample 12: applied */
+    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_ROBUST);
+    TEST_ASSERT_EQUAL_UINT8(2u, SentAttitude(&app).correctionMode);
+    TEST_ASSERT_EQUAL_UINT32(12u, SentAttitude(&app).sampleIndex); /* indices carry on */
+    StepWithCommand(&rq, true);
+    r = SentRobust();
+    TEST_ASSERT_EQUAL_UINT32(12u, r.sampleIndex);
+    TEST_ASSERT_EQUAL_UINT8(0u, r.gate); /* fresh estimators from the boundary */
+    TEST_ASSERT_EQUAL_UINT32(0u, r.blocksCommitted);
+    Feed(13u, 140u); /* the estimators run: the gate judges its first blocks */
+    StepWithCommand(&rq, true);
+    r = SentRobust();
+    TEST_ASSERT_EQUAL_UINT32(140u, r.sampleIndex);
+    TEST_ASSERT_NOT_EQUAL(0u, r.gate);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
+    /* and back to none: pending (the step 140..142 has begun), so this answer still carries a
+     * RobustStatus; none after the boundary */
+    c.correctionMode = 0u;
+    StepWithAuthCommand(&c, 2u, true);
+    ExpectLibraryModes(CONEATT_CORRECTION_ROBUST, CONEATT_CORRECTION_NONE);
+    Feed(141u, 142u);
+    ExpectLibraryModes(CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
+    StepWithCommand(&rq, false);
+    TEST_ASSERT_EQUAL_UINT8(0u, SentStatus(&app).correctionMode);
+    TEST_ASSERT_EQUAL_UINT32(3u, app.counters.robustFrames);
+    TEST_ASSERT_EQUAL_UINT32(0u, app.counters.libraryErrors);
 }
