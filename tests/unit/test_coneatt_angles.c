@@ -10,6 +10,7 @@
  * by 2e-6 rad in float32 (a few ulp of the 100 rad spin) and 1e-11 rad in float64.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -30,29 +31,30 @@ void tearDown(void) {}
 static const AngCone_f64 nutating = { 3.0, 0.5, 0.5, 100.0 };
 static const AngCone_f64 steady = { 3.0, 0.5, 0.0, 100.0 };
 
+/* The cone m at 50 Hz for 51 samples in one twin; the error bound of that twin. */
+static void CheckCone(bool f64, const AngCone_f64 *m, ConeattCorrection mode)
+{
+    const AngCone_f32 m32 = { m->coning, m->nutation, m->rate, m->spin };
+    const double err =
+        f64 ? AngMaxError_f64(m, 50.0, 51, mode) : AngMaxError_f32(&m32, 50.0, 51, mode);
+    printf("  cone (nutation rate %g rad/s, correction %d), 50 Hz, %s: max error %.3e rad\n",
+           m->rate, (int)mode, f64 ? "f64" : "f32", err);
+    TEST_ASSERT_TRUE(err < (f64 ? 1e-11 : 2e-6));
+}
+
 void test_LargeSteps_NutatingCone_f32(void)
 {
-    const AngCone_f32 m = { nutating.coning, nutating.nutation, nutating.rate, nutating.spin };
-    const double err = AngMaxError_f32(&m, 50.0, 51, CONEATT_CORRECTION_NONE);
-    printf("  nutating cone, 50 Hz, f32: max error %.3e rad\n", err);
-    TEST_ASSERT_TRUE(err < 2e-6);
+    CheckCone(false, &nutating, CONEATT_CORRECTION_NONE);
 }
 void test_LargeSteps_NutatingCone_f64(void)
 {
-    const double err = AngMaxError_f64(&nutating, 50.0, 51, CONEATT_CORRECTION_NONE);
-    printf("  nutating cone, 50 Hz, f64: max error %.3e rad\n", err);
-    TEST_ASSERT_TRUE(err < 1e-11);
+    CheckCone(true, &nutating, CONEATT_CORRECTION_NONE);
 }
 void test_LargeSteps_SteadyConeCorrected_f32(void)
 {
-    const AngCone_f32 m = { steady.coning, steady.nutation, steady.rate, steady.spin };
-    const double err = AngMaxError_f32(&m, 50.0, 51, CONEATT_CORRECTION_PAPER);
-    printf("  steady cone, 50 Hz, corrected, f32: max error %.3e rad\n", err);
-    TEST_ASSERT_TRUE(err < 2e-6);
+    CheckCone(false, &steady, CONEATT_CORRECTION_PAPER);
 }
 void test_LargeSteps_SteadyConeCorrected_f64(void)
 {
-    const double err = AngMaxError_f64(&steady, 50.0, 51, CONEATT_CORRECTION_PAPER);
-    printf("  steady cone, 50 Hz, corrected, f64: max error %.3e rad\n", err);
-    TEST_ASSERT_TRUE(err < 1e-11);
+    CheckCone(true, &steady, CONEATT_CORRECTION_PAPER);
 }
