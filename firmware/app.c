@@ -33,7 +33,7 @@ const AppSettings appSettingsDefault = {
     4u,                       /* maxCommandsPerPoll */
     100u,                     /* rejectAnswerPeriodMs */
     false,                    /* authEnabled */
-    { 0u }                    /* authKey: none */
+    { 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u } /* authKey: none */
 };
 
 /* ---- small helpers ------------------------------------------------------------------------ */
@@ -115,7 +115,7 @@ bool AppStartLibrary(App *app, const AppSettings *s)
     app->settings = *s;
     sequence.maxGapFillSamples = s->maxGapFillSamples;
     sequence.resyncAfterOutOfOrder = s->resyncAfterOutOfOrder;
-    SequencerInit(&app->sequencer, &sequence);
+    SequencerInitialise(&app->sequencer, &sequence);
     app->samplesFed = 0u;
     app->haveAttitudeIndex = false;
     app->lastAttitudeIndex = 0u;
@@ -250,7 +250,7 @@ static void FinishRun(App *app)
 }
 
 /* ---- public ------------------------------------------------------------------------------ */
-AppStatus AppInit(App *app, const AppSettings *settings, uint64_t nowUs)
+AppStatus AppInitialise(App *app, const AppSettings *settings, uint64_t nowUs)
 {
     if ((app == NULL) || (settings == NULL)) {
         return APP_ERR_NULL_POINTER;
@@ -259,7 +259,8 @@ AppStatus AppInit(App *app, const AppSettings *settings, uint64_t nowUs)
         return APP_ERR_SETTINGS;
     }
     (void)memset(app, 0, sizeof(*app));
-    if ((ProtocolTxInit(&app->tx) != PROTOCOL_OK) || (ProtocolRxInit(&app->rx) != PROTOCOL_OK)) {
+    if ((ProtocolTxInitialise(&app->tx) != PROTOCOL_OK) ||
+        (ProtocolRxInitialise(&app->rx) != PROTOCOL_OK)) {
         return APP_ERR_SETTINGS;
     }
     if (!AppStartLibrary(app, settings)) {

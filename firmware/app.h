@@ -177,7 +177,7 @@ typedef struct {
     bool finished;
 } App;
 
-AppStatus AppInit(App *app, const AppSettings *settings, uint64_t nowUs);
+AppStatus AppInitialise(App *app, const AppSettings *settings, uint64_t nowUs);
 
 /* One loop iteration at time nowUs (µs, from HalClockNowUs), waiting up to gyroTimeoutMs for a
  * sample. APP_OK (running), or APP_FINISHED once an EndOfRun was handled. */

@@ -13,8 +13,7 @@
 
 /* The target's Mbed TLS (firmware/mbedtls/coneatt_mbedtls_config.h) allocates from this pool, not
  * from a heap: one cipher + CMAC context per MAC, freed before AppAuthCmac returns. */
-#define AUTH_POOL_BYTES 1536u
-static unsigned char authPool[AUTH_POOL_BYTES];
+static unsigned char authPool[1536u];
 static bool authPoolReady = false;
 
 /* What Mbed TLS calls instead of exit() (coneatt_mbedtls_config.h): its pool is corrupt, a bug
@@ -25,7 +24,7 @@ void ConeattMbedtlsTrap(int status)
     __builtin_trap();
 }
 
-static void AuthPoolInit(void)
+static void AuthPoolInitialise(void)
 {
     if (!authPoolReady) {
         mbedtls_memory_buffer_alloc_init(authPool, sizeof(authPool));
@@ -34,7 +33,7 @@ static void AuthPoolInit(void)
 }
 #else
 /* The host's Mbed TLS (Debian's libmbedcrypto) allocates its two contexts with calloc/free. */
-static void AuthPoolInit(void) {}
+static void AuthPoolInitialise(void) {}
 #endif
 
 bool AppAuthCmac(const uint8_t key[APP_AUTH_KEY_BYTES], const uint8_t *data, size_t length,
@@ -44,12 +43,12 @@ bool AppAuthCmac(const uint8_t key[APP_AUTH_KEY_BYTES], const uint8_t *data, siz
     if ((key == NULL) || (cmac == NULL) || ((data == NULL) && (length > 0u))) {
         return false;
     }
-    AuthPoolInit();
+    AuthPoolInitialise();
     aes = mbedtls_cipher_info_from_type(MBEDTLS_CIPHER_AES_128_ECB);
     if (aes == NULL) {
         return false;
     }
-    return mbedtls_cipher_cmac(aes, key, APP_AUTH_KEY_BYTES * 8u, data, length, cmac) == 0;
+    return mbedtls_cipher_cmac(aes, key, (size_t)APP_AUTH_KEY_BYTES * 8u, data, length, cmac) == 0;
 }
 
 bool AppAuthEqual(const uint8_t *a, const uint8_t *b, size_t length)

@@ -21,11 +21,11 @@ int main(void)
     uint64_t now = 0u;
     uint32_t i;
 
-    if ((HalClockInit() != HAL_CLOCK_OK) ||
+    if ((HalClockInitialise() != HAL_CLOCK_OK) ||
         (HalCanOpen(0u, &halCanSettingsDefault) != HAL_CAN_OK) ||
-        (HalGyroInit(&halGyroSettingsDefault) != HAL_GYRO_OK) ||
+        (HalGyroInitialise(&halGyroSettingsDefault) != HAL_GYRO_OK) ||
         (HalClockNowUs(&now) != HAL_CLOCK_OK) ||
-        (AppInit(&app, &appSettingsDefault, now) != APP_OK)) {
+        (AppInitialise(&app, &appSettingsDefault, now) != APP_OK)) {
         printf("coneatt-fw-blank: initialisation failed\n");
         return 1;
     }

@@ -8,7 +8,7 @@
  *   1. the clock status is checked (HSE failure: CAN refuses to open, see below);
  *   2. HAL clock (TIM2), CAN (FDCAN1, 1 Mbit/s / 5 Mbit/s FD, filters for the frames the
  *      firmware consumes: Command 0x0A0 and EndOfRun 0x3F0), gyro (ADC1 + TIM6 + BMI088 at fs),
- *      then AppInit;
+ *      then AppInitialise;
  *   3. forever: AppStep(now, gyro timeout = two sample periods). The gyro HAL is re-initialised
  *      when a CONFIGURE command changed the app's sample rate (the sampling hardware must follow
  *      the rate the library integrates with; a rate it cannot make restarts the default set-up);
@@ -57,7 +57,7 @@ static bool StartGyro(uint32_t sampleRateHz)
 {
     HalGyroSettings gyro = halGyroSettingsDefault;
     gyro.sampleRateHz = (float)sampleRateHz;
-    return HalGyroInit(&gyro) == HAL_GYRO_OK;
+    return HalGyroInitialise(&gyro) == HAL_GYRO_OK;
 }
 
 /* Two sample periods, at least 1 ms (ms). */
@@ -78,7 +78,7 @@ static bool StartApp(uint32_t *gyroRateHz)
     /* the flight key, provisioned at build time (AUTH_KEY_FILE, never in the repository) */
     settings.authEnabled = true;
     (void)memcpy(settings.authKey, coneattAuthKey, sizeof(settings.authKey));
-    if (AppInit(&app, &settings, nowUs) != APP_OK) {
+    if (AppInitialise(&app, &settings, nowUs) != APP_OK) {
         return false;
     }
     if (!StartGyro(appSettingsDefault.sampleRateHz)) {
@@ -93,7 +93,7 @@ static void StartUp(uint32_t *gyroRateHz)
 {
     for (;;) {
         bool ok = (Stm32g4ClockGetStatus() == STM32G4_CLOCK_OK) &&
-                  (HalClockInit() == HAL_CLOCK_OK) && StartCan(&appSettingsDefault) &&
+                  (HalClockInitialise() == HAL_CLOCK_OK) && StartCan(&appSettingsDefault) &&
                   StartApp(gyroRateHz);
         if (ok) {
             return;

@@ -8,7 +8,7 @@
 
 #define HALF_RANGE 0x7FFFFFFFu /* sequence differences above this are "behind" */
 
-void SequencerInit(Sequencer *s, const SequencerSettings *settings)
+void SequencerInitialise(Sequencer *s, const SequencerSettings *settings)
 {
     (void)memset(s, 0, sizeof(*s));
     s->settings = *settings;

@@ -74,7 +74,7 @@ typedef struct {
     uint32_t intervals; /* fills + 1 */
 } Sequencer;
 
-void SequencerInit(Sequencer *s, const SequencerSettings *settings);
+void SequencerInitialise(Sequencer *s, const SequencerSettings *settings);
 
 /* Classifies one sample (fault: the sensor flagged it invalid, rates not used). */
 SequencerPlan SequencerPush(Sequencer *s, uint32_t sequence, bool fault,

@@ -85,7 +85,7 @@ static void sense(const GyroModel *model, const double w[3], double u[3])
     }
 }
 
-GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64_t seed)
+GyroStatus GyroModelInitialise(GyroModel *model, const GyroModelConfig *config, uint64_t seed)
 {
     uint32_t i;
     double m[3];

@@ -108,7 +108,7 @@ typedef enum {
 const char *GyroStatusName(GyroStatus status);
 
 /* Checks the settings and seeds the noise RNG (and the random-walk stream). */
-GyroStatus GyroModelInit(GyroModel *model, const GyroModelConfig *config, uint64_t seed);
+GyroStatus GyroModelInitialise(GyroModel *model, const GyroModelConfig *config, uint64_t seed);
 
 /* Oversampling factor M of the filter input for a cutoff F at fs (1 for F = 0). */
 uint32_t GyroOversampleFactor(double bandwidthHz, double sampleRateHz);

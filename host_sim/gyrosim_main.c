@@ -259,7 +259,7 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": --can: interface name '%s' empty or too long\n", flags.iface);
         return 2;
     }
-    if (SimStreamInit(&stream, &cfg) != SIM_OK) {
+    if (SimStreamInitialise(&stream, &cfg) != SIM_OK) {
         fprintf(stderr, PROG ": the scenario settings were refused by the truth/gyro model\n");
         return 2;
     }
@@ -270,7 +270,7 @@ int main(int argc, char **argv)
     precOffset = TurnOffset(&t0.precession);
     spinOffset = TurnOffset(&t0.spin);
 
-    if (HalClockInit() != HAL_CLOCK_OK) {
+    if (HalClockInitialise() != HAL_CLOCK_OK) {
         fprintf(stderr, PROG ": cannot start the clock\n");
         return 1;
     }
@@ -291,8 +291,8 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": cannot set the CAN filter: %s\n", StatusTextCan(cs));
         return 1;
     }
-    if ((ProtocolTxInit(&sender.tx) != PROTOCOL_OK) ||
-        (ProtocolRxInit(&sender.rx) != PROTOCOL_OK) || (InstallSignals() != 0)) {
+    if ((ProtocolTxInitialise(&sender.tx) != PROTOCOL_OK) ||
+        (ProtocolRxInitialise(&sender.rx) != PROTOCOL_OK) || (InstallSignals() != 0)) {
         fprintf(stderr, PROG ": initialisation failed\n");
         return 1;
     }

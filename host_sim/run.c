@@ -28,7 +28,7 @@ typedef struct {
 /* The pre-processing is told what the flight computer would know about its gyro: the constant
  * biases as a pre-launch rest estimate gives them (plus --rest-bias-error-dps), and the gyro
  * filter (--assumed-bandwidth-hz, by default the model's own), as a Butterworth on every axis. */
-static ConeattStatus prefilterInit(LibBox *box, const SimConfig *cfg)
+static ConeattStatus prefilterInitialise(LibBox *box, const SimConfig *cfg)
 {
     const double fc = (cfg->assumedBandwidthHz < 0.0) ? cfg->bandwidthHz : cfg->assumedBandwidthHz;
     uint32_t i;
@@ -96,12 +96,12 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     if (!(cfg->prefilterWarmupS > 0.0)) {
         return SIM_OK;
     }
-    if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
+    if (TruthInitialise(&tm, &cfg->motion) != TRUTH_OK) {
         return SIM_ERR_SETUP;
     }
     SimGyroConfigFrom(cfg, &gc);
     gc.rrwDpsRtS = 0.0; /* the run's bias walk starts at t = 0 */
-    if (GyroModelInit(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
+    if (GyroModelInitialise(&gyro, &gc, cfg->seed ^ UINT64_C(0x50524546494C5452)) != GYRO_OK) {
         return SIM_ERR_SETUP;
     }
     m = gyro.oversample;
@@ -133,7 +133,7 @@ static SimStatus prefilterWarmup(LibBox *box, const SimConfig *cfg)
     return SIM_OK;
 }
 
-static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState *t0)
+static ConeattStatus libInitialise(LibBox *box, const SimConfig *cfg, const TruthState *t0)
 {
     const double p0 = SimTurnsToRad(&t0->precession);
     const double s0 = SimTurnsToRad(&t0->spin);
@@ -141,7 +141,7 @@ static ConeattStatus libInit(LibBox *box, const SimConfig *cfg, const TruthState
     box->precision = cfg->precision;
     box->prefilter = cfg->prefilter;
     if (cfg->prefilter != 0u) {
-        const ConeattStatus ps = prefilterInit(box, cfg);
+        const ConeattStatus ps = prefilterInitialise(box, cfg);
         if (ps != CONEATT_OK) {
             return ps;
         }
@@ -413,14 +413,14 @@ SimStatus SimRun(const SimConfig *cfg, SimUpdateFn onUpdate, void *ctx, SimResul
     if (SimConfigCheck(cfg, err, sizeof err) != 0) {
         return SIM_ERR_SETUP;
     }
-    sst = SimStreamInit(&stream, cfg);
+    sst = SimStreamInitialise(&stream, cfg);
     if (sst != SIM_OK) {
         return sst;
     }
     if (TruthAtSample(&stream.truth, 0u, cfg->rateHz, &truth) != TRUTH_OK) {
         return SIM_ERR_TRUTH;
     }
-    if (libInit(&box, cfg, &truth) != CONEATT_OK) {
+    if (libInitialise(&box, cfg, &truth) != CONEATT_OK) {
         return SIM_ERR_LIBRARY;
     }
     if (cfg->prefilter != 0u) {

@@ -157,7 +157,7 @@ typedef enum {
 /* Human-readable name of a status (static string, never NULL; stream.c). */
 const char *SimStatusName(SimStatus status);
 
-SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg);
+SimStatus SimStreamInitialise(SimStream *stream, const SimConfig *cfg);
 /* Next sample: its index, the truth at its time and the measured rates. */
 SimStatus SimStreamNext(SimStream *stream, uint64_t *index, TruthState *truth, GyroSample *sample);
 

@@ -169,7 +169,7 @@ int SimConfigCheck(const SimConfig *cfg, char *err, size_t errLen)
     if ((cfg == NULL) || (err == NULL) || (errLen == 0u)) {
         return -1;
     }
-    if (TruthInit(&tm, &cfg->motion) != TRUTH_OK) {
+    if (TruthInitialise(&tm, &cfg->motion) != TRUTH_OK) {
         (void)snprintf(err, errLen, "motion parameters are not finite");
         return -1;
     }

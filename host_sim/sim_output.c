@@ -206,7 +206,7 @@ void writeJson(FILE *f, const SimConfig *cfg, const SimResult *r, SimStatus runS
     TruthModel tm;
     const char *truthModel = "eq3_dynamic";
     const char *statusName;
-    if ((TruthInit(&tm, &cfg->motion) == TRUTH_OK) && (TruthIsStatic(&tm) != 0u)) {
+    if ((TruthInitialise(&tm, &cfg->motion) == TRUTH_OK) && (TruthIsStatic(&tm) != 0u)) {
         truthModel = "eq2_static";
     }
     statusName = (r->firstErrorStatus != 0) ? ConeattStatusName((ConeattStatus)r->firstErrorStatus)

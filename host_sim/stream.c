@@ -76,17 +76,17 @@ static SimStatus preroll(SimStream *stream, double bandwidthHz)
     return SIM_OK;
 }
 
-SimStatus SimStreamInit(SimStream *stream, const SimConfig *cfg)
+SimStatus SimStreamInitialise(SimStream *stream, const SimConfig *cfg)
 {
     GyroModelConfig gc;
     if ((stream == NULL) || (cfg == NULL)) {
         return SIM_ERR_NULL_POINTER;
     }
-    if (TruthInit(&stream->truth, &cfg->motion) != TRUTH_OK) {
+    if (TruthInitialise(&stream->truth, &cfg->motion) != TRUTH_OK) {
         return SIM_ERR_SETUP;
     }
     SimGyroConfigFrom(cfg, &gc);
-    if (GyroModelInit(&stream->gyro, &gc, cfg->seed) != GYRO_OK) {
+    if (GyroModelInitialise(&stream->gyro, &gc, cfg->seed) != GYRO_OK) {
         return SIM_ERR_SETUP;
     }
     stream->rateHz = cfg->rateHz;

@@ -157,7 +157,7 @@ static int motionFinite(const TruthMotion *m)
            isfinite(m->dynamicStartS);
 }
 
-TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion)
+TruthStatus TruthInitialise(TruthModel *model, const TruthMotion *motion)
 {
     if ((model == NULL) || (motion == NULL)) {
         return TRUTH_ERR_NULL_POINTER;

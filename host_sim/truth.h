@@ -108,7 +108,7 @@ typedef struct {
 } TruthState;
 
 /* Checks (finite) and prepares the model. */
-TruthStatus TruthInit(TruthModel *model, const TruthMotion *motion);
+TruthStatus TruthInitialise(TruthModel *model, const TruthMotion *motion);
 
 /* 1 if the model is a static cone (eq. 2 applies). */
 uint32_t TruthIsStatic(const TruthModel *model);

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-HalClockStatus HalClockInit(void)
+HalClockStatus HalClockInitialise(void)
 {
     return HAL_CLOCK_OK;
 }

@@ -10,7 +10,7 @@
 
 static bool gyroInitialised;
 
-HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
+HalGyroStatus HalGyroInitialise(const HalGyroSettings *settings)
 {
     if (settings == NULL) {
         return HAL_GYRO_ERR_NULL_POINTER;

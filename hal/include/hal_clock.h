@@ -15,17 +15,17 @@
 typedef enum {
     HAL_CLOCK_OK = 0,
     HAL_CLOCK_ERR_NULL_POINTER = 1,    /* an output pointer was NULL */
-    HAL_CLOCK_ERR_NOT_INITIALISED = 2, /* HalClockInit not called (or failed) */
+    HAL_CLOCK_ERR_NOT_INITIALISED = 2, /* HalClockInitialise not called (or failed) */
     HAL_CLOCK_ERR_HARDWARE = 3         /* the clock source failed (e.g. clock_gettime error) */
 } HalClockStatus;
 
 /* Human-readable name of a status (static string, never NULL; hal/common/hal_status.c). */
 const char *HalClockStatusName(HalClockStatus status);
 
-/* Starts the time base. Time 0 is the moment of the first HalClockInit. */
-HalClockStatus HalClockInit(void);
+/* Starts the time base. Time 0 is the moment of the first HalClockInitialise. */
+HalClockStatus HalClockInitialise(void);
 
-/* Monotonic time since HalClockInit (µs). Never goes backwards; wraps after 584,000 years. */
+/* Monotonic time since HalClockInitialise (µs). Never goes backwards; wraps after 584,000 years. */
 HalClockStatus HalClockNowUs(uint64_t *nowUs);
 
 /* Waits at least delayUs (µs) (sleeps on Linux, busy-waits or WFI on a microcontroller). */

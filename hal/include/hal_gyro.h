@@ -66,7 +66,7 @@ typedef struct {
     HalGyroQuality quality;
 } HalGyroSample;
 
-/* Link/transport diagnostics, cumulative since HalGyroInit. */
+/* Link/transport diagnostics, cumulative since HalGyroInitialise. */
 typedef struct {
     uint32_t samples;         /* samples delivered (any status) */
     uint32_t transportFrames; /* frames/transfers received from the sensor link */
@@ -76,7 +76,7 @@ typedef struct {
     uint32_t overruns;        /* samples/frames lost inside the HAL or its queues */
 } HalGyroDiagnostics;
 
-HalGyroStatus HalGyroInit(const HalGyroSettings *settings);
+HalGyroStatus HalGyroInitialise(const HalGyroSettings *settings);
 
 /* Reads the next sample, waiting up to timeoutMs (ms; 0 = do not wait). On HAL_GYRO_OK,
  * *sample is filled (its quality says whether it is valid); otherwise it is untouched. */

@@ -1,5 +1,5 @@
 /*
- * hal_clock_linux.c — hal_clock.h on Linux: CLOCK_MONOTONIC, time 0 at the first HalClockInit.
+ * hal_clock_linux.c — hal_clock.h on Linux: CLOCK_MONOTONIC, time 0 at the first HalClockInitialise.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -23,7 +23,7 @@ static bool ReadMonotonicUs(uint64_t *us)
     return true;
 }
 
-HalClockStatus HalClockInit(void)
+HalClockStatus HalClockInitialise(void)
 {
     uint64_t now = 0u;
     if (clockInitialised) {

@@ -49,7 +49,7 @@ typedef struct {
 static struct {
     bool initialised;
     HalGyroSettings settings;
-    uint8_t canChannel; /* the channel opened by HalGyroInit */
+    uint8_t canChannel; /* the channel opened by HalGyroInitialise */
     uint32_t periodUs;
     ProtocolRxState rx;
     ProtocolClassicAssembler assembler;
@@ -59,7 +59,7 @@ static struct {
     HalGyroDiagnostics diagnostics;
 } bus;
 
-/* Where the next HalGyroInit listens (hal_linux.h); survives HalGyroInit's reset of `bus`. */
+/* Where the next HalGyroInitialise listens (hal_linux.h); survives HalGyroInitialise's reset of `bus`. */
 static struct {
     bool set;
     char name[HAL_LINUX_MAX_INTERFACE_NAME];
@@ -195,7 +195,7 @@ static void HandleFrame(const HalCanFrame *frame)
     }
 }
 
-HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
+HalGyroStatus HalGyroInitialise(const HalGyroSettings *settings)
 {
     HalCanSettings can = halCanSettingsDefault;
     HalCanFilter filters[2];
@@ -234,8 +234,8 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
                                     PROTOCOL_KIND_BIT(PROTOCOL_FRAME_GYRO_CLASSIC),
                                 filters, 2u, &filterCount) != PROTOCOL_OK) ||
         (HalCanSetFilters(channel, filters, filterCount) != HAL_CAN_OK) ||
-        (ProtocolRxInit(&bus.rx) != PROTOCOL_OK) ||
-        (ProtocolClassicAssemblerInit(&bus.assembler) != PROTOCOL_OK)) {
+        (ProtocolRxInitialise(&bus.rx) != PROTOCOL_OK) ||
+        (ProtocolClassicAssemblerInitialise(&bus.assembler) != PROTOCOL_OK)) {
         (void)HalCanClose(channel); /* already failing: report the first error */
         return HAL_GYRO_ERR_TRANSPORT;
     }

@@ -1,7 +1,7 @@
 /*
  * hal_linux.h — settings of the Linux host port that the portable HAL headers do not carry:
  * which SocketCAN interface a HAL CAN channel opens, and where the bus gyro (hal_gyro_bus.c)
- * listens. Host programs call these before HalCanOpen / HalGyroInit; without a call a channel
+ * listens. Host programs call these before HalCanOpen / HalGyroInitialise; without a call a channel
  * opens HAL_LINUX_DEFAULT_INTERFACE and the bus gyro listens there on HAL_LINUX_DEFAULT_GYRO_CHANNEL.
  */
 #ifndef HAL_LINUX_H
@@ -21,7 +21,7 @@
 HalCanStatus HalCanLinuxSetInterface(uint8_t channel, const char *name);
 
 /* The bus gyro's SocketCAN interface and the HAL CAN channel it opens on it, for the next
- * HalGyroInit (HAL_GYRO_ERR_PARAM for a bad name or channel, nothing changed). */
+ * HalGyroInitialise (HAL_GYRO_ERR_PARAM for a bad name or channel, nothing changed). */
 HalGyroStatus HalGyroBusSetInterface(const char *name, uint8_t canChannel);
 
 #endif /* HAL_LINUX_H */

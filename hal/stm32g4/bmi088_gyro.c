@@ -99,7 +99,7 @@ static Bmi088Status WriteChecked(uint8_t reg, uint8_t value, uint8_t mask)
     return ((readBack & mask) == (value & mask)) ? BMI088_OK : BMI088_ERR_CONFIG;
 }
 
-Bmi088Status Bmi088GyroInit(void)
+Bmi088Status Bmi088GyroInitialise(void)
 {
     uint8_t id = 0u;
     Bmi088Status status;
@@ -108,7 +108,7 @@ Bmi088Status Bmi088GyroInit(void)
     (void)STM32G4_RCC_AHB2ENR;
     PinOutputHigh(STM32G4_GPIOA_BASE, PIN_CS_GYRO);
     PinOutputHigh(STM32G4_GPIOB_BASE, PIN_CS_ACCEL);
-    if (Stm32g4Spi1Init() != STM32G4_SPI_OK) {
+    if (Stm32g4Spi1Initialise() != STM32G4_SPI_OK) {
         return BMI088_ERR_TRANSPORT;
     }
     Stm32g4BusyDelayUs(START_UP_US);

@@ -39,7 +39,7 @@ typedef enum {
 
 /* SPI1 and chip-select pins, soft reset, chip ID check, range/bandwidth/power mode with
  * read-back. Blocks about 60 ms (power-up and reset times). */
-Bmi088Status Bmi088GyroInit(void);
+Bmi088Status Bmi088GyroInitialise(void);
 
 /* Reads the three rates in one burst (sensor axes X, Y, Z; counts, 16.384 per °/s). */
 Bmi088Status Bmi088GyroReadRates(int16_t rates[3]);

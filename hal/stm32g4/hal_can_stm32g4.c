@@ -89,7 +89,7 @@ static volatile uint32_t *RamWord(uint32_t wordOffset)
 }
 
 /* INIT = 1 (waits for the handshake), then CCE = 1: protected registers writable. */
-static bool EnterInit(void)
+static bool EnterInitialise(void)
 {
     volatile const uint32_t *cccr = &STM32G4_FDCAN_CCCR(CAN_BASE);
 
@@ -109,7 +109,7 @@ static bool EnterInit(void)
 
 /* CCE = 0, INIT = 0 (waits for the handshake; the FDCAN then joins the bus after 11 recessive
  * bits). */
-static bool LeaveInit(void)
+static bool LeaveInitialise(void)
 {
     STM32G4_FDCAN_CCCR(CAN_BASE) &= ~STM32G4_FDCAN_CCCR_CCE;
     STM32G4_FDCAN_CCCR(CAN_BASE) &= ~STM32G4_FDCAN_CCCR_INIT;
@@ -263,7 +263,7 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     PinAlternate(PIN_TX);
     TimestampTimerStart();
 
-    if (!EnterInit()) {
+    if (!EnterInitialise()) {
         return HAL_CAN_ERR_IO;
     }
     for (i = 0u; i < STM32G4_FDCAN_RAM_WORDS; ++i) {
@@ -285,7 +285,7 @@ HalCanStatus HalCanOpen(uint8_t channel, const HalCanSettings *settings)
     STM32G4_FDCAN_IE(CAN_BASE) = 0u;   /* polled: no interrupt lines */
     STM32G4_FDCAN_ILE(CAN_BASE) = 0u;
     STM32G4_FDCAN_IR(CAN_BASE) = STM32G4_FDCAN_IR_ALL;
-    if (!LeaveInit()) {
+    if (!LeaveInitialise()) {
         return HAL_CAN_ERR_IO;
     }
     (void)STM32G4_FDCAN_PSR(CAN_BASE); /* reset LEC */
@@ -316,7 +316,7 @@ HalCanStatus HalCanClose(uint8_t channel)
     if (status != HAL_CAN_OK) {
         return status;
     }
-    stopped = EnterInit(); /* off the bus */
+    stopped = EnterInitialise(); /* off the bus */
     can.open = false;
     return stopped ? HAL_CAN_OK : HAL_CAN_ERR_IO;
 }
@@ -354,8 +354,8 @@ HalCanStatus HalCanSetFilters(uint8_t channel, const HalCanFilter *filters, uint
         return HAL_CAN_ERR_TOO_MANY_FILTERS;
     }
 
-    if (!EnterInit()) {
-        (void)LeaveInit();
+    if (!EnterInitialise()) {
+        (void)LeaveInitialise();
         return HAL_CAN_ERR_IO;
     }
     standard = 0u;
@@ -382,7 +382,7 @@ HalCanStatus HalCanSetFilters(uint8_t channel, const HalCanFilter *filters, uint
         STM32G4_FDCAN_RXGFC_RRFE | STM32G4_FDCAN_RXGFC_RRFS | STM32G4_FDCAN_RXGFC_ANFE_REJECT |
         STM32G4_FDCAN_RXGFC_ANFS_REJECT | (standard << STM32G4_FDCAN_RXGFC_LSS_POS) |
         (extended << STM32G4_FDCAN_RXGFC_LSE_POS);
-    return LeaveInit() ? HAL_CAN_OK : HAL_CAN_ERR_IO;
+    return LeaveInitialise() ? HAL_CAN_OK : HAL_CAN_ERR_IO;
 }
 
 HalCanStatus HalCanSend(uint8_t channel, const HalCanFrame *frame)

@@ -10,7 +10,7 @@
  *     counts it there (clears UIF, +1) and reads CNT again. The pair (high, low) is therefore
  *     always consistent, also when read near the wrap, from thread or interrupt code, and when the
  *     update interrupt is held off by a higher-priority handler.
- * Time 0 is the first HalClockInit (CNT = 0 there); later calls do not restart it.
+ * Time 0 is the first HalClockInitialise (CNT = 0 there); later calls do not restart it.
  */
 #include "hal_clock.h"
 
@@ -45,7 +45,7 @@ void TIM2_IRQHandler(void)
     Stm32g4IrqRestore(primask);
 }
 
-HalClockStatus HalClockInit(void)
+HalClockStatus HalClockInitialise(void)
 {
     uint32_t timerHz = Stm32g4ClockTimerHz();
 

@@ -31,7 +31,7 @@
  * skipped instants never get a sample: they appear as a gap in `sequence` and are counted in
  * overruns. timestampUs is the instant itself: t0 + (k + 1) T (TIM2 and TIM6 run from the same
  * 170 MHz timer clock; their 1 MHz prescalers are not phase-locked: within ±1 µs).
- * On HalGyroInit again (e.g. a new sample rate), sampling restarts and sequences continue from
+ * On HalGyroInitialise again (e.g. a new sample rate), sampling restarts and sequences continue from
  * the last one + 1, so the firmware does not see the stream go backwards.
  *
  * Scaling and saturation: rates in rad/s. An axis is saturated (HAL_GYRO_QUALITY_SATURATED, mask bit
@@ -43,7 +43,7 @@
  * Calibration (null, scale, misalignment, temperature) is not done here: constants below are
  * nominal and must be replaced by bench calibration.
  *
- * Requires HalClockInit first (timestamps and instant indices come from it).
+ * Requires HalClockInitialise first (timestamps and instant indices come from it).
  */
 #include "hal_gyro.h"
 
@@ -181,7 +181,7 @@ static bool StopSampling(void)
 
 /* RM0440 §21.4.6..§21.4.9: deep power-down exit, regulator, calibration, enable; then the
  * regular group: one channel, triggered by TIM6 TRGO, oversampled x16. */
-static bool AdcInit(void)
+static bool AdcInitialise(void)
 {
     volatile const uint32_t *cr = &STM32G4_ADC_CR(STM32G4_ADC1_BASE);
     volatile const uint32_t *isr = &STM32G4_ADC_ISR(STM32G4_ADC1_BASE);
@@ -225,7 +225,7 @@ static bool AdcInit(void)
 
 /* TIM6 at 1 MHz, update -> TRGO every periodUs. Loaded (UG) before the ADC is armed: the UG
  * update also drives TRGO. */
-static void SamplingTimerInit(uint32_t period)
+static void SamplingTimerInitialise(uint32_t period)
 {
     STM32G4_RCC_APB1ENR1 |= STM32G4_RCC_APB1ENR1_TIM6EN;
     (void)STM32G4_RCC_APB1ENR1;
@@ -310,7 +310,7 @@ void ADC1_2_IRQHandler(void)
 }
 
 /* ---- hal_gyro.h ----------------------------------------------------------------------------- */
-HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
+HalGyroStatus HalGyroInitialise(const HalGyroSettings *settings)
 {
     float periodF;
     float error;
@@ -335,7 +335,7 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
         return HAL_GYRO_ERR_PARAM; /* fs must divide 1 MHz */
     }
     if (HalClockNowUs(&nowUs) != HAL_CLOCK_OK) {
-        return HAL_GYRO_ERR_NOT_INITIALISED; /* HalClockInit first */
+        return HAL_GYRO_ERR_NOT_INITIALISED; /* HalClockInitialise first */
     }
 
     if (gyroInitialised || samplingActive) {
@@ -363,11 +363,11 @@ HalGyroStatus HalGyroInit(const HalGyroSettings *settings)
                                                                       : RADIAL_RANGE_RADPS;
     periodUs = period;
 
-    if (Bmi088GyroInit() != BMI088_OK) {
+    if (Bmi088GyroInitialise() != BMI088_OK) {
         return HAL_GYRO_ERR_TRANSPORT;
     }
-    SamplingTimerInit(period);
-    if (!AdcInit()) {
+    SamplingTimerInitialise(period);
+    if (!AdcInitialise()) {
         (void)StopSampling();
         return HAL_GYRO_ERR_TRANSPORT;
     }

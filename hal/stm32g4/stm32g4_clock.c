@@ -90,7 +90,7 @@ static bool SwitchToPll(void)
     return true;
 }
 
-Stm32g4ClockStatus Stm32g4ClockInit(void)
+Stm32g4ClockStatus Stm32g4ClockInitialise(void)
 {
     bool hseOk;
     bool pllOk = false;

@@ -40,13 +40,13 @@ typedef enum {
     STM32G4_CLOCK_OK = 0,         /* HSE + PLL, 170 MHz, exact */
     STM32G4_CLOCK_HSE_FAILED = 1, /* HSE did not start: PLL from HSI16, 170 MHz, ±1 % */
     STM32G4_CLOCK_FAILED = 2,     /* PLL or switch failed: still on HSI16 at 16 MHz */
-    STM32G4_CLOCK_NOT_RUN = 3     /* Stm32g4ClockInit not called yet */
+    STM32G4_CLOCK_NOT_RUN = 3     /* Stm32g4ClockInitialise not called yet */
 } Stm32g4ClockStatus;
 
 /* Sets up the clock tree (called once by the startup code before main). */
-Stm32g4ClockStatus Stm32g4ClockInit(void);
+Stm32g4ClockStatus Stm32g4ClockInitialise(void);
 
-/* Result of the Stm32g4ClockInit call made at startup. */
+/* Result of the Stm32g4ClockInitialise call made at startup. */
 Stm32g4ClockStatus Stm32g4ClockGetStatus(void);
 
 /* Current core clock HCLK (Hz). */

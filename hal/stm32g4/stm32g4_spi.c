@@ -28,7 +28,7 @@ static void SpiPinAlternate(uint32_t pin)
         (STM32G4_GPIO_MODER(base) & ~(0x3u << (2u * pin))) | (STM32G4_GPIO_MODE_AF << (2u * pin));
 }
 
-Stm32g4SpiStatus Stm32g4Spi1Init(void)
+Stm32g4SpiStatus Stm32g4Spi1Initialise(void)
 {
     STM32G4_RCC_AHB2ENR |= STM32G4_RCC_AHB2ENR_GPIOAEN;
     STM32G4_RCC_APB2ENR |= STM32G4_RCC_APB2ENR_SPI1EN;

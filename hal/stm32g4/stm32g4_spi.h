@@ -19,7 +19,7 @@ typedef enum {
 } Stm32g4SpiStatus;
 
 /* Clocks, pins and SPI1 configuration. */
-Stm32g4SpiStatus Stm32g4Spi1Init(void);
+Stm32g4SpiStatus Stm32g4Spi1Initialise(void);
 
 /* Full-duplex transfer of length bytes (tx may be NULL: 0x00 is sent; rx may be NULL). The
  * caller drives the chip select around it. Safe from one context at a time only. */

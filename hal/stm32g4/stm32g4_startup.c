@@ -222,8 +222,8 @@ void Stm32g4StartupRun(void)
         (*f)();
     }
 
-    Stm32g4TimeoutInit();
-    clock = Stm32g4ClockInit(); /* also kept by the clock module: main checks it */
+    Stm32g4TimeoutInitialise();
+    clock = Stm32g4ClockInitialise(); /* also kept by the clock module: main checks it */
     if (clock == STM32G4_CLOCK_NOT_RUN) {
         Stm32g4SystemReset(); /* cannot happen: Init always sets a result */
     }

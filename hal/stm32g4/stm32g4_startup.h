@@ -4,7 +4,7 @@
  * Reset_Handler (stm32g4_startup.c) runs, in this order: FPU enable (CPACR CP10/CP11 full access,
  * DSB, ISB — written in assembly so that no floating-point instruction can come first), .data
  * copy from flash, .bss zero, VTOR = 0x08000000, DWT cycle counter on, clock tree
- * (Stm32g4ClockInit), main(). If main returns, the MCU is reset.
+ * (Stm32g4ClockInitialise), main(). If main returns, the MCU is reset.
  *
  * Every fault and unexpected interrupt ends in Stm32g4DefaultHandler: it records the exception
  * number in a word that survives the reset (.noinit), and resets the MCU (AIRCR.SYSRESETREQ).

@@ -11,7 +11,7 @@
 
 static volatile uint32_t coreClockHz = RESET_CORE_CLOCK_HZ;
 
-void Stm32g4TimeoutInit(void)
+void Stm32g4TimeoutInitialise(void)
 {
     STM32G4_CORE_DEMCR |= STM32G4_CORE_DEMCR_TRCENA;
     STM32G4_DWT_CTRL |= STM32G4_DWT_CTRL_CYCCNTENA;

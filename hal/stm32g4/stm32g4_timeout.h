@@ -8,7 +8,7 @@
  * 2^32 cycles (25 s at 170 MHz) apart. Belt and braces: every poll also counts as at least one
  * cycle, so a wait still ends (late, never early) if the cycle counter did not run.
  *
- * Works before HalClockInit and inside interrupt handlers (no shared state).
+ * Works before HalClockInitialise and inside interrupt handlers (no shared state).
  */
 #ifndef STM32G4_TIMEOUT_H
 #define STM32G4_TIMEOUT_H
@@ -24,7 +24,7 @@ typedef struct {
 } Stm32g4Timeout;
 
 /* Enables the DWT cycle counter (DEMCR.TRCENA, DWT_CTRL.CYCCNTENA). Called by the startup code. */
-void Stm32g4TimeoutInit(void);
+void Stm32g4TimeoutInitialise(void);
 
 /* Core clock used to convert µs to cycles (Hz); set by the clock setup (16 MHz at reset). */
 void Stm32g4TimeoutSetCoreClock(uint32_t coreClockHz);

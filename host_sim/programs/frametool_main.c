@@ -397,7 +397,7 @@ static void DoEncode(char **tok, uint32_t ntok)
             return;
         }
     }
-    if (ProtocolTxInit(&tx) != PROTOCOL_OK) {
+    if (ProtocolTxInitialise(&tx) != PROTOCOL_OK) {
         printf("err INTERNAL\n");
         return;
     }
@@ -494,7 +494,7 @@ static void DoDecode(char **tok, uint32_t ntok)
     if (!ParseFrame(tok, ntok, &frame)) {
         return;
     }
-    if (ProtocolRxInit(&rx) != PROTOCOL_OK) {
+    if (ProtocolRxInitialise(&rx) != PROTOCOL_OK) {
         printf("err INTERNAL\n");
         return;
     }

@@ -213,7 +213,7 @@ int main(int argc, char **argv)
     settings.authEnabled = true;
     (void)memcpy(settings.authKey, coneattAuthKey, sizeof(settings.authKey));
 
-    clockStatus = HalClockInit();
+    clockStatus = HalClockInitialise();
     if (clockStatus != HAL_CLOCK_OK) {
         fprintf(stderr, PROG ": cannot start the clock: %s\n", HalClockStatusName(clockStatus));
         return 1;
@@ -237,7 +237,7 @@ int main(int argc, char **argv)
                 StatusTextCan(canStatus));
         return 1;
     }
-    gyroStatus = HalGyroInit(&gyro);
+    gyroStatus = HalGyroInitialise(&gyro);
     if (gyroStatus != HAL_GYRO_OK) {
         fprintf(stderr, PROG ": cannot start the bus gyro on %s: %s\n", iface,
                 HalGyroStatusName(gyroStatus));
@@ -252,7 +252,7 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": clock: %s\n", HalClockStatusName(clockStatus));
         return 1;
     }
-    appStatus = AppInit(&app, &settings, now);
+    appStatus = AppInitialise(&app, &settings, now);
     if (appStatus != APP_OK) {
         fprintf(stderr, PROG ": invalid settings (sample rate, output rate <= fs/2, ...)\n");
         return 2;

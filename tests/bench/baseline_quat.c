@@ -13,7 +13,7 @@ static void Normalise(float q[4])
     q[3] *= inv;
 }
 
-void BaselineQuatInit(BaselineQuatState *s, float sampleRateHz, const float q0[4])
+void BaselineQuatInitialise(BaselineQuatState *s, float sampleRateHz, const float q0[4])
 {
     s->q[0] = q0[0];
     s->q[1] = q0[1];

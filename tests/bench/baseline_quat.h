@@ -30,7 +30,7 @@ typedef struct {
 } BaselineQuatState;
 
 /* q0: initial attitude (w, x, y, z), normalised here. */
-void BaselineQuatInit(BaselineQuatState *s, float sampleRateHz, const float q0[4]);
+void BaselineQuatInitialise(BaselineQuatState *s, float sampleRateHz, const float q0[4]);
 
 /* Feeds one rate sample (rad/s); every second call advances q. Returns CONEATT_OK. */
 ConeattStatus BaselineQuatUpdate(BaselineQuatState *s, const ConeattVector3_f32 *rates);

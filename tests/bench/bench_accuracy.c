@@ -168,8 +168,8 @@ static ConeattCorrection Other(ConeattCorrection c)
     return c == CONEATT_CORRECTION_NONE ? CONEATT_CORRECTION_PAPER : CONEATT_CORRECTION_NONE;
 }
 
-static int CompareInit(Compare *cmp, double rateHz, const double truth0[3], ConeattCorrection corr,
-                       int withExtras)
+static int CompareInitialise(Compare *cmp, double rateHz, const double truth0[3],
+                             ConeattCorrection corr, int withExtras)
 {
     ConeattSettings_f32 c32 = coneattSettingsDefault_f32;
     ConeattSettings_f64 c64 = coneattSettingsDefault_f64;
@@ -199,7 +199,7 @@ static int CompareInit(Compare *cmp, double rateHz, const double truth0[3], Cone
         return -1;
     }
     QuatFromCone(truth0, q0);
-    BaselineQuatInit(&cmp->quat, (float)rateHz, q0);
+    BaselineQuatInitialise(&cmp->quat, (float)rateHz, q0);
     ConeFromQuat(cmp->quat.q, cone0);
     cmp->quatSpinPrev = cone0[2];
     cmp->quatSpinTotal = truth0[2] + Wrap(cone0[2] - truth0[2]);
@@ -334,7 +334,7 @@ static int RunStream(const char *prefix, Stream *st, double rateHz, ConeattCorre
     if (!StreamNext(st, &smp)) {
         return -1;
     }
-    if (CompareInit(&cmp, rateHz, smp.truth, corr, withExtras) != 0) {
+    if (CompareInitialise(&cmp, rateHz, smp.truth, corr, withExtras) != 0) {
         return -1;
     }
     do {
@@ -397,7 +397,7 @@ static int RunScenarios(void)
         }
         memset(&st, 0, sizeof st);
         st.useSim = 1;
-        if (SimStreamInit(&st.sim, &cfg) != SIM_OK) {
+        if (SimStreamInitialise(&st.sim, &cfg) != SIM_OK) {
             (void)printf("BENCH acc.%s.error stream\n", name);
             failures++;
             continue;

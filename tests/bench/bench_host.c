@@ -75,11 +75,11 @@ static int BenchSetup(Bench *b, uint32_t n)
     return 0;
 }
 
-static void QuatInit(Bench *b)
+static void QuatInitialise(Bench *b)
 {
     const float halfAlpha = (float)(0.5 * b->motion.alphaDeg * 0.017453292519943295);
     const float q0[4] = { cosf(halfAlpha), 0.0f, 0.0f, sinf(halfAlpha) };
-    BaselineQuatInit(&b->quat, (float)b->motion.rateHz, q0);
+    BaselineQuatInitialise(&b->quat, (float)b->motion.rateHz, q0);
 }
 
 typedef enum {
@@ -119,13 +119,13 @@ static uint32_t RunVariant(Bench *b, Variant v)
                                 b->n);
     case V_QUAT:
     case V_NULL_QUAT:
-        QuatInit(b);
+        QuatInitialise(b);
         return BenchRunLoopQuat(v == V_NULL_QUAT ? benchQuatNull : benchQuatUpdate, &b->quat,
                                 b->w32, b->n);
     case V_INIT_UPDATE:
     case V_INIT_NULL:
-        return BenchRunInitLoop_f32(v == V_INIT_NULL ? benchNull32 : benchUpdate32, &b->s32,
-                                    &b->cfg32[0], b->w32, b->n);
+        return BenchRunInitialiseLoop_f32(v == V_INIT_NULL ? benchNull32 : benchUpdate32, &b->s32,
+                                          &b->cfg32[0], b->w32, b->n);
     case V_COUNT:
     default: return 1u;
     }

@@ -32,9 +32,9 @@ BENCH_RUN_LOOP(BenchRunLoopQuat, BenchUpdateFnQuat, BaselineQuatState, ConeattVe
 BENCH_NULL_UPDATE(BenchNullUpdate_f32, ConeattState_f32, ConeattVector3_f32)
 BENCH_NULL_UPDATE(BenchNullUpdateQuat, BaselineQuatState, ConeattVector3_f32)
 
-BENCH_LOOP_ATTR uint32_t BenchRunInitLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
-                                              const ConeattSettings_f32 *settings,
-                                              const ConeattVector3_f32 *rates, uint32_t n)
+BENCH_LOOP_ATTR uint32_t BenchRunInitialiseLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
+                                                    const ConeattSettings_f32 *settings,
+                                                    const ConeattVector3_f32 *rates, uint32_t n)
 {
     uint32_t bad = 0u;
     uint32_t i;

@@ -32,9 +32,9 @@ ConeattStatus BenchNullUpdateQuat(BaselineQuatState *state, const ConeattVector3
 /* n × {Initialise; fn(first sample)}: with fn = ConeattUpdate_f32 minus with fn =
  * BenchNullUpdate_f32 it gives the cost of the sample-storing call (the one that does not complete
  * an RK4 step). */
-uint32_t BenchRunInitLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
-                              const ConeattSettings_f32 *settings, const ConeattVector3_f32 *rates,
-                              uint32_t n);
+uint32_t BenchRunInitialiseLoop_f32(BenchUpdateFn_f32 fn, ConeattState_f32 *state,
+                                    const ConeattSettings_f32 *settings,
+                                    const ConeattVector3_f32 *rates, uint32_t n);
 
 #if defined(CONEATT_ENABLE_F64)
 typedef ConeattStatus (*BenchUpdateFn_f64)(ConeattState_f64 *state,

@@ -184,7 +184,7 @@ static uint64_t InitLoopTicks_f32(BenchUpdateFn_f32 fn, const ConeattSettings_f3
     uint64_t t0;
     uint64_t t1;
     t0 = Ticks();
-    *bad += BenchRunInitLoop_f32(fn, &benchState, cfg, benchRates, BENCH_N_INIT);
+    *bad += BenchRunInitialiseLoop_f32(fn, &benchState, cfg, benchRates, BENCH_N_INIT);
     t1 = Ticks();
     return t1 - t0;
 }
@@ -200,7 +200,7 @@ static uint64_t LoopTicksQuat(BenchUpdateFnQuat fn, const BenchMotion *m, uint32
     q0[1] = 0.0f;
     q0[2] = 0.0f;
     q0[3] = sinf(halfAlpha);
-    BaselineQuatInit(&benchQuat, (float)m->rateHz, q0);
+    BaselineQuatInitialise(&benchQuat, (float)m->rateHz, q0);
     t0 = Ticks();
     *bad += BenchRunLoopQuat(fn, &benchQuat, benchRates, BENCH_N);
     t1 = Ticks();

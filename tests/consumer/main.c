@@ -86,7 +86,7 @@ int main(void)
         ProtocolAngle64FromParts(att.spin.revolutions, att.spin.angle, att.spin.angleLow,
                                  &frameAtt.spin) != PROTOCOL_OK ||
         ProtocolAngle32FromRadF(att.nutation, &frameAtt.nutation) != PROTOCOL_OK ||
-        ProtocolTxInit(&tx) != PROTOCOL_OK ||
+        ProtocolTxInitialise(&tx) != PROTOCOL_OK ||
         ProtocolEncodeAttitude(&tx, &frameAtt, &frame) != PROTOCOL_OK) {
         printf("consumer: encoding the Attitude frame failed\n");
         return 1;

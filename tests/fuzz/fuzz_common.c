@@ -17,7 +17,7 @@ void FuzzFail(const char *what, const char *file, int line)
 }
 
 /* ---- reader ------------------------------------------------------------------------------ */
-void FuzzReaderInit(FuzzReader *r, const uint8_t *data, size_t size)
+void FuzzReaderInitialise(FuzzReader *r, const uint8_t *data, size_t size)
 {
     r->data = data;
     r->size = (data != NULL) ? size : 0u;
@@ -191,7 +191,7 @@ static void CheckRoundTrip(ProtocolFrameKind kind, const ProtocolPayload *p,
 {
     ProtocolTxState tx;
     HalCanFrame again;
-    FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
     tx.counters[kind].counter = frame->data[2];
     FUZZ_CHECK(ProtocolEncode(&tx, kind, p, &again) == PROTOCOL_OK);
     FUZZ_CHECK(again.id == frame->id);
@@ -203,7 +203,7 @@ static void CheckRoundTrip(ProtocolFrameKind kind, const ProtocolPayload *p,
         ProtocolRxState rx;
         ProtocolGyroBlock block;
         ProtocolCounterCheck verdict;
-        FUZZ_CHECK(ProtocolRxInit(&rx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolRxInitialise(&rx) == PROTOCOL_OK);
         FUZZ_CHECK(ProtocolDecodeGyroFd(&rx, &again, &block, &verdict) == PROTOCOL_OK);
         FUZZ_CHECK(memcmp(&block, &p->gyroFd, sizeof(block)) == 0);
         FUZZ_CHECK(memcmp(again.data + 3, frame->data + 3, 5u) == 0); /* sequence, count */
@@ -227,7 +227,7 @@ static void CheckAssembler(ProtocolClassicAssembler *assembler, const ProtocolGy
         FUZZ_CHECK((uint8_t)(block.firstSequence & 0xFFu) == axis->sequenceLow);
         FUZZ_CHECK(!assembler->collecting);
         /* a completed sample is a valid GyroFd block */
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         FUZZ_CHECK(ProtocolEncodeGyroFd(&tx, &block, &out) == PROTOCOL_OK);
     } else {
         FUZZ_CHECK(assembler->collecting);

@@ -65,7 +65,7 @@ typedef struct {
     size_t pos;
 } FuzzReader;
 
-void FuzzReaderInit(FuzzReader *r, const uint8_t *data, size_t size);
+void FuzzReaderInitialise(FuzzReader *r, const uint8_t *data, size_t size);
 bool FuzzReaderDone(const FuzzReader *r);
 uint8_t FuzzReadU8(FuzzReader *r);
 uint16_t FuzzReadU16(FuzzReader *r); /* little endian */

@@ -36,7 +36,7 @@ int FuzzOne_coneatt(const uint8_t *data, size_t size)
 {
     FuzzReader r;
     uint8_t twin;
-    FuzzReaderInit(&r, data, size);
+    FuzzReaderInitialise(&r, data, size);
     twin = FuzzReadU8(&r);
     if ((twin & 1u) == 0u) {
         Run_f32(&r);

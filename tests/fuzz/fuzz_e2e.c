@@ -87,14 +87,14 @@ int FuzzOne_e2e(const uint8_t *data, size_t size)
     bool configValid;
 
     FUZZ_CHECK(E2eP05Crc16(checkString, 9u, E2E_P05_CRC_START) == 0x29B1u);
-    FuzzReaderInit(&r, data, size);
+    FuzzReaderInitialise(&r, data, size);
     config.dataId = FuzzReadU16(&r);
     config.dataLength = (uint16_t)(FuzzReadU16(&r) % BUF_BYTES);
     config.maxDeltaCounter = FuzzReadU8(&r);
     start = FuzzReadU16(&r);
     configValid = (config.maxDeltaCounter != 0u) && RefLengthValid(config.dataLength);
-    FUZZ_CHECK(E2eP05ProtectInit(&protect) == E2E_P05_OK);
-    FUZZ_CHECK(E2eP05CheckInit(&check) == E2E_P05_OK);
+    FUZZ_CHECK(E2eP05ProtectInitialise(&protect) == E2E_P05_OK);
+    FUZZ_CHECK(E2eP05CheckInitialise(&check) == E2E_P05_OK);
     ref.last = 0xFFu; /* the profile's receiver Counter after init */
 
     for (n = 0u; (n < MAX_RECORDS) && !FuzzReaderDone(&r); ++n) {

@@ -1,5 +1,5 @@
 /*
- * fuzz_fw_app.c — harness `fw_app`: the firmware loop firmware/app.c (AppInit, AppStep,
+ * fuzz_fw_app.c — harness `fw_app`: the firmware loop firmware/app.c (AppInitialise, AppStep,
  * AppFinish) with the real bus gyro hal/linux/hal_gyro_bus.c and the float32 library, on fuzzed
  * bus traffic through the fake CAN port: commands and EndOfRun on channel 0 (the firmware's
  * channel), GyroFd/GyroClassic frames on channel 1 (the gyro's).
@@ -63,7 +63,7 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
     uint32_t maxSteps;
     AppStatus st = APP_OK;
 
-    FuzzReaderInit(&reader, data, size);
+    FuzzReaderInitialise(&reader, data, size);
     h0 = FuzzReadU8(&reader);
     h1 = FuzzReadU8(&reader);
     pattern = FuzzReadU16(&reader);
@@ -78,13 +78,13 @@ int FuzzOne_fw_app(const uint8_t *data, size_t size)
 
     FuzzCanReset(&reader, PROTOCOL_FRAME_GYRO_FD, PROTOCOL_FRAME_COMMAND, true, pattern);
     (void)memset(&oracle, 0, sizeof(oracle));
-    FUZZ_CHECK(ProtocolRxInit(&oracle.rx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolRxInitialise(&oracle.rx) == PROTOCOL_OK);
     FuzzCanSetHooks(NULL, OnSend, &oracle);
     FUZZ_CHECK(HalCanOpen(FW_CHANNEL, &halCanSettingsDefault) == HAL_CAN_OK);
     gs.sampleRateHz = (float)s.sampleRateHz;
     FUZZ_CHECK(HalGyroBusSetInterface("fuzz0", GYRO_CHANNEL) == HAL_GYRO_OK);
-    FUZZ_CHECK(HalGyroInit(&gs) == HAL_GYRO_OK);
-    FUZZ_CHECK(AppInit(&app, &s, now) == APP_OK);
+    FUZZ_CHECK(HalGyroInitialise(&gs) == HAL_GYRO_OK);
+    FUZZ_CHECK(AppInitialise(&app, &s, now) == APP_OK);
 
     maxSteps = 8u * (uint32_t)size + 64u;
     for (step = 0u; step < maxSteps; ++step) {

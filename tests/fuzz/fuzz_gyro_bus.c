@@ -64,14 +64,14 @@ int FuzzOne_gyro_bus(const uint8_t *data, size_t size)
     uint32_t delivered = 0u;
     uint32_t reads;
 
-    FuzzReaderInit(&reader, data, size);
+    FuzzReaderInitialise(&reader, data, size);
     FuzzCanReset(&reader, PROTOCOL_FRAME_GYRO_FD, PROTOCOL_FRAME_GYRO_CLASSIC, false, 0u);
     (void)memset(&oracle, 0, sizeof(oracle));
-    FUZZ_CHECK(ProtocolRxInit(&oracle.rx) == PROTOCOL_OK);
-    FUZZ_CHECK(ProtocolClassicAssemblerInit(&oracle.assembler) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolRxInitialise(&oracle.rx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolClassicAssemblerInitialise(&oracle.assembler) == PROTOCOL_OK);
     FuzzCanSetHooks(OnReceive, NULL, &oracle);
     FUZZ_CHECK(HalGyroBusSetInterface("fuzz0", GYRO_CHANNEL) == HAL_GYRO_OK);
-    FUZZ_CHECK(HalGyroInit(&settings) == HAL_GYRO_OK);
+    FUZZ_CHECK(HalGyroInitialise(&settings) == HAL_GYRO_OK);
 
     for (reads = 0u; reads < MAX_READS; ++reads) {
         HalGyroSample sample;

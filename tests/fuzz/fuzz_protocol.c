@@ -20,9 +20,9 @@ static int RunFrames(const uint8_t *data, size_t size, ProtocolFrameKind a, Prot
     HalCanFrame frame;
     uint8_t ctl = 0u;
     uint32_t n = 0u;
-    FuzzReaderInit(&reader, data, size);
-    FUZZ_CHECK(ProtocolRxInit(&rx) == PROTOCOL_OK);
-    FUZZ_CHECK(ProtocolClassicAssemblerInit(&assembler) == PROTOCOL_OK);
+    FuzzReaderInitialise(&reader, data, size);
+    FUZZ_CHECK(ProtocolRxInitialise(&rx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolClassicAssemblerInitialise(&assembler) == PROTOCOL_OK);
     while ((n < MAX_FRAMES_PER_INPUT) && FuzzNextFrame(&reader, a, b, &frame, &ctl)) {
         (void)FuzzDecodeAll(&rx, &assembler, &frame);
         n++;

@@ -41,13 +41,13 @@ static void SeedsGyroFd(Seed *s)
     HalCanFrame frame;
     uint8_t ctl;
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         SeedBegin(s);
         SeedGyroFdFrames(s, &tx, 0u, 20u, ctl);
         SeedEmit(s);
     }
     /* short blocks, flags, a sequence about to wrap, counter jumps */
-    FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
     SeedBegin(s);
     SeedConeBlock(0xFFFFFFFEu, 3u, &b);
     b.flags[0] = PROTOCOL_GYRO_SAT_X;
@@ -74,7 +74,7 @@ static void SeedsGyroClassic(Seed *s)
     ProtocolTxState tx;
     uint8_t ctl;
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         SeedBegin(s);
         SeedGyroClassicFrames(s, &tx, 250u, 12u, ctl); /* the 8-bit sequence wraps */
         SeedEmit(s);
@@ -87,7 +87,7 @@ static void SeedsCommand(Seed *s)
     uint8_t ctl;
     uint8_t code;
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         SeedBegin(s);
         for (code = 1u; code <= (uint8_t)PROTOCOL_CMD_CONFIGURE; ++code) {
             const ProtocolCommand c = SeedCommand(code);
@@ -104,7 +104,7 @@ static void SeedsTelemetry(Seed *s)
     uint8_t ctl;
     uint32_t i;
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         SeedBegin(s);
         for (i = 0u; i < 4u; ++i) {
             SeedTelemetryFrames(s, &tx, 10u * i, ctl);
@@ -134,7 +134,7 @@ static void SeedsE2e(Seed *s)
             SeedPutU8(s, (uint8_t)(i * 7u + k));
         }
     }
-    FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
     SeedConeBlock(0u, 5u, &b);
     FUZZ_CHECK(ProtocolEncodeGyroFd(&tx, &b, &frame) == PROTOCOL_OK);
     for (k = 0u; k < 2u; ++k) {
@@ -166,7 +166,7 @@ static void SeedsGyroBus(Seed *s)
     ProtocolTxState tx;
     uint8_t ctl;
     for (ctl = 0u; ctl <= FUZZ_CTL_FIX_CRC; ++ctl) {
-        FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+        FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
         SeedBegin(s);
         SeedGyroFdFrames(s, &tx, 0u, 8u, ctl);
         SeedGyroClassicFrames(s, &tx, 40u, 4u, ctl);
@@ -186,8 +186,8 @@ static void AppSession(Seed *s, uint8_t h0, uint8_t h1, bool classic, bool gap)
     SeedPutU8(s, h0);
     SeedPutU8(s, h1);
     SeedPutU16(s, 0u);
-    FUZZ_CHECK(ProtocolTxInit(&cmdTx) == PROTOCOL_OK);
-    FUZZ_CHECK(ProtocolTxInit(&gyroTx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&cmdTx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&gyroTx) == PROTOCOL_OK);
     c = SeedCommand(PROTOCOL_CMD_CONFIGURE);
     SeedCommandFrame(s, &cmdTx, &c, FUZZ_CTL_FIX_CRC);
     c = SeedCommand(PROTOCOL_CMD_RESET);
@@ -317,7 +317,7 @@ static void SeedsFrametool(Seed *s)
     ProtocolCommand c;
     char hex[2u * HAL_CAN_MAX_DATA + 1u];
     char line[256];
-    FUZZ_CHECK(ProtocolTxInit(&tx) == PROTOCOL_OK);
+    FUZZ_CHECK(ProtocolTxInitialise(&tx) == PROTOCOL_OK);
     SeedBegin(s);
     SeedPutText(s, "encode GyroFd 7 FirstSequence=100 SampleCount=2 RateX0=1440000 RateY0=-15000 "
                    "RateZ0=2000 Sat1=5 Fault1=1 RateX1=-134217728\n");

@@ -19,7 +19,7 @@ static CA_NAME(ConeattVector3) CA_NAME(CorrCone)(uint32_t i)
     return v;
 }
 
-static void CA_NAME(CorrInit)(CA_NAME(ConeattState) * s, ConeattCorrection mode)
+static void CA_NAME(CorrInitialise)(CA_NAME(ConeattState) * s, ConeattCorrection mode)
 {
     CA_NAME(ConeattSettings) c = CA_NAME(coneattSettingsDefault);
     c.correction = mode;
@@ -57,7 +57,7 @@ static void CA_NAME(SwitchAtNextBoundary)(uint32_t held)
     CA_NAME(ConeattAttitude) ay;
     const uint32_t before = 201u + (held - 1u); /* 201 samples: 100 steps + sample k held */
     const uint32_t toBoundary = 3u - held;      /* samples that complete the step in progress */
-    CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_NONE);
+    CA_NAME(CorrInitialise)(&x, CONEATT_CORRECTION_NONE);
     CA_NAME(CorrFeed)(&x, 0u, before);
     y = x;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattSetCorrection)(&x, CONEATT_CORRECTION_PAPER));
@@ -93,8 +93,8 @@ static void CA_NAME(SwitchBeforeFirstSample)(void)
 {
     CA_NAME(ConeattState) x;
     CA_NAME(ConeattState) z;
-    CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_PAPER);
-    CA_NAME(CorrInit)(&z, CONEATT_CORRECTION_NONE);
+    CA_NAME(CorrInitialise)(&x, CONEATT_CORRECTION_PAPER);
+    CA_NAME(CorrInitialise)(&z, CONEATT_CORRECTION_NONE);
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattSetCorrection)(&x, CONEATT_CORRECTION_NONE));
     CA_NAME(ExpectModes)(&x, CONEATT_CORRECTION_NONE, CONEATT_CORRECTION_NONE);
     /* from the first step: the same as a state initialised with NONE */
@@ -107,7 +107,7 @@ static void CA_NAME(SwitchBackBeforeBoundary)(void)
 {
     CA_NAME(ConeattState) x;
     CA_NAME(ConeattState) y;
-    CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_PAPER);
+    CA_NAME(CorrInitialise)(&x, CONEATT_CORRECTION_PAPER);
     CA_NAME(CorrFeed)(&x, 0u, 12u); /* k and k+1 held */
     y = x;
     TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(ConeattSetCorrection)(&x, CONEATT_CORRECTION_NONE));
@@ -124,7 +124,7 @@ static void CA_NAME(SetCorrectionErrors)(void)
     CA_NAME(ConeattState) before;
     ConeattCorrection c;
     ConeattCorrection n;
-    CA_NAME(CorrInit)(&x, CONEATT_CORRECTION_PAPER);
+    CA_NAME(CorrInitialise)(&x, CONEATT_CORRECTION_PAPER);
     CA_NAME(CorrFeed)(&x, 0u, 7u);
     before = x;
     TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,

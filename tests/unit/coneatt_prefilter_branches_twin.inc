@@ -32,7 +32,7 @@ static void CA_NAME(PfSetField)(CA_NAME(ConeattPrefilterSettings) * c, int field
     }
 }
 
-static ConeattStatus CA_NAME(PfInitWith)(int field, CA_REAL v)
+static ConeattStatus CA_NAME(PfInitialiseWith)(int field, CA_REAL v)
 {
     CA_NAME(ConeattPrefilterSettings) c = CA_NAME(coneattPrefilterSettingsDefault);
     CA_NAME(ConeattPrefilterState) s;
@@ -74,14 +74,15 @@ static void CA_NAME(PfSettingsEdges)(void)
     size_t i;
     int j;
     for (i = 0u; i < sizeof t / sizeof t[0]; i++) {
-        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(PfInitWith)(t[i].field, nan));
+        TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                              CA_NAME(PfInitialiseWith)(t[i].field, nan));
         for (j = 0; j < 3; j++) {
             TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
-                                  CA_NAME(PfInitWith)(t[i].field, (CA_REAL)t[i].bad[j]));
+                                  CA_NAME(PfInitialiseWith)(t[i].field, (CA_REAL)t[i].bad[j]));
         }
         for (j = 0; j < 2; j++) {
             TEST_ASSERT_EQUAL_INT(CONEATT_OK,
-                                  CA_NAME(PfInitWith)(t[i].field, (CA_REAL)t[i].good[j]));
+                                  CA_NAME(PfInitialiseWith)(t[i].field, (CA_REAL)t[i].good[j]));
         }
     }
     {
@@ -107,7 +108,7 @@ static void CA_NAME(PfSettingsEdges)(void)
     }
     /* a cutoff in range whose derived group delay √2/(2π·fc) is beyond the float range: the
      * initialisation's own check of the state it built refuses it */
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(PfInitWith)(10, CA_TINY));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(PfInitialiseWith)(10, CA_TINY));
 }
 
 /* A state initialised with the defaults and fed n zero samples. */
@@ -278,7 +279,7 @@ static void CA_NAME(PfWindowCap)(void)
 
 /* ---- pre-launch rest biases -------------------------------------------------------------- */
 
-static ConeattStatus CA_NAME(RbInitWith)(uint32_t minSamples, CA_REAL maxRest)
+static ConeattStatus CA_NAME(RbInitialiseWith)(uint32_t minSamples, CA_REAL maxRest)
 {
     CA_NAME(ConeattRestBiasSettings) c = CA_NAME(coneattRestBiasSettingsDefault);
     CA_NAME(ConeattRestBiasState) s;
@@ -304,12 +305,15 @@ static void CA_NAME(RbContract)(void)
     CA_NAME(ConeattRestBiasResult) r;
     const CA_NAME(ConeattVector3) v = { CA_C(0.0), CA_C(0.0), CA_C(0.0) };
     int k;
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitWith)(1u, CA_C(0.1)));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitWith)(2u, (CA_REAL)NAN));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitWith)(2u, CA_C(0.0)));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitWith)(2u, CA_C(1.0001e5)));
-    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitWith)(2u, (CA_REAL)INFINITY));
-    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(RbInitWith)(2u, CA_C(1.0e5)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitialiseWith)(1u, CA_C(0.1)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                          CA_NAME(RbInitialiseWith)(2u, (CA_REAL)NAN));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS, CA_NAME(RbInitialiseWith)(2u, CA_C(0.0)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                          CA_NAME(RbInitialiseWith)(2u, CA_C(1.0001e5)));
+    TEST_ASSERT_EQUAL_INT(CONEATT_ERR_INVALID_SETTINGS,
+                          CA_NAME(RbInitialiseWith)(2u, (CA_REAL)INFINITY));
+    TEST_ASSERT_EQUAL_INT(CONEATT_OK, CA_NAME(RbInitialiseWith)(2u, CA_C(1.0e5)));
     TEST_ASSERT_EQUAL_INT(
         CONEATT_ERR_NULL_POINTER,
         CA_NAME(ConeattRestBiasInitialise)(NULL, &CA_NAME(coneattRestBiasSettingsDefault)));

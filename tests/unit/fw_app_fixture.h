@@ -31,7 +31,7 @@ static inline void FwAppFixtureSetUp(void)
 
 static inline void Init(void)
 {
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
 }
 
 static inline float RateX(uint32_t seq)

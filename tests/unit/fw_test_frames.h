@@ -12,7 +12,7 @@ static inline ProtocolPayload SentPayload(const App *a, uint32_t slot, ProtocolF
     ProtocolRxState rx;
     ProtocolPayload p;
     ProtocolCounterCheck v;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInitialise(&rx));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeAs(&rx, &a->lastSent[slot], kind, &p, &v));
     return p;
 }

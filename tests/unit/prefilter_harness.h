@@ -63,7 +63,7 @@ static inline Config DefaultConfig(double fs)
     return c;
 }
 
-static inline void PfInit(Pf *p, bool f64, const Config *c)
+static inline void PfInitialise(Pf *p, bool f64, const Config *c)
 {
     ConeattPrefilterSettings_f32 s32 = coneattPrefilterSettingsDefault_f32;
     ConeattPrefilterSettings_f64 s64 = coneattPrefilterSettingsDefault_f64;
@@ -184,7 +184,7 @@ static inline Result RunCone(bool f64, const Cone *k, const Config *c)
     long cnt = 0;
     long i;
     Result r;
-    PfInit(&pf, f64, c);
+    PfInitialise(&pf, f64, c);
     for (i = 0; i < n; i++) {
         const double t = (double)i * dt;
         const double wx = (k->spinDps + k->spinAccelDps2 * t) * PT_DEG;

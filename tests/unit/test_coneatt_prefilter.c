@@ -204,7 +204,7 @@ void test_RestBiasSubtracted_NoOtherProcessing(void)
     c.restBias[0] = 0.01;
     c.restBias[1] = -0.02;
     c.restBias[2] = 0.03;
-    PfInit(&pf, true, &c);
+    PfInitialise(&pf, true, &c);
     for (i = 0; i < 100; i++) {
         const double in[3] = { 1.0 + 0.01 * i, 0.5 * sin(0.1 * i), 0.5 * cos(0.1 * i) };
         double out[3];
@@ -298,7 +298,7 @@ static void CheckButterworthDifferent(bool f64)
     int a;
     c.cutoffHz[1] = fc[0];
     c.cutoffHz[2] = fc[1];
-    PfInit(&pf, f64, &c);
+    PfInitialise(&pf, f64, &c);
     for (a = 0; a < 2; a++) {
         /* steady state at t = 0: H(iν)·X(0) (+ the offset, H(0) = 1) and its derivative */
         const double wc = 2.0 * PT_PI * fc[a];

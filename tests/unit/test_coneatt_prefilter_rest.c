@@ -211,7 +211,7 @@ static void CheckBadInput(bool f64)
     Pf copy;
     int i;
     c.cutoffHz[0] = c.cutoffHz[1] = c.cutoffHz[2] = 500.0;
-    PfInit(&pf, f64, &c);
+    PfInitialise(&pf, f64, &c);
     for (i = 0; i < 2000; i++) {
         const double in[3] = { 1745.0, 0.3 * cos(-1745.0 * i / 20000.0) + 5.0,
                                0.3 * sin(-1745.0 * i / 20000.0) };
@@ -295,7 +295,7 @@ void test_CorruptionBetweenFitSamples_Refused_StateUnchanged(void)
     int i;
     const ConeattVector3_f32 v = { 1745.0f, 5.3f, 0.1f };
     ConeattVector3_f32 o = { 7.0f, 7.0f, 7.0f };
-    PfInit(&pf, false, &c);
+    PfInitialise(&pf, false, &c);
     for (i = 0; i < 2001; i++) {
         const double in[3] = { 1745.0, 0.3 * cos(-1745.0 * i / 20000.0) + 5.0,
                                0.3 * sin(-1745.0 * i / 20000.0) };
@@ -335,7 +335,7 @@ void test_Estimates_NotReadyAtStart(void)
     Est e;
     double out[3];
     const double in[3] = { 1745.0, 5.0, 0.0 };
-    PfInit(&pf, false, &c);
+    PfInitialise(&pf, false, &c);
     e = PfEstimates(&pf);
     TEST_ASSERT_FALSE(e.ready);
     PfStep(&pf, in, out);

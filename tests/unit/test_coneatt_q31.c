@@ -423,8 +423,8 @@ typedef struct {
     double maxDiffDeg[3];
 } Twins;
 
-static void TwinsInit(Twins *t, uint32_t fs, uint32_t prec0, uint32_t nut0, uint32_t spin0,
-                      ConeattCorrection corr)
+static void TwinsInitialise(Twins *t, uint32_t fs, uint32_t prec0, uint32_t nut0, uint32_t spin0,
+                            ConeattCorrection corr)
 {
     ConeattSettings_q31 sq = coneattSettingsDefault_q31;
     ConeattSettings_f64 sd = coneattSettingsDefault_f64;
@@ -501,13 +501,13 @@ void test_Twin_MatchesF64OnS1ToS20AndF1(void)
         if (n == 21u) {
             cfg.correction = CONEATT_CORRECTION_PAPER; /* F1 twice: as preset, then corrected */
         }
-        TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInit(&stream, &cfg));
+        TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInitialise(&stream, &cfg));
         while (SimStreamNext(&stream, &idx, &truth, &g) == SIM_OK) {
             if (first) {
-                TwinsInit(&t, (uint32_t)cfg.rateHz,
-                          ConeattQ31AngleFromRad(SimTurnsRad(&truth.precession)),
-                          ConeattQ31AngleFromRad(truth.nutationRad),
-                          ConeattQ31AngleFromRad(SimTurnsRad(&truth.spin)), cfg.correction);
+                TwinsInitialise(&t, (uint32_t)cfg.rateHz,
+                                ConeattQ31AngleFromRad(SimTurnsRad(&truth.precession)),
+                                ConeattQ31AngleFromRad(truth.nutationRad),
+                                ConeattQ31AngleFromRad(SimTurnsRad(&truth.spin)), cfg.correction);
                 first = 0;
             }
             TwinsFeed(&t, g.rates64.x, g.rates64.y, g.rates64.z, 1);
@@ -536,7 +536,7 @@ static void ConeRun(double alpha, double omega, double spin, uint32_t fs, double
     static Twins t;
     const uint32_t n = (uint32_t)(seconds * fs) + 1u;
     uint32_t i;
-    TwinsInit(&t, fs, 0u, ConeattQ31AngleFromRad(alpha), 0u, corr);
+    TwinsInitialise(&t, fs, 0u, ConeattQ31AngleFromRad(alpha), 0u, corr);
     for (i = 0u; i < n; i++) {
         const double tt = (double)i / fs;
         const double ph = (omega - spin) * tt;

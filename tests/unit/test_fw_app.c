@@ -29,29 +29,29 @@ void tearDown(void) {}
 void test_init_rejects_bad_settings(void)
 {
     AppSettings s;
-    TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInit(NULL, &cfg, 0u));
-    TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInit(&app, NULL, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInitialise(NULL, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppInitialise(&app, NULL, 0u));
     s = cfg;
     s.sampleRateHz = 0u;
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.outputRateHz = 501u; /* > fs/2 */
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.initialNutationRad = 0.0f;
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.initialSpinRad = NAN;
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.canChannel = HAL_CAN_MAX_CHANNELS;
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.maxCommandsPerPoll = 0u;
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     s = cfg;
     s.initialNutationRad = 1e-6f; /* below the library's nutation limit */
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, &s, 0u));
     TEST_ASSERT_EQUAL(APP_ERR_NOT_INITIALISED, AppStep(&app, 0u, 0u));
 }
 
@@ -306,7 +306,7 @@ void test_end_of_run_drains_then_publishes_final_frames(void)
     ProtocolEndOfRun eor;
     HalCanFrame f;
     ProtocolStatusFrame s;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&host));
     eor.reason = 0u;
     eor.samplesSent = 4u;
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeEndOfRun(&host, &eor, &f));
@@ -334,7 +334,7 @@ void test_end_of_run_with_bad_crc_is_ignored_and_counted(void)
     ProtocolTxState host;
     ProtocolEndOfRun eor;
     HalCanFrame f;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&host));
     eor.reason = 0u;
     eor.samplesSent = 0u;
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolEncodeEndOfRun(&host, &eor, &f));

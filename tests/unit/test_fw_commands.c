@@ -28,8 +28,8 @@ void setUp(void)
     FwSettingsSetUp(&app, &cfg, 1000u);
     cfg.rejectAnswerPeriodMs = 0u; /* every rejection answered (rate limit: own test) */
     now = 0u;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&host));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
 }
 
 void tearDown(void) {}
@@ -282,7 +282,7 @@ void test_set_correction_while_running_is_locked(void)
     uint32_t seq;
 
     cfg.outputRateHz = 0u;
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
     ref = app.library;
     now = 0u;
     ExpectNoCommand();
@@ -639,7 +639,7 @@ static void InFlightWithKey(void)
 {
     cfg.authEnabled = true;
     memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
     now = 0u;
     ExpectNoCommand();
     Feed(0u, 12u, 10u, 0u);
@@ -782,7 +782,7 @@ void test_authenticated_set_correction_in_flight_switches_at_the_boundary(void)
     cfg.outputRateHz = 0u;
     cfg.authEnabled = true;
     memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
     now = 0u;
     ExpectNoCommand();
     Feed(0u, 10u, 2u, 0u);

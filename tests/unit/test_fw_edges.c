@@ -44,10 +44,10 @@ static void ExpectSample(uint32_t seq)
     FwExpectSample(HAL_GYRO_OK, &s);
 }
 
-/* AppInit, then the first step: the command poll, sample 0, the initial attitude frame. */
+/* AppInitialise, then the first step: the command poll, sample 0, the initial attitude frame. */
 static void StartWithFirstSample(HalCanStatus firstSend)
 {
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
     HalCanReceive_ExpectAnyArgsAndReturn(HAL_CAN_NO_DATA);
     ExpectSample(0u);
     HalCanSend_ExpectAnyArgsAndReturn(firstSend);
@@ -56,7 +56,7 @@ static void StartWithFirstSample(HalCanStatus firstSend)
 
 static void Refused(const AppSettings *s)
 {
-    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInit(&app, s, 0u));
+    TEST_ASSERT_EQUAL(APP_ERR_SETTINGS, AppInitialise(&app, s, 0u));
 }
 
 /* ---- settings ------------------------------------------------------------------------------ */
@@ -104,7 +104,7 @@ void test_each_settings_limit_is_refused_on_its_own(void)
     s.maxGapFillSamples = 100000u;
     s.resyncAfterOutOfOrder = 1u;
     s.maxCommandsPerPoll = 16u;
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &s, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &s, 0u));
 }
 
 /* ---- the public API's arguments ------------------------------------------------------------ */
@@ -127,7 +127,7 @@ void test_null_and_uninitialised_arguments_are_refused(void)
     TEST_ASSERT_EQUAL(APP_ERR_NULL_POINTER, AppGetAttitude(&app, NULL));
     TEST_ASSERT_EQUAL(APP_ERR_NOT_INITIALISED, AppGetAttitude(&app, &a));
     cfg.sampleRateHz = 2000u;
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
     TEST_ASSERT_EQUAL(APP_OK, AppGetSampleRateHz(&app, &rate));
     TEST_ASSERT_EQUAL_UINT32(2000u, rate);
 }
@@ -181,7 +181,7 @@ void test_counters_and_status_sums_saturate_at_their_end(void)
 void test_uptime_is_zero_when_the_clock_is_before_the_start(void)
 {
     ProtocolStatusFrame st;
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 1000000u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 1000000u));
     HalCanSend_ExpectAnyArgsAndReturn(HAL_CAN_OK); /* the final attitude */
     FwExpectStatusFrame(NULL, NULL);
     TEST_ASSERT_EQUAL(APP_FINISHED, AppFinish(&app, 999u));

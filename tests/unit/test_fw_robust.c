@@ -31,8 +31,8 @@ void setUp(void)
     FwPoolsReset();
     now = 0u;
     memset(&app, 0, sizeof(app));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&host));
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&host));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
 }
 
 void tearDown(void) {}
@@ -80,7 +80,7 @@ static void WithTestKey(void)
 {
     cfg.authEnabled = true;
     memcpy(cfg.authKey, testKey, sizeof(cfg.authKey));
-    TEST_ASSERT_EQUAL(APP_OK, AppInit(&app, &cfg, 0u));
+    TEST_ASSERT_EQUAL(APP_OK, AppInitialise(&app, &cfg, 0u));
 }
 
 /* As StepWithCommand, the command sent as an AuthCommand with this freshness. */
@@ -126,7 +126,7 @@ static ProtocolRobustStatus SentRobust(void)
     ProtocolRobustStatus r;
     ProtocolCounterCheck v;
     TEST_ASSERT_EQUAL_UINT32(PROTOCOL_ID_ROBUST, app.lastSent[2].id);
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInitialise(&rx));
     TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolDecodeRobust(&rx, &app.lastSent[2], &r, &v));
     return r;
 }

@@ -21,7 +21,7 @@ static void Start(uint32_t maxGap, uint32_t resyncAfter)
     SequencerSettings s;
     s.maxGapFillSamples = maxGap;
     s.resyncAfterOutOfOrder = resyncAfter;
-    SequencerInit(&seq, &s);
+    SequencerInitialise(&seq, &s);
 }
 
 void setUp(void)

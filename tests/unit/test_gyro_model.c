@@ -39,7 +39,7 @@ void test_ideal_gyro_passes_rates_through(void)
     GyroModel g;
     GyroSample s;
     const ConeattVector3_f64 w = vec(25.1, -0.27, 0.13);
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_EQUAL_DOUBLE(25.1, s.rates64.x);
     TEST_ASSERT_EQUAL_DOUBLE(-0.27, s.rates64.y);
@@ -56,7 +56,7 @@ void test_scale_factor_per_axis(void)
     c.scale[0] = 1e-3;
     c.scale[1] = 2e-3;
     c.scale[2] = -5e-4;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.001, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, -2.004, s.rates64.y);
@@ -72,7 +72,7 @@ void test_bias_in_dps(void)
     c.biasDps[0] = 0.1;
     c.biasDps[1] = -0.2;
     c.biasDps[2] = 0.3;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-16, 0.1 * DEG, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0 - 0.2 * DEG, s.rates64.y);
@@ -88,7 +88,7 @@ void test_scale_and_bias_together(void)
     const ConeattVector3_f64 w = vec(10.0, 0.0, 0.0);
     c.scale[0] = 0.01;
     c.biasDps[0] = 100.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-14, 10.1 + 100.0 * DEG, s.rates64.x);
 }
@@ -112,7 +112,7 @@ void test_noise_is_sigma_times_rng_normals_in_axis_order(void)
     uint32_t i;
     c.arwDpsRtHz = 0.01;
     c.sampleRateHz = 400.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 31u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 31u));
     TEST_ASSERT_EQUAL_INT(SIM_RNG_OK, SimRngSeed(&ref, 31u));
     for (i = 0u; i < 50u; ++i) {
         double n[3];
@@ -144,7 +144,7 @@ void test_noise_statistics_match_arw(void)
     uint32_t walk;
     c.arwDpsRtHz = 0.01;
     c.sampleRateHz = 400.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 5u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 5u));
     for (i = 0u; i < n; ++i) {
         double v;
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
@@ -176,7 +176,7 @@ void test_saturation_clamps_and_flags(void)
     c.saturationDps[0] = 100.0;
     c.saturationDps[1] = 100.0;
     c.saturationDps[2] = 100.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 100.0 * DEG, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, -100.0 * DEG, s.rates64.y);
@@ -200,7 +200,7 @@ void test_scale_then_saturation(void)
     c.saturationDps[0] = 100.0;
     c.saturationDps[1] = 100.0;
     c.saturationDps[2] = 100.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_EQUAL_UINT32(0x1u, s.saturated);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 100.0 * DEG, s.rates64.x);
@@ -215,7 +215,7 @@ void test_quantisation_rounds_to_nearest_lsb(void)
     const ConeattVector3_f64 w = vec(2.6 * q, -2.6 * q, 0.4 * q);
     const ConeattVector3_f64 w2 = vec(7.49 * q, -7.51 * q, 1234.2 * q);
     c.quantDps = 0.1;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 3.0 * q, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, -3.0 * q, s.rates64.y);
@@ -237,7 +237,7 @@ void test_quantisation_with_saturation_stays_in_range(void)
     c.saturationDps[0] = 1.05;
     c.saturationDps[1] = 1.05;
     c.saturationDps[2] = 1.05;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0 * DEG, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, -1.0 * DEG, s.rates64.y);
@@ -254,7 +254,7 @@ void test_float_copy_is_the_same_value_rounded(void)
     uint32_t i;
     c.arwDpsRtHz = 0.001;
     c.scale[0] = 1e-3;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 3u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 3u));
     for (i = 0u; i < 100u; ++i) {
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
         TEST_ASSERT_TRUE(s.rates32.x == (float)s.rates64.x);
@@ -274,8 +274,8 @@ void test_same_seed_same_stream(void)
     const ConeattVector3_f64 w = vec(1.0, 2.0, 3.0);
     uint32_t i;
     c.arwDpsRtHz = 0.005;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&a, &c, 77u));
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&b, &c, 77u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&a, &c, 77u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&b, &c, 77u));
     for (i = 0u; i < 100u; ++i) {
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&a, &w, &sa));
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&b, &w, &sb));
@@ -289,23 +289,23 @@ void test_invalid_settings_and_inputs(void)
     GyroModel g;
     GyroSample s;
     ConeattVector3_f64 w = vec(0.0, 0.0, 0.0);
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelInit(NULL, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelInitialise(NULL, &c, 1u));
     c.scale[1] = (double)NAN;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.scale[2] = -1.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.arwDpsRtHz = -0.1;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.sampleRateHz = 0.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.quantDps = -1.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     w.y = (double)INFINITY;
     TEST_ASSERT_EQUAL_INT(GYRO_ERR_INPUT, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelMeasure(&g, NULL, &s));
@@ -322,7 +322,7 @@ void test_bias_per_axis(void)
     c.biasDps[0] = 1.0;
     c.biasDps[1] = 0.5;
     c.biasDps[2] = -0.3;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-13, 100.0 + 1.0 * DEG, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, -0.2 + 0.5 * DEG, s.rates64.y);
@@ -343,7 +343,7 @@ void test_misalignment_is_an_exact_rotation(void)
     for (i = 0u; i < 3u; ++i) {
         c.misalignDeg[i] = m[i];
     }
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-12 * 1745.3, cos(m[0] * DEG) * w.x + sin(m[0] * DEG) * w.y,
                               s.rates64.x);
@@ -379,7 +379,7 @@ void test_rate_random_walk_variance_grows_as_r2_t(void)
         const ConeattVector3_f64 w = vec(0.0, 0.0, 0.0);
         c.sampleRateHz = fs;
         c.rrwDpsRtS = rDps;
-        TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, seed));
+        TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, seed));
         for (k = 0u; k <= 400u; ++k) {
             TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
             if (k == 0u) {
@@ -415,9 +415,9 @@ void test_rate_random_walk_keeps_the_white_noise(void)
     const ConeattVector3_f64 w = vec(1.0, -2.0, 0.5);
     uint32_t k;
     c.arwDpsRtHz = 0.01;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&a, &c, 9u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&a, &c, 9u));
     c.rrwDpsRtS = 0.5;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&b, &c, 9u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&b, &c, 9u));
     for (k = 0u; k < 1000u; ++k) {
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&a, &w, &sa));
         TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&b, &w, &sb));
@@ -450,7 +450,7 @@ static void measureFilter(double fHz, double cutoffHz, double fs, double *gain, 
     const uint64_t count = (uint64_t)floor(periods / fHz * fs);
     c.sampleRateHz = fs;
     c.bandwidthHz = cutoffHz;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     m = g.oversample;
     for (k = 0u; k <= first + count; ++k) {
         for (j = (k == 0u) ? (uint64_t)m : 1u; j <= (uint64_t)m; ++j) {
@@ -517,7 +517,7 @@ void test_per_axis_saturation(void)
     c.saturationDps[0] = 350.0;
     c.saturationDps[1] = 40.0;
     c.saturationDps[2] = 60.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelInitialise(&g, &c, 1u));
     TEST_ASSERT_EQUAL_INT(GYRO_OK, GyroModelMeasure(&g, &w, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-13, 350.0 * DEG, s.rates64.x);
     TEST_ASSERT_DOUBLE_WITHIN(1e-13, 40.0 * DEG, s.rates64.y);
@@ -530,17 +530,17 @@ void test_envelope_settings_refused(void)
     GyroModelConfig c = quietConfig();
     GyroModel g;
     c.bandwidthHz = 500.0; /* fs/2 = 500: not below */
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.misalignDeg[2] = 46.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.rrwDpsRtS = -1e-3;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.saturationDps[1] = -1.0;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
     c = quietConfig();
     c.biasDps[0] = (double)INFINITY;
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInit(&g, &c, 1u));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_SETTINGS, GyroModelInitialise(&g, &c, 1u));
 }

@@ -15,8 +15,8 @@ static ProtocolRxState rx;
 
 void setUp(void)
 {
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&tx));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&tx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInitialise(&rx));
 }
 
 void tearDown(void) {}
@@ -236,7 +236,7 @@ void test_classic_axis_round_trip_and_assembly(void)
     uint8_t axis;
 
     memset(&a, 0, sizeof(a));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerInit(&as));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerInitialise(&as));
     for (axis = 0u; axis < 3u; ++axis) {
         a.sequenceLow = 255u;
         a.axis = axis;
@@ -531,7 +531,7 @@ void test_frame_info_and_null_pointers(void)
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolEncodeGyroFd(&tx, NULL, &f));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolDecodeGyroFd(&rx, &f, &b, NULL));
     TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolIdentify(NULL, NULL));
-    TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolTxInit(NULL));
+    TEST_ASSERT_EQUAL(PROTOCOL_ERR_NULL_POINTER, ProtocolTxInitialise(NULL));
     (void)v;
 }
 

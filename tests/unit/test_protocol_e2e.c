@@ -49,7 +49,7 @@ void test_protect_writes_counter_and_crc_little_endian(void)
     E2eP05Config c = Config(0x1234u, 8u, 1u);
     E2eP05ProtectState p;
     uint8_t d[8] = { 0x55, 0x55, 0x55, 1, 2, 3, 4, 5 };
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInit(&p));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInitialise(&p));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 8u));
     TEST_ASSERT_EQUAL_HEX8(0x00, d[2]);
     TEST_ASSERT_EQUAL_HEX8(0xEE, d[0]);
@@ -99,7 +99,7 @@ void test_check_counter_state_machine(void)
 {
     E2eP05Config c = Config(0xBEEFu, 8u, 3u);
     E2eP05CheckState s;
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInitialise(&s));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, CheckWith(&c, &s, 200u)); /* 0xFF -> 200 */
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, CheckWith(&c, &s, 201u));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_REPEATED, CheckWith(&c, &s, 201u));
@@ -121,7 +121,7 @@ void test_check_errors_leave_state_untouched(void)
     uint8_t d[8] = { 0, 0, 0, 1, 1, 1, 1, 1 };
     uint32_t bit;
 
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInitialise(&s));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_WRONG_SEQUENCE, CheckWith(&c, &s, 10u)); /* taken anyway */
     p.counter = 11u;
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d, 8u));
@@ -147,7 +147,7 @@ void test_check_wrong_data_id_is_an_error(void)
     E2eP05ProtectState p = { 0 };
     E2eP05CheckStatus result = E2E_P05_CHECK_OK;
     uint8_t d[8] = { 0 };
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInitialise(&s));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&tx, &p, d, 8u));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&rx, &s, d, 8u, &result));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_ERROR, result);
@@ -163,8 +163,8 @@ void test_check_parameter_errors(void)
     c.maxDeltaCounter = 1u;
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Check(&c, &s, d, 8u, NULL));
     TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05Check(&c, NULL, d, 8u, &result));
-    TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05CheckInit(NULL));
-    TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05ProtectInit(NULL));
+    TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05CheckInitialise(NULL));
+    TEST_ASSERT_EQUAL(E2E_P05_ERR_NULL_POINTER, E2eP05ProtectInitialise(NULL));
 }
 
 /* Issue 11 item 2: the receiver as AUTOSAR Profile 5 specifies it: Counter = 0xFF after init, no
@@ -185,7 +185,7 @@ void test_check_starts_at_0xff_without_initial(void)
                   { 255u, E2E_P05_CHECK_REPEATED } };
     uint32_t i;
     for (i = 0u; i < sizeof(first) / sizeof(first[0]); ++i) {
-        TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+        TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInitialise(&s));
         TEST_ASSERT_EQUAL_HEX8(0xFFu, s.lastCounter);
         TEST_ASSERT_EQUAL(first[i].verdict, CheckWith(&c, &s, first[i].counter));
         TEST_ASSERT_EQUAL_UINT8(first[i].counter, s.lastCounter); /* taken whatever the verdict */
@@ -204,12 +204,12 @@ void test_prs_example_vectors(void)
     uint8_t d1[8] = { 0 };
     static const uint8_t want0[8] = { 0x1C, 0xCA, 0x00, 0, 0, 0, 0, 0 };
     static const uint8_t want1[8] = { 0xCF, 0x8D, 0x01, 0, 0, 0, 0, 0 };
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInit(&p));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05ProtectInitialise(&p));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d0, 8u));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Protect(&c, &p, d1, 8u));
     TEST_ASSERT_EQUAL_HEX8_ARRAY(want0, d0, 8u);
     TEST_ASSERT_EQUAL_HEX8_ARRAY(want1, d1, 8u);
-    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInit(&s));
+    TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05CheckInitialise(&s));
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d0, 8u, &result));
     TEST_ASSERT_EQUAL(E2E_P05_CHECK_OK, result);
     TEST_ASSERT_EQUAL(E2E_P05_OK, E2eP05Check(&c, &s, d1, 8u, &result));

@@ -19,8 +19,8 @@ static ProtocolRxState rx;
 
 void setUp(void)
 {
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInit(&tx));
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInit(&rx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolTxInitialise(&tx));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolRxInitialise(&rx));
 }
 
 void tearDown(void) {}
@@ -293,7 +293,7 @@ void test_gyro_classic_sequence_unwraps_at_the_window_edges(void)
 {
     ProtocolClassicAssembler as;
     uint32_t i;
-    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerInit(&as));
+    TEST_ASSERT_EQUAL(PROTOCOL_OK, ProtocolClassicAssemblerInitialise(&as));
     for (i = 0u; i <= 300u; i++) {
         TEST_ASSERT_EQUAL_UINT32(i, ClassicSample(&as, (uint8_t)i));
     }

@@ -164,8 +164,8 @@ void test_stream_is_deterministic(void)
     uint32_t i;
     SimConfigDefault(&c);
     TEST_ASSERT_EQUAL_INT(0, SimScenarioApply("S11", &c));
-    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInit(&a, &c));
-    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInit(&b, &c));
+    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInitialise(&a, &c));
+    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInitialise(&b, &c));
     for (i = 0u; i < 1000u; ++i) {
         uint64_t ia = 0u;
         uint64_t ib = 0u;

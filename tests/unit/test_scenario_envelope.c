@@ -199,7 +199,7 @@ void test_filtered_stream_matches_the_analytic_response_from_sample_0(void)
     c.arwDpsRtHz = 0.0;
     c.bandwidthHz = 500.0;
     c.durationS = 0.05;
-    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInit(&st, &c));
+    TEST_ASSERT_EQUAL_INT(SIM_OK, SimStreamInitialise(&st, &c));
     TEST_ASSERT_EQUAL_UINT32(8u, st.oversample);
     for (k = 0u; k < 1000u; ++k) {
         uint64_t index;

@@ -77,8 +77,8 @@ void test_null_arguments_give_the_null_pointer_code(void)
     SimStream stream;
     SimConfigDefault(&cfg);
     TEST_ASSERT_EQUAL_INT(SIM_RNG_ERR_NULL_POINTER, SimRngSeed(NULL, 1u));
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInit(NULL, &cfg.motion));
-    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelInit(NULL, NULL, 1u));
-    TEST_ASSERT_EQUAL_INT(SIM_ERR_NULL_POINTER, SimStreamInit(NULL, &cfg));
-    TEST_ASSERT_EQUAL_INT(SIM_ERR_NULL_POINTER, SimStreamInit(&stream, NULL));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInitialise(NULL, &cfg.motion));
+    TEST_ASSERT_EQUAL_INT(GYRO_ERR_NULL_POINTER, GyroModelInitialise(NULL, NULL, 1u));
+    TEST_ASSERT_EQUAL_INT(SIM_ERR_NULL_POINTER, SimStreamInitialise(NULL, &cfg));
+    TEST_ASSERT_EQUAL_INT(SIM_ERR_NULL_POINTER, SimStreamInitialise(&stream, NULL));
 }

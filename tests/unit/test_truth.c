@@ -58,7 +58,7 @@ void test_static_rates_match_eq2_written_here(void)
     TruthState s;
     const double times[4] = { 0.0, 0.123, 1.5, 7.25 };
     uint32_t i;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_UINT32(1u, TruthIsStatic(&model));
     for (i = 0u; i < 4u; ++i) {
         const double t = times[i];
@@ -83,7 +83,7 @@ void test_static_eq2_agrees_with_eq3_to_1e12(void)
     TruthModel model;
     uint32_t i;
     double worst = 0.0;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     for (i = 0u; i <= 2000u; ++i) {
         const uint64_t n = (uint64_t)i * 59999u + 7u; /* up to 120 s at 1 kHz */
         TruthState s;
@@ -107,7 +107,7 @@ void test_static_cone_rates_and_nutation(void)
     const TruthMotion m = staticMotion();
     TruthModel model;
     TruthState s;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthAtTime(&model, 3.0, 0.0, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 180.0 * DEG, s.coneRates.precession);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, 0.0, s.coneRates.nutation);
@@ -127,7 +127,7 @@ void test_dynamic_angles_and_rates_formulas(void)
     TruthModel model;
     TruthState s;
     const double t = 0.37;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_UINT32(0u, TruthIsStatic(&model));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthAtTime(&model, t, 0.0, &s));
     TEST_ASSERT_DOUBLE_WITHIN(1e-12, (10.0 + 180.0 * t + 0.5 * 5.0 * t * t) / 360.0,
@@ -152,7 +152,7 @@ void test_dynamic_rates_match_central_difference(void)
     const double times[4] = { 0.3, 7.77, 31.25, 55.5 };
     const double h = 1e-4;
     uint32_t i;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     for (i = 0u; i < 4u; ++i) {
         const double t = times[i];
         TruthState s;
@@ -195,7 +195,7 @@ void test_long_run_spin_precision(void)
     m.spinDps = 108045.0;
     m.spinAccelDps2 = 720.0;
     TEST_ASSERT_EQUAL_UINT64(50414459876u, microTurns);
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthAtSample(&model, n, 1000.0, &s));
     TEST_ASSERT_EQUAL_INT64((int64_t)(microTurns / 1000000u), s.spin.turns);
     TEST_ASSERT_DOUBLE_WITHIN(1e-13, (double)(microTurns % 1000000u) / 1e6, s.spin.frac);
@@ -215,7 +215,7 @@ void test_long_run_whole_turns(void)
     double frac;
     m.spin0Deg = 0.0;
     m.spinDps = 108000.0;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthAtSample(&model, 120000u, 1000.0, &s));
     frac = (s.spin.frac > 0.5) ? (s.spin.frac - 1.0) : s.spin.frac;
     TEST_ASSERT_EQUAL_INT64(36000, s.spin.turns + ((s.spin.frac > 0.5) ? 1 : 0));
@@ -238,12 +238,12 @@ void test_nutation_bounds(void)
     TruthModel model;
     double lo = 0.0;
     double hi = 0.0;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthNutationBounds(&model, 10.0, &lo, &hi));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, (5.0 - 0.5) * DEG, lo);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, (5.0 + 2.0 + 0.5) * DEG, hi);
     m.alphaRateDps = -0.2;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthNutationBounds(&model, 10.0, &lo, &hi));
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, (5.0 - 2.0 - 0.5) * DEG, lo);
     TEST_ASSERT_DOUBLE_WITHIN(1e-15, (5.0 + 0.5) * DEG, hi);
@@ -255,12 +255,12 @@ void test_errors(void)
     TruthModel model;
     TruthState s;
     ConeattVector3_f64 w;
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInit(NULL, &m));
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInit(&model, NULL));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInitialise(NULL, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NULL_POINTER, TruthInitialise(&model, NULL));
     m.coningDps = (double)NAN;
-    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NON_FINITE, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NON_FINITE, TruthInitialise(&model, &m));
     m = dynamicMotion();
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&model, &m));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&model, &m));
     TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NOT_STATIC, TruthStaticRatesEq2(&model, 1.0, 0.0, &w));
     TEST_ASSERT_EQUAL_INT(TRUTH_ERR_NON_FINITE, TruthAtTime(&model, (double)INFINITY, 0.0, &s));
     TEST_ASSERT_EQUAL_INT(TRUTH_ERR_RANGE, TruthAtSample(&model, 1u, 0.0, &s));

@@ -12,7 +12,7 @@
  * x). In that frame the radial rates turn at Ω cos α instead of ~1,745 rad/s, so the classical RK4 on
  * (s, p) with h = 100 µs is accurate to ~1e-9 rad over 60 s (halving h changes the result by less
  * than that: test_integrator_converges). s (up to 1e5 rad) is summed with compensation. Nothing of
- * host_sim is used except TruthInit/TruthAtTime (the thing under test) and the preset table.
+ * host_sim is used except TruthInitialise/TruthAtTime (the thing under test) and the preset table.
  */
 #include <math.h>
 #include <stdint.h>
@@ -141,7 +141,7 @@ static double integrate(const SimConfig *cfg, uint32_t stepsPerS, double duratio
     double worst = 0.0;
     Q p;
     Rates w0;
-    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInit(&m, &cfg->motion));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, TruthInitialise(&m, &cfg->motion));
     truthAt(&m, 0u, stageRate, &t0);
     p = coneQuat(&t0);
     w0 = ratesAt(&m, 0u, stageRate, xScale);

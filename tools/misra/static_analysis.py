@@ -69,7 +69,7 @@ def units():
            "lib/coneatt_can/src/protocol_units.c", "lib/coneatt_can/src/protocol_robust.c",
            "lib/coneatt_can/src/e2e_p05.c"]
     fw_core = ["firmware/app.c", "firmware/app_publish.c", "firmware/app_commands.c",
-               "firmware/sample_sequencer.c"] + can
+               "firmware/app_auth.c", "firmware/sample_sequencer.c"] + can
     return [
         {"name": "lib-host", "target": "host",
          "files": ["lib/coneatt/src/coneatt_f32.c", "lib/coneatt/src/coneatt_f64.c",
@@ -96,7 +96,10 @@ def units():
         {"name": "fw-stm32g4", "target": "m4f",
          "files": glob("hal/stm32g4/*.c") + glob("hal/common/*.c") + ["firmware/main_stm32g4.c"] +
                   fw_core,
-         "inc": COMMON_INC + ["hal/stm32g4"], "defs": []},
+         # Mbed TLS's headers (the source package tools/deps.sh unpacks; out of scope, so only
+         # firmware/app_auth.c's own findings count)
+         "inc": COMMON_INC + ["hal/stm32g4", "build/deps/mbedtls/mbedtls-2.28.3/include"],
+         "defs": []},
         # the Cortex-M0+ image (q31): analysed with the Arm settings of the other images
         {"name": "fw-stm32g0", "target": "m4f",
          "files": glob("hal/stm32g0/*.c") + ["firmware/main_stm32g0.c"],

@@ -733,7 +733,7 @@ CA_COLD ConeattStatus CA_NAME(ConeattInitialiseRobust)(CA_NAME(ConeattState) * s
             return CONEATT_ERR_INVALID_SETTINGS;
         }
     }
-    CA_NAME(RobustInit)(robust, settings);
+    CA_NAME(RobustInitialise)(robust, settings);
     *state = st;
     return CONEATT_OK;
 }

@@ -124,7 +124,8 @@ static void CA_NAME(RobustStart)(CA_NAME(ConeattRobustState) * r, CA_REAL preces
 /* Initial robust state from the (validated) settings: fs, the initial attitude, settings.robust.
  * The prefilter is not touched (ConeattInitialiseRobust initialises it first, so that its
  * refusal leaves the robust state unchanged). */
-static void CA_NAME(RobustInit)(CA_NAME(ConeattRobustState) * r, const CA_NAME(ConeattSettings) * c)
+static void CA_NAME(RobustInitialise)(CA_NAME(ConeattRobustState) * r,
+                                      const CA_NAME(ConeattSettings) * c)
 {
     /* one step = 2 samples; at least 4 steps per block */
     const CA_REAL steps = c->robust.blockS * c->sampleRateHz * CA_C(0.5);

@@ -73,14 +73,14 @@ uint16_t E2eP05Crc16(const uint8_t *data, uint32_t length, uint16_t startValue);
 /* CRC of a Profile 5 frame as the profile defines it (bytes 2..length-1, then the Data ID). */
 E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dataId, uint16_t *crc);
 
-E2eP05Status E2eP05ProtectInit(E2eP05ProtectState *state);
+E2eP05Status E2eP05ProtectInitialise(E2eP05ProtectState *state);
 
 /* Writes the counter into byte 2 and the CRC into bytes 0..1 of data[0..length-1] (length must
  * equal config->dataLength), then advances the counter. */
 E2eP05Status E2eP05Protect(const E2eP05Config *config, E2eP05ProtectState *state, uint8_t *data,
                            uint16_t length);
 
-E2eP05Status E2eP05CheckInit(E2eP05CheckState *state);
+E2eP05Status E2eP05CheckInitialise(E2eP05CheckState *state);
 
 /* Checks a received frame and reports the result in *result. Returns E2E_P05_OK whenever the
  * arguments were usable (whatever the frame's verdict). */

@@ -321,8 +321,8 @@ typedef struct {
  * sits). Every other error leaves the receive state and *counter untouched. */
 typedef E2eP05CheckStatus ProtocolCounterCheck;
 
-ProtocolStatus ProtocolTxInit(ProtocolTxState *tx);
-ProtocolStatus ProtocolRxInit(ProtocolRxState *rx);
+ProtocolStatus ProtocolTxInitialise(ProtocolTxState *tx);
+ProtocolStatus ProtocolRxInitialise(ProtocolRxState *rx);
 /* Sets the receive counter of one frame kind back to its initial 0xFF (as after init). */
 ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind);
 
@@ -507,7 +507,7 @@ typedef struct {
     uint32_t repeatedAxes;      /* an axis received twice for the same sample */
 } ProtocolClassicAssembler;
 
-ProtocolStatus ProtocolClassicAssemblerInit(ProtocolClassicAssembler *assembler);
+ProtocolStatus ProtocolClassicAssemblerInitialise(ProtocolClassicAssembler *assembler);
 
 /* Adds one decoded axis frame. When the three axes of a sample are present, *complete is true
  * and *block holds that one sample (count 1, full 32-bit sequence unwrapped from the 8-bit one:

@@ -55,7 +55,7 @@ E2eP05Status E2eP05ComputeCrc(const uint8_t *data, uint16_t length, uint16_t dat
     return E2E_P05_OK;
 }
 
-E2eP05Status E2eP05ProtectInit(E2eP05ProtectState *state)
+E2eP05Status E2eP05ProtectInitialise(E2eP05ProtectState *state)
 {
     if (state == NULL) {
         return E2E_P05_ERR_NULL_POINTER;
@@ -87,7 +87,7 @@ E2eP05Status E2eP05Protect(const E2eP05Config *config, E2eP05ProtectState *state
     return E2E_P05_OK;
 }
 
-E2eP05Status E2eP05CheckInit(E2eP05CheckState *state)
+E2eP05Status E2eP05CheckInitialise(E2eP05CheckState *state)
 {
     if (state == NULL) {
         return E2E_P05_ERR_NULL_POINTER;

@@ -112,28 +112,28 @@ ProtocolStatus ProtocolRangeError(ProtocolRxState *rx, ProtocolFrameKind kind,
 }
 
 /* ---- init / identify ---------------------------------------------------------------------- */
-ProtocolStatus ProtocolTxInit(ProtocolTxState *tx)
+ProtocolStatus ProtocolTxInitialise(ProtocolTxState *tx)
 {
     uint32_t k;
     if (tx == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
     for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
-        if (E2eP05ProtectInit(&tx->counters[k]) != E2E_P05_OK) {
+        if (E2eP05ProtectInitialise(&tx->counters[k]) != E2E_P05_OK) {
             return PROTOCOL_ERR_INTERNAL;
         }
     }
     return PROTOCOL_OK;
 }
 
-ProtocolStatus ProtocolRxInit(ProtocolRxState *rx)
+ProtocolStatus ProtocolRxInitialise(ProtocolRxState *rx)
 {
     uint32_t k;
     if (rx == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;
     }
     for (k = 0u; k < (uint32_t)PROTOCOL_FRAME_KIND_COUNT; ++k) {
-        if (E2eP05CheckInit(&rx->counters[k]) != E2E_P05_OK) {
+        if (E2eP05CheckInitialise(&rx->counters[k]) != E2E_P05_OK) {
             return PROTOCOL_ERR_INTERNAL;
         }
     }
@@ -148,7 +148,7 @@ ProtocolStatus ProtocolRxResync(ProtocolRxState *rx, ProtocolFrameKind kind)
     if ((unsigned)kind >= (unsigned)PROTOCOL_FRAME_KIND_COUNT) {
         return PROTOCOL_ERR_RANGE;
     }
-    if (E2eP05CheckInit(&rx->counters[kind]) != E2E_P05_OK) {
+    if (E2eP05CheckInitialise(&rx->counters[kind]) != E2E_P05_OK) {
         return PROTOCOL_ERR_INTERNAL;
     }
     return PROTOCOL_OK;

@@ -8,7 +8,7 @@
 #include <string.h>
 
 /* ---- GyroClassic reassembly ------------------------------------------------------------ */
-ProtocolStatus ProtocolClassicAssemblerInit(ProtocolClassicAssembler *assembler)
+ProtocolStatus ProtocolClassicAssemblerInitialise(ProtocolClassicAssembler *assembler)
 {
     if (assembler == NULL) {
         return PROTOCOL_ERR_NULL_POINTER;

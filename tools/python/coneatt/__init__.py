@@ -260,7 +260,7 @@ class Coneatt:
         else:
             _check(self._fn["ConeattInitialise"](self._state, self._lib_settings),
                    "settings refused")
-        lib.CpySequencerInit(self._seq, self._max_gap_fill, self._resync_after)
+        lib.CpySequencerInitialise(self._seq, self._max_gap_fill, self._resync_after)
         self._next_implicit = 0
         self._totals = dict.fromkeys(_COUNTER_KEYS, 0)
 

@@ -94,7 +94,7 @@ typedef struct {
     int32_t *precessionRev; double *precessionRad; int32_t *spinRev; double *spinRad;
     int8_t *status; uint8_t *flags; uint64_t *fedAfter;
 } CpyOutputs;
-void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
+void CpySequencerInitialise(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
 """
 
 CDEF_Q31 = """

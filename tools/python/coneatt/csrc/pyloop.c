@@ -9,7 +9,7 @@
 
 #define CPY_TWO_PI 6.28318530717958647692
 
-void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter)
+void CpySequencerInitialise(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter)
 {
     if (sq == NULL) {
         return;
@@ -18,7 +18,7 @@ void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfte
     (void)memset(sq, 0, sizeof *sq);
     settings.maxGapFillSamples = maxGapFill;
     settings.resyncAfterOutOfOrder = (resyncAfter >= 1u) ? resyncAfter : 1u;
-    SequencerInit(&sq->sequencer, &settings);
+    SequencerInitialise(&sq->sequencer, &settings);
 }
 
 #define CPY_SEQUENCER_RATES   /* float rates: the sequencer's own fills */

@@ -82,7 +82,7 @@ typedef struct {
                                * row (CpySequencer.accepted) */
 } CpyOutputs;
 
-void CpySequencerInit(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
+void CpySequencerInitialise(CpySequencer *sq, uint32_t maxGapFill, uint32_t resyncAfter);
 
 /* Feeds rows [0, n) (rates: n×3 row-major, rad/s; sequence: n numbers or NULL for
  * firstImplicit + i). stopOnError != 0: stop before the row whose own sample (or a fill before

@@ -45,7 +45,7 @@ int32_t CpySimInfoFromArgs(int32_t argc, char **argv, CpySimInfo *info, char *er
     if (Parse(argc, argv, &cfg, err, errLen) != 0) {
         return -1;
     }
-    if (SimStreamInit(&stream, &cfg) != SIM_OK) {
+    if (SimStreamInitialise(&stream, &cfg) != SIM_OK) {
         (void)snprintf(err, errLen, "the simulator refused these settings");
         return -1;
     }
@@ -79,7 +79,7 @@ int32_t CpySimSamples(int32_t argc, char **argv, uint64_t n, double *rates64, fl
     if (Parse(argc, argv, &cfg, err, errLen) != 0) {
         return -1;
     }
-    if (SimStreamInit(&stream, &cfg) != SIM_OK) {
+    if (SimStreamInitialise(&stream, &cfg) != SIM_OK) {
         (void)snprintf(err, errLen, "the simulator refused these settings");
         return -1;
     }
