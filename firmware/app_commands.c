@@ -160,6 +160,30 @@ static bool AuthGenuine(const App *app, const HalCanFrame *frame, uint32_t *fres
     return AppAuthEqual(cmac, sent, PROTOCOL_AUTH_MAC_BYTES);
 }
 
+/* The E2E part of a Command or AuthCommand frame, one rule (AUTOSAR Profile 5): a frame that is
+ * not CRC-valid is a frame error; a CRC-valid frame's counter is judged first, whatever its
+ * content, then its values (in the decoder or in ExecuteCommand alike). Records the rejection
+ * and returns false, or returns true (a lost command before this one is counted, the frame
+ * goes on). */
+static bool E2eVerdictPasses(App *app, const HalCanFrame *frame, ProtocolStatus status,
+                             ProtocolCounterCheck verdict)
+{
+    if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
+        CountFrameError(app, status);
+        CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+        return false;
+    }
+    if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
+        AppInc(&app->counters.counterErrors);
+        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
+        return false;
+    }
+    if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
+        AppInc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
+    }
+    return true;
+}
+
 /* An AuthCommand frame (SecOC style): the E2E verdict first as for a Command, then the MAC,
  * then the freshness (strictly above the last accepted one), then the values; a genuine frame
  * consumes its freshness whatever its values. Executed with the interlock lifted. */
@@ -167,18 +191,8 @@ static void HandleAuthCommand(App *app, const HalCanFrame *frame, ProtocolStatus
                               ProtocolCounterCheck verdict, const ProtocolAuthCommand *auth)
 {
     uint32_t freshness = 0u;
-    if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
-        CountFrameError(app, status);
-        CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+    if (!E2eVerdictPasses(app, frame, status, verdict)) {
         return;
-    }
-    if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
-        AppInc(&app->counters.counterErrors);
-        CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
-        return;
-    }
-    if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
-        AppInc(&app->counters.counterErrors);
     }
     if (!AuthGenuine(app, frame, &freshness)) {
         AppInc(&app->counters.authFailures);
@@ -217,20 +231,8 @@ static void HandleCommandFrame(App *app, const HalCanFrame *frame)
         return;
     }
     if (message.kind == PROTOCOL_FRAME_COMMAND) {
-        if ((status != PROTOCOL_OK) && (status != PROTOCOL_ERR_RANGE)) {
-            CountFrameError(app, status);
-            CommandResult(app, 0u, PROTOCOL_CMD_RESULT_REJECTED_FRAME);
+        if (!E2eVerdictPasses(app, frame, status, verdict)) {
             return;
-        }
-        /* one rule (AUTOSAR Profile 5): a CRC-valid frame's counter is judged first, whatever
-         * its content, then its values (in the decoder or in ExecuteCommand alike) */
-        if ((verdict == E2E_P05_CHECK_REPEATED) || (verdict == E2E_P05_CHECK_WRONG_SEQUENCE)) {
-            AppInc(&app->counters.counterErrors);
-            CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_COUNTER);
-            return;
-        }
-        if (verdict == E2E_P05_CHECK_OK_SOME_LOST) {
-            AppInc(&app->counters.counterErrors); /* a command frame was lost; this one is fine */
         }
         if (status == PROTOCOL_ERR_RANGE) {
             CommandResult(app, frame->data[3], PROTOCOL_CMD_RESULT_REJECTED_RANGE);

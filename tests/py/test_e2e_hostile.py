@@ -16,13 +16,12 @@ are here, on the host:
 import json
 import math
 import os
-import shutil
 import sys
 
 import pytest
 
 from conftest import HOST_BUILD, REPO, require_binary
-from test_fw_vcan_smoke import counters, vm_available
+from test_fw_vcan_smoke import counters, fresh_vm_workdir
 
 sys.dont_write_bytecode = True       # outputs go only under build/
 sys.path.insert(0, str(REPO / "tests" / "e2e"))
@@ -65,12 +64,7 @@ def run():
     require_binary(HOST_BUILD / "coneatt-gyrosim")
     reuse = os.environ.get("E2E_REUSE") == "1" and (WORK / "results.json").is_file()
     if not reuse:
-        reason = vm_available()
-        if reason:
-            pytest.skip(reason)
-        if WORK.exists():
-            shutil.rmtree(str(WORK))
-        WORK.mkdir(parents=True)
+        fresh_vm_workdir(WORK)
         codec = cc.Codec()
         with open(str(WORK / "config.json"), "w") as f:
             json.dump({"seed": 11, "duration_s": DURATION_S, "watch_s": WATCH_S,

@@ -19,13 +19,12 @@ gathered before the first static estimate is committed, ~1.8 deg, weighs more in
 """
 import json
 import os
-import shutil
 import subprocess
 
 import pytest
 
 from conftest import HOST_BUILD, REPO, require_binary
-from test_fw_vcan_smoke import vm_available
+from test_fw_vcan_smoke import fresh_vm_workdir
 
 import sys
 sys.dont_write_bytecode = True       # outputs go only under build/
@@ -42,12 +41,7 @@ TOLERANCE_DEG = 0.05      # issue 17: over vcan within 0.05 deg of the in-proces
 def run():
     for prog in ("coneatt-fw", "coneatt-gyrosim", "coneatt-sim"):
         require_binary(HOST_BUILD / prog)
-    reason = vm_available()
-    if reason:
-        pytest.skip(reason)
-    if WORK.exists():
-        shutil.rmtree(str(WORK))
-    WORK.mkdir(parents=True)
+    fresh_vm_workdir(WORK)
     p = subprocess.run([sys.executable,
                         str(REPO / "tools" / "sim_over_can"), "--scenario", "F2",
                         "--correction", "robust", "--duration-s", "%g" % DURATION_S,

@@ -24,13 +24,12 @@ One VM boot for the module; bounded by VM_TIMEOUT_S.
 import json
 import math
 import os
-import shutil
 import sys
 
 import pytest
 
 from conftest import HOST_BUILD, REPO, require_binary
-from test_fw_vcan_smoke import counters, vm_available
+from test_fw_vcan_smoke import counters, fresh_vm_workdir
 
 sys.dont_write_bytecode = True       # outputs go only under build/
 sys.path.insert(0, str(REPO / "tests" / "e2e"))
@@ -131,12 +130,7 @@ def e2e():
     require_binary(HOST_BUILD / "coneatt-fw")
     reuse = os.environ.get("E2E_REUSE") == "1" and (WORK / "results.json").is_file()
     if not reuse:
-        reason = vm_available()
-        if reason:
-            pytest.skip(reason)
-        if WORK.exists():
-            shutil.rmtree(str(WORK))
-        WORK.mkdir(parents=True)
+        fresh_vm_workdir(WORK)
     codec = cc.Codec()
     cases = command_cases(codec)
     cone_c = es.StaticCone(duration_s=1.0)

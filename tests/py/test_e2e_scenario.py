@@ -23,14 +23,13 @@ import csv
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
 
 import pytest
 
 from conftest import HOST_BUILD, REPO, require_binary
-from test_fw_vcan_smoke import counters, vm_available
+from test_fw_vcan_smoke import counters, fresh_vm_workdir
 
 sys.dont_write_bytecode = True       # outputs go only under build/
 sys.path.insert(0, str(REPO / "tests" / "e2e"))
@@ -70,12 +69,7 @@ def e2e():
         require_binary(HOST_BUILD / prog)
     reuse = os.environ.get("E2E_REUSE") == "1" and (WORK / "session.json").is_file()
     if not reuse:
-        reason = vm_available()
-        if reason:
-            pytest.skip(reason)
-        if WORK.exists():
-            shutil.rmtree(str(WORK))
-        WORK.mkdir(parents=True)
+        fresh_vm_workdir(WORK)
     # in-process reference of run A
     ref_json, ref_csv = WORK / "ref.json", WORK / "ref.csv"
     r = subprocess.run([str(HOST_BUILD / "coneatt-sim")] + SCENARIO +

@@ -75,6 +75,17 @@ def vm_available():
     return None
 
 
+
+def fresh_vm_workdir(work):
+    """Skips the calling test when the vcan VM cannot run (the reason from vm_available), else
+    makes `work` an empty directory for the guest's files (the previous run's are removed)."""
+    reason = vm_available()
+    if reason:
+        pytest.skip(reason)
+    if work.exists():
+        shutil.rmtree(str(work))
+    work.mkdir(parents=True)
+
 def run_fw_and_gyrosim(tag, gyrosim_args):
     """One guest: a missing-interface probe, then logger + firmware + simulator on vcan0."""
     require_binary(FW)

@@ -374,12 +374,15 @@ def test_f64_gaps_are_filled_in_double_with_the_firmware_policy():
 
 
 def test_large_gap_is_flagged_not_filled():
-    r = spin_rates(20, dtype=np.float32)
-    seq = np.concatenate([np.arange(10), np.arange(10) + 10 + 300])   # 300 missing > 256
+    # 300 missing > 256: the jump is believed only when 16 consecutive samples continue it
+    # (issue 11 item 4): samples 10..24 are held (dropped), sample 25 confirms it and is fed
+    r = spin_rates(30, dtype=np.float32)
+    seq = np.concatenate([np.arange(10), np.arange(20) + 10 + 300])
     att = make("f32").update(r, sequence=seq)
     assert att.counters["large_gaps"] == 1 and att.counters["filled"] == 0
-    assert att.counters["lost"] == 300 and att.counters["fed"] == 20
-    assert att.flags[10] & coneatt.FLAGS["large_gap"]
+    assert att.counters["fed"] == 10 + 5
+    assert all(att.status[i] == coneatt.STATUS_DROPPED for i in range(10, 25))
+    assert att.flags[25] & coneatt.FLAGS["large_gap"]
     small = make("f32", max_gap_fill=1000).update(r, sequence=seq)
     assert small.counters["filled"] == 300 and small.counters["large_gaps"] == 0
 
@@ -394,12 +397,13 @@ def test_duplicates_and_out_of_order_are_dropped_then_resync():
     assert att.counters["duplicates"] == 1 and att.counters["out_of_order"] == 1
     assert att.counters["fed"] == 38
     assert np.array_equal(att.spin[3], att.spin[2])
-    # 16 consecutive older numbers: the source restarted, the stream is taken from there
+    # 16 consecutive older numbers: reported once as a resync but never adopted (a replay looks
+    # exactly like a restarted source; issue 11 item 4): all 20 are dropped
     seq2 = np.concatenate([np.arange(100, 120), np.arange(20)])
     att2 = make("f32").update(spin_rates(40, dtype=np.float32), sequence=seq2)
-    assert att2.counters["resyncs"] == 1 and att2.counters["out_of_order"] == 16
+    assert att2.counters["resyncs"] == 1 and att2.counters["out_of_order"] == 20
     assert att2.flags[35] & coneatt.FLAGS["resync"]
-    assert att2.counters["fed"] == 20 + 5
+    assert att2.counters["fed"] == 20
 
 
 def test_sequence_numbers_wrap():

@@ -136,10 +136,12 @@ def test_csv_gaps_reported_and_filled_as_the_firmware_does(tmp_path, stream):
     head, rows = read_out(tmp_path / "a.csv")
     assert float(rows[-1][head.index("spin_deg")]) == pytest.approx(att.spin[-1] * D,
                                                                     rel=1e-11)
-    # a gap longer than --max-gap-fill is reported, not filled
+    # a gap longer than --max-gap-fill is not filled, and believed only when 16 consecutive
+    # samples continue it (issue 11 item 4): samples 103..117 are held (dropped), 118 confirms
+    # it, so 100..117 (18) are missing before sample 118, i.e. CSV line 118 - 3 dropped + 2
     r = replay(tmp_path / "g.csv", "-o", tmp_path / "b.csv", "--max-gap-fill", "2")
     assert r.returncode == 0, r.stderr
-    assert "3 missing before line 102: NOT filled" in r.stdout
+    assert "18 missing before line 117: NOT filled" in r.stdout
 
 
 def can_log(path, s, layout="fd", drop_frame=None, truth=True, bad_crc_frame=None):
